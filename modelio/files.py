@@ -1,0 +1,59 @@
+"""Atomic writes and safe reads of YAML/JSON mappings."""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from modelio.errors import ModelFileError
+
+
+def atomic_write_text(path: str | os.PathLike, text: str) -> None:
+    """Write ``text`` to ``path`` so that readers see either the old or the new file, never half.
+
+    The text goes to a temporary file in the same folder, is flushed to disk, then renamed over the
+    target (``os.replace`` is atomic on POSIX and Windows).
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_mapping(path: str | os.PathLike, data: dict[str, Any]) -> None:
+    """Atomically write a mapping as JSON (``.json``) or YAML (anything else)."""
+    path = Path(path)
+    if path.suffix.lower() == ".json":
+        text = json.dumps(data, indent=2) + "\n"
+    else:
+        text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
+    atomic_write_text(path, text)
+
+
+def read_mapping(path: str | os.PathLike) -> dict[str, Any]:
+    """Read a YAML or JSON file that must hold a mapping; never executes anything in it."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ModelFileError(f"cannot read: {exc.strerror or exc}", str(path)) from exc
+    try:
+        data = json.loads(text) if path.suffix.lower() == ".json" else yaml.safe_load(text)
+    except (yaml.YAMLError, json.JSONDecodeError) as exc:
+        raise ModelFileError(f"not valid {'JSON' if path.suffix.lower() == '.json' else 'YAML'}: {exc}", str(path)) from exc
+    if not isinstance(data, dict):
+        raise ModelFileError(f"expected a mapping at the top level, got {type(data).__name__}", str(path))
+    return data

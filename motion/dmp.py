@@ -1,0 +1,383 @@
+"""Discrete dynamic movement primitive in the formulation of Hoffmann et al. (2009).
+
+    tau v' = K (g - x) - D v - K (g - x0) s + K f(s)
+    tau x' = v
+    tau s' = -alpha s
+    f(s)   = sum_i w_i psi_i(s) s / sum_i psi_i(s),   psi_i(s) = exp(-h_i (s - c_i)^2)
+
+This is the paper's eq. (5)-(7). The forcing term is *not* multiplied by (g - x0) per dimension, so
+a dimension whose start equals its goal cannot blow up. To reach a new goal without mirrored or
+overshooting paths the learned forcing term is mapped by the similarity transform that takes the
+demonstrated displacement onto the new one (see :func:`shape_transform`, docs/design.md).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from motion.integrate import linear_rollout, rk4_step
+from motion.regression import interp_columns, ridge_solve, smoothed_derivatives
+from motion.phase import basis_centers_widths, forcing_features, gaussian_activations, phase
+
+FIT_METHODS = ("trajectory", "ridge", "lwr")
+GOAL_SCALINGS = ("similarity", "none")
+
+
+def shape_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.ndarray, goal: np.ndarray,
+                    demo_extent: float) -> np.ndarray:
+    """Matrix that maps the learned forcing term onto a motion from ``start`` to ``goal``.
+
+    The similarity transform ``S = (|d_new| / |d_demo|) R`` with ``R`` the minimal rotation taking
+    the demonstrated displacement ``d_demo = demo_goal - demo_start`` onto ``d_new = goal - start``
+    (a reflection when they are opposite). When the demonstration's displacement is under 1 % of its
+    spatial extent it carries no direction (a closed loop, a pure wiggle) and ``S = I``.
+
+    Parameters
+    ----------
+    demo_start, demo_goal, start, goal : arrays, shape (n_dims,)
+    demo_extent : float
+        Diagonal of the demonstration's bounding box.
+
+    Returns
+    -------
+    S : array, shape (n_dims, n_dims)
+    """
+    n = demo_start.shape[0]
+    d_demo = demo_goal - demo_start
+    d_new = goal - start
+    norm_demo = float(np.linalg.norm(d_demo))
+    if norm_demo <= 0.01 * demo_extent or norm_demo == 0.0:
+        return np.eye(n)
+    norm_new = float(np.linalg.norm(d_new))
+    if norm_new == 0.0:
+        return np.zeros((n, n))
+    a, b = d_demo / norm_demo, d_new / norm_new
+    c = float(a @ b)
+    if c < -1.0 + 1e-9:
+        rot = np.eye(n) - 2.0 * np.outer(a, a)  # opposite: reflect along the displacement only
+    else:
+        W = np.outer(b, a) - np.outer(a, b)
+        rot = np.eye(n) + W + (W @ W) / (1.0 + c)
+    return (norm_new / norm_demo) * rot
+
+
+class DMP:
+    """A discrete DMP for any number of dimensions.
+
+    Parameters
+    ----------
+    n_basis : int or None
+        Gaussian basis functions per dimension. ``None`` chooses 20 per second of demonstration
+        (GCV-chosen ridge keeps the surplus from fitting noise), at least 5, at most half the samples.
+    stiffness : float
+        K. The default 150 with critical damping is the common choice (alpha_z = 25, beta_z = 6.25).
+    damping : float or None
+        D; ``None`` gives critical damping ``2 sqrt(K)``.
+    alpha : float
+        Decay of the canonical system; the phase is ``exp(-alpha)`` (1.8 %) at the nominal end.
+    fit_method : {"trajectory", "ridge", "lwr"}
+        ``"lwr"`` is the paper's locally weighted regression of forcing-term targets; ``"ridge"``
+        solves the same targets by ridge least squares over all basis functions at once;
+        ``"trajectory"`` (default, the most accurate: benchmarks/dmp.py) fits the weights by ridge
+        least squares on the reproduced *positions*, needing no numerical derivatives.
+    regularization : float or None
+        Ridge penalty relative to the mean squared singular value of the design matrix; ``None``
+        chooses it by generalised cross-validation.
+    goal_scaling : {"similarity", "none"}
+        How the forcing term adapts to a new start or goal; ``"none"`` is the paper verbatim.
+    alpha_goal : float or None
+        Rate of the goal filter used while stepping, ``tau g' = alpha_goal (g_target - g)``;
+        ``None`` uses ``alpha``. It keeps the commanded acceleration continuous when the goal moves.
+
+    Attributes
+    ----------
+    weights_ : array, shape (n_dims, n_basis)
+    centers_, widths_ : arrays, shape (n_basis,)
+    start_, goal_ : arrays, shape (n_dims,)
+        Start and goal of the demonstration.
+    tau_ : float
+        Duration of the demonstration, seconds.
+    extent_ : float
+        Diagonal of the demonstration's bounding box.
+    damping_ : float
+    n_dims_, n_basis_ : int
+    """
+
+    def __init__(self, n_basis: int | None = None, stiffness: float = 150.0, damping: float | None = None,
+                 alpha: float = 4.0, fit_method: str = "trajectory", regularization: float | None = None,
+                 goal_scaling: str = "similarity", alpha_goal: float | None = None):
+        self.n_basis = n_basis
+        self.stiffness = stiffness
+        self.damping = damping
+        self.alpha = alpha
+        self.fit_method = fit_method
+        self.regularization = regularization
+        self.goal_scaling = goal_scaling
+        self.alpha_goal = alpha_goal
+
+    # ------------------------------------------------------------------ learning
+    def fit(self, t: np.ndarray, X: np.ndarray) -> "DMP":
+        """Learn the weights from one demonstration.
+
+        Parameters
+        ----------
+        t : array, shape (n_samples,)
+            Strictly increasing sample times, any rate.
+        X : array, shape (n_samples, n_dims) or (n_samples,)
+
+        Returns
+        -------
+        self
+        """
+        t, X = _check_demo(t, X)
+        self._check_params()
+        tau = float(t[-1] - t[0])
+        K, D = float(self.stiffness), self._damping()
+        n_basis = self.n_basis or int(np.clip(np.ceil(20.0 * tau), 5, max(5, len(t) // 2)))
+        centers, widths = basis_centers_widths(n_basis, self.alpha)
+        x0, g = X[0].copy(), X[-1].copy()
+        if self.fit_method == "trajectory":
+            weights = self._fit_trajectory(t, X, centers, widths, tau, K, D)
+        else:
+            weights = self._fit_forcing(t, X, centers, widths, tau, K, D)
+        self.weights_ = weights
+        self.centers_, self.widths_ = centers, widths
+        self.start_, self.goal_ = x0, g
+        self.tau_ = tau
+        self.extent_ = float(np.linalg.norm(X.max(axis=0) - X.min(axis=0)))
+        self.damping_ = D
+        self.n_dims_, self.n_basis_ = X.shape[1], n_basis
+        return self
+
+    # ------------------------------------------------------------------ reproduction
+    def forcing(self, s: np.ndarray, S: np.ndarray | None = None) -> np.ndarray:
+        """Forcing term at phases ``s``, shape (n_samples, n_dims), optionally mapped by ``S``."""
+        f = forcing_features(s, self.centers_, self.widths_) @ self.weights_.T
+        return f if S is None else f @ S.T
+
+    def transform_for(self, start: np.ndarray, goal: np.ndarray) -> np.ndarray | None:
+        """The forcing-term map for a motion from ``start`` to ``goal`` (``None`` means identity)."""
+        if self.goal_scaling == "none":
+            return None
+        return shape_transform(self.start_, self.goal_, start, goal, self.extent_)
+
+    def _fit_forcing(self, t, X, centers, widths, tau, K, D) -> np.ndarray:
+        """Weights from forcing-term targets (paper eq. 8-9): LWR per basis, or ridge over all."""
+        xd, xdd = smoothed_derivatives(t, X)
+        x0, g = X[0], X[-1]
+        s = phase(t - t[0], tau, self.alpha)
+        # Invert the transformation system: the forcing that makes the demo one of its solutions.
+        f_target = (tau**2 * xdd + D * tau * xd) / K - (g - X) + (g - x0) * s[:, None]
+        if self.fit_method == "lwr":
+            psi = gaussian_activations(s, centers, widths)
+            num = (psi * s[:, None]).T @ f_target
+            den = (psi * s[:, None] ** 2).sum(axis=0)
+            return (num / den[:, None]).T
+        return ridge_solve(forcing_features(s, centers, widths), f_target, self.regularization)
+
+    def _fit_trajectory(self, t, X, centers, widths, tau, K, D) -> np.ndarray:
+        """Weights that make the *rollout* closest to the demonstrated positions.
+
+        The rollout is affine in the weights, x(t) = x_free(t) + R(t) w, with R the response of the
+        transformation system to each basis function alone; ridge least squares on positions needs
+        no numerical derivatives, which is why it is both the most accurate on clean data and robust
+        to sensor noise.
+        """
+        n = len(t)
+        rel = t - t[0]
+        # A DMP ends at rest at its goal; fitting half a duration of that rest after the demo makes
+        # the reproduction settle there instead of drifting on the forcing term's tail.
+        spacing = tau / (n - 1)
+        tail = tau + spacing * np.arange(1, int(np.ceil(0.5 * (n - 1))) + 1)
+        fit_t = np.concatenate([rel, tail])
+        target = np.vstack([X, np.repeat(X[-1:], len(tail), axis=0)])
+        substeps = max(1, int(np.ceil(1000.0 / (n - 1))))
+        grid = np.linspace(0.0, fit_t[-1], (len(fit_t) - 1) * substeps + 1)
+        dt = grid[1] - grid[0]
+        phases = [phase(grid[:-1] + off, tau, self.alpha) for off in (0.0, 0.5 * dt, dt)]
+        responses, _ = linear_rollout(*(K * forcing_features(s, centers, widths) for s in phases),
+                                      np.zeros(len(centers)), np.zeros(len(centers)), K, D, tau, dt)
+        x0, g = X[0], X[-1]
+        free, _ = linear_rollout(*(K * g - K * (g - x0) * s[:, None] for s in phases),
+                                 x0, np.zeros_like(x0), K, D, tau, dt)
+        R = interp_columns(fit_t, grid, responses)
+        return ridge_solve(R, target - interp_columns(fit_t, grid, free), self.regularization)
+
+    def _input(self, s: np.ndarray, start: np.ndarray, goal: np.ndarray, S: np.ndarray | None) -> np.ndarray:
+        K = float(self.stiffness)
+        return K * goal - K * (goal - start) * s[:, None] + K * self.forcing(s, S)
+
+    def rollout(self, dt: float, tau: float | None = None, x0: np.ndarray | None = None,
+                goal: np.ndarray | None = None, duration: float | None = None,
+                xd0: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Open-loop reproduction.
+
+        Parameters
+        ----------
+        dt : float
+            Step, seconds.
+        tau : float, optional
+            Temporal scaling; the demonstration's duration by default. ``2 * tau_`` is half speed.
+        x0, goal : arrays, shape (n_dims,), optional
+            New start and goal; the demonstration's by default.
+        duration : float, optional
+            How long to run, seconds; ``tau`` by default.
+        xd0 : array, shape (n_dims,), optional
+            Initial velocity (rest by default).
+
+        Returns
+        -------
+        t : array, shape (n_steps + 1,)
+        x, xd : arrays, shape (n_steps + 1, n_dims)
+            Positions and velocities.
+        """
+        self._check_fitted()
+        tau = self.tau_ if tau is None else float(tau)
+        if not (dt > 0 and tau > 0):
+            raise ValueError(f"dt and tau must be positive, got dt={dt}, tau={tau}")
+        x0 = self.start_ if x0 is None else self._vector(x0, "x0")
+        goal = self.goal_ if goal is None else self._vector(goal, "goal")
+        duration = tau if duration is None else float(duration)
+        n_steps = max(1, int(round(duration / dt)))
+        t = np.arange(n_steps + 1) * dt
+        S = self.transform_for(x0, goal)
+        phases = [phase(t[:-1] + off, tau, self.alpha) for off in (0.0, 0.5 * dt, dt)]
+        u0, um, u1 = (self._input(s, x0, goal, S) for s in phases)
+        v0 = np.zeros(self.n_dims_) if xd0 is None else tau * self._vector(xd0, "xd0")
+        x, v = linear_rollout(u0, um, u1, x0, v0, float(self.stiffness), self.damping_, tau, dt)
+        return t, x, v / tau
+
+    def stepper(self, x0: np.ndarray | None = None, goal: np.ndarray | None = None,
+                tau: float | None = None, xd0: np.ndarray | None = None) -> "DMPStepper":
+        """A closed-loop executor starting at ``x0`` (see :class:`DMPStepper`)."""
+        self._check_fitted()
+        return DMPStepper(self, self.start_ if x0 is None else self._vector(x0, "x0"),
+                          self.goal_ if goal is None else self._vector(goal, "goal"),
+                          self.tau_ if tau is None else float(tau),
+                          None if xd0 is None else self._vector(xd0, "xd0"))
+
+    # ------------------------------------------------------------------ helpers
+    def _damping(self) -> float:
+        return 2.0 * np.sqrt(self.stiffness) if self.damping is None else float(self.damping)
+
+    def _check_params(self) -> None:
+        if self.fit_method not in FIT_METHODS:
+            raise ValueError(f"fit_method must be one of {FIT_METHODS}, got {self.fit_method!r}")
+        if self.goal_scaling not in GOAL_SCALINGS:
+            raise ValueError(f"goal_scaling must be one of {GOAL_SCALINGS}, got {self.goal_scaling!r}")
+        if not (self.stiffness > 0 and self.alpha > 0 and self._damping() > 0):
+            raise ValueError("stiffness, damping and alpha must be positive")
+        if self.n_basis is not None and self.n_basis < 2:
+            raise ValueError(f"n_basis must be at least 2, got {self.n_basis}")
+
+    def _check_fitted(self) -> None:
+        if not hasattr(self, "weights_"):
+            raise RuntimeError("this DMP is not fitted yet: call fit(t, X) or load it from a file")
+
+    def _vector(self, value: Any, name: str) -> np.ndarray:
+        arr = np.asarray(value, dtype=float).reshape(-1)
+        if arr.shape != (self.n_dims_,):
+            raise ValueError(f"{name} must have {self.n_dims_} entries, got shape {np.shape(value)}")
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name} must be finite, got {arr}")
+        return arr
+
+    def __repr__(self) -> str:
+        fitted = f", n_dims={self.n_dims_}, tau={self.tau_:.3g}" if hasattr(self, "weights_") else ""
+        return f"DMP(n_basis={self.n_basis}, fit_method={self.fit_method!r}{fitted})"
+
+
+class DMPStepper:
+    """Closed-loop execution of a fitted DMP, one step at a time.
+
+    The goal may change between steps (a cup that moves). The DMP then follows a filtered goal
+    ``tau g' = alpha_goal (g_target - g)``, so the commanded acceleration stays continuous instead of
+    jumping by ``K dg / tau^2``. Integration is RK4 over (x, v, g, s) with the forcing term evaluated
+    at every stage's own phase, so it is fourth-order accurate.
+
+    Attributes
+    ----------
+    t : float
+        Time since the start, seconds.
+    x, xd, xdd : arrays, shape (n_dims,)
+        Position, velocity and acceleration after the last step.
+    s : float
+        Phase.
+    goal : array, shape (n_dims,)
+        The filtered goal the DMP is heading for now; ``goal_target`` is where it settles.
+    """
+
+    def __init__(self, dmp: DMP, x0: np.ndarray, goal: np.ndarray, tau: float, xd0: np.ndarray | None = None):
+        self.dmp = dmp
+        self.start = x0.copy()
+        self.tau = tau
+        self.goal_target = goal.copy()
+        n = dmp.n_dims_
+        v0 = np.zeros(n) if xd0 is None else tau * xd0
+        self._state = np.concatenate([x0, v0, goal, [1.0]])
+        self.t = 0.0
+        self.xdd = self._deriv(self._state)[n:2 * n] / tau
+
+    def _deriv(self, z: np.ndarray) -> np.ndarray:
+        d = self.dmp
+        n, tau, K = d.n_dims_, self.tau, float(d.stiffness)
+        x, v, g, s = z[:n], z[n:2 * n], z[2 * n:3 * n], z[3 * n]
+        S = d.transform_for(self.start, g)
+        f = d.forcing(np.array([s]), S)[0]
+        alpha_g = d.alpha if d.alpha_goal is None else d.alpha_goal
+        return np.concatenate([
+            v / tau,
+            (K * (g - x) - d.damping_ * v - K * (g - self.start) * s + K * f) / tau,
+            alpha_g * (self.goal_target - g) / tau,
+            [-d.alpha * s / tau],
+        ])
+
+    def step(self, dt: float, goal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Advance by ``dt`` seconds, optionally towards a new goal.
+
+        Returns
+        -------
+        x, xd, xdd : arrays, shape (n_dims,)
+        """
+        if goal is not None:
+            self.goal_target = self.dmp._vector(goal, "goal")
+        self._state = rk4_step(self._deriv, self._state, float(dt))
+        self.t += float(dt)
+        n = self.dmp.n_dims_
+        self.xdd = self._deriv(self._state)[n:2 * n] / self.tau
+        return self.x, self.xd, self.xdd
+
+    @property
+    def x(self) -> np.ndarray:
+        return self._state[: self.dmp.n_dims_].copy()
+
+    @property
+    def xd(self) -> np.ndarray:
+        n = self.dmp.n_dims_
+        return self._state[n:2 * n] / self.tau
+
+    @property
+    def goal(self) -> np.ndarray:
+        n = self.dmp.n_dims_
+        return self._state[2 * n:3 * n].copy()
+
+    @property
+    def s(self) -> float:
+        return float(self._state[-1])
+
+
+def _check_demo(t: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    t = np.asarray(t, dtype=float)
+    X = np.asarray(X, dtype=float)
+    if X.ndim == 1:
+        X = X[:, None]
+    if t.ndim != 1 or X.ndim != 2 or len(t) != len(X):
+        raise ValueError(f"expected t of shape (n,) and X of shape (n, n_dims), got {t.shape} and {X.shape}")
+    if len(t) < 4:
+        raise ValueError(f"a demonstration needs at least 4 samples, got {len(t)}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(X))):
+        raise ValueError("the demonstration contains NaN or infinite values")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("sample times must be strictly increasing")
+    return t, X

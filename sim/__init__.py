@@ -1,0 +1,1 @@
+"""The pybullet tea-service world, its sensors, the scripted teacher and demonstration files."""

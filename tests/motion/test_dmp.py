@@ -1,0 +1,214 @@
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+from scipy.integrate import solve_ivp
+
+from motion.dmp import DMP
+from motion.phase import phase
+
+
+def min_jerk(t):
+    r = np.clip(t / t[-1], 0, 1)
+    return 10 * r**3 - 15 * r**4 + 6 * r**5
+
+
+def demo(n=26, T=1.0):
+    """2-D rest-to-rest demo: a reach (0 -> 1) and a hump whose start equals its goal."""
+    t = np.linspace(0, T, n)
+    r = min_jerk(t)
+    return t, np.stack([r, 0.3 * np.sin(np.pi * r) ** 2], axis=1)
+
+
+def sample(tt, xx, t):
+    return np.stack([np.interp(t, tt, xx[:, j]) for j in range(xx.shape[1])], axis=1)
+
+
+def test_reproduces_demo_at_25hz():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    tt, xx, _ = dmp.rollout(0.001)
+    assert np.sqrt(np.mean((sample(tt, xx, t) - X) ** 2)) < 2e-3
+
+
+def test_ridge_is_more_accurate_than_lwr():
+    t, X = demo()
+    errs = {}
+    for method in ("ridge", "lwr"):
+        tt, xx, _ = DMP(fit_method=method).fit(t, X).rollout(0.001)
+        errs[method] = np.sqrt(np.mean((sample(tt, xx, t) - X) ** 2))
+    assert errs["ridge"] < errs["lwr"]
+
+
+@pytest.mark.parametrize("method", ["ridge", "lwr"])
+def test_reaches_new_start_and_goal(method):
+    t, X = demo()
+    dmp = DMP(fit_method=method).fit(t, X)
+    x0, g = np.array([0.2, -0.1]), np.array([1.4, 0.5])
+    tt, xx, xd = dmp.rollout(0.002, x0=x0, goal=g, duration=2.0)
+    assert np.allclose(xx[0], x0)
+    assert np.abs(xx[-1] - g).max() < 2e-3
+    assert np.abs(xd[-1]).max() < 2e-2
+
+
+def test_goal_near_start_does_not_overshoot():
+    t = np.linspace(0, 1, 26)
+    dmp = DMP().fit(t, min_jerk(t))
+    g = 0.1
+    _, xx, _ = dmp.rollout(0.001, goal=[g], duration=2.0)
+    assert xx.min() > -0.02 * g and xx.max() < 1.02 * g
+
+
+def test_goal_on_the_other_side_is_not_a_distorted_mirror():
+    t = np.linspace(0, 1, 26)
+    dmp = DMP().fit(t, min_jerk(t))
+    _, nominal, _ = dmp.rollout(0.001)
+    tt, xx, _ = dmp.rollout(0.001, goal=[-1.0])
+    # The motion to -1 is the reproduction reflected: same timing, no excursion past either end.
+    assert np.abs(xx + nominal).max() < 1e-9
+    assert np.all(np.diff(xx[:, 0]) <= 2e-5)
+    assert np.abs(sample(tt, xx, t)[:, 0] + min_jerk(t)).max() < 5e-3
+
+
+def test_paper_verbatim_scaling_is_available():
+    t = np.linspace(0, 1, 26)
+    dmp = DMP(goal_scaling="none").fit(t, min_jerk(t))
+    _, xx, _ = dmp.rollout(0.001, goal=[0.1], duration=3.0)
+    assert abs(xx[-1, 0] - 0.1) < 1e-3  # reaches the goal, whatever the path
+
+
+def test_dimension_whose_start_equals_goal_stays_bounded():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    # pydmps swings such a dimension by hundreds of radians when its goal moves a little.
+    for g2 in (1e-3, 0.05, -0.05):
+        _, xx, _ = dmp.rollout(0.001, goal=[1.0, g2], duration=2.0)
+        assert np.abs(xx[:, 1]).max() < 0.5
+        assert abs(xx[-1, 1] - g2) < 2e-3
+
+
+def test_no_drift_after_nominal_duration():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    tt, xx, _ = dmp.rollout(0.001, duration=5.0)
+    after = tt >= 1.2
+    err = np.linalg.norm(xx[after] - X[-1], axis=1)
+    assert err.max() < 5e-3
+    assert err[-1] < 1e-6
+
+
+def reference_solution(dmp, T, x0=None, goal=None):
+    x0 = dmp.start_ if x0 is None else x0
+    g = dmp.goal_ if goal is None else goal
+    K, D, tau = dmp.stiffness, dmp.damping_, dmp.tau_
+    S = dmp.transform_for(x0, g)
+    n = dmp.n_dims_
+
+    def rhs(t, z):
+        s = phase(np.array([t]), tau, dmp.alpha)
+        f = dmp.forcing(s, S)[0]
+        x, v = z[:n], z[n:]
+        return np.concatenate([v / tau, (K * (g - x) - D * v - K * (g - x0) * s[0] + K * f) / tau])
+
+    sol = solve_ivp(rhs, (0, T), np.concatenate([x0, np.zeros(n)]), rtol=1e-12, atol=1e-13, method="DOP853")
+    return sol.y[:n, -1]
+
+
+def test_rollout_is_higher_than_second_order():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    ref = reference_solution(dmp, 0.6)
+    errs = [np.abs(dmp.rollout(dt, duration=0.6)[1][-1] - ref).max() for dt in (0.04, 0.02)]
+    assert errs[0] / errs[1] > 6.0  # order >= 2.6: the input is not sampled a step late
+    assert errs[1] < 1e-4
+
+
+def test_stepper_rk4_is_fourth_order_and_matches_rollout():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    ref = reference_solution(dmp, 0.6)
+    errs = []
+    for dt in (0.04, 0.02):
+        st_ = dmp.stepper()
+        for _ in range(int(round(0.6 / dt))):
+            st_.step(dt)
+        errs.append(np.abs(st_.x - ref).max())
+    assert errs[0] / errs[1] > 12.0
+    _, xx, _ = dmp.rollout(0.001)
+    st_ = dmp.stepper()
+    for _ in range(1000):
+        st_.step(0.001)
+    assert np.abs(st_.x - xx[-1]).max() < 1e-8
+
+
+def test_temporal_scaling_keeps_the_path():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    _, x1, v1 = dmp.rollout(0.001, tau=1.0)
+    _, x2, v2 = dmp.rollout(0.001, tau=2.0)
+    assert np.abs(x2[::2] - x1).max() < 1e-6
+    assert np.abs(2 * v2[::2] - v1).max() < 1e-4
+
+
+def test_goal_change_mid_motion_keeps_acceleration_continuous():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    dt = 0.001
+    runs = {}
+    for moved in (False, True):
+        st_ = dmp.stepper()
+        acc = [st_.xdd]
+        for k in range(2000):
+            st_.step(dt, goal=[1.3, 0.2] if (moved and k >= 400) else None)
+            acc.append(st_.xdd)
+        runs[moved] = (np.array(acc), st_.x)
+    jump_plain = np.abs(np.diff(runs[False][0], axis=0)).max()
+    jump_moved = np.abs(np.diff(runs[True][0], axis=0)).max()
+    unfiltered_jump = dmp.stiffness * 0.3 / dmp.tau_**2  # what an instant goal switch would cause
+    assert jump_moved < jump_plain + 0.02 * unfiltered_jump
+    assert np.abs(runs[True][1] - [1.3, 0.2]).max() < 5e-3
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.floats(-2, 2), min_size=4, max_size=4))
+def test_any_start_and_goal_is_reached(vals):
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    x0, g = np.array(vals[:2]), np.array(vals[2:])
+    _, xx, _ = dmp.rollout(0.004, x0=x0, goal=g, duration=4.0)
+    assert np.all(np.isfinite(xx))
+    assert np.abs(xx[-1] - g).max() < 1e-3 * max(1.0, np.abs(g - x0).max())
+
+
+def test_any_sampling_rate():
+    t = np.sort(np.random.default_rng(0).uniform(0, 1, 80))
+    t = np.concatenate([[0.0], t, [1.0]])
+    dmp = DMP().fit(t, min_jerk(t))
+    tt, xx, _ = dmp.rollout(0.001)
+    assert np.abs(sample(tt, xx, t)[:, 0] - min_jerk(t)).max() < 0.01
+
+
+@pytest.mark.parametrize(
+    "t, X, match",
+    [
+        (np.linspace(0, 1, 3), np.zeros((3, 2)), "at least 4"),
+        (np.linspace(0, 1, 10), np.full((10, 2), np.nan), "NaN"),
+        (np.linspace(1, 0, 10), np.zeros((10, 2)), "increasing"),
+        (np.linspace(0, 1, 10), np.zeros((9, 2)), "shape"),
+    ],
+)
+def test_bad_demo_is_a_clear_error(t, X, match):
+    with pytest.raises(ValueError, match=match):
+        DMP().fit(t, X)
+
+
+def test_bad_arguments_are_clear_errors():
+    t, X = demo()
+    with pytest.raises(RuntimeError, match="not fitted"):
+        DMP().rollout(0.01)
+    with pytest.raises(ValueError, match="fit_method"):
+        DMP(fit_method="magic").fit(t, X)
+    dmp = DMP().fit(t, X)
+    with pytest.raises(ValueError, match="2 entries"):
+        dmp.rollout(0.01, goal=[1.0])
+    with pytest.raises(ValueError, match="finite"):
+        dmp.rollout(0.01, goal=[np.nan, 0.0])
