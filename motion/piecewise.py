@@ -1,0 +1,152 @@
+"""Optimal partitioning of a trajectory into polynomial pieces, the number chosen by BIC.
+
+Model: every segment is, in each coordinate, a quintic in time (minimum-jerk motion is quintic) plus
+white noise of known variance (after whitening, unit variance). An unconstrained quintic is so
+flexible that at 25 Hz it swallows one and a half human motions, so each segment is one of two
+nested models chosen by BIC: a rest-to-rest minimum-jerk movement (2 coefficients per coordinate)
+or a quintic whose velocity vanishes at both ends (4). The best partition minimises
+
+    sum_segments [SSE(segment) + k(segment) d ln n + ln n],
+
+the Bayesian information criterion of the piecewise model (k d coefficients and one boundary per
+segment). Dynamic programming finds the exact minimum over all partitions and models.
+
+The sums of squared residuals of *every* window come from sliding correlations with the orthonormal
+discrete polynomials of each window length, done by FFT, so the whole cost matrix takes
+O(n^2 p d log n) operations in C.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.fft import irfft, next_fast_len, rfft
+from scipy.linalg import null_space
+
+
+# Nested models of one segment, each a linear space of quintics on the window (r in [-1, 1]) whose
+# listed derivatives vanish at both ends. "rest" is a minimum-jerk movement between two rest points
+# (2 coefficients per coordinate); "stop" only asks the velocity to vanish at the ends and leaves the
+# acceleration free (4), which also fits motions that merely slow down at a via point. Models that
+# leave the end velocity free fit two blended motions with one piece and lose boundaries
+# (benchmarks/segmentation.py; docs/design.md).
+SEGMENT_MODELS: dict[str, tuple[int, ...]] = {"rest": (1, 2), "stop": (1,)}
+DEGREE = 5
+
+
+def _end_constraints(degree: int, derivatives: tuple[int, ...]) -> np.ndarray:
+    rows = []
+    for end in (-1.0, 1.0):
+        for der in derivatives:
+            row = np.zeros(degree + 1)
+            for k in range(der, degree + 1):
+                row[k] = np.prod(np.arange(k - der + 1, k + 1)) * end ** (k - der)
+            rows.append(row)
+    return np.array(rows).reshape(-1, degree + 1)
+
+
+def window_basis(length: int, degree: int = DEGREE, vanishing: tuple[int, ...] = ()) -> np.ndarray:
+    """Orthonormal basis, shape (length, n_params), of the polynomials of ``degree`` on ``length``
+    equally spaced samples whose derivatives of the orders in ``vanishing`` are zero at both ends."""
+    r = np.linspace(-1.0, 1.0, length)
+    V = np.vander(r, degree + 1, increasing=True)
+    if vanishing:
+        V = V @ null_space(_end_constraints(degree, vanishing))
+    Q, _ = np.linalg.qr(V)
+    return Q
+
+
+def n_params(degree: int, vanishing: tuple[int, ...]) -> int:
+    """Free coefficients per dimension of a segment model."""
+    return degree + 1 - 2 * len(vanishing)
+
+
+def segment_costs(Y: np.ndarray, min_length: int, degree: int = DEGREE, vanishing: tuple[int, ...] = (),
+                  chunk: int = 32) -> np.ndarray:
+    """Residual sum of squares of the best polynomial fit on every window.
+
+    Parameters
+    ----------
+    Y : array, shape (n_samples, n_dims)
+        Uniformly sampled, whitened data.
+    min_length : int
+        Shortest window considered (must exceed the model's parameter count).
+    degree, vanishing :
+        The segment model (see :func:`window_basis`).
+
+    Returns
+    -------
+    C : array, shape (n_samples + 1, n_samples + 1)
+        ``C[i, j]`` is the cost of samples ``i .. j-1``; ``inf`` for windows shorter than
+        ``min_length``.
+    """
+    n, d = Y.shape
+    Y = Y - Y.mean(axis=0)  # the constant is in every window's model; centring keeps sums small
+    nfft = next_fast_len(n, real=True)
+    FY = rfft(Y, nfft, axis=0)  # (nf, d)
+    sq = np.concatenate([[0.0], np.cumsum(np.sum(Y**2, axis=1))])
+    C = np.full((n + 1, n + 1), np.inf)
+    lengths = np.arange(min_length, n + 1)
+    for start in range(0, len(lengths), chunk):
+        Ls = lengths[start:start + chunk]
+        # Reversed bases turn the sliding correlation into a convolution: c[i] = sum_m Q[m] Y[i + m].
+        bases = [window_basis(int(L), degree, vanishing) for L in Ls]
+        Q = np.zeros((len(Ls), nfft, bases[0].shape[1]))
+        for k, L in enumerate(Ls):
+            Q[k, :L] = bases[k][::-1]
+        FQ = rfft(Q, nfft, axis=1)  # (nL, nf, p+1)
+        conv = irfft(FQ[:, :, :, None] * FY[None, :, None, :], nfft, axis=1)  # (nL, nfft, p+1, d)
+        proj = np.sum(conv**2, axis=(2, 3))  # conv[k, i + L - 1] is window i
+        for k, L in enumerate(Ls):
+            i = np.arange(0, n - L + 1)
+            C[i, i + L] = np.maximum(sq[i + L] - sq[i] - proj[k, i + L - 1], 0.0)
+    return C
+
+
+def optimal_partition(C: np.ndarray, penalty: float) -> tuple[np.ndarray, float]:
+    """Exact minimiser of ``sum C[segment] + penalty * n_segments`` by dynamic programming.
+
+    Returns
+    -------
+    boundaries : array of int
+        First sample index of every segment after the first.
+    value : float
+        The minimum.
+    """
+    n = C.shape[0] - 1
+    F = np.full(n + 1, np.inf)
+    F[0] = 0.0
+    back = np.zeros(n + 1, dtype=int)
+    for j in range(1, n + 1):
+        cand = F[:j] + C[:j, j]
+        i = int(np.argmin(cand))
+        F[j] = cand[i] + penalty
+        back[j] = i
+    cuts = []
+    j = n
+    while j > 0:
+        j = back[j]
+        if j > 0:
+            cuts.append(j)
+    return np.array(sorted(cuts), dtype=int), float(F[n])
+
+
+def model_selected_costs(Y: np.ndarray, models: dict[str, tuple[int, ...]] | None = None,
+                         degree: int = DEGREE) -> tuple[np.ndarray, np.ndarray]:
+    """Per window, the BIC-best segment model: cost ``SSE + n_params d ln n`` and the model index.
+
+    Every window pays ``ln n`` more for its boundary in :func:`optimal_partition`'s penalty.
+
+    Returns
+    -------
+    C : array, shape (n + 1, n + 1)
+    choice : array of int, shape (n + 1, n + 1)
+        Index into ``list(models)`` of the model chosen for each window.
+    """
+    models = SEGMENT_MODELS if models is None else models
+    n, d = Y.shape
+    min_length = degree + 2
+    costs = []
+    for vanishing in models.values():
+        costs.append(segment_costs(Y, min_length, degree, vanishing) + n_params(degree, vanishing) * d * np.log(n))
+    stack = np.stack(costs)
+    choice = np.argmin(stack, axis=0)
+    return np.take_along_axis(stack, choice[None], axis=0)[0], choice

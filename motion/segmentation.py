@@ -1,0 +1,143 @@
+"""Autonomous segmentation of a demonstration into motion primitives (paper section II-A).
+
+``Segmenter(method="piecewise")`` (default) and ``Segmenter(method="gmm")`` (the paper's method)
+share the adaptive PCA of :mod:`motion.reduction`; neither has a window, threshold or count to tune.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
+from motion.piecewise import SEGMENT_MODELS, model_selected_costs, optimal_partition
+from motion.reduction import AdaptivePCA
+
+METHODS = ("piecewise", "gmm")
+
+
+class Segmenter:
+    """Split a multi-dimensional trajectory into motion segments.
+
+    Parameters
+    ----------
+    method : {"piecewise", "gmm"}
+        ``"piecewise"``: exact BIC-optimal partition into minimum-jerk-family quintic pieces
+        (:mod:`motion.piecewise`). ``"gmm"``: the paper's GMM over [t, PCA scores] with the number
+        of Gaussians chosen by BIC and boundaries at crossings of the time responsibilities.
+    n_init : int
+        EM restarts per GMM size (``"gmm"`` only). The paper uses one; 5 is markedly better.
+    covariance_type : {"full", "diag"}
+        GMM covariances (``"gmm"`` only); the paper's are full.
+    random_state : int or None
+        Seed of k-means/EM (``"gmm"`` only); the piecewise method is deterministic.
+
+    Attributes
+    ----------
+    boundaries_ : array of int, shape (n_segments - 1,)
+        Index of the first sample of each segment after the first.
+    segments_ : array of int, shape (n_segments, 2)
+        First and last sample of every segment; neighbours share their boundary sample.
+    n_components_ : int
+        Gaussians of the selected GMM (``"gmm"``) or pieces of the partition (``"piecewise"``).
+    n_pca_dims_ : int
+        Principal components kept; ``pca_share_`` is their eigenvalue mass in [0.9, 1].
+    noise_std_ : float
+        Estimated sensor noise (pooled, in the units of X).
+    segment_models_ : list of str
+        ``"piecewise"`` only: the model BIC chose for each segment ("rest" or "stop").
+    gmm_, bic_ : GaussianMixture, dict
+        ``"gmm"`` only: the selected mixture and the BIC of every size tried.
+    time_weights_, time_means_, time_vars_ : arrays, shape (n_components_,)
+        ``"gmm"`` only: the time marginals sorted by mean, what :meth:`responsibilities` uses.
+    t_ : array, shape (n_samples,)
+        The sample times the segmentation refers to.
+    """
+
+    def __init__(self, method: str = "piecewise", n_init: int = 1, covariance_type: str = "full",
+                 random_state: int | None = 0):
+        self.method = method
+        self.n_init = n_init
+        self.covariance_type = covariance_type
+        self.random_state = random_state
+
+    def fit(self, t: np.ndarray, X: np.ndarray) -> "Segmenter":
+        """Segment one trajectory.
+
+        Parameters
+        ----------
+        t : array, shape (n_samples,)
+            Sample times, uniformly spaced (a recording's jitter of a few percent is fine).
+        X : array, shape (n_samples, n_dims)
+            Joint positions (and any other channel in commensurate units, e.g. a scaled gripper).
+
+        Returns
+        -------
+        self
+        """
+        if self.method not in METHODS:
+            raise ValueError(f"method must be one of {METHODS}, got {self.method!r}")
+        t, X = _check(t, X)
+        self.t_ = t
+        # The GMM's parameter count grows with the square of the dimension: at 100 % of the mass BIC
+        # cannot afford one Gaussian per motion, so the paper's method keeps the fewest components
+        # reaching 90 %; the piecewise method keeps every component that stands above the noise.
+        reduction = AdaptivePCA(above_noise=self.method == "piecewise").fit(X)
+        Z = reduction.transform(X)
+        self.pca_ = reduction
+        self.n_pca_dims_ = reduction.n_components_
+        self.pca_share_ = reduction.share_
+        # A numerical floor only, for noise-free synthetic data; real sensors are far above it.
+        self.noise_std_ = max(np.sqrt(reduction.noise_var_), 1e-9 * float(np.std(Z)) + 1e-300)
+        if self.method == "piecewise":
+            cuts = self._fit_piecewise(Z / self.noise_std_)
+        else:
+            cuts = self._fit_gmm(t, Z)
+        self.boundaries_ = np.asarray(cuts, dtype=int)
+        edges = np.concatenate([[0], self.boundaries_, [len(t) - 1]])
+        self.segments_ = np.stack([edges[:-1], edges[1:]], axis=1)
+        return self
+
+    def _fit_piecewise(self, Y: np.ndarray) -> np.ndarray:
+        C, choice = model_selected_costs(Y)
+        cuts, _ = optimal_partition(C, np.log(len(Y)))
+        edges = np.concatenate([[0], cuts, [len(Y)]])
+        names = list(SEGMENT_MODELS)
+        self.segment_models_ = [names[choice[a, b]] for a, b in zip(edges[:-1], edges[1:])]
+        self.n_components_ = len(edges) - 1
+        return cuts
+
+    def _fit_gmm(self, t: np.ndarray, Z: np.ndarray) -> np.ndarray:
+        F = np.column_stack([t, Z])
+        self.gmm_, self.bic_ = fit_gmm_by_bic(F, self.n_init, self.covariance_type, self.random_state)
+        self.n_components_ = self.gmm_.n_components
+        self.time_weights_, self.time_means_, self.time_vars_ = time_marginals(self.gmm_)
+        crossings = crossing_times(self.time_weights_, self.time_means_, self.time_vars_)
+        idx = np.unique(np.searchsorted(t, crossings))
+        return idx[(idx > 0) & (idx < len(t) - 1)]
+
+    def responsibilities(self, t: np.ndarray) -> np.ndarray:
+        """h_i(t) of eq. 4, shape (n_times, n_components_) (``"gmm"`` only)."""
+        if not hasattr(self, "gmm_"):
+            raise RuntimeError("responsibilities exist for a fitted method='gmm' segmenter only")
+        return time_responsibilities(t, self.time_weights_, self.time_means_, self.time_vars_)
+
+    def __repr__(self) -> str:
+        return f"Segmenter(method={self.method!r})"
+
+
+def _check(t: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    t = np.asarray(t, dtype=float)
+    X = np.asarray(X, dtype=float)
+    if X.ndim == 1:
+        X = X[:, None]
+    if t.ndim != 1 or X.ndim != 2 or len(t) != len(X):
+        raise ValueError(f"expected t of shape (n,) and X of shape (n, n_dims), got {t.shape} and {X.shape}")
+    if len(t) < 16:
+        raise ValueError(f"a trajectory to segment needs at least 16 samples, got {len(t)}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(X))):
+        raise ValueError("the trajectory contains NaN or infinite values")
+    dt = np.diff(t)
+    if np.any(dt <= 0):
+        raise ValueError("sample times must be strictly increasing")
+    if np.max(np.abs(dt - np.median(dt))) > 0.1 * np.median(dt):
+        raise ValueError("sample times must be uniformly spaced (resample first); jitter over 10 % found")
+    return t, X
