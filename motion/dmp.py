@@ -18,7 +18,7 @@ import numpy as np
 
 from motion.integrate import linear_rollout, rk4_step
 from motion.regression import interp_columns, ridge_solve, smoothed_derivatives
-from motion.phase import basis_centers_widths, forcing_features, gaussian_activations, phase
+from motion.phase import basis_centers_widths, forcing_features, forcing_values, gaussian_activations, phase
 
 FIT_METHODS = ("trajectory", "ridge", "lwr")
 GOAL_SCALINGS = ("similarity", "none")
@@ -153,7 +153,7 @@ class DMP:
     # ------------------------------------------------------------------ reproduction
     def forcing(self, s: np.ndarray, S: np.ndarray | None = None) -> np.ndarray:
         """Forcing term at phases ``s``, shape (n_samples, n_dims), optionally mapped by ``S``."""
-        f = forcing_features(s, self.centers_, self.widths_) @ self.weights_.T
+        f = forcing_values(s, self.centers_, self.widths_, self.weights_, self.alpha)
         return f if S is None else f @ S.T
 
     def transform_for(self, start: np.ndarray, goal: np.ndarray) -> np.ndarray | None:
@@ -242,8 +242,9 @@ class DMP:
         n_steps = max(1, int(round(duration / dt)))
         t = np.arange(n_steps + 1) * dt
         S = self.transform_for(x0, goal)
-        phases = [phase(t[:-1] + off, tau, self.alpha) for off in (0.0, 0.5 * dt, dt)]
-        u0, um, u1 = (self._input(s, x0, goal, S) for s in phases)
+        # The input at every half step, once: step k uses points 2k, 2k + 1 and 2k + 2.
+        u = self._input(phase(np.arange(2 * n_steps + 1) * (0.5 * dt), tau, self.alpha), x0, goal, S)
+        u0, um, u1 = u[0:-1:2], u[1::2], u[2::2]
         v0 = np.zeros(self.n_dims_) if xd0 is None else tau * self._vector(xd0, "xd0")
         x, v = linear_rollout(u0, um, u1, x0, v0, float(self.stiffness), self.damping_, tau, dt)
         return t, x, v / tau

@@ -63,3 +63,40 @@ def motion_sequence(n_motions: int = 14, n_dims: int = 7, rate: float = 25.0, no
         X[idx] = quintic(via_points[k], vel[k], zero, via_points[k + 1], vel[k + 1], zero, t1 - t0, t[idx] - t0)
     X += rng.normal(0, noise, X.shape)
     return t, X, edges[1:-1].copy()
+
+
+def task_demonstrations(n_demos: int = 5, n_motions: int = 14, n_dims: int = 7, rate: float = 25.0,
+                        noise: float = 0.005, variation: float = 0.03, blend: bool = False, seed: int = 0):
+    """Several demonstrations of one task: the same via points and timing, varied as a person would.
+
+    Each demo perturbs every via point by ``variation`` rad (Gaussian) and every duration by up to
+    20 %.
+
+    Returns
+    -------
+    demos : list of (t, X)
+    truths : list of arrays of int
+        Ground-truth boundaries of every demo (evaluation only).
+    """
+    rng = np.random.default_rng(seed)
+    base = np.cumsum(np.vstack([rng.uniform(-1, 1, (1, n_dims)), rng.normal(0, 0.25, (n_motions, n_dims))]), axis=0)
+    base_dur = rng.uniform(0.6, 1.4, n_motions)
+    demos, truths = [], []
+    for k in range(n_demos):
+        via = base + rng.normal(0, variation, base.shape)
+        dur = base_dur * rng.uniform(0.8, 1.2, n_motions)
+        t, X, b = motion_sequence(rate=rate, noise=noise, blend=blend, seed=int(rng.integers(2**31)),
+                                  via_points=via, durations=dur)
+        demos.append((t, X))
+        truths.append(b)
+    return demos, truths
+
+
+def true_labels(segments: np.ndarray, truth: np.ndarray, n_samples: int) -> np.ndarray:
+    """Ground-truth motion index of each segment: the motion it overlaps most (evaluation only)."""
+    edges = np.concatenate([[0], truth, [n_samples - 1]])
+    labels = []
+    for a, b in segments:
+        overlap = [max(0, min(b, e1) - max(a, e0)) for e0, e1 in zip(edges[:-1], edges[1:])]
+        labels.append(int(np.argmax(overlap)))
+    return np.array(labels, dtype=int)

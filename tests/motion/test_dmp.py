@@ -212,3 +212,14 @@ def test_bad_arguments_are_clear_errors():
         dmp.rollout(0.01, goal=[1.0])
     with pytest.raises(ValueError, match="finite"):
         dmp.rollout(0.01, goal=[np.nan, 0.0])
+
+
+@pytest.mark.parametrize("n_basis, alpha", [(10, 4.0), (60, 4.0), (125, 8.0), (400, 1.0)])
+def test_banded_forcing_equals_full_basis(n_basis, alpha):
+    from motion.phase import basis_centers_widths, forcing_features, forcing_values
+
+    c, w = basis_centers_widths(n_basis, alpha)
+    W = np.random.default_rng(0).normal(size=(3, n_basis))
+    s = np.exp(-alpha * np.linspace(0, 3, 3001))
+    full = forcing_features(s, c, w) @ W.T
+    assert np.abs(forcing_values(s, c, w, W, alpha) - full).max() <= 1e-11 * np.abs(full).max()

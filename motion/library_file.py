@@ -1,0 +1,89 @@
+"""Motion library folders: ``library.yaml`` plus one DMP file per primitive.
+
+``library.yaml`` (``format: skilligent.motion-library/1``)::
+
+    format: skilligent.motion-library/1
+    dimensions: [j1, ..., j7]            # optional
+    representative: 0                    # demo the primitives were learned from
+    primitives:
+      - {name: m00, file: primitives/m00.yaml}
+    demos:                               # optional: how every demo was segmented and labelled
+      - {id: demo_000, segments: [[0, 31], ...], labels: [m00, ...]}
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Sequence
+
+from modelio import Fields, ModelFileError, read_mapping, write_mapping
+from motion.dmp_file import dmp_to_dict, load_dmp_with_meta
+from motion.library import MotionLibrary, Primitive
+
+FORMAT = "skilligent.motion-library/1"
+
+
+def save_library(folder: str | os.PathLike, library: MotionLibrary, dimensions: Sequence[str] | None = None,
+                 demo_ids: Sequence[str] | None = None) -> Path:
+    """Write a fitted library into ``folder`` (atomically, file by file); returns the manifest path."""
+    folder = Path(folder)
+    entries = []
+    for prim in library.primitives_:
+        rel = f"primitives/{prim.name}.yaml"
+        write_mapping(folder / rel, dmp_to_dict(prim.dmp, name=prim.name,
+                                                dimensions=list(dimensions) if dimensions else None,
+                                                segment=prim.source))
+        entries.append({"name": prim.name, "file": rel})
+    data: dict[str, Any] = {"format": FORMAT}
+    if dimensions is not None:
+        data["dimensions"] = list(dimensions)
+    data["representative"] = int(library.representative_)
+    data["primitives"] = entries
+    if hasattr(library, "labels_"):
+        ids = list(demo_ids) if demo_ids is not None else [f"demo_{k:03d}" for k in range(len(library.labels_))]
+        data["demos"] = [
+            {"id": ids[k], "segments": library.segments_[k].tolist(), "labels": library.segment_names(k)}
+            for k in range(len(library.labels_))
+        ]
+    manifest = folder / "library.yaml"
+    write_mapping(manifest, data)
+    return manifest
+
+
+def load_library(folder: str | os.PathLike) -> MotionLibrary:
+    """Read a library folder; errors name the file and the field."""
+    folder = Path(folder)
+    manifest = folder / "library.yaml"
+    top = Fields(read_mapping(manifest), str(manifest))
+    if top.string("format") != FORMAT:
+        raise top.error(f"expected {FORMAT!r}", "format")
+    entries = top.raw("primitives")
+    if not isinstance(entries, list) or not entries:
+        raise top.error("expected a non-empty list", "primitives")
+    lib = MotionLibrary()
+    lib.primitives_ = []
+    seen = set()
+    for k, entry in enumerate(entries):
+        f = Fields(entry, str(manifest), f"primitives[{k}]")
+        name, rel = f.string("name"), f.string("file")
+        if name in seen:
+            raise f.error(f"duplicate primitive name {name!r}", "name")
+        seen.add(name)
+        dmp, meta = load_dmp_with_meta(folder / rel)
+        lib.primitives_.append(Primitive(name, dmp, meta.get("segment", {})))
+    dims = {p.dmp.n_dims_ for p in lib.primitives_}
+    if len(dims) != 1:
+        raise ModelFileError(f"primitives differ in dimension: {sorted(dims)}", str(manifest), "primitives")
+    lib.representative_ = top.integer("representative", minimum=0)
+    if top.has("demos"):
+        names = [p.name for p in lib.primitives_]
+        lib.segments_, lib.labels_ = [], []
+        for k, demo in enumerate(top.raw("demos") or []):
+            f = Fields(demo, str(manifest), f"demos[{k}]")
+            labels = f.raw("labels")
+            if not isinstance(labels, list) or any(lab not in names for lab in labels):
+                raise f.error(f"labels must name primitives of this library ({names})", "labels")
+            segs = f.array("segments", (len(labels), 2)).astype(int)
+            lib.segments_.append(segs)
+            lib.labels_.append([names.index(lab) for lab in labels])
+    return lib

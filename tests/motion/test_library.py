@@ -1,0 +1,72 @@
+import numpy as np
+import pytest
+import yaml
+
+from modelio import ModelFileError
+from motion.dtw import dtw_distance
+from motion.library import MotionLibrary
+from motion.library_file import load_library, save_library
+from motion.synthetic import task_demonstrations, true_labels
+
+
+@pytest.fixture(scope="module")
+def library_and_demos():
+    demos, truths = task_demonstrations(n_demos=3, n_motions=6, noise=0.005, seed=1)
+    return MotionLibrary().fit(demos), demos, truths
+
+
+def test_labels_match_ground_truth(library_and_demos):
+    lib, demos, truths = library_and_demos
+    r = lib.representative_
+    rep_truth = true_labels(lib.segments_[r], truths[r], len(demos[r][0]))
+    for k, ((t, _), truth) in enumerate(zip(demos, truths)):
+        assert np.array_equal(rep_truth[lib.labels_[k]], true_labels(lib.segments_[k], truth, len(t)))
+    assert len(lib.primitives_) == 6
+    assert lib.segment_names(r) == [p.name for p in lib.primitives_]
+
+
+def test_library_round_trip(tmp_path, library_and_demos):
+    lib = library_and_demos[0]
+    save_library(tmp_path / "lib", lib, dimensions=[f"j{k}" for k in range(7)])
+    back = load_library(tmp_path / "lib")
+    assert [p.name for p in back.primitives_] == [p.name for p in lib.primitives_]
+    for a, b in zip(back.primitives_, lib.primitives_):
+        assert np.array_equal(a.dmp.weights_, b.dmp.weights_)
+        assert a.source == b.source
+    assert [list(x) for x in back.labels_] == [list(x) for x in lib.labels_]
+
+
+def test_library_manifest_errors_name_the_field(tmp_path, library_and_demos):
+    save_library(tmp_path / "lib", library_and_demos[0])
+    manifest = tmp_path / "lib" / "library.yaml"
+    data = yaml.safe_load(manifest.read_text())
+    data["demos"][0]["labels"][0] = "nonexistent"
+    manifest.write_text(yaml.safe_dump(data))
+    with pytest.raises(ModelFileError, match=r"demos\[0\].labels"):
+        load_library(tmp_path / "lib")
+    data["primitives"][1]["name"] = data["primitives"][0]["name"]
+    manifest.write_text(yaml.safe_dump(data))
+    with pytest.raises(ModelFileError, match="duplicate"):
+        load_library(tmp_path / "lib")
+
+
+def test_dtw_properties():
+    t = np.linspace(0, 1, 40)
+    a = np.sin(2 * np.pi * t)[:, None]
+    warped = np.sin(2 * np.pi * t**1.5)[:, None]
+    assert dtw_distance(a, a) == 0.0
+    assert dtw_distance(a, warped) < 0.1 * dtw_distance(a, -a)
+    assert dtw_distance(a, warped) == pytest.approx(dtw_distance(warped, a))
+    with pytest.raises(ValueError, match="dimension"):
+        dtw_distance(a, np.zeros((5, 2)))
+
+
+def test_dtw_matches_brute_force_recurrence():
+    rng = np.random.default_rng(0)
+    A, B = rng.normal(size=(7, 2)), rng.normal(size=(5, 2))
+    D = np.full((8, 6), np.inf)
+    D[0, 0] = 0
+    for i in range(1, 8):
+        for j in range(1, 6):
+            D[i, j] = np.linalg.norm(A[i - 1] - B[j - 1]) + min(D[i - 1, j], D[i, j - 1], D[i - 1, j - 1])
+    assert dtw_distance(A, B) == pytest.approx(D[7, 5] / 12)
