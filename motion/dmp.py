@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from motion.integrate import linear_rollout, rk4_step
+from motion.integrate import input_times, linear_rollout, rk4_step
 from motion.regression import interp_columns, ridge_solve, smoothed_derivatives
 from motion.phase import basis_centers_widths, forcing_features, forcing_values, gaussian_activations, phase
 
@@ -193,14 +193,14 @@ class DMP:
         fit_t = np.concatenate([rel, tail])
         target = np.vstack([X, np.repeat(X[-1:], len(tail), axis=0)])
         substeps = max(1, int(np.ceil(1000.0 / (n - 1))))
-        grid = np.linspace(0.0, fit_t[-1], (len(fit_t) - 1) * substeps + 1)
-        dt = grid[1] - grid[0]
-        phases = [phase(grid[:-1] + off, tau, self.alpha) for off in (0.0, 0.5 * dt, dt)]
-        responses, _ = linear_rollout(*(K * forcing_features(s, centers, widths) for s in phases),
-                                      np.zeros(len(centers)), np.zeros(len(centers)), K, D, tau, dt)
+        n_steps = (len(fit_t) - 1) * substeps
+        dt = fit_t[-1] / n_steps
+        grid = np.arange(n_steps + 1) * dt
+        s = phase(input_times(n_steps, dt), tau, self.alpha)
+        nb = len(centers)
+        responses, _ = linear_rollout(K * forcing_features(s, centers, widths), np.zeros(nb), np.zeros(nb), K, D, tau, dt)
         x0, g = X[0], X[-1]
-        free, _ = linear_rollout(*(K * g - K * (g - x0) * s[:, None] for s in phases),
-                                 x0, np.zeros_like(x0), K, D, tau, dt)
+        free, _ = linear_rollout(K * g - K * (g - x0) * s[:, None], x0, np.zeros_like(x0), K, D, tau, dt)
         R = interp_columns(fit_t, grid, responses)
         return ridge_solve(R, target - interp_columns(fit_t, grid, free), self.regularization)
 
@@ -242,11 +242,9 @@ class DMP:
         n_steps = max(1, int(round(duration / dt)))
         t = np.arange(n_steps + 1) * dt
         S = self.transform_for(x0, goal)
-        # The input at every half step, once: step k uses points 2k, 2k + 1 and 2k + 2.
-        u = self._input(phase(np.arange(2 * n_steps + 1) * (0.5 * dt), tau, self.alpha), x0, goal, S)
-        u0, um, u1 = u[0:-1:2], u[1::2], u[2::2]
+        u = self._input(phase(input_times(n_steps, dt), tau, self.alpha), x0, goal, S)
         v0 = np.zeros(self.n_dims_) if xd0 is None else tau * self._vector(xd0, "xd0")
-        x, v = linear_rollout(u0, um, u1, x0, v0, float(self.stiffness), self.damping_, tau, dt)
+        x, v = linear_rollout(u, x0, v0, float(self.stiffness), self.damping_, tau, dt)
         return t, x, v / tau
 
     def stepper(self, x0: np.ndarray | None = None, goal: np.ndarray | None = None,
