@@ -1,0 +1,63 @@
+"""Segmentation benchmark: boundary F1 (+-2 samples), mean boundary error and ms per trajectory.
+
+7-D synthetic trajectories of 14 motions at 25 Hz (about 350 samples), noise 0.005 and 0.02 rad,
+20 seeds each, in four kinds: motions of equal (1 s) or varied (0.6-1.4 s) durations, resting
+between motions or blending through the via points without stopping. Methods: the default
+(piecewise BIC), the paper's GMM with one EM start and with 5, and the zero-velocity baseline.
+Prints one JSON object as its last line.
+
+    python benchmarks/segmentation.py [--seeds 20]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from motion.baselines import zero_velocity_boundaries
+from motion.metrics import boundary_f1
+from motion.segmentation import Segmenter
+from motion.synthetic import motion_sequence
+
+METHODS = {
+    "default_piecewise": lambda t, X, seed: Segmenter().fit(t, X).boundaries_,
+    "paper_gmm_1_start": lambda t, X, seed: Segmenter("gmm", n_init=1, random_state=seed).fit(t, X).boundaries_,
+    "paper_gmm_5_starts": lambda t, X, seed: Segmenter("gmm", n_init=5, random_state=seed).fit(t, X).boundaries_,
+    "zero_velocity": lambda t, X, seed: zero_velocity_boundaries(t, X),
+}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--seeds", type=int, default=20)
+    args = parser.parse_args()
+    results = {}
+    for blend in (False, True):
+        for equal in (True, False):
+            for noise in (0.005, 0.02):
+                key = f"{'blended' if blend else 'resting'}_{'equal' if equal else 'varied'}_noise{noise}"
+                rows = {m: {"f1": [], "err": [], "ms": []} for m in METHODS}
+                for seed in range(args.seeds):
+                    t, X, truth = motion_sequence(noise=noise, blend=blend, seed=seed,
+                                                  durations=np.ones(14) if equal else None)
+                    for name, fn in METHODS.items():
+                        start = time.perf_counter()
+                        found = fn(t, X, seed)
+                        rows[name]["ms"].append((time.perf_counter() - start) * 1e3)
+                        f1, err = boundary_f1(found, truth)
+                        rows[name]["f1"].append(f1)
+                        rows[name]["err"].append(err)
+                results[key] = {
+                    name: {"f1": float(np.mean(r["f1"])), "mean_boundary_error": float(np.nanmean(r["err"])),
+                           "ms_per_trajectory": float(np.median(r["ms"]))}
+                    for name, r in rows.items()
+                }
+                line = "  ".join(f"{n} {v['f1']:.3f}" for n, v in results[key].items())
+                print(f"{key:32s} {line}", flush=True)
+    print(json.dumps({"benchmark": "segmentation", "seeds": args.seeds, "tolerance_samples": 2, "results": results}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,24 @@
+import subprocess
+import sys
+
+import yaml
+
+from motion.library_file import load_library
+from skilligent.cli import main
+
+
+def test_demo_writes_library_and_plots(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path), "--demos", "2"]) == 0
+    out = capsys.readouterr().out
+    assert "label accuracy" in out
+    for name in ("segmentation.png", "dmp.png", "library/library.yaml"):
+        assert (tmp_path / name).stat().st_size > 0
+    lib = load_library(tmp_path / "library")
+    assert len(lib.primitives_) >= 10
+    manifest = yaml.safe_load((tmp_path / "library" / "library.yaml").read_text())
+    assert manifest["format"] == "skilligent.motion-library/1"
+
+
+def test_console_script_help():
+    result = subprocess.run([sys.executable, "-m", "skilligent.cli", "--help"], capture_output=True, text=True)
+    assert result.returncode == 0 and "demo" in result.stdout

@@ -1,0 +1,10 @@
+import re
+from pathlib import Path
+
+
+def test_readme_usage_example_runs(tmp_path, monkeypatch):
+    text = (Path(__file__).parents[1] / "README.md").read_text()
+    code = re.search(r"## Usage\s+```python\n(.*?)```", text, re.S).group(1)
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code, "README.md", "exec"), {})
+    assert (tmp_path / "reach.yaml").exists()
