@@ -1,0 +1,100 @@
+"""Conditional probability distributions of an affordance, one small class per kind.
+
+Per discrete variable (contact, weight level) with K states and the action node with A states:
+    pre     P(Z)        TableCPD, shape (K,)
+    sensor  P(S | Z)    TableCPD, shape (K, K): row z is the distribution of S given Z = z
+    post    P(Y | S, a) TableCPD, shape (A, K, K): [a, s] is the distribution of Y
+Per continuous variable (a distance):
+    pre     P(Z)        GaussianCPD N(mean, std^2)
+    sensor  P(S | Z)    LinearGaussianCPD N(weight Z + bias, std^2)
+    post    P(Y | S, a) ConditionalLinearGaussianCPD N(S + bias_a, std_a^2)   (paper eq. 13)
+Every distribution is a row that sums to one (tables) or has a positive standard deviation.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+SUM_TOLERANCE = 1e-6
+
+
+@dataclass
+class TableCPD:
+    """A discrete distribution or a stack of them along the last axis."""
+
+    values: np.ndarray
+
+    def __post_init__(self) -> None:
+        self.values = np.asarray(self.values, dtype=float)
+
+    def problems(self) -> list[str]:
+        v = self.values
+        out = []
+        if not np.all(np.isfinite(v)):
+            out.append("contains a non-finite probability")
+        elif np.any(v < 0):
+            out.append("contains a negative probability")
+        else:
+            sums = v.sum(axis=-1)
+            if np.any(np.abs(sums - 1.0) > SUM_TOLERANCE):
+                out.append(f"a distribution sums to {sums.ravel()[np.argmax(np.abs(sums.ravel() - 1.0))]:.9g}, not 1")
+        return out
+
+
+@dataclass
+class GaussianCPD:
+    mean: float
+    std: float
+
+    def problems(self) -> list[str]:
+        return _std_problems(self.std) + ([] if np.isfinite(self.mean) else ["mean is not finite"])
+
+
+@dataclass
+class LinearGaussianCPD:
+    weight: float
+    bias: float
+    std: float
+
+    def problems(self) -> list[str]:
+        bad = [] if np.isfinite(self.weight) and np.isfinite(self.bias) else ["weight and bias must be finite"]
+        return bad + _std_problems(self.std)
+
+
+@dataclass
+class ConditionalLinearGaussianCPD:
+    """N(S + bias[a], std[a]^2) for every action state a."""
+
+    bias: np.ndarray
+    std: np.ndarray
+
+    def __post_init__(self) -> None:
+        self.bias = np.asarray(self.bias, dtype=float)
+        self.std = np.asarray(self.std, dtype=float)
+
+    def problems(self) -> list[str]:
+        bad = [] if np.all(np.isfinite(self.bias)) else ["bias must be finite"]
+        return bad + [p for s in self.std for p in _std_problems(float(s))][:1]
+
+
+def _std_problems(std: float) -> list[str]:
+    if not np.isfinite(std):
+        return ["standard deviation is not finite"]
+    if std <= 0:
+        return [f"standard deviation must be positive (a variance cannot be negative), got {std}"]
+    return []
+
+
+@dataclass
+class VariableCPDs:
+    """The three CPDs of one entity variable and its postconditions.
+
+    ``postcondition[a]`` is, for action state a, the state value the action left a discrete variable
+    in (the most common), or the interval (lo, hi) it left a continuous one in.
+    """
+
+    pre: TableCPD | GaussianCPD
+    sensor: TableCPD | LinearGaussianCPD
+    post: TableCPD | ConditionalLinearGaussianCPD
+    postcondition: list

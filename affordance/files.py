@@ -1,0 +1,184 @@
+"""Affordance files: YAML (or JSON) a person can read and edit, validated on load.
+
+Layout (``format: skilligent.affordance/1``)::
+
+    format: skilligent.affordance/1
+    name: aff03
+    action: release_teabag               # the cluster's most common primitive
+    actions: [release_teabag]            # states of the action node a
+    action_prior: [1.0]
+    cluster: {pattern: "+--+00000000", count: 34, primitives: {release_teabag: 34}}
+    variables:
+      - {name: teabag_distance, kind: continuous, noise: 0.003}
+      - {name: teabag_contact, kind: discrete, states: [0, 1], noise: 0.01}
+    structure: [[Z_teabag_distance, S_teabag_distance], ...]    # Z_j -> S_j -> Y_j <- a
+    cpds:
+      teabag_distance:
+        pre: {mean: 0.11, std: 0.02}                       # P(Z)
+        sensor: {weight: 1.0, bias: 0.0, std: 0.003}       # P(S | Z) = N(w Z + b, std^2)
+        post: {release_teabag: {bias: 0.03, std: 0.004}}   # P(Y | S, a) = N(S + bias_a, std_a^2)
+        postcondition: {release_teabag: [0.02, 0.05]}      # interval the action leaves Y in
+      teabag_contact:
+        pre: [0.02, 0.98]                                  # P(Z = state)
+        sensor: [[0.99, 0.01], [0.01, 0.99]]               # row z: P(S | Z = z)
+        post: {release_teabag: [[0.97, 0.03], [0.95, 0.05]]}   # row s: P(Y | S = s, a)
+        postcondition: {release_teabag: 0}
+
+Loading checks every field and names the file and the field of the first problem; tables that do
+not sum to one, non-positive standard deviations, missing nodes and unknown actions are errors.
+"""
+from __future__ import annotations
+
+import os
+from typing import Any
+
+import numpy as np
+
+from affordance.cpds import (ConditionalLinearGaussianCPD, GaussianCPD, LinearGaussianCPD, TableCPD,
+                             VariableCPDs)
+from affordance.model import Affordance
+from affordance.structure import structure_edges
+from affordance.variables import KINDS, Variable
+from modelio import Fields, ModelFileError, read_mapping, write_mapping
+
+FORMAT = "skilligent.affordance/1"
+
+
+def variable_to_dict(v: Variable) -> dict[str, Any]:
+    out: dict[str, Any] = {"name": v.name, "kind": v.kind}
+    if v.discrete:
+        out["states"] = list(v.states)
+    out["noise"] = float(v.noise)
+    return out
+
+
+def variable_from_fields(f: Fields) -> Variable:
+    kind = f.string("kind", choices=KINDS)
+    states = tuple(int(s) for s in f.array("states", (None,))) if kind == "discrete" else ()
+    try:
+        return Variable(f.string("name"), kind, states, f.number("noise", default=0.0, nonnegative=True))
+    except ValueError as exc:
+        raise f.error(str(exc), None) from None
+
+
+def affordance_to_dict(aff: Affordance) -> dict[str, Any]:
+    cpds: dict[str, Any] = {}
+    for v in aff.variables:
+        c = aff.cpds[v.name]
+        if v.discrete:
+            cpds[v.name] = {
+                "pre": c.pre.values.tolist(),
+                "sensor": c.sensor.values.tolist(),
+                "post": {a: c.post.values[k].tolist() for k, a in enumerate(aff.actions)},
+                "postcondition": {a: int(c.postcondition[k]) for k, a in enumerate(aff.actions)},
+            }
+        else:
+            cpds[v.name] = {
+                "pre": {"mean": float(c.pre.mean), "std": float(c.pre.std)},
+                "sensor": {"weight": float(c.sensor.weight), "bias": float(c.sensor.bias), "std": float(c.sensor.std)},
+                "post": {a: {"bias": float(c.post.bias[k]), "std": float(c.post.std[k])} for k, a in enumerate(aff.actions)},
+                "postcondition": {a: [float(lo), float(hi)] for a, (lo, hi) in zip(aff.actions, c.postcondition)},
+            }
+    return {
+        "format": FORMAT,
+        "name": aff.name,
+        "action": aff.action,
+        "actions": list(aff.actions),
+        "action_prior": aff.action_prior.values.tolist(),
+        "cluster": aff.cluster,
+        "variables": [variable_to_dict(v) for v in aff.variables],
+        "structure": structure_edges(aff.variables),
+        "cpds": cpds,
+    }
+
+
+def affordance_from_dict(data: Any, path: str | None = None) -> Affordance:
+    top = Fields(data, path)
+    if top.string("format") != FORMAT:
+        raise top.error(f"expected {FORMAT!r}, got {top.raw('format')!r}", "format")
+    raw_vars = top.raw("variables")
+    if not isinstance(raw_vars, list) or not raw_vars:
+        raise top.error("expected a non-empty list of variables", "variables")
+    variables = [variable_from_fields(Fields(v, path, f"variables[{k}]")) for k, v in enumerate(raw_vars)]
+    if len({v.name for v in variables}) != len(variables):
+        raise top.error("variable names must be unique", "variables")
+    actions_raw = top.raw("actions")
+    if not (isinstance(actions_raw, list) and actions_raw and all(isinstance(a, str) for a in actions_raw)):
+        raise top.error("expected a non-empty list of primitive names", "actions")
+    actions = tuple(actions_raw)
+    expected = sorted(map(tuple, structure_edges(variables)))
+    given = top.raw("structure")
+    if not isinstance(given, list) or sorted(map(tuple, given)) != expected:
+        have = {tuple(e) for e in given} if isinstance(given, list) else set()
+        missing = sorted(set(expected) - have)
+        raise top.error(f"must be the edges Z_j -> S_j -> Y_j <- a of every variable; missing {missing[:3]}"
+                        if missing else "has edges the affordance structure does not allow", "structure")
+    cpd_fields = top.sub("cpds")
+    cpds = {}
+    for v in variables:
+        if not cpd_fields.has(v.name):
+            raise cpd_fields.error("missing: every variable needs its CPDs (a node is missing)", v.name)
+        f = cpd_fields.sub(v.name)
+        cpds[v.name] = _discrete_cpds(f, v, actions) if v.discrete else _continuous_cpds(f, actions)
+    aff = Affordance(top.string("name"), variables, actions, TableCPD(top.array("action_prior", (len(actions),))),
+                     top.string("action"), cpds, top.raw("cluster", {}) or {})
+    problems = aff.problems()
+    if problems:
+        field, message = problems[0]
+        raise ModelFileError(message, path, field)
+    return aff
+
+
+def _per_action(f: Fields, key: str, actions: tuple[str, ...]) -> Fields:
+    sub = f.sub(key)
+    for a in actions:
+        if not sub.has(a):
+            raise sub.error(f"missing the entry for action {a!r}", a)
+    extra = [k for k in sub.data if k not in actions]
+    if extra:
+        raise sub.error(f"unknown action(s) {extra}; actions are {list(actions)}", None)
+    return sub
+
+
+def _discrete_cpds(f: Fields, v: Variable, actions: tuple[str, ...]) -> VariableCPDs:
+    k = len(v.states)
+    post = _per_action(f, "post", actions)
+    post_values = np.stack([post.array(a, (k, k)) for a in actions])
+    cond = _per_action(f, "postcondition", actions)
+    targets = []
+    for a in actions:
+        target = cond.integer(a)
+        if target not in v.states:
+            raise cond.error(f"must be one of {list(v.states)}, got {target}", a)
+        targets.append(target)
+    return VariableCPDs(TableCPD(f.array("pre", (k,))), TableCPD(f.array("sensor", (k, k))), TableCPD(post_values), targets)
+
+
+def _continuous_cpds(f: Fields, actions: tuple[str, ...]) -> VariableCPDs:
+    pre, sensor = f.sub("pre"), f.sub("sensor")
+    post = _per_action(f, "post", actions)
+    bias = [post.sub(a).number("bias") for a in actions]
+    std = [post.sub(a).number("std", positive=True) for a in actions]
+    cond = _per_action(f, "postcondition", actions)
+    intervals = []
+    for a in actions:
+        lo, hi = cond.array(a, (2,))
+        if not lo < hi:
+            raise cond.error(f"an interval needs lo < hi, got [{lo}, {hi}]", a)
+        intervals.append((float(lo), float(hi)))
+    return VariableCPDs(GaussianCPD(pre.number("mean"), pre.number("std", positive=True)),
+                        LinearGaussianCPD(sensor.number("weight"), sensor.number("bias"), sensor.number("std", positive=True)),
+                        ConditionalLinearGaussianCPD(bias, std), intervals)
+
+
+def save_affordance(path: str | os.PathLike, aff: Affordance) -> None:
+    """Write an affordance atomically (YAML, or JSON for a ``.json`` path)."""
+    problems = aff.problems()
+    if problems:
+        raise ValueError(f"refusing to save an inconsistent affordance: {problems[0][0]}: {problems[0][1]}")
+    write_mapping(path, affordance_to_dict(aff))
+
+
+def load_affordance(path: str | os.PathLike) -> Affordance:
+    """Read and validate an affordance file; errors name the file and the field."""
+    return affordance_from_dict(read_mapping(path), str(path))

@@ -1,0 +1,148 @@
+"""Exact action probabilities of affordances, with any evidence missing.
+
+Semantics (docs/design.md). The action probability of action a of affordance i in situation z is
+the probability that executing a now leaves every entity variable in the postcondition that a's
+training tuples of this cluster ended in (a state, or an interval covering 95 % of the post-values):
+
+    mhat_i(a) = P(Y in post_i(a) | Z = z, a) = prod_j P(Y_j in post_i^j(a) | Z_j = z_j, a)
+
+and the affordance's mhat_i is the largest over its actions (usually one).
+
+The product is exact, not an approximation: given a and Z the chains Z_j -> S_j -> Y_j are
+independent in the network. Fixing Y to the postcondition is what makes the answer depend on the
+situation (with evidence on Z alone, a is d-separated from Z). Per variable, in closed form:
+
+* discrete:   sum_s P(s | z) P(y* | s, a);   Z missing: sum_z P(z) sum_s P(s | z) P(y* | s, a)
+* continuous: Y | z, a ~ N(w z + c + b_a, sigma_S^2 + sigma_a^2), so the interval probability is a
+  difference of normal CDFs; Z missing: N(w mu_Z + c + b_a, w^2 sigma_Z^2 + sigma_S^2 + sigma_a^2).
+
+The hidden S is summed or integrated out exactly; missing readings are marginalised with the
+affordance's own precondition prior P(Z), never imputed.
+"""
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+from scipy.special import ndtr
+
+from affordance.model import Affordance
+from affordance.variables import Variable, parse_evidence
+
+
+def interval_probability(lo: np.ndarray, hi: np.ndarray, mean: np.ndarray, std: np.ndarray) -> np.ndarray:
+    """P(lo < X < hi) for X ~ N(mean, std^2), accurate in both tails."""
+    a = (lo - mean) / std
+    b = (hi - mean) / std
+    p = np.where(a > 0, ndtr(-a) - ndtr(-b), ndtr(b) - ndtr(a))
+    return np.clip(p, 0.0, 1.0)
+
+
+class AffordanceEvaluator:
+    """Every affordance of a task compiled into arrays: one call evaluates them all.
+
+    Each row is an *option*: one action of one affordance (a cluster whose members used several
+    primitives has several). ``evaluate`` returns every option's action probability;
+    ``per_affordance`` reduces them to each affordance's best.
+
+    Parameters
+    ----------
+    affordances : sequence of Affordance
+        All over the same variables (same names, kinds and states, in the same order).
+
+    Attributes
+    ----------
+    names : list of str
+        Affordance names.
+    options : list of (int, str)
+        Affordance index and action of every row.
+    variables : list of Variable
+    """
+
+    def __init__(self, affordances: Sequence[Affordance]):
+        if not affordances:
+            raise ValueError("no affordances to evaluate")
+        self.variables: list[Variable] = list(affordances[0].variables)
+        for aff in affordances:
+            if aff.variables != self.variables:
+                raise ValueError(f"affordance {aff.name!r} has different variables from {affordances[0].name!r}")
+        self.names = [a.name for a in affordances]
+        self.options = [(i, act) for i, aff in enumerate(affordances) for act in aff.actions]
+        n = len(self.options)
+        self._owner = np.array([i for i, _ in self.options])
+        self._disc = [j for j, v in enumerate(self.variables) if v.discrete]
+        self._cont = [j for j, v in enumerate(self.variables) if not v.discrete]
+        kmax = max([len(self.variables[j].states) for j in self._disc], default=1)
+        self._g_obs = np.zeros((n, len(self._disc), kmax))
+        self._g_miss = np.zeros((n, len(self._disc)))
+        shape = (n, len(self._cont))
+        self._w, self._c = np.zeros(shape), np.zeros(shape)
+        self._s_obs, self._m_miss, self._s_miss = np.ones(shape), np.zeros(shape), np.ones(shape)
+        self._lo, self._hi = np.zeros(shape), np.zeros(shape)
+        for row, (i, action) in enumerate(self.options):
+            aff = affordances[i]
+            a = aff.actions.index(action)
+            for col, j in enumerate(self._disc):
+                c = aff.cpds[self.variables[j].name]
+                y = self.variables[j].states.index(c.postcondition[a])
+                g = c.sensor.values @ c.post.values[a][:, y]  # g[z] = sum_s P(s|z) P(y*|s,a)
+                self._g_obs[row, col, : len(g)] = g
+                self._g_miss[row, col] = c.pre.values @ g
+            for col, j in enumerate(self._cont):
+                c = aff.cpds[self.variables[j].name]
+                w, b = c.sensor.weight, c.sensor.bias + c.post.bias[a]
+                var_obs = c.sensor.std**2 + c.post.std[a] ** 2
+                self._w[row, col], self._c[row, col] = w, b
+                self._s_obs[row, col] = np.sqrt(var_obs)
+                self._m_miss[row, col] = w * c.pre.mean + b
+                self._s_miss[row, col] = np.sqrt(w**2 * c.pre.std**2 + var_obs)
+                self._lo[row, col], self._hi[row, col] = c.postcondition[a]
+        self._disc_rows = np.arange(len(self._disc))
+
+    def variable_probabilities(self, evidence: Mapping[str, Any]) -> np.ndarray:
+        """mhat^j of every option and variable, shape (n_options, n_variables)."""
+        values, observed = parse_evidence(self.variables, evidence)
+        return self._per_variable(values, observed)
+
+    def _per_variable(self, values: np.ndarray, observed: np.ndarray) -> np.ndarray:
+        out = np.empty((len(self.options), len(self.variables)))
+        if self._disc:
+            z = values[self._disc].astype(int)
+            out[:, self._disc] = np.where(observed[self._disc], self._g_obs[:, self._disc_rows, z], self._g_miss)
+        if self._cont:
+            z = values[self._cont]
+            obs = observed[self._cont]
+            mean = np.where(obs, self._w * z + self._c, self._m_miss)
+            std = np.where(obs, self._s_obs, self._s_miss)
+            out[:, self._cont] = interval_probability(self._lo, self._hi, mean, std)
+        return out
+
+    def evaluate(self, evidence: Mapping[str, Any]) -> np.ndarray:
+        """Action probability of every option, shape (n_options,), each in [0, 1].
+
+        ``evidence`` maps variable names to readings; None, NaN or an absent name is missing.
+        """
+        return np.prod(self.variable_probabilities(evidence), axis=1)
+
+    def log_evaluate(self, evidence: Mapping[str, Any]) -> np.ndarray:
+        """log of :meth:`evaluate`, finite even where the probability underflows (for ranking)."""
+        p = self.variable_probabilities(evidence)
+        return np.sum(np.log(np.maximum(p, np.finfo(float).tiny)), axis=1)
+
+    def per_affordance(self, option_values: np.ndarray) -> tuple[np.ndarray, list[str]]:
+        """Each affordance's best option value and the action that achieves it."""
+        best = np.full(len(self.names), -np.inf)
+        action = [""] * len(self.names)
+        for row, (i, act) in enumerate(self.options):
+            if option_values[row] > best[i]:
+                best[i], action[i] = option_values[row], act
+        return best, action
+
+
+def action_probability(affordance: Affordance, evidence: Mapping[str, Any], action: str | None = None) -> float:
+    """mhat of one affordance's action (its most common one by default)."""
+    evaluator = AffordanceEvaluator([affordance])
+    act = affordance.action if action is None else action
+    if act not in affordance.actions:
+        raise ValueError(f"affordance {affordance.name!r} has no action {act!r}; it has {list(affordance.actions)}")
+    return float(evaluator.evaluate(evidence)[affordance.actions.index(act)])

@@ -1,0 +1,14 @@
+import numpy as np
+import pytest
+
+from affordance.learning import AffordanceLearner
+from affordance.synthetic import tea_service_tuples
+
+
+@pytest.fixture(scope="session")
+def tea():
+    tuples, config = tea_service_tuples(10, 5, seed=0)
+    train = np.flatnonzero(config < 7)
+    test = np.flatnonzero(config >= 7)
+    learner = AffordanceLearner().fit(tuples.subset(train))
+    return tuples, train, test, learner

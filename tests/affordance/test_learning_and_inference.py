@@ -1,0 +1,172 @@
+import warnings
+
+import networkx as nx
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from affordance.effects import effect_signs, pattern_string
+from affordance.inference import AffordanceEvaluator, action_probability, interval_probability
+from affordance.interop import to_pgmpy_discrete, to_pgmpy_linear_gaussian
+from affordance.structure import node_name
+
+warnings.filterwarnings("ignore", category=FutureWarning)
+
+
+def test_smoothing_leaves_no_zero_probability(tea):
+    for aff in tea[3].affordances_:
+        for v in aff.variables:
+            c = aff.cpds[v.name]
+            if v.discrete:
+                assert np.all(c.pre.values > 0) and np.all(c.post.values > 0)
+            else:
+                assert c.pre.std > 0 and np.all(c.post.std > 0)
+        assert aff.problems() == []
+
+
+def test_structure_is_an_explicit_dag(tea):
+    aff = tea[3].affordances_[0]
+    g = aff.structure()
+    assert g.number_of_nodes() == 3 * 12 + 1
+    for v in aff.variables:
+        z, s, y = (node_name(r, v.name) for r in ("pre", "sensor", "post"))
+        assert g.has_edge(z, s) and g.has_edge(s, y) and g.has_edge("a", y)
+        assert g.nodes[s]["hidden"]
+
+
+def evidence_for(tuples, i, missing=()):
+    return {v.name: (None if v.name in missing else tuples.Z[i, j]) for j, v in enumerate(tuples.variables)}
+
+
+def test_answers_depend_on_the_situation(tea):
+    tuples, train, _, learner = tea
+    ev = AffordanceEvaluator(learner.affordances_)
+    grasp = tuples.labels.index("grasp_teabag")
+    approach = tuples.labels.index("approach_teabag")
+    best_grasp, act_grasp = ev.per_affordance(ev.evaluate(evidence_for(tuples, grasp)))
+    best_appr, act_appr = ev.per_affordance(ev.evaluate(evidence_for(tuples, approach)))
+    assert act_grasp[int(np.argmax(best_grasp))] == "grasp_teabag"
+    assert act_appr[int(np.argmax(best_appr))] == "approach_teabag"
+    assert not np.allclose(best_grasp, best_appr)
+
+
+def test_probabilities_finite_in_unit_interval_with_any_missing(tea):
+    tuples, _, test, learner = tea
+    ev = AffordanceEvaluator(learner.affordances_)
+    rng = np.random.default_rng(0)
+    names = [v.name for v in tuples.variables]
+    for i in test[:40]:
+        missing = [n for n in names if rng.random() < 0.4]
+        p = ev.evaluate(evidence_for(tuples, i, missing))
+        assert np.all(np.isfinite(p)) and np.all((p >= 0) & (p <= 1))
+        assert np.all(np.isfinite(ev.log_evaluate(evidence_for(tuples, i, missing))))
+    p = ev.evaluate({})
+    assert np.all((p >= 0) & (p <= 1))
+
+
+def top1(tuples, indices, learner, missing=()):
+    ev = AffordanceEvaluator(learner.affordances_)
+    patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
+    own = prim = seen = 0
+    for i in indices:
+        best, acts = ev.per_affordance(ev.log_evaluate(evidence_for(tuples, i, missing)))
+        k = int(np.argmax(best))
+        prim += acts[k] == tuples.labels[i]
+        p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
+        if p in patterns:
+            seen += 1
+            own += k == patterns[p]
+    return own / seen, prim / len(indices)
+
+
+def test_held_out_tuples_pick_their_own_primitive(tea):
+    tuples, _, test, learner = tea
+    cw = [v.name for v in tuples.variables if not v.name.endswith("distance")]
+    own_full, prim_full = top1(tuples, test, learner)
+    own_missing, prim_missing = top1(tuples, test, learner, cw)
+    assert prim_full >= 0.95 and prim_missing >= 0.90
+    assert own_full >= 0.75 and own_missing >= 0.75  # siblings of one primitive are indistinguishable
+
+
+def test_interval_probability_tails():
+    p = interval_probability(np.array([10.0]), np.array([11.0]), np.array([0.0]), np.array([1.0]))
+    assert 0 < p[0] < 1e-20  # accurate deep in the tail, not 0 - 0
+    assert interval_probability(np.array([-1.0]), np.array([1.0]), np.array([0.0]), np.array([1.0]))[0] == pytest.approx(0.682689492)
+
+
+def test_action_probability_of_one_affordance(tea):
+    tuples, _, _, learner = tea
+    aff = learner.affordances_[1]
+    i = tuples.labels.index(aff.action)
+    assert 0 <= action_probability(aff, evidence_for(tuples, i)) <= 1
+    with pytest.raises(ValueError, match="no action"):
+        action_probability(aff, {}, action="dance")
+
+
+@pytest.fixture(scope="module")
+def pgmpy_views(tea):
+    from pgmpy.inference import VariableElimination
+
+    learner = tea[3]
+    views = []
+    for aff in learner.affordances_[:6]:
+        lg = to_pgmpy_linear_gaussian(aff)
+        views.append((aff, VariableElimination(to_pgmpy_discrete(aff)), unrounded_joint_gaussian(lg),
+                      list(nx.topological_sort(lg))))
+    return views
+
+
+def unrounded_joint_gaussian(lg):
+    """pgmpy's LinearGaussianBayesianNetwork.to_joint_gaussian, without its final rounding to
+    8 decimals (which alone would cap agreement at 1e-8), from the same pgmpy CPD objects."""
+    order = list(nx.topological_sort(lg))
+    index = {v: k for k, v in enumerate(order)}
+    n = len(order)
+    mean, B, omega = {}, np.zeros((n, n)), np.zeros((n, n))
+    for var in order:
+        cpd = lg.get_cpds(node=var)
+        mean[var] = float((cpd.beta * np.array([1.0] + [mean[u] for u in cpd.evidence])).sum())
+        for k, parent in enumerate(cpd.evidence):
+            B[index[parent], index[var]] = cpd.beta[k + 1]
+        omega[index[var], index[var]] = cpd.std**2
+    inv = np.linalg.inv(np.eye(n) - B)
+    joint = (np.array([mean[v] for v in order]), inv.T @ omega @ inv)
+    rounded = lg.to_joint_gaussian()
+    assert np.allclose(joint[0], rounded[0], atol=1e-8) and np.allclose(joint[1], rounded[1], atol=1e-8)
+    return joint
+
+
+@settings(max_examples=40, deadline=None)
+@given(data=st.data())
+def test_exact_against_pgmpy(tea, pgmpy_views, data):
+    tuples = tea[0]
+    k = data.draw(st.integers(0, len(pgmpy_views) - 1))
+    aff, ve, (mu, cov), lg_nodes = pgmpy_views[k]
+    i = data.draw(st.integers(0, len(tuples) - 1))
+    mask = data.draw(st.lists(st.booleans(), min_size=12, max_size=12))
+    evidence = {v.name: (tuples.Z[i, j] if mask[j] else None) for j, v in enumerate(aff.variables)}
+    ours = AffordanceEvaluator([aff]).variable_probabilities(evidence)[aff.actions.index(aff.action)]
+    a = aff.actions.index(aff.action)
+    # Discrete part: one joint query of every postcondition against the product of ours.
+    disc = [(j, v) for j, v in enumerate(aff.variables) if v.discrete]
+    query = [node_name("post", v.name) for _, v in disc]
+    ev = {"a": aff.action}
+    ev.update({node_name("pre", v.name): int(tuples.Z[i, j]) for j, v in disc if mask[j]})
+    joint = ve.query(query, evidence=ev, show_progress=False)
+    target = {node_name("post", v.name): aff.cpds[v.name].postcondition[a] for _, v in disc}
+    assert joint.get_value(**target) == pytest.approx(np.prod([ours[j] for j, _ in disc]), abs=1e-9, rel=1e-9)
+    # Continuous part: condition pgmpy's joint Gaussian on the observed Z and compare each Y.
+    idx = {n: t for t, n in enumerate(lg_nodes)}
+    obs = [idx[node_name("pre", v.name)] for j, v in enumerate(aff.variables) if not v.discrete and mask[j]]
+    zval = np.array([tuples.Z[i, j] for j, v in enumerate(aff.variables) if not v.discrete and mask[j]])
+    for j, v in enumerate(aff.variables):
+        if v.discrete:
+            continue
+        y = idx[node_name("post", v.name)]
+        m, var = mu[y], cov[y, y]
+        if obs:
+            gain = np.linalg.solve(cov[np.ix_(obs, obs)], cov[obs, y])
+            m, var = m + gain @ (zval - mu[obs]), var - cov[y, obs] @ gain
+        lo, hi = aff.cpds[v.name].postcondition[a]
+        expected = interval_probability(np.array([lo]), np.array([hi]), np.array([m]), np.array([np.sqrt(var)]))[0]
+        assert ours[j] == pytest.approx(expected, abs=1e-9, rel=1e-9)
