@@ -1,0 +1,67 @@
+"""The twelve entity variables, computed from the physics at every 25 Hz sample.
+
+* ``<entity>_distance`` (m): from the gripper's grasp point to the entity's grasp point.
+* ``<entity>_contact`` (0/1): a finger touches the entity (pybullet contact points) at the sample.
+* ``<entity>_weight`` (kg): the entity's load carried by the arm: the vertical force that the hand
+  and fingers exert on it, summed over contact points and *averaged over the sample's ten physics
+  steps*. The wrist's joint force-torque sensor is wrong whenever the fingers are loaded, and
+  contacts read at the sample instant alone ring by +-0.4 kg; the average reads the carried mass.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pybullet as p
+
+G = 9.81
+
+
+def variable_specs(entities) -> list[dict]:
+    """Names, kinds and units of the twelve variables, as written into every demo file."""
+    out = []
+    for e in entities:
+        out.append({"name": f"{e}_distance", "kind": "continuous", "unit": "m"})
+        out.append({"name": f"{e}_contact", "kind": "discrete", "unit": "1", "states": [0, 1]})
+        out.append({"name": f"{e}_weight", "kind": "continuous", "unit": "kg"})
+    return out
+
+
+class SensorAccumulator:
+    """Accumulates contact forces over the physics steps of one sample."""
+
+    def __init__(self, world):
+        self.world = world
+        self._force = {e: 0.0 for e in world.bodies}
+        self._steps = 0
+
+    def start_sample(self) -> None:
+        self._force = {e: 0.0 for e in self._force}
+        self._steps = 0
+
+    def accumulate(self) -> None:
+        w = self.world
+        for e, uid in w.bodies.items():
+            self._force[e] += self._vertical_force(uid)
+        self._steps += 1
+
+    def _vertical_force(self, uid: int) -> float:
+        w = self.world
+        total = 0.0
+        for c in p.getContactPoints(bodyA=w.robot, bodyB=uid, physicsClientId=w.cid):
+            if c[3] not in (8, 9, 10):
+                continue
+            # contactNormalOnB points from B to A; A (the robot) pushes B along minus that normal.
+            normal = np.asarray(c[7])
+            force = -c[9] * normal - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
+            total += force[2]
+        return total
+
+    def values(self) -> dict[str, float]:
+        w = self.world
+        ee, _ = w.grasp_pose()
+        out = {}
+        for e, uid in w.bodies.items():
+            out[f"{e}_distance"] = float(np.linalg.norm(ee - w.grasp_point(e)))
+            touching = any(c[3] in (9, 10) for c in p.getContactPoints(bodyA=w.robot, bodyB=uid, physicsClientId=w.cid))
+            out[f"{e}_contact"] = int(touching)
+            out[f"{e}_weight"] = float(self._force[e] / max(self._steps, 1) / G)
+        return out

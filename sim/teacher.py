@@ -1,0 +1,163 @@
+"""The scripted teacher: performs the tea service the way a person guiding the arm would.
+
+Fourteen sub-motions (approach, grasp, deliver, release the teabag; approach, grasp, deliver, tilt,
+place, release the kettle; approach, grasp, deliver, release the cup). Each moves the grasp point
+along a smooth curve with minimum-jerk timing; via points, speeds and holds vary from demo to demo,
+and a millimetre of tremor rides on top. The arm follows by inverse kinematics and position control,
+the fingers by force-limited position control, so contacts, loads and the water are the physics'.
+
+The labels it writes (which sub-motion each sample belongs to) are ground truth for evaluation.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as p
+
+from sim import bodies
+from sim.paths import Tremor, min_jerk, through
+from sim.world import DOWN, SAMPLE_HZ, Reading, TeaWorld
+
+MOTIONS = (
+    "approach_teabag", "grasp_teabag", "deliver_teabag", "release_teabag",
+    "approach_kettle", "grasp_kettle", "deliver_kettle", "tilt_kettle", "place_kettle", "release_kettle",
+    "approach_cup", "grasp_cup", "deliver_cup", "release_cup",
+)
+OPEN, CLOSED = 0.04, 0.0
+POUR_ANGLE = np.radians(75.0)
+# The spout tip relative to the handle's grasp point, in the kettle's frame.
+SPOUT_FROM_HANDLE = bodies.SPOUT_OFFSET - np.array([0.0, 0.0, bodies.KETTLE_HANDLE_HEIGHT])
+
+
+def tilt_orientation(angle: float) -> tuple:
+    """Gripper orientation with the kettle rolled by ``angle`` about the world x axis, the axis of
+    its handle bar (spout, towards -y, goes down)."""
+    roll = p.getQuaternionFromEuler([angle, 0.0, 0.0])
+    return p.multiplyTransforms([0, 0, 0], roll, [0, 0, 0], DOWN)[1]
+
+
+def _rot_x(angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+@dataclass
+class Demonstration:
+    """What one demonstration recorded, and its ground truth (kept apart)."""
+
+    readings: list[Reading] = field(default_factory=list)
+    labels: list[str] = field(default_factory=list)  # ground truth, evaluation only
+
+
+class Teacher:
+    """A person's demonstrations, varied by ``rng``.
+
+    Parameters
+    ----------
+    rng : numpy Generator
+    speed : float
+        Mean speed factor (1 = nominal durations).
+    """
+
+    def __init__(self, rng: np.random.Generator, speed: float = 1.0):
+        self.rng = rng
+        self.speed = speed
+
+    def _duration(self, nominal: float) -> float:
+        return nominal * self.rng.uniform(0.8, 1.25) / self.speed
+
+    def _jitter(self, scale: float = 0.008) -> np.ndarray:
+        return self.rng.normal(0.0, scale, 3)
+
+    def demonstrate(self, world: TeaWorld) -> Demonstration:
+        demo = Demonstration()
+        tremor = Tremor(self.rng)
+        self._state = {"orn": DOWN, "grip": OPEN}
+        w = world
+        cup = w.grasp_point("cup") - np.array([0, 0, 0.06])  # cup base centre
+        rim = bodies.CUP_HEIGHT + 0.01
+        side = 1.0 if w.placement.kettle[1] > w.placement.cup[1] else -1.0
+        place_spot = cup + np.array([0.0, side * 0.16, 0.0])
+
+        def move(label, points, nominal, orn_from=None, orn_to=None, grip=None, hold=0.0, spout_fixed=None,
+                 upright=False, arm=(0.0, 1.0), fingers=(0.0, 0.6)):
+            """One sub-motion; ``arm`` and ``fingers`` are the parts of its duration in which the
+            arm moves and the fingers close or open (a person closes the hand once it is there)."""
+            T = self._duration(nominal)
+            n = max(2, int(round(T * SAMPLE_HZ)))
+            frac = np.arange(1, n + 1) / n
+            s = min_jerk((frac - arm[0]) / (arm[1] - arm[0]))
+            g_s = np.clip((frac - fingers[0]) / (fingers[1] - fingers[0]), 0.0, 1.0)
+            path = through(np.asarray(points), s)
+            for k in range(n):
+                if spout_fixed is not None:
+                    angle = orn_from + (orn_to - orn_from) * s[k]
+                    orn = tilt_orientation(angle)
+                    target = spout_fixed - _rot_x(angle) @ SPOUT_FROM_HANDLE
+                elif upright:
+                    orn = p.getQuaternionSlerp(self._state["orn"], DOWN, float(s[k]))
+                    target = path[k]
+                else:
+                    orn, target = self._state["orn"], path[k]
+                target = target + tremor(w.t)
+                # While pouring, stay close to the current posture: a pure rotation must not drift.
+                rest = w.joint_positions() if spout_fixed is not None else None
+                g = None
+                if grip is not None:
+                    g = self._state["grip"] + (grip - self._state["grip"]) * g_s[k]
+                w.command(w.ik(target, orn, rest), g)
+                demo.readings.append(w.step())
+                demo.labels.append(label)
+            if spout_fixed is not None:
+                self._state["orn"] = tilt_orientation(orn_to)
+            if upright:
+                self._state["orn"] = DOWN
+            if grip is not None:
+                self._state["grip"] = grip
+            for _ in range(int(round(hold * SAMPLE_HZ))):
+                w.command(w.ik(target, self._state["orn"]))
+                demo.readings.append(w.step())
+                demo.labels.append(label)
+            return target
+
+        def here():
+            return w.grasp_pose()[0]
+
+        def hold_time():
+            return float(self.rng.uniform(0.0, 0.25))
+
+        up = np.array([0.0, 0.0, 1.0])
+        # Grasp heights: the fingertips reach 11 mm below the grasp point.
+        # --- teabag
+        tb = w.grasp_point("teabag") + self._jitter(0.002) * [1, 1, 0] + up * 0.006
+        move("approach_teabag", [here(), tb + up * self.rng.uniform(0.08, 0.14) + self._jitter(0.006), tb + up * 0.02],
+             1.6, hold=hold_time())
+        move("grasp_teabag", [here(), tb], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
+        over_cup = cup + up * (rim + self.rng.uniform(0.04, 0.06)) + self._jitter(0.003) * [1, 1, 0]
+        move("deliver_teabag", [here(), here() + up * self.rng.uniform(0.1, 0.15), over_cup + up * 0.03, over_cup], 1.8,
+             hold=hold_time())
+        move("release_teabag", [here(), here() + up * 0.03], 0.8, grip=OPEN, hold=0.1, arm=(0.4, 1.0), fingers=(0.0, 0.5))
+        # --- kettle
+        kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * 0.006
+        move("approach_kettle", [here(), kh + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.006), kh + up * 0.02],
+             1.8, hold=hold_time())
+        move("grasp_kettle", [here(), kh], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
+        spout_target = cup + up * (rim + 0.035) + self._jitter(0.003) * [1, 1, 0]
+        pour_start = spout_target - SPOUT_FROM_HANDLE + up * 0.006
+        move("deliver_kettle", [here(), here() + up * self.rng.uniform(0.1, 0.15), pour_start + up * 0.04, pour_start], 2.2,
+             hold=hold_time())
+        move("tilt_kettle", [here()], 2.4, orn_from=0.0, orn_to=POUR_ANGLE * self.rng.uniform(0.95, 1.05),
+             spout_fixed=spout_target + up * 0.006, hold=self.rng.uniform(0.6, 0.9))
+        set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + 0.006 + 0.008)
+        end = move("place_kettle", [here(), here() + up * 0.1, set_down + up * 0.08, set_down], 2.2, upright=True)
+        move("release_kettle", [end, end + up * 0.05], 0.8, grip=OPEN, hold=0.1, arm=(0.4, 1.0), fingers=(0.0, 0.5))
+        # --- cup
+        cg = w.grasp_point("cup")
+        move("approach_cup", [here(), cg + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.004), cg + up * 0.03, cg],
+             1.8, hold=hold_time())
+        move("grasp_cup", [here(), cg], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
+        hand_target = w.grasp_point("hand") + up * (0.06 + 0.008)
+        move("deliver_cup", [here(), here() + up * 0.1, hand_target + up * 0.06, hand_target], 2.2, hold=hold_time())
+        move("release_cup", [here(), here() + up * 0.04], 0.9, grip=OPEN, hold=0.2, arm=(0.4, 1.0), fingers=(0.0, 0.5))
+        return demo
