@@ -11,15 +11,15 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-CUP_RADIUS = 0.026          # inner radius of the cup's walls
+CUP_RADIUS = 0.022          # inner radius of the cup's walls
 CUP_HEIGHT = 0.085
 CUP_MASS = 0.15
 KETTLE_MASS = 0.35          # empty
 KETTLE_BODY = (0.05, 0.06, 0.05)     # half extents of the kettle's body box
-KETTLE_HANDLE_HEIGHT = 0.11          # height of the top handle bar above the kettle's base
+KETTLE_HANDLE_HEIGHT = 0.125         # height of the top handle bar's centre above the kettle's base
 SPOUT_OFFSET = np.array([0.0, -0.11, 0.08])  # spout tip in the kettle's frame (towards -y)
 TEABAG_HALF = (0.015, 0.012, 0.014)  # a tea pyramid bag: small, light and tall enough to pinch
-TEABAG_MASS = 0.012
+TEABAG_MASS = 0.03  # weighted: at 12 g pybullet's solver squeezes it out of a 40 N grasp (4 of 8)
 HAND_HALF = (0.05, 0.04, 0.012)      # a flat palm, facing up
 
 
@@ -67,9 +67,10 @@ def make_kettle(cid: int, position) -> Body:
     parts = [
         ((bx, by, bz), (0.0, 0.0, bz)),                                   # body
         ((0.008, 0.03, 0.008), (0.0, -(by + 0.02), 0.075)),               # spout
-        ((0.008, 0.008, 0.03), (-0.045, 0.0, 2 * bz + 0.03)),             # rear post
-        ((0.008, 0.008, 0.03), (0.045, 0.0, 2 * bz + 0.03)),              # front post
-        ((0.053, 0.009, 0.009), (0.0, 0.0, KETTLE_HANDLE_HEIGHT)),        # handle bar
+        ((0.008, 0.008, 0.0125), (-0.045, 0.0, 2 * bz + 0.0125)),         # rear post
+        ((0.008, 0.008, 0.0125), (0.045, 0.0, 2 * bz + 0.0125)),          # front post
+        # A tall bar: the fingertips close on its middle and can never hook under it.
+        ((0.053, 0.009, 0.015), (0.0, 0.0, KETTLE_HANDLE_HEIGHT)),        # handle bar
     ]
     pos = np.asarray(position, dtype=float)
     return Body(_compound(cid, parts, KETTLE_MASS, (pos[0], pos[1], 0.0005), [0.8, 0.3, 0.2, 1]), "kettle")

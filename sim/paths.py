@@ -33,10 +33,13 @@ class Tremor:
 
 
 def through(points: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """A smooth curve through every point (cubic spline over chord length), at fractions ``s`` of
-    its length; shape (len(s), 3). Unlike a Bezier curve it passes through its via points, so a
-    hover point above an object really is hovered over."""
-    from scipy.interpolate import CubicSpline
+    """A smooth curve through every point, at fractions ``s`` of its chord length; shape (len(s), 3).
+
+    It passes through its via points (a hover point above an object really is hovered over) and,
+    being a shape-preserving (PCHIP) interpolant per coordinate, never overshoots them: a cubic
+    spline dips below the hover height on a long first leg and sweeps through what stands there.
+    """
+    from scipy.interpolate import PchipInterpolator
 
     pts = np.asarray(points, dtype=float)
     if len(pts) == 1:
@@ -48,5 +51,5 @@ def through(points: np.ndarray, s: np.ndarray) -> np.ndarray:
     pts, chord = pts[keep], chord[keep]
     if len(pts) == 2:
         return pts[0] + (pts[1] - pts[0]) * np.asarray(s)[:, None]
-    spline = CubicSpline(chord / chord[-1], pts, axis=0, bc_type="natural")
+    spline = PchipInterpolator(chord / chord[-1], pts, axis=0)
     return spline(np.clip(s, 0.0, 1.0))

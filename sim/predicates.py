@@ -8,7 +8,7 @@ from sim import bodies
 
 
 def _upright(world, entity: str) -> bool:
-    return np.array(p.getMatrixFromQuaternion(world.pose(entity)[1]))[8] > 0.9
+    return bool(np.array(p.getMatrixFromQuaternion(world.pose(entity)[1]))[8] > 0.9)
 
 
 def teabag_in_cup(world) -> bool:

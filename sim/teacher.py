@@ -78,7 +78,7 @@ class Teacher:
         cup = w.grasp_point("cup") - np.array([0, 0, 0.06])  # cup base centre
         rim = bodies.CUP_HEIGHT + 0.01
         side = 1.0 if w.placement.kettle[1] > w.placement.cup[1] else -1.0
-        place_spot = cup + np.array([0.0, side * 0.16, 0.0])
+        place_spot = cup + np.array([0.0, side * 0.22, 0.0])  # clear of the cup, spout included
 
         def move(label, points, nominal, orn_from=None, orn_to=None, grip=None, hold=0.0, spout_fixed=None,
                  upright=False, arm=(0.0, 1.0), fingers=(0.0, 0.6)):
@@ -137,21 +137,21 @@ class Teacher:
         over_cup = cup + up * (rim + self.rng.uniform(0.04, 0.06)) + self._jitter(0.003) * [1, 1, 0]
         move("deliver_teabag", [here(), here() + up * self.rng.uniform(0.1, 0.15), over_cup + up * 0.03, over_cup], 1.8,
              hold=hold_time())
-        move("release_teabag", [here(), here() + up * 0.03], 0.8, grip=OPEN, hold=0.1, arm=(0.4, 1.0), fingers=(0.0, 0.5))
+        move("release_teabag", [here(), here() + up * 0.03], 0.8, grip=OPEN, hold=0.1, arm=(0.5, 1.0), fingers=(0.0, 0.45))
         # --- kettle
-        kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * 0.006
+        kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * 0.011
         move("approach_kettle", [here(), kh + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.006), kh + up * 0.02],
              1.8, hold=hold_time())
         move("grasp_kettle", [here(), kh], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
         spout_target = cup + up * (rim + 0.035) + self._jitter(0.003) * [1, 1, 0]
-        pour_start = spout_target - SPOUT_FROM_HANDLE + up * 0.006
+        pour_start = spout_target - SPOUT_FROM_HANDLE + up * 0.011
         move("deliver_kettle", [here(), here() + up * self.rng.uniform(0.1, 0.15), pour_start + up * 0.04, pour_start], 2.2,
              hold=hold_time())
         move("tilt_kettle", [here()], 2.4, orn_from=0.0, orn_to=POUR_ANGLE * self.rng.uniform(0.95, 1.05),
-             spout_fixed=spout_target + up * 0.006, hold=self.rng.uniform(0.6, 0.9))
-        set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + 0.006 + 0.008)
+             spout_fixed=spout_target + up * 0.011, hold=self.rng.uniform(0.6, 0.9))
+        set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + 0.011 + 0.008)
         end = move("place_kettle", [here(), here() + up * 0.1, set_down + up * 0.08, set_down], 2.2, upright=True)
-        move("release_kettle", [end, end + up * 0.05], 0.8, grip=OPEN, hold=0.1, arm=(0.4, 1.0), fingers=(0.0, 0.5))
+        move("release_kettle", [end, end + up * 0.05], 0.8, grip=OPEN, hold=0.1, arm=(0.5, 1.0), fingers=(0.0, 0.45))
         # --- cup
         cg = w.grasp_point("cup")
         move("approach_cup", [here(), cg + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.004), cg + up * 0.03, cg],
@@ -159,5 +159,5 @@ class Teacher:
         move("grasp_cup", [here(), cg], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
         hand_target = w.grasp_point("hand") + up * (0.06 + 0.008)
         move("deliver_cup", [here(), here() + up * 0.1, hand_target + up * 0.06, hand_target], 2.2, hold=hold_time())
-        move("release_cup", [here(), here() + up * 0.04], 0.9, grip=OPEN, hold=0.2, arm=(0.4, 1.0), fingers=(0.0, 0.5))
+        move("release_cup", [here(), here() + up * 0.04], 0.9, grip=OPEN, hold=0.2, arm=(0.5, 1.0), fingers=(0.0, 0.45))
         return demo

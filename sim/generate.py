@@ -1,0 +1,58 @@
+"""Generating the data set: configurations x demonstrations, in parallel on every core."""
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Callable
+
+from modelio import write_mapping
+from sim.demo_format import save_demo
+from sim.placements import make_placements, placement_from_dict
+from sim.recording import record_demo
+
+
+def _one(job: tuple[str, dict, int, str]) -> tuple[str, dict]:
+    demo_id, placement, seed, out = job
+    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed)
+    save_demo(out, demo, truth)
+    return demo_id, truth["predicates"]
+
+
+def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 5, seed: int = 0,
+                   workers: int | None = None, progress: Callable[[int, int], None] | None = None) -> dict:
+    """Write ``configs * per_config`` demos into ``out``; returns a summary.
+
+    Demo ``k`` of configuration ``c`` is seeded by (seed, c, k) alone, so the files do not depend on
+    the number of workers or the order they finish in.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    placements = make_placements(configs, seed)
+    jobs = []
+    for c, placement in enumerate(placements):
+        for k in range(per_config):
+            jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), int(seed * 1_000_003 + c * 1000 + k), str(out)))
+    results = {}
+    workers = workers or os.cpu_count() or 1
+    if workers == 1:
+        for n, job in enumerate(jobs, 1):
+            demo_id, pred = _one(job)
+            results[demo_id] = pred
+            if progress:
+                progress(n, len(jobs))
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            for n, (demo_id, pred) in enumerate(pool.map(_one, jobs), 1):
+                results[demo_id] = pred
+                if progress:
+                    progress(n, len(jobs))
+    index = {
+        "format": "skilligent.demo-index/1",
+        "seed": seed,
+        "configs": [{"id": f"c{c:02d}", "placement": p.as_dict()} for c, p in enumerate(placements)],
+        "demos": [{"id": j[0], "config": f"c{int(j[0][6:8]):02d}"} for j in jobs],
+    }
+    write_mapping(out / "index.yaml", index)
+    complete = sum(1 for p in results.values() if p["complete"])
+    return {"demos": len(jobs), "complete": complete, "out": str(out)}

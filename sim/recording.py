@@ -1,0 +1,80 @@
+"""Recording demonstrations: the teacher's run in the world, as a :class:`Demo` and its truth."""
+from __future__ import annotations
+
+import numpy as np
+
+from sim.demo_format import ROBOT_COLUMNS, Demo
+from sim.predicates import predicates
+from sim.sensors import variable_specs
+from sim.teacher import Teacher
+from sim.world import ENTITIES, SAMPLE_HZ, Placement, Reading, TeaWorld
+
+
+def columns() -> list[dict]:
+    """Every column of a recorded demo: robot state, then the twelve entity variables."""
+    out = [{"name": n, "unit": u, "kind": "continuous"} for n, u in ROBOT_COLUMNS]
+    for spec in variable_specs(ENTITIES):
+        out.append({**spec, "entity": spec["name"].rsplit("_", 1)[0]})
+    return out
+
+
+def reading_row(r: Reading, command: float) -> list[float]:
+    row = [r.t, *r.q, r.gripper, 2.0 * command, *r.ee_pos, *r.ee_orn]
+    row += [r.entities[spec["name"]] for spec in variable_specs(ENTITIES)]
+    return row
+
+
+def truth_from(labels: list[str], world: TeaWorld) -> dict:
+    """Ground-truth segments (first and last sample of each sub-motion) and the task predicates."""
+    segments = []
+    start = 0
+    for k in range(1, len(labels) + 1):
+        if k == len(labels) or labels[k] != labels[start]:
+            segments.append({"label": labels[start], "start": start, "end": k - 1 if k == len(labels) else k})
+            start = k
+    return {"segments": segments, "predicates": predicates(world)}
+
+
+def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3) -> tuple[Demo, dict]:
+    """Demonstrate the tea service in ``placement``; a failed attempt is redone, as a person would.
+
+    Returns the demo and its ground truth (which says how many attempts it took).
+    """
+    for attempt in range(attempts):
+        world = TeaWorld(placement)
+        commands: list[float] = []
+        original = world.command
+
+        def command(q, gripper=None, _orig=original):
+            _orig(q, gripper)
+            commands.append(world._finger_target)
+
+        world.command = command
+        try:
+            demo = Teacher(np.random.default_rng([seed, attempt])).demonstrate(world)
+            truth = truth_from(demo.labels, world)
+        finally:
+            world.close()
+        if truth["predicates"]["complete"] or attempt == attempts - 1:
+            break
+    data = np.array([reading_row(r, c) for r, c in zip(demo.readings, commands)])
+    meta = {"rate_hz": SAMPLE_HZ, "placement": placement.as_dict(), "seed": int(seed), "attempts": attempt + 1}
+    truth["attempts"] = attempt + 1
+    return Demo(demo_id, data, columns(), meta), truth
+
+
+def replay(demo: Demo, placement: Placement) -> dict:
+    """Replay a demo's joint and gripper commands open loop in a fresh world; returns the predicates."""
+    world = TeaWorld(placement)
+    try:
+        q = demo.block([f"q{k}" for k in range(1, 8)])
+        grip = demo.column("gripper_command") / 2.0
+        for k in range(len(q)):
+            world.command(q[k], float(grip[k]))
+            world.step()
+        for _ in range(10):
+            world.command(q[-1], float(grip[-1]))
+            world.step()
+        return predicates(world)
+    finally:
+        world.close()
