@@ -63,9 +63,14 @@ def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3
     return Demo(demo_id, data, columns(), meta), truth
 
 
-def replay(demo: Demo, placement: Placement) -> dict:
-    """Replay a demo's joint and gripper commands open loop in a fresh world; returns the predicates."""
+def replay(demo: Demo, placement: Placement, recorder=None) -> dict:
+    """Replay a demo's joint and gripper commands open loop in a fresh world; returns the predicates.
+
+    ``recorder`` (e.g. :class:`sim.render.Recorder`) is called with the world after every sample.
+    """
     world = TeaWorld(placement)
+    if recorder is not None:
+        world.sample_hooks.append(recorder)
     try:
         q = demo.block([f"q{k}" for k in range(1, 8)])
         grip = demo.column("gripper_command") / 2.0

@@ -3,9 +3,11 @@
 * ``<entity>_distance`` (m): from the gripper's grasp point to the entity's grasp point.
 * ``<entity>_contact`` (0/1): a finger touches the entity (pybullet contact points) at the sample.
 * ``<entity>_weight`` (kg): the entity's load carried by the arm: the vertical force that the hand
-  and fingers exert on it, summed over contact points and *averaged over the sample's ten physics
-  steps*. The wrist's joint force-torque sensor is wrong whenever the fingers are loaded, and
-  contacts read at the sample instant alone ring by +-0.4 kg; the average reads the carried mass.
+  and fingers exert on it, summed over contact points over the sample's ten physics steps, divided
+  by the same sum of g + a_z, the hand's own vertical acceleration (from the arm's kinematics,
+  which the robot knows). The wrist's joint force-torque sensor is wrong whenever the fingers are
+  loaded; contacts read at the sample instant alone ring by +-0.4 kg; and without the acceleration
+  term a carried load reads 25 % heavy or light while the arm speeds up or slows down.
 """
 from __future__ import annotations
 
@@ -31,17 +33,22 @@ class SensorAccumulator:
     def __init__(self, world):
         self.world = world
         self._force = {e: 0.0 for e in world.bodies}
-        self._steps = 0
+        self._support = 0.0
+        self._vz = None
 
     def start_sample(self) -> None:
         self._force = {e: 0.0 for e in self._force}
-        self._steps = 0
+        self._support = 0.0
 
     def accumulate(self) -> None:
         w = self.world
         for e, uid in w.bodies.items():
             self._force[e] += self._vertical_force(uid)
-        self._steps += 1
+        state = p.getLinkState(w.robot, 11, computeLinkVelocity=1, physicsClientId=w.cid)
+        vz = state[6][2]
+        az = 0.0 if self._vz is None else (vz - self._vz) * w.physics_hz
+        self._vz = vz
+        self._support += G + az
 
     def _vertical_force(self, uid: int) -> float:
         w = self.world
@@ -63,5 +70,5 @@ class SensorAccumulator:
             out[f"{e}_distance"] = float(np.linalg.norm(ee - w.grasp_point(e)))
             touching = any(c[3] in (9, 10) for c in p.getContactPoints(bodyA=w.robot, bodyB=uid, physicsClientId=w.cid))
             out[f"{e}_contact"] = int(touching)
-            out[f"{e}_weight"] = float(self._force[e] / max(self._steps, 1) / G)
+            out[f"{e}_weight"] = float(self._force[e] / self._support) if self._support > 0 else 0.0
         return out

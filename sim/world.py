@@ -94,6 +94,7 @@ class TeaWorld:
         }
         self.water = WaterModel(kettle_ml=water_ml)
         self._set_kettle_mass()
+        self.physics_hz = PHYSICS_HZ
         self.sensors = SensorAccumulator(self)
         self.t = 0.0
         self._q_prev = HOME_Q.copy()
