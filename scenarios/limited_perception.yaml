@@ -1,0 +1,6 @@
+format: skilligent.scenario/1
+name: contact and weight sensors unavailable
+placement: {teabag: [0.44, -0.26], cup: [0.53, 0.0], kettle: [0.46, 0.25], hand: [0.72, 0.0, 0.2]}
+time_limit: 60.0
+unavailable_sensors: [teabag_contact, teabag_weight, cup_contact, cup_weight, kettle_contact, kettle_weight, hand_contact, hand_weight]
+events: []

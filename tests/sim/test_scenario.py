@@ -1,0 +1,84 @@
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from modelio import ModelFileError
+from sim.predicates import teabag_in_cup
+from sim.scenario import load_scenario
+from sim.teacher import Teacher
+
+SCENARIOS = Path(__file__).parents[2] / "scenarios"
+
+
+def idle(world, seconds):
+    for _ in range(int(seconds * 25)):
+        world.step()
+
+
+def test_every_committed_scenario_loads():
+    names = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
+    assert {"nominal", "snatch_teabag", "move_cup", "insert_teabag", "limited_perception"} <= set(names)
+    for p in SCENARIOS.glob("*.yaml"):
+        assert load_scenario(p).time_limit > 0
+
+
+def test_snatch_pulls_the_teabag_out_of_the_grip():
+    world = load_scenario(SCENARIOS / "snatch_teabag.yaml").world()
+    try:
+        demo = Teacher(np.random.default_rng(0)).demonstrate(world)
+        log = world.scenario_driver.log
+        assert [e["event"] for e in log][:2] == ["snatch_teabag started", "hand grabs teabag"]
+        grabbed = next(e["t"] for e in log if e["event"] == "hand grabs teabag")
+        readings = [r for r in demo.readings if grabbed - 0.2 <= r.t <= grabbed + 1.0]
+        contact = [r.entities["teabag_contact"] for r in readings]
+        distance = [r.entities["teabag_distance"] for r in readings]
+        assert contact[0] == 1 and contact[-1] == 0  # contact falls
+        assert distance[0] < 0.03 and distance[-1] > 0.1  # distance rises
+        assert not teabag_in_cup(world)  # the teacher, who does not react, drops nothing in
+    finally:
+        world.close()
+
+
+def test_move_cup_moves_it_physically():
+    world = load_scenario(SCENARIOS / "move_cup.yaml").world()
+    try:
+        idle(world, 6.0)
+        assert [e["event"] for e in world.scenario_driver.log][-1] == "move_cup finished"
+        assert np.allclose(world.pose("cup")[0][:2], [0.56, 0.05], atol=0.01)
+    finally:
+        world.close()
+
+
+def test_insert_teabag_puts_it_in_the_cup():
+    world = load_scenario(SCENARIOS / "insert_teabag.yaml").world()
+    try:
+        assert not teabag_in_cup(world)
+        idle(world, 4.0)
+        assert teabag_in_cup(world)
+    finally:
+        world.close()
+
+
+def test_limited_perception_masks_sensors():
+    scenario = load_scenario(SCENARIOS / "limited_perception.yaml")
+    masked = scenario.mask({"teabag_contact": 1, "teabag_distance": 0.2})
+    assert np.isnan(masked["teabag_contact"]) and masked["teabag_distance"] == 0.2
+
+
+@pytest.mark.parametrize("edit, field", [
+    (lambda d: d["events"][0].__setitem__("type", "dance"), "events[0].type"),
+    (lambda d: d["events"][0]["trigger"].__setitem__("while", "sleeping"), "events[0].trigger.while"),
+    (lambda d: d.__setitem__("unavailable_sensors", ["teabag_smell"]), "unavailable_sensors"),
+    (lambda d: d["placement"].__setitem__("cup", [0.5]), "placement.cup"),
+    (lambda d: d.__setitem__("time_limit", -1), "time_limit"),
+])
+def test_bad_scenario_names_file_and_field(tmp_path, edit, field):
+    data = yaml.safe_load((SCENARIOS / "snatch_teabag.yaml").read_text())
+    edit(data)
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ModelFileError) as info:
+        load_scenario(path)
+    assert info.value.field == field and "bad.yaml" in str(info.value)
