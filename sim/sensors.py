@@ -27,6 +27,15 @@ def variable_specs(entities) -> list[dict]:
     return out
 
 
+def _vertical(c) -> float:
+    """Vertical force the robot exerts on body B at one contact point.
+
+    contactNormalOnB points from B to A; A (the robot) pushes B along minus that normal, and the
+    two friction forces act along their directions with the same sign convention.
+    """
+    return -(c[9] * c[7][2] + c[10] * c[11][2] + c[12] * c[13][2])
+
+
 class SensorAccumulator:
     """Accumulates contact forces over the physics steps of one sample."""
 
@@ -42,25 +51,19 @@ class SensorAccumulator:
 
     def accumulate(self) -> None:
         w = self.world
+        # One query for every contact of the robot, bucketed by body (four queries cost 4x).
+        by_body: dict[int, float] = {}
+        for c in p.getContactPoints(bodyA=w.robot, physicsClientId=w.cid):
+            if c[3] in (8, 9, 10):
+                by_body[c[2]] = by_body.get(c[2], 0.0) + _vertical(c)
         for e, uid in w.bodies.items():
-            self._force[e] += self._vertical_force(uid)
+            self._force[e] += by_body.get(uid, 0.0)
         state = p.getLinkState(w.robot, 11, computeLinkVelocity=1, physicsClientId=w.cid)
         vz = state[6][2]
         az = 0.0 if self._vz is None else (vz - self._vz) * w.physics_hz
         self._vz = vz
         self._support += G + az
 
-    def _vertical_force(self, uid: int) -> float:
-        w = self.world
-        total = 0.0
-        for c in p.getContactPoints(bodyA=w.robot, bodyB=uid, physicsClientId=w.cid):
-            if c[3] not in (8, 9, 10):
-                continue
-            # contactNormalOnB points from B to A; A (the robot) pushes B along minus that normal.
-            normal = np.asarray(c[7])
-            force = -c[9] * normal - c[10] * np.asarray(c[11]) - c[12] * np.asarray(c[13])
-            total += force[2]
-        return total
 
     def values(self) -> dict[str, float]:
         w = self.world
