@@ -22,3 +22,14 @@ def test_demo_writes_library_and_plots(tmp_path, capsys):
 def test_console_script_help():
     result = subprocess.run([sys.executable, "-m", "skilligent.cli", "--help"], capture_output=True, text=True)
     assert result.returncode == 0 and "demo" in result.stdout
+
+
+def test_demos_and_render_verbs(tmp_path, capsys):
+    out = tmp_path / "demos"
+    assert main(["demos", "--out", str(out), "--configs", "1", "--per-config", "1", "--workers", "1"]) == 0
+    assert "1/1 demonstrations complete the task" in capsys.readouterr().out
+    manifest = out / "demo_c00_00.yaml"
+    assert manifest.exists() and (out / "truth" / "demo_c00_00.yaml").exists() and (out / "index.yaml").exists()
+    assert main(["render", str(manifest), "--out", str(tmp_path / "run.gif"), "--every", "50"]) == 0
+    assert (tmp_path / "run.gif").stat().st_size > 1000
+    assert "task complete: True" in capsys.readouterr().out

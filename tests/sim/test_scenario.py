@@ -9,7 +9,7 @@ from sim.predicates import teabag_in_cup
 from sim.scenario import load_scenario
 from sim.teacher import Teacher
 
-SCENARIOS = Path(__file__).parents[2] / "scenarios"
+SCENARIOS = Path(__file__).parents[2] / "sim" / "scenarios"
 
 
 def idle(world, seconds):
