@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
-from motion.piecewise import SEGMENT_MODELS, model_selected_costs, optimal_partition
+from motion.piecewise import DEGREE, SEGMENT_MODELS, model_selected_costs, n_params, optimal_partition
 from motion.reduction import AdaptivePCA
 
 METHODS = ("piecewise", "gmm")
@@ -42,6 +42,9 @@ class Segmenter:
         Principal components kept; ``pca_share_`` is their eigenvalue mass in [0.9, 1].
     noise_std_ : float
         Estimated sensor noise (pooled, in the units of X).
+    residual_std_ : float
+        ``"piecewise"`` only: the noise level the partition was chosen with, the larger of the
+        sensor noise and the pieces' residual (a fixed point, see ``_fit_piecewise``).
     segment_models_ : list of str
         ``"piecewise"`` only: the model BIC chose for each segment ("rest" or "stop").
     gmm_, bic_ : GaussianMixture, dict
@@ -88,7 +91,7 @@ class Segmenter:
         # A numerical floor only, for noise-free synthetic data; real sensors are far above it.
         self.noise_std_ = max(np.sqrt(reduction.noise_var_), 1e-9 * float(np.std(Z)) + 1e-300)
         if self.method == "piecewise":
-            cuts = self._fit_piecewise(Z / self.noise_std_)
+            cuts = self._fit_piecewise(Z)
         else:
             cuts = self._fit_gmm(t, Z)
         self.boundaries_ = np.asarray(cuts, dtype=int)
@@ -96,11 +99,26 @@ class Segmenter:
         self.segments_ = np.stack([edges[:-1], edges[1:]], axis=1)
         return self
 
-    def _fit_piecewise(self, Y: np.ndarray) -> np.ndarray:
-        C, choice = model_selected_costs(Y)
-        cuts, _ = optimal_partition(C, np.log(len(Y)))
-        edges = np.concatenate([[0], cuts, [len(Y)]])
+    def _fit_piecewise(self, Z: np.ndarray) -> np.ndarray:
+        """BIC partition; the noise level is the larger of the sensor noise and what the chosen
+        pieces leave unexplained, found as a fixed point (real motions are not exact quintics, and
+        a sensor noise far below the model's misfit makes every wiggle a boundary)."""
+        n, d = Z.shape
         names = list(SEGMENT_MODELS)
+        params = np.array([n_params(DEGREE, v) for v in SEGMENT_MODELS.values()]) * d
+        sigma, cuts = self.noise_std_, None
+        for _ in range(20):
+            C, choice = model_selected_costs(Z / sigma)
+            new_cuts, _ = optimal_partition(C, np.log(n))
+            edges = np.concatenate([[0], new_cuts, [n]])
+            k = params[[choice[a, b] for a, b in zip(edges[:-1], edges[1:])]]
+            rss = sum(C[a, b] for a, b in zip(edges[:-1], edges[1:])) - float(k.sum()) * np.log(n)
+            residual = sigma * np.sqrt(max(rss, 0.0) / max(n * d - k.sum(), 1))
+            if cuts is not None and np.array_equal(cuts, new_cuts):
+                break
+            cuts = new_cuts
+            sigma = max(sigma, residual)
+        self.residual_std_ = float(sigma)
         self.segment_models_ = [names[choice[a, b]] for a, b in zip(edges[:-1], edges[1:])]
         self.n_components_ = len(edges) - 1
         return cuts

@@ -1,0 +1,112 @@
+import networkx as nx
+import numpy as np
+import pytest
+import yaml
+
+from graphs import learn_motivation_graph, motivation_values, nominal_sequence
+from graphs.files import read_graphml, read_yaml, to_dot, write_graphml, write_yaml
+from modelio import ModelFileError
+
+SEQS = [list("abcd"), list("abcd"), list("abd"), list("aabcd")]
+
+
+def test_learned_counts_weights_and_nominal():
+    G = learn_motivation_graph(SEQS, {"a": {"primitive": "approach"}})
+    assert G["a"]["b"]["count"] == 4 and G["b"]["c"]["count"] == 3 and G["b"]["d"]["count"] == 1
+    assert G["b"]["c"]["weight"] == pytest.approx(0.75)
+    assert not G.has_edge("a", "a")  # a repeated id is one visit
+    assert G.graph["nominal"] == list("abcd") and G.nodes["a"]["primitive"] == "approach"
+
+
+def paper_chain(mhat, w_edges, d):
+    """The paper's recursion along a chain, literally."""
+    w, m = [mhat[0]], [mhat[0] * mhat[0]]
+    for i in range(1, len(mhat)):
+        w.append(mhat[i] + w_edges[i - 1] * d * w[i - 1])
+        m.append(w[i] * mhat[i])
+    return m
+
+
+def test_chain_equals_the_paper_recursion():
+    G = nx.DiGraph()
+    nx.add_path(G, "abcd")
+    weights = [0.9, 0.7, 1.0]
+    for (u, v), w in zip(zip("abc", "bcd"), weights):
+        G[u][v]["weight"] = w
+    mhat = {"a": 0.2, "b": 0.9, "c": 0.5, "d": 0.1}
+    m = motivation_values(G, mhat, decay=0.6)
+    assert [m[n] for n in "abcd"] == pytest.approx(paper_chain([mhat[n] for n in "abcd"], weights, 0.6))
+
+
+def test_branches_and_several_predecessors_sum():
+    G = nx.DiGraph([("a", "c", {"weight": 0.5}), ("b", "c", {"weight": 1.0}), ("a", "d", {"weight": 0.5})])
+    mhat = {"a": 0.8, "b": 0.4, "c": 0.5, "d": 0.5}
+    m = motivation_values(G, mhat, decay=0.5)
+    w_c = 0.5 + 0.5 * (0.5 * 0.8 + 1.0 * 0.4)
+    assert m["c"] == pytest.approx(w_c * 0.5)
+    assert m["d"] == pytest.approx((0.5 + 0.5 * 0.5 * 0.8) * 0.5)
+    assert m["c"] > m["d"]  # two predecessors motivate more than one
+
+
+def test_cycles_are_the_fixed_point_of_the_recursion():
+    G = nx.DiGraph([("a", "b", {"weight": 1.0}), ("b", "c", {"weight": 1.0}), ("c", "a", {"weight": 1.0})])
+    mhat = {"a": 0.3, "b": 0.6, "c": 0.9}
+    d = 0.7
+    w = dict(mhat)
+    for _ in range(500):  # iterate the recursion itself around the loop until it settles
+        w = {n: mhat[n] + d * sum(G[p][n]["weight"] * w[p] for p in G.predecessors(n)) for n in G}
+    m = motivation_values(G, mhat, decay=d)
+    assert all(m[n] == pytest.approx(w[n] * mhat[n], rel=1e-9) for n in G)
+
+
+def test_zero_action_probability_means_no_motivation():
+    G = learn_motivation_graph(SEQS)
+    m = motivation_values(G, {"a": 0.9, "b": 0.0, "c": 0.8, "d": 0.1}, decay=0.5)
+    assert m["b"] == 0.0 and m["c"] > m["d"]
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"decay": 1.0}, "decay"),
+    ({"mhat": {"zzz": 0.5}}, "not in the graph"),
+    ({"mhat": {"a": 1.5}}, r"\[0, 1\]"),
+])
+def test_bad_arguments(kwargs, match):
+    G = learn_motivation_graph(SEQS)
+    args = {"mhat": {"a": 0.5}, "decay": 0.5, **kwargs}
+    with pytest.raises(ValueError, match=match):
+        motivation_values(G, **args)
+
+
+def test_files_round_trip_and_hand_written_graph(tmp_path):
+    G = learn_motivation_graph(SEQS, {n: {"primitive": f"p_{n}", "model": f"affordances/{n}.yaml"} for n in "abcd"})
+    write_graphml(tmp_path / "g.graphml", G)
+    write_yaml(tmp_path / "g.yaml", G)
+    for H in (read_graphml(tmp_path / "g.graphml"), read_yaml(tmp_path / "g.yaml")):
+        assert set(H.edges) == set(G.edges) and H.graph["nominal"] == G.graph["nominal"]
+        assert H["b"]["c"]["weight"] == pytest.approx(0.75) and H.nodes["a"]["primitive"] == "p_a"
+    # a hand-written abnormal graph (the paper's type 2: a step skipped) is used as it is
+    (tmp_path / "skip.yaml").write_text(yaml.safe_dump({
+        "format": "skilligent.motivation-graph/1", "nominal": ["a", "c"],
+        "nodes": [{"id": "a"}, {"id": "c"}], "edges": [{"from": "a", "to": "c", "weight": 1.0, "count": 1}]}))
+    H = read_yaml(tmp_path / "skip.yaml")
+    assert motivation_values(H, {"a": 1.0, "c": 0.5})["c"] == pytest.approx((0.5 + 0.5) * 0.5)
+    assert '"a" -> "c"' in to_dot(H) or "a -> c" in to_dot(H)
+
+
+def test_bad_graph_files_name_file_and_element(tmp_path):
+    bad = {"format": "skilligent.motivation-graph/1", "nodes": [{"id": "a"}], "edges": [{"from": "a", "to": "b"}]}
+    (tmp_path / "b.yaml").write_text(yaml.safe_dump(bad))
+    with pytest.raises(ModelFileError, match=r"edges\[0\].to"):
+        read_yaml(tmp_path / "b.yaml")
+    bad = {"format": "skilligent.motivation-graph/1", "nodes": [{"id": "a"}, {"id": "b"}],
+           "edges": [{"from": "a", "to": "b", "weight": 2.0}]}
+    (tmp_path / "w.yaml").write_text(yaml.safe_dump(bad))
+    with pytest.raises(ModelFileError, match="a->b.weight"):
+        read_yaml(tmp_path / "w.yaml")
+    (tmp_path / "x.graphml").write_text("<graphml><oops")
+    with pytest.raises(ModelFileError, match="GraphML"):
+        read_graphml(tmp_path / "x.graphml")
+
+
+def test_nominal_of_empty_graph():
+    assert nominal_sequence(nx.DiGraph()) == []
