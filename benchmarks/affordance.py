@@ -139,11 +139,46 @@ def _discrete_evidence(aff, tuples, i, missing, post):
     return ev
 
 
+def pipeline_tuples(folder):
+    """Tuples of every demo: primitives learned from the placements 0-6 only, the held-out demos'
+    segments labelled by that library (as a robot would label new recordings)."""
+    from motion.segmentation import Segmenter
+    from sim.demo_format import load_demo_folder
+    from skilligent.pipeline import entity_values, learn_models, motion_channels
+    from affordance.tuples import TupleSet
+
+    demos = load_demo_folder(folder)
+    config = [int(d.id.split("_c")[1][:2]) for d in demos]
+    train = [d for d, c in zip(demos, config) if c < 7]
+    models = learn_models(train)
+    sets, cfg = [], []
+    for d, c in zip(demos, config):
+        if c < 7:
+            k = train.index(d)
+            segs, names = models.library.segments_[k], models.library.segment_names(k)
+        else:
+            X = motion_channels(d)
+            segs = Segmenter().fit(d.t, X).segments_
+            labels, _ = models.library.assign(d.t, X, segs)
+            names = [models.library.primitives_[i].name for i in labels]
+        values = entity_values(d, models.variables, models.levels)
+        sets.append(TupleSet.from_segments(models.variables, values, segs, names))
+        cfg += [c] * len(segs)
+    return TupleSet.concatenate(sets), np.array(cfg)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--calls", type=int, default=2000)
+    parser.add_argument("--demos", default=None,
+                        help="a folder of simulator demos: tuples from the learning pipeline instead of the synthetic ones")
     args = parser.parse_args()
-    tuples, config = tea_service_tuples(10, 5, seed=0)
+    if args.demos:
+        tuples, config = pipeline_tuples(args.demos)
+        source = f"simulator demos in {args.demos} through the learning pipeline"
+    else:
+        tuples, config = tea_service_tuples(10, 5, seed=0)
+        source = "synthetic tea service (affordance/synthetic.py)"
     train, test = np.flatnonzero(config < 7), np.flatnonzero(config >= 7)
     learner = AffordanceLearner().fit(tuples.subset(train))
     evaluator = AffordanceEvaluator(learner.affordances_)
@@ -160,7 +195,8 @@ def main() -> None:
     n_aff = len(learner.affordances_)
     result = {
         "benchmark": "affordance",
-        "tuples": "synthetic tea service (affordance/synthetic.py)",
+        "tuples": source,
+        "n_tuples": len(tuples),
         "affordances": n_aff,
         "options": len(evaluator.options),
         "batch_us_median": batch_us,

@@ -1,0 +1,131 @@
+"""The learning pipeline: demonstration files -> segments and primitives -> tuples, clusters,
+affordances -> motivation graph -> a model folder.
+
+It composes the stage packages and is the only place that knows how they fit: which demo columns
+feed the segmenter, how sensor readings become the affordance stage's variables.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from sklearn.mixture import GaussianMixture
+
+from affordance.learning import AffordanceLearner
+from affordance.tuples import TupleSet
+from affordance.variables import Variable
+from motion.library import MotionLibrary
+from motion.reduction import noise_std
+
+JOINTS = [f"q{k}" for k in range(1, 8)]
+# A load below this is "not carried": the sensor's resolution, not a tuning knob.
+WEIGHT_RESOLUTION_KG = 0.005
+
+
+def motion_channels(demo) -> np.ndarray:
+    """Segmenter input: the joints and the gripper opening scaled to the joints' typical range
+    (channels must be commensurate; the scale is the data's, not a constant)."""
+    q = demo.block(JOINTS)
+    g = demo.column("gripper")
+    scale = float(np.median(np.ptp(q, axis=0))) / max(float(np.ptp(g)), 1e-9)
+    return np.column_stack([q, g * scale])
+
+
+@dataclass
+class WeightLevels:
+    """Discretisation of a load in kg into levels: 0 = not carried, then carried clusters by mass."""
+
+    thresholds: list[float]  # upper bounds of levels 0 .. L-2
+
+    def __call__(self, kg: np.ndarray) -> np.ndarray:
+        return np.searchsorted(np.asarray(self.thresholds), np.asarray(kg), side="right").astype(float)
+
+    @property
+    def states(self) -> tuple[int, ...]:
+        return tuple(range(max(2, len(self.thresholds) + 1)))
+
+
+def weight_levels(readings: np.ndarray, seed: int = 0) -> WeightLevels:
+    """Levels from the data: a 1-D GMM over carried loads, its size by BIC; thresholds halfway
+    between neighbouring level means (and halfway to zero for the lightest)."""
+    carried = np.asarray(readings)[np.asarray(readings) > WEIGHT_RESOLUTION_KG].reshape(-1, 1)
+    if len(carried) < 4:
+        return WeightLevels([WEIGHT_RESOLUTION_KG])
+    best = None
+    for k in range(1, min(5, len(carried) // 2) + 1):
+        gmm = GaussianMixture(k, random_state=seed).fit(carried)
+        if best is None or gmm.bic(carried) < best.bic(carried):
+            best = gmm
+    means = np.sort(best.means_.ravel())
+    return WeightLevels([means[0] / 2] + [float((a + b) / 2) for a, b in zip(means[:-1], means[1:])])
+
+
+def entity_variables(demos, seed: int = 0) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
+    """The affordance stage's variables, named by the demo files' entity columns."""
+    columns = [c for c in demos[0].columns if c.get("entity")]
+    variables, levels = [], {}
+    for c in columns:
+        name = c["name"]
+        values = np.concatenate([d.column(name) for d in demos])
+        if c.get("kind") == "discrete":
+            variables.append(Variable(name, "discrete", tuple(int(s) for s in c["states"]), noise=0.01))
+        elif c["unit"] == "kg":
+            levels[name] = weight_levels(values, seed)
+            variables.append(Variable(name, "discrete", levels[name].states, noise=0.01))
+        else:
+            sigma = float(np.median([noise_std(d.column(name)[:, None])[0] for d in demos]))
+            variables.append(Variable(name, "continuous", noise=max(sigma, 1e-4)))
+    return variables, {c["name"]: c for c in columns}, levels
+
+
+def entity_values(demo, variables: list[Variable], levels: dict[str, WeightLevels]) -> np.ndarray:
+    cols = []
+    for v in variables:
+        x = demo.column(v.name)
+        cols.append(levels[v.name](x) if v.name in levels else x)
+    return np.column_stack(cols)
+
+
+def demos_hash(demos) -> str:
+    h = hashlib.sha256()
+    for d in demos:
+        h.update(d.id.encode())
+        h.update(np.ascontiguousarray(d.data).tobytes())
+    return h.hexdigest()
+
+
+@dataclass
+class LearnedModels:
+    library: MotionLibrary
+    variables: list[Variable]
+    levels: dict[str, WeightLevels]
+    tuples: TupleSet
+    learner: AffordanceLearner
+    affordance_of_tuple: np.ndarray
+    sequences: list[list[str]]
+
+
+def learn_models(demos, seed: int = 0) -> LearnedModels:
+    """Run stages 2-5 on loaded demos (no files written)."""
+    library = MotionLibrary().fit([(d.t, motion_channels(d)) for d in demos])
+    variables, _, levels = entity_variables(demos, seed)
+    sets = []
+    for k, d in enumerate(demos):
+        values = entity_values(d, variables, levels)
+        sets.append(TupleSet.from_segments(variables, values, library.segments_[k], library.segment_names(k)))
+    tuples = TupleSet.concatenate(sets)
+    learner = AffordanceLearner().fit(tuples)
+    ids = [learner.affordances_[c].name for c in learner.clustering_.labels_]
+    sequences, start = [], 0
+    for s in sets:
+        sequences.append(ids[start:start + len(s)])
+        start += len(s)
+    return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences)
+
+
+def summary_json(models: LearnedModels) -> str:
+    return json.dumps({"primitives": len(models.library.primitives_), "tuples": len(models.tuples),
+                       "affordances": len(models.learner.affordances_), "purity": models.learner.clustering_.purity_})

@@ -1,0 +1,37 @@
+import numpy as np
+import pytest
+
+from sim.placements import make_placements
+from sim.recording import record_demo
+from skilligent.pipeline import WeightLevels, entity_variables, learn_models, weight_levels
+
+
+@pytest.fixture(scope="module")
+def two_demos():
+    placement = make_placements(1, seed=5)[0]
+    return [record_demo(f"d{k}", placement, seed=20 + k)[0] for k in range(2)]
+
+
+def test_learn_models_end_to_end(two_demos):
+    models = learn_models(two_demos)
+    assert [v.name for v in models.variables] == [c["name"] for c in two_demos[0].columns if c.get("entity")]
+    assert len(models.library.primitives_) >= 10
+    assert len(models.tuples) == sum(len(s) for s in models.library.segments_)
+    assert len(models.learner.affordances_) == len(models.learner.clustering_.patterns_)
+    assert [len(s) for s in models.sequences] == [len(s) for s in models.library.segments_]
+
+
+def test_weight_levels_from_the_data():
+    rng = np.random.default_rng(0)
+    readings = np.concatenate([np.zeros(200), 0.6 + rng.normal(0, 0.005, 100), 0.35 + rng.normal(0, 0.005, 100)])
+    levels = weight_levels(readings)
+    assert levels.states == (0, 1, 2)
+    assert levels(np.array([0.0, 0.34, 0.61])).tolist() == [0.0, 1.0, 2.0]
+    assert WeightLevels([0.005]).states == (0, 1)
+
+
+def test_variables_come_from_the_files(two_demos):
+    variables, _, levels = entity_variables(two_demos)
+    kinds = {v.name: v.kind for v in variables}
+    assert kinds["teabag_distance"] == "continuous" and kinds["teabag_contact"] == "discrete"
+    assert kinds["kettle_weight"] == "discrete" and "kettle_weight" in levels
