@@ -23,7 +23,7 @@ sys.path = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(
 
 import numpy as np  # noqa: E402
 
-from affordance.effects import effect_signs, pattern_string  # noqa: E402
+from affordance.evaluation import evidence_for, held_out_top1  # noqa: E402
 from affordance.inference import AffordanceEvaluator  # noqa: E402
 from affordance.learning import AffordanceLearner  # noqa: E402
 from affordance.structure import ACTION, node_name  # noqa: E402
@@ -31,24 +31,6 @@ from affordance.synthetic import tea_service_tuples  # noqa: E402
 
 warnings.filterwarnings("ignore", category=FutureWarning)
 BINS = 5
-
-
-def evidence_for(tuples, i, missing=()):
-    return {v.name: (None if v.name in missing else tuples.Z[i, j]) for j, v in enumerate(tuples.variables)}
-
-
-def top1(tuples, indices, learner, evaluator, missing=()):
-    patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
-    own = prim = seen = 0
-    for i in indices:
-        best, acts = evaluator.per_affordance(evaluator.log_evaluate(evidence_for(tuples, i, missing)))
-        k = int(np.argmax(best))
-        prim += acts[k] == tuples.labels[i]
-        p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
-        if p in patterns:
-            seen += 1
-            own += k == patterns[p]
-    return {"own_cluster": own / seen, "primitive": prim / len(indices), "unseen_patterns": len(indices) - seen}
 
 
 def discretised_tables(aff):
@@ -202,9 +184,9 @@ def main() -> None:
         "batch_us_median": batch_us,
         "batch_us_p95": float(np.percentile(times, 95) * 1e6),
         "per_affordance_us": batch_us / n_aff,
-        "top1_full": top1(tuples, test, learner, evaluator),
-        "top1_contact_weight_missing": top1(tuples, test, learner, evaluator,
-                                             [v.name for v in tuples.variables if not v.name.endswith("distance")]),
+        "top1_full": held_out_top1(tuples, test, learner, evaluator=evaluator),
+        "top1_contact_weight_missing": held_out_top1(
+            tuples, test, learner, [v.name for v in tuples.variables if v.discrete], evaluator=evaluator),
     }
     aff = max(learner.affordances_, key=lambda a: a.cluster["count"])
     rows = list(test[:20])

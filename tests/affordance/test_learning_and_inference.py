@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from affordance.effects import effect_signs, pattern_string
+from affordance.evaluation import evidence_for, held_out_top1
 from affordance.inference import AffordanceEvaluator, action_probability, interval_probability
 from affordance.interop import to_pgmpy_discrete, to_pgmpy_linear_gaussian
 from affordance.structure import node_name
@@ -34,10 +34,6 @@ def test_structure_is_an_explicit_dag(tea):
         assert g.nodes[s]["hidden"]
 
 
-def evidence_for(tuples, i, missing=()):
-    return {v.name: (None if v.name in missing else tuples.Z[i, j]) for j, v in enumerate(tuples.variables)}
-
-
 def test_answers_depend_on_the_situation(tea):
     tuples, train, _, learner = tea
     ev = AffordanceEvaluator(learner.affordances_)
@@ -64,26 +60,12 @@ def test_probabilities_finite_in_unit_interval_with_any_missing(tea):
     assert np.all((p >= 0) & (p <= 1))
 
 
-def top1(tuples, indices, learner, missing=()):
-    ev = AffordanceEvaluator(learner.affordances_)
-    patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
-    own = prim = seen = 0
-    for i in indices:
-        best, acts = ev.per_affordance(ev.log_evaluate(evidence_for(tuples, i, missing)))
-        k = int(np.argmax(best))
-        prim += acts[k] == tuples.labels[i]
-        p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
-        if p in patterns:
-            seen += 1
-            own += k == patterns[p]
-    return own / seen, prim / len(indices)
-
-
 def test_held_out_tuples_pick_their_own_primitive(tea):
     tuples, _, test, learner = tea
-    cw = [v.name for v in tuples.variables if not v.name.endswith("distance")]
-    own_full, prim_full = top1(tuples, test, learner)
-    own_missing, prim_missing = top1(tuples, test, learner, cw)
+    cw = [v.name for v in tuples.variables if v.discrete]
+    full, missing = held_out_top1(tuples, test, learner), held_out_top1(tuples, test, learner, cw)
+    own_full, prim_full = full["own_cluster"], full["primitive"]
+    own_missing, prim_missing = missing["own_cluster"], missing["primitive"]
     assert prim_full >= 0.95 and prim_missing >= 0.90
     assert own_full >= 0.75 and own_missing >= 0.75  # siblings of one primitive are indistinguishable
 
