@@ -9,7 +9,9 @@ or a quintic whose velocity vanishes at both ends (4). The best partition minimi
     sum_segments [SSE(segment) + k(segment) d ln n + ln n],
 
 the Bayesian information criterion of the piecewise model (k d coefficients and one boundary per
-segment). Dynamic programming finds the exact minimum over all partitions and models.
+segment). Dynamic programming finds the exact minimum over all partitions and models (the
+segmenter restricts the boundaries to where the motion slows down, see
+``motion.segmentation.slowdown_candidates``).
 
 The sums of squared residuals of *every* window come from sliding correlations with the orthonormal
 discrete polynomials of each window length, done by FFT, so the whole cost matrix takes

@@ -6,6 +6,8 @@ share the adaptive PCA of :mod:`motion.reduction`; neither has a window, thresho
 from __future__ import annotations
 
 import numpy as np
+from scipy.interpolate import make_smoothing_spline
+from scipy.signal import argrelmin
 
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
 from motion.piecewise import DEGREE, SEGMENT_MODELS, model_selected_costs, n_params, optimal_partition
@@ -106,9 +108,12 @@ class Segmenter:
         n, d = Z.shape
         names = list(SEGMENT_MODELS)
         params = np.array([n_params(DEGREE, v) for v in SEGMENT_MODELS.values()]) * d
+        allowed = slowdown_candidates(self.t_, Z)
         sigma, cuts = self.noise_std_, None
         for _ in range(20):
             C, choice = model_selected_costs(Z / sigma)
+            C[~allowed, :] = np.inf
+            C[:, ~allowed] = np.inf
             new_cuts, _ = optimal_partition(C, np.log(n))
             edges = np.concatenate([[0], new_cuts, [n]])
             k = params[[choice[a, b] for a, b in zip(edges[:-1], edges[1:])]]
@@ -140,6 +145,25 @@ class Segmenter:
 
     def __repr__(self) -> str:
         return f"Segmenter(method={self.method!r})"
+
+
+def slowdown_candidates(t: np.ndarray, Z: np.ndarray) -> np.ndarray:
+    """Where a boundary may lie: the local minima of the speed, and the samples next to them.
+
+    A person's motions meet where the hand slows down most, at a stop or at a via point; inside a
+    motion the speed has one bell and no minimum. The speed comes from a cubic smoothing spline per
+    coordinate whose smoothing GCV chooses; a minimum between two samples may land on either, hence
+    its neighbours. Returns a mask over the n + 1 partition points (both ends always allowed).
+    """
+    n = len(t)
+    V = np.column_stack([make_smoothing_spline(t, Z[:, j]).derivative(1)(t) for j in range(Z.shape[1])])
+    speed = np.linalg.norm(V, axis=1)
+    minima = argrelmin(speed, order=1)[0]
+    allowed = np.zeros(n + 1, dtype=bool)
+    allowed[[0, n]] = True
+    for offset in (-1, 0, 1):
+        allowed[np.clip(minima + offset, 0, n)] = True
+    return allowed
 
 
 def _check(t: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
