@@ -6,7 +6,7 @@ share the adaptive PCA of :mod:`motion.reduction`; neither has a window, thresho
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import make_smoothing_spline
+from scipy.interpolate import splev, splrep
 from scipy.signal import argrelmin
 
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
@@ -108,7 +108,7 @@ class Segmenter:
         n, d = Z.shape
         names = list(SEGMENT_MODELS)
         params = np.array([n_params(DEGREE, v) for v in SEGMENT_MODELS.values()]) * d
-        allowed = slowdown_candidates(self.t_, Z)
+        allowed = slowdown_candidates(self.t_, Z, self.noise_std_)
         sigma, cuts = self.noise_std_, None
         for _ in range(20):
             C, choice = model_selected_costs(Z / sigma)
@@ -147,21 +147,22 @@ class Segmenter:
         return f"Segmenter(method={self.method!r})"
 
 
-def slowdown_candidates(t: np.ndarray, Z: np.ndarray) -> np.ndarray:
+def slowdown_candidates(t: np.ndarray, Z: np.ndarray, noise: float) -> np.ndarray:
     """Where a boundary may lie: the local minima of the speed, and the samples next to them.
 
     A person's motions meet where the hand slows down most, at a stop or at a via point; inside a
     motion the speed has one bell and no minimum. The speed comes from a cubic smoothing spline per
-    coordinate whose smoothing GCV chooses; a minimum between two samples may land on either, hence
-    its neighbours. Returns a mask over the n + 1 partition points (both ends always allowed).
+    coordinate with FITPACK's smoothing condition s = n sigma^2 for the known noise sigma (the
+    residual the noise alone would leave). The smoothing shifts a minimum by a sample or two, so the
+    two samples on either side are allowed too. Returns a mask over the n + 1 partition points (both ends always allowed).
     """
     n = len(t)
-    V = np.column_stack([make_smoothing_spline(t, Z[:, j]).derivative(1)(t) for j in range(Z.shape[1])])
+    V = np.column_stack([splev(t, splrep(t, Z[:, j], k=3, s=n * noise**2), der=1) for j in range(Z.shape[1])])
     speed = np.linalg.norm(V, axis=1)
     minima = argrelmin(speed, order=1)[0]
     allowed = np.zeros(n + 1, dtype=bool)
     allowed[[0, n]] = True
-    for offset in (-1, 0, 1):
+    for offset in (-2, -1, 0, 1, 2):
         allowed[np.clip(minima + offset, 0, n)] = True
     return allowed
 
