@@ -116,6 +116,11 @@ class DMP:
         self.goal_scaling = goal_scaling
         self.alpha_goal = alpha_goal
 
+    def get_params(self) -> dict:
+        """The constructor's parameters (scikit-learn style), e.g. to build an unfitted copy."""
+        return {k: getattr(self, k) for k in ("n_basis", "stiffness", "damping", "alpha", "fit_method",
+                                              "regularization", "goal_scaling", "alpha_goal")}
+
     # ------------------------------------------------------------------ learning
     def fit(self, t: np.ndarray, X: np.ndarray) -> "DMP":
         """Learn the weights from one demonstration.

@@ -82,8 +82,7 @@ class MotionLibrary:
         """
         if len(demos) == 0:
             raise ValueError("a motion library needs at least one demonstration")
-        proto = self.segmenter or Segmenter()
-        self.segments_ = [_clone_segmenter(proto).fit(t, X).segments_ for t, X in demos]
+        self.segments_ = [_unfitted(self.segmenter, Segmenter).fit(t, X).segments_ for t, X in demos]
         counts = np.array([len(s) for s in self.segments_])
         values, freq = np.unique(counts, return_counts=True)
         modal = values[np.argmax(freq)]
@@ -94,7 +93,7 @@ class MotionLibrary:
             raise ValueError(f"{len(names)} names given for {modal} primitives")
         self.primitives_ = []
         for name, (a, b) in zip(names, self.segments_[self.representative_]):
-            dmp = _clone_dmp(self.dmp).fit(t[a:b + 1] - t[a], X[a:b + 1])
+            dmp = _unfitted(self.dmp, DMP).fit(t[a:b + 1] - t[a], X[a:b + 1])
             self.primitives_.append(Primitive(name, dmp, {"demo": self.representative_, "start": int(a), "end": int(b)}))
         self.labels_, self.distances_ = [], []
         for (t, X), segs in zip(demos, self.segments_):
@@ -125,14 +124,6 @@ class MotionLibrary:
         return [self.primitives_[k].name for k in self.labels_[demo]]
 
 
-def _clone_segmenter(proto: Segmenter) -> Segmenter:
-    return Segmenter(method=proto.method, n_init=proto.n_init, covariance_type=proto.covariance_type,
-                     random_state=proto.random_state)
-
-
-def _clone_dmp(proto: DMP | None) -> DMP:
-    if proto is None:
-        return DMP()
-    return DMP(n_basis=proto.n_basis, stiffness=proto.stiffness, damping=proto.damping, alpha=proto.alpha,
-               fit_method=proto.fit_method, regularization=proto.regularization,
-               goal_scaling=proto.goal_scaling, alpha_goal=proto.alpha_goal)
+def _unfitted(proto, default):
+    """A fresh estimator with the prototype's parameters (or the default one)."""
+    return default() if proto is None else type(proto)(**proto.get_params())

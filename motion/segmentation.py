@@ -64,6 +64,10 @@ class Segmenter:
         self.covariance_type = covariance_type
         self.random_state = random_state
 
+    def get_params(self) -> dict:
+        """The constructor's parameters (scikit-learn style), e.g. to build an unfitted copy."""
+        return {k: getattr(self, k) for k in ("method", "n_init", "covariance_type", "random_state")}
+
     def fit(self, t: np.ndarray, X: np.ndarray) -> "Segmenter":
         """Segment one trajectory.
 

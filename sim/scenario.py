@@ -36,19 +36,14 @@ CONDITIONS = ("carrying_teabag", "approaching_teabag", "carrying_kettle", "pouri
 SENSOR_NAMES = tuple(f"{e}_{k}" for e in ENTITIES for k in ("distance", "contact", "weight"))
 
 
-def _touching(world, entity) -> bool:
-    return any(c[3] in (9, 10) for c in p.getContactPoints(bodyA=world.robot, bodyB=world.bodies[entity],
-                                                          physicsClientId=world.cid))
-
-
 def condition(world, name: str) -> bool:
     if name == "carrying_teabag":
-        return _touching(world, "teabag") and world.pose("teabag")[0][2] > 0.04
+        return world.fingers_touch("teabag") and world.pose("teabag")[0][2] > 0.04
     if name == "approaching_teabag":
         ee, _ = world.grasp_pose()
-        return float(np.linalg.norm(ee - world.grasp_point("teabag"))) < 0.15 and not _touching(world, "teabag")
+        return float(np.linalg.norm(ee - world.grasp_point("teabag"))) < 0.15 and not world.fingers_touch("teabag")
     if name == "carrying_kettle":
-        return _touching(world, "kettle") and world.pose("kettle")[0][2] > 0.03
+        return world.fingers_touch("kettle") and world.pose("kettle")[0][2] > 0.03
     if name == "pouring":
         R = np.array(p.getMatrixFromQuaternion(world.pose("kettle")[1]))
         return math.degrees(math.acos(float(np.clip(R[8], -1, 1)))) > 20.0

@@ -39,8 +39,10 @@ def _vertical(c) -> float:
 class SensorAccumulator:
     """Accumulates contact forces over the physics steps of one sample."""
 
-    def __init__(self, world):
+    def __init__(self, world, carrying_links=(8, 9, 10), grasp_link: int = 11):
         self.world = world
+        self.carrying_links = carrying_links
+        self.grasp_link = grasp_link
         self._force = {e: 0.0 for e in world.bodies}
         self._support = 0.0
         self._vz = None
@@ -54,24 +56,22 @@ class SensorAccumulator:
         # One query for every contact of the robot, bucketed by body (four queries cost 4x).
         by_body: dict[int, float] = {}
         for c in p.getContactPoints(bodyA=w.robot, physicsClientId=w.cid):
-            if c[3] in (8, 9, 10):
+            if c[3] in self.carrying_links:
                 by_body[c[2]] = by_body.get(c[2], 0.0) + _vertical(c)
         for e, uid in w.bodies.items():
             self._force[e] += by_body.get(uid, 0.0)
-        state = p.getLinkState(w.robot, 11, computeLinkVelocity=1, physicsClientId=w.cid)
+        state = p.getLinkState(w.robot, self.grasp_link, computeLinkVelocity=1, physicsClientId=w.cid)
         vz = state[6][2]
         az = 0.0 if self._vz is None else (vz - self._vz) * w.physics_hz
         self._vz = vz
         self._support += G + az
 
-
     def values(self) -> dict[str, float]:
         w = self.world
         ee, _ = w.grasp_pose()
         out = {}
-        for e, uid in w.bodies.items():
+        for e in w.bodies:
             out[f"{e}_distance"] = float(np.linalg.norm(ee - w.grasp_point(e)))
-            touching = any(c[3] in (9, 10) for c in p.getContactPoints(bodyA=w.robot, bodyB=uid, physicsClientId=w.cid))
-            out[f"{e}_contact"] = int(touching)
+            out[f"{e}_contact"] = int(w.fingers_touch(e))
             out[f"{e}_weight"] = float(self._force[e] / self._support) if self._support > 0 else 0.0
         return out

@@ -23,7 +23,8 @@ ENTITIES = ("teabag", "cup", "kettle", "hand")
 ARM_JOINTS = tuple(range(7))
 FINGER_JOINTS = (9, 10)
 HAND_LINK, GRASP_LINK = 8, 11
-ROBOT_LINKS_THAT_CARRY = (8, 9, 10)
+FINGER_LINKS = FINGER_JOINTS  # each finger joint moves the link of the same index
+CARRYING_LINKS = (HAND_LINK, *FINGER_LINKS)
 HOME_Q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.785])
 ARM_FORCES = [87.0] * 4 + [12.0] * 3
 GRIP_FORCE = 40.0  # N: at 20 N the kettle turns in the grip while pouring
@@ -95,7 +96,7 @@ class TeaWorld:
         self.water = WaterModel(kettle_ml=water_ml)
         self._set_kettle_mass()
         self.physics_hz = PHYSICS_HZ
-        self.sensors = SensorAccumulator(self)
+        self.sensors = SensorAccumulator(self, CARRYING_LINKS, GRASP_LINK)
         self.t = 0.0
         self._q_prev = HOME_Q.copy()
         self._q_target = HOME_Q.copy()
@@ -173,6 +174,11 @@ class TeaWorld:
         local = {"teabag": (0, 0, 0), "cup": (0, 0, 0.06), "kettle": (0, 0, bodies.KETTLE_HANDLE_HEIGHT),
                  "hand": (0, 0, bodies.HAND_HALF[2])}[entity]
         return np.array(p.multiplyTransforms(pos, orn, local, [0, 0, 0, 1])[0])
+
+    def fingers_touch(self, entity: str) -> bool:
+        """Whether a finger touches ``entity`` now (pybullet contact points)."""
+        return any(c[3] in FINGER_LINKS for c in p.getContactPoints(bodyA=self.robot, bodyB=self.bodies[entity],
+                                                                    physicsClientId=self.cid))
 
     def read(self) -> Reading:
         ee_pos, ee_orn = self.grasp_pose()
