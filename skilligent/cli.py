@@ -19,6 +19,10 @@ def main(argv: list[str] | None = None) -> int:
     demos.add_argument("--per-config", type=int, default=5, help="demonstrations per placement")
     demos.add_argument("--seed", type=int, default=0)
     demos.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
+    learn = sub.add_parser("learn", help="learn primitives, affordances and the motivation graph from demos")
+    learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
+    learn.add_argument("--out", required=True, help="the model folder to write")
+    learn.add_argument("--seed", type=int, default=0)
     render = sub.add_parser("render", help="replay a recorded demo and render it to a GIF or PNG frames")
     render.add_argument("demo", help="a demo manifest (.yaml)")
     render.add_argument("--out", required=True, help="a .gif file, or a folder for PNG frames")
@@ -28,6 +32,8 @@ def main(argv: list[str] | None = None) -> int:
         return _demos(args)
     if args.command == "render":
         return _render(args)
+    if args.command == "learn":
+        return _learn(args)
     if args.command == "demo":
         from skilligent.motion_demo import run_motion_demo
 
@@ -54,6 +60,23 @@ def _demos(args) -> int:
     print(f"{summary['complete']}/{summary['demos']} demonstrations complete the task, "
           f"written to {summary['out']} in {time.perf_counter() - start:.1f} s")
     return 0 if summary["complete"] == summary["demos"] else 1
+
+
+def _learn(args) -> int:
+    import time
+
+    from sim.demo_format import load_demo_folder
+    from skilligent.model_folder import write_model_folder
+    from skilligent.pipeline import learn_models
+
+    start = time.perf_counter()
+    demos = load_demo_folder(args.demos)
+    models = learn_models(demos, seed=args.seed)
+    manifest = write_model_folder(args.out, models, demos, args.seed)
+    print(models.learner.clustering_.table())
+    print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances from "
+          f"{len(demos)} demos in {time.perf_counter() - start:.1f} s; manifest {manifest}")
+    return 0
 
 
 def _render(args) -> int:

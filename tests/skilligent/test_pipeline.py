@@ -35,3 +35,27 @@ def test_variables_come_from_the_files(two_demos):
     kinds = {v.name: v.kind for v in variables}
     assert kinds["teabag_distance"] == "continuous" and kinds["teabag_contact"] == "discrete"
     assert kinds["kettle_weight"] == "discrete" and "kettle_weight" in levels
+
+
+def test_learn_writes_a_model_folder(tmp_path, two_demos):
+    import yaml
+
+    from affordance.files import load_affordance
+    from graphs.files import read_graphml
+    from motion.library_file import load_library
+    from sim.demo_format import save_demo
+    from skilligent.cli import main
+
+    for d in two_demos:
+        save_demo(tmp_path / "demos", d)
+    assert main(["learn", str(tmp_path / "demos"), "--out", str(tmp_path / "models")]) == 0
+    manifest = yaml.safe_load((tmp_path / "models" / "manifest.yaml").read_text())
+    assert manifest["format"] == "skilligent.models/1" and manifest["demos"]["count"] == 2
+    assert len(manifest["demos"]["sha256"]) == 64
+    for rel in manifest["files"]["affordances"]:
+        load_affordance(tmp_path / "models" / rel)
+    graph = read_graphml(tmp_path / "models" / "graph.graphml")
+    names = {p.split("/")[-1][: -len(".yaml")] for p in manifest["files"]["affordances"]}
+    assert graph.number_of_nodes() > 0 and set(graph.nodes) <= names
+    assert graph.graph["nominal"] == manifest["summary"]["nominal_sequence"]
+    assert len(load_library(tmp_path / "models" / "library").primitives_) == manifest["summary"]["primitives"]

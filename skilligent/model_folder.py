@@ -1,0 +1,69 @@
+"""The model folder the pipeline writes and the agent will read.
+
+```
+MODELS/
+  manifest.yaml            # versions, seed, hash of the demos, variables, weight levels, files
+  library/                 # motion library: library.yaml + primitives/*.yaml (DMPs)
+  affordances/affNN.yaml   # one hybrid BN per effect cluster
+  graph.graphml, graph.yaml, graph.dot
+  table.txt                # the clusters, like the paper's Table I
+```
+"""
+from __future__ import annotations
+
+import platform
+from pathlib import Path
+
+import networkx as nx
+
+import skilligent
+from affordance.files import save_affordance
+from graphs import learn_motivation_graph
+from graphs.files import to_dot, write_graphml, write_yaml
+from modelio import atomic_write_text, write_mapping
+from motion.library_file import save_library
+from skilligent.pipeline import JOINTS, LearnedModels, demos_hash
+
+FORMAT = "skilligent.models/1"
+
+
+def motivation_graph(models: LearnedModels) -> nx.DiGraph:
+    attrs = {a.name: {"primitive": a.action, "model": f"affordances/{a.name}.yaml", "pattern": a.cluster["pattern"]}
+             for a in models.learner.affordances_}
+    return learn_motivation_graph(models.sequences, attrs)
+
+
+def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int) -> Path:
+    """Write every learned model as files; returns the manifest's path."""
+    out = Path(out)
+    save_library(out / "library", models.library, dimensions=JOINTS + ["gripper_scaled"],
+                 demo_ids=[d.id for d in demos])
+    for aff in models.learner.affordances_:
+        save_affordance(out / "affordances" / f"{aff.name}.yaml", aff)
+    graph = motivation_graph(models)
+    write_graphml(out / "graph.graphml", graph)
+    write_yaml(out / "graph.yaml", graph)
+    atomic_write_text(out / "graph.dot", to_dot(graph))
+    atomic_write_text(out / "table.txt", models.learner.clustering_.table() + "\n")
+    import numpy, pgmpy, pybullet, scipy, sklearn  # noqa: E401 - versions for the manifest
+
+    manifest = {
+        "format": FORMAT,
+        "seed": int(seed),
+        "demos": {"count": len(demos), "sha256": demos_hash(demos), "ids": [d.id for d in demos]},
+        "versions": {"skilligent": skilligent.__version__, "python": platform.python_version(),
+                     "numpy": numpy.__version__, "scipy": scipy.__version__, "scikit-learn": sklearn.__version__,
+                     "networkx": nx.__version__, "pgmpy": pgmpy.__version__,
+                     "pybullet": str(getattr(pybullet, "__version__", "unknown"))},
+        "variables": [{"name": v.name, "kind": v.kind, **({"states": list(v.states)} if v.discrete else {}),
+                       "noise": float(v.noise)} for v in models.variables],
+        "weight_levels_kg": {k: [float(x) for x in lv.thresholds] for k, lv in models.levels.items()},
+        "files": {"library": "library/library.yaml", "affordances": sorted(f"affordances/{a.name}.yaml" for a in models.learner.affordances_),
+                  "graph": "graph.graphml", "table": "table.txt"},
+        "summary": {"primitives": len(models.library.primitives_), "tuples": len(models.tuples),
+                    "affordances": len(models.learner.affordances_),
+                    "label_purity": round(float(models.learner.clustering_.purity_), 4),
+                    "nominal_sequence": graph.graph["nominal"]},
+    }
+    write_mapping(out / "manifest.yaml", manifest)
+    return out / "manifest.yaml"
