@@ -48,15 +48,28 @@ class WeightLevels:
         return tuple(range(max(2, len(self.thresholds) + 1)))
 
 
+def steady(readings: np.ndarray) -> np.ndarray:
+    """Mask of readings held steady (within the resolution of both neighbours): a load being
+    lifted, set down or poured out is on its way between levels, not a level."""
+    w = np.asarray(readings, dtype=float)
+    ok = np.zeros(len(w), dtype=bool)
+    if len(w) >= 3:
+        d = np.abs(np.diff(w))
+        ok[1:-1] = (d[:-1] < WEIGHT_RESOLUTION_KG) & (d[1:] < WEIGHT_RESOLUTION_KG)
+    return ok
+
+
 def weight_levels(readings: np.ndarray, seed: int = 0) -> WeightLevels:
     """Levels from the data: a 1-D GMM over carried loads, its size by BIC; thresholds halfway
-    between neighbouring level means (and halfway to zero for the lightest)."""
+    between neighbouring level means (and halfway to zero for the lightest). Pass steady readings
+    (see :func:`steady`)."""
     carried = np.asarray(readings)[np.asarray(readings) > WEIGHT_RESOLUTION_KG].reshape(-1, 1)
     if len(carried) < 4:
         return WeightLevels([WEIGHT_RESOLUTION_KG])
     best = None
     for k in range(1, min(5, len(carried) // 2) + 1):
-        gmm = GaussianMixture(k, random_state=seed).fit(carried)
+        # No level narrower than the resolution: loads a few grams apart are one level.
+        gmm = GaussianMixture(k, random_state=seed, reg_covar=WEIGHT_RESOLUTION_KG**2).fit(carried)
         if best is None or gmm.bic(carried) < best.bic(carried):
             best = gmm
     means = np.sort(best.means_.ravel())
@@ -70,10 +83,11 @@ def entity_variables(demos, seed: int = 0) -> tuple[list[Variable], dict, dict[s
     for c in columns:
         name = c["name"]
         values = np.concatenate([d.column(name) for d in demos])
+        held = np.concatenate([d.column(name)[steady(d.column(name))] for d in demos])
         if c.get("kind") == "discrete":
             variables.append(Variable(name, "discrete", tuple(int(s) for s in c["states"]), noise=0.01))
         elif c["unit"] == "kg":
-            levels[name] = weight_levels(values, seed)
+            levels[name] = weight_levels(held, seed)
             variables.append(Variable(name, "discrete", levels[name].states, noise=0.01))
         else:
             sigma = float(np.median([noise_std(d.column(name)[:, None])[0] for d in demos]))
