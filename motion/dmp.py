@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from motion.integrate import input_times, linear_rollout, rk4_step
+from motion.validation import check_trajectory
 from motion.regression import interp_columns, ridge_solve, smoothed_derivatives
 from motion.phase import basis_centers_widths, forcing_features, forcing_values, gaussian_activations, phase
 
@@ -135,7 +136,7 @@ class DMP:
         -------
         self
         """
-        t, X = _check_demo(t, X)
+        t, X = check_trajectory(t, X, 4, "a demonstration")
         self._check_params()
         tau = float(t[-1] - t[0])
         K, D = float(self.stiffness), self._damping()
@@ -369,19 +370,3 @@ class DMPStepper:
     @property
     def s(self) -> float:
         return float(self._state[-1])
-
-
-def _check_demo(t: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    t = np.asarray(t, dtype=float)
-    X = np.asarray(X, dtype=float)
-    if X.ndim == 1:
-        X = X[:, None]
-    if t.ndim != 1 or X.ndim != 2 or len(t) != len(X):
-        raise ValueError(f"expected t of shape (n,) and X of shape (n, n_dims), got {t.shape} and {X.shape}")
-    if len(t) < 4:
-        raise ValueError(f"a demonstration needs at least 4 samples, got {len(t)}")
-    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(X))):
-        raise ValueError("the demonstration contains NaN or infinite values")
-    if np.any(np.diff(t) <= 0):
-        raise ValueError("sample times must be strictly increasing")
-    return t, X

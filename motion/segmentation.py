@@ -12,6 +12,7 @@ from scipy.signal import argrelmin
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
 from motion.piecewise import DEGREE, SEGMENT_MODELS, model_selected_costs, n_params, optimal_partition
 from motion.reduction import AdaptivePCA
+from motion.validation import check_trajectory
 
 METHODS = ("piecewise", "gmm")
 
@@ -172,19 +173,8 @@ def slowdown_candidates(t: np.ndarray, Z: np.ndarray, noise: float) -> np.ndarra
 
 
 def _check(t: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    t = np.asarray(t, dtype=float)
-    X = np.asarray(X, dtype=float)
-    if X.ndim == 1:
-        X = X[:, None]
-    if t.ndim != 1 or X.ndim != 2 or len(t) != len(X):
-        raise ValueError(f"expected t of shape (n,) and X of shape (n, n_dims), got {t.shape} and {X.shape}")
-    if len(t) < 16:
-        raise ValueError(f"a trajectory to segment needs at least 16 samples, got {len(t)}")
-    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(X))):
-        raise ValueError("the trajectory contains NaN or infinite values")
+    t, X = check_trajectory(t, X, 16, "a trajectory to segment")
     dt = np.diff(t)
-    if np.any(dt <= 0):
-        raise ValueError("sample times must be strictly increasing")
     if np.max(np.abs(dt - np.median(dt))) > 0.1 * np.median(dt):
         raise ValueError("sample times must be uniformly spaced (resample first); jitter over 10 % found")
     return t, X
