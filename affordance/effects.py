@@ -77,7 +77,8 @@ class EffectClustering:
     def table(self) -> str:
         """A table like the paper's Table I: cluster, count, pattern and member labels."""
         names = ", ".join(v.name for v in self.variables_)
-        lines = [f"effect pattern order: {names}", f"{'cluster':>7} {'count':>5}  {'pattern':<{len(self.variables_)}}  primitives"]
+        width = len(self.variables_)
+        lines = [f"effect pattern order: {names}", f"{'cluster':>7} {'count':>5}  {'pattern':<{width}}  primitives"]
         for k, (pattern, counts) in enumerate(zip(self.patterns_, self.label_counts_)):
             labels = ", ".join(f"{lab} x{n}" for lab, n in counts.most_common())
             lines.append(f"{k:>7} {sum(counts.values()):>5}  {pattern}  {labels}")

@@ -167,7 +167,8 @@ def _continuous_cpds(f: Fields, actions: tuple[str, ...]) -> VariableCPDs:
             raise cond.error(f"an interval needs lo < hi, got [{lo}, {hi}]", a)
         intervals.append((float(lo), float(hi)))
     return VariableCPDs(GaussianCPD(pre.number("mean"), pre.number("std", positive=True)),
-                        LinearGaussianCPD(sensor.number("weight"), sensor.number("bias"), sensor.number("std", positive=True)),
+                        LinearGaussianCPD(sensor.number("weight"), sensor.number("bias"),
+                                          sensor.number("std", positive=True)),
                         ConditionalLinearGaussianCPD(bias, std), intervals)
 
 

@@ -57,7 +57,8 @@ def discretised_tables(aff):
 
             nodes[z] = ((), BINS, gauss_rows([c.pre.mean], c.pre.std)[0])
             nodes[s] = ((z,), BINS, gauss_rows(centres, max(c.sensor.std, (hi - lo) / BINS)).T)
-            table = np.stack([gauss_rows(centres + c.post.bias[a], max(c.post.std[a], (hi - lo) / BINS)) for a in range(n_a)])
+            table = np.stack([gauss_rows(centres + c.post.bias[a], max(c.post.std[a], (hi - lo) / BINS))
+                              for a in range(n_a)])
             nodes[y] = ((s, ACTION), BINS, np.transpose(table, (2, 1, 0)))
             post_states[y] = BINS // 2
     return nodes, post_states

@@ -99,7 +99,8 @@ def main() -> None:
         row = {f"skilligent_{m}": bench_ours(t, X, clean, goal, m, args.repeats) for m in ("trajectory", "ridge", "lwr")}
         if have_mp:
             row["movement_primitives_default"] = bench_mp(t, X, clean, goal, 10, args.repeats)
-            row["movement_primitives_same_basis"] = bench_mp(t, X, clean, goal, row["skilligent_trajectory"]["n_basis"], args.repeats)
+            same = row["skilligent_trajectory"]["n_basis"]
+            row["movement_primitives_same_basis"] = bench_mp(t, X, clean, goal, same, args.repeats)
         results[name] = row
         print(f"{name}:")
         for impl, r in row.items():

@@ -74,7 +74,8 @@ def dmp_from_dict(data: Any, path: str | None = None, prefix: str = "") -> tuple
     alpha_goal = None if p.raw("alpha_goal", None) is None else p.number("alpha_goal", positive=True)
     dmp = DMP(n_basis=n_basis, stiffness=p.number("stiffness", positive=True), damping=damping,
               alpha=p.number("alpha", positive=True), fit_method=p.string("fit_method", choices=FIT_METHODS),
-              regularization=None if p.raw("regularization", None) is None else p.number("regularization", nonnegative=True),
+              regularization=(None if p.raw("regularization", None) is None
+                              else p.number("regularization", nonnegative=True)),
               goal_scaling=p.string("goal_scaling", choices=GOAL_SCALINGS), alpha_goal=alpha_goal)
     learned = top.sub("learned")
     weights = learned.array("weights", (None, None))

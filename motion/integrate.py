@@ -8,7 +8,8 @@ driven by an input u(t) = K g - K (g - x0) s(t) + K f(s(t)) that depends on time
 rollout therefore needs no general ODE solver: the homogeneous part is discretised exactly
 (matrix exponential) and the input is held as the cubic through its samples at t_k - dt, t_k,
 t_k + dt and t_k + 2 dt (global error O(dt^4); the input is evaluated where it belongs, never a step
-late, and each sample serves four steps). The resulting two-state recurrence runs as an IIR filter in C (``scipy.signal.lfilter``),
+late, and each sample serves four steps). The resulting two-state recurrence runs as an IIR filter in
+C (``scipy.signal.lfilter``),
 for all dimensions at once, which is what makes a 10 000-step rollout take about a millisecond.
 
 Closed-loop stepping, where the goal may change between steps, uses classical RK4 on the full

@@ -82,7 +82,8 @@ def forcing_values(s: np.ndarray, centers: np.ndarray, widths: np.ndarray, weigh
 
     Each phase only sees the ``2 BAND + 1`` basis functions around its nearest centre (the centres
     are evenly spaced in time, so the nearest one is found in closed form); the others contribute
-    less than 1e-19 relative. Requires the centres and widths of :func:`basis_centers_widths`. This makes a 10 000-step rollout with hundreds of basis functions cost
+    less than 1e-19 relative. Requires the centres and widths of :func:`basis_centers_widths`. This
+    makes a 10 000-step rollout with hundreds of basis functions cost
     O(n_steps * BAND) instead of O(n_steps * n_basis).
 
     Parameters

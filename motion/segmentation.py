@@ -159,7 +159,8 @@ def slowdown_candidates(t: np.ndarray, Z: np.ndarray, noise: float) -> np.ndarra
     motion the speed has one bell and no minimum. The speed comes from a cubic smoothing spline per
     coordinate with FITPACK's smoothing condition s = n sigma^2 for the known noise sigma (the
     residual the noise alone would leave). The smoothing shifts a minimum by a sample or two, so the
-    two samples on either side are allowed too. Returns a mask over the n + 1 partition points (both ends always allowed).
+    two samples on either side are allowed too. Returns a mask over the n + 1 partition points (both
+    ends always allowed).
     """
     n = len(t)
     V = np.column_stack([splev(t, splrep(t, Z[:, j], k=3, s=n * noise**2), der=1) for j in range(Z.shape[1])])

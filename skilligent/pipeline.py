@@ -9,7 +9,6 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from sklearn.mixture import GaussianMixture
@@ -82,7 +81,6 @@ def entity_variables(demos, seed: int = 0) -> tuple[list[Variable], dict, dict[s
     variables, levels = [], {}
     for c in columns:
         name = c["name"]
-        values = np.concatenate([d.column(name) for d in demos])
         held = np.concatenate([d.column(name)[steady(d.column(name))] for d in demos])
         if c.get("kind") == "discrete":
             variables.append(Variable(name, "discrete", tuple(int(s) for s in c["states"]), noise=0.01))

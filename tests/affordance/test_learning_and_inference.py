@@ -73,7 +73,8 @@ def test_held_out_tuples_pick_their_own_primitive(tea):
 def test_interval_probability_tails():
     p = interval_probability(np.array([10.0]), np.array([11.0]), np.array([0.0]), np.array([1.0]))
     assert 0 < p[0] < 1e-20  # accurate deep in the tail, not 0 - 0
-    assert interval_probability(np.array([-1.0]), np.array([1.0]), np.array([0.0]), np.array([1.0]))[0] == pytest.approx(0.682689492)
+    one_sigma = interval_probability(np.array([-1.0]), np.array([1.0]), np.array([0.0]), np.array([1.0]))[0]
+    assert one_sigma == pytest.approx(0.682689492)
 
 
 def test_action_probability_of_one_affordance(tea):

@@ -13,7 +13,8 @@ def samples_of(truth, label):
 def test_demo_completes_the_task(recorded):
     _, demo, truth = recorded
     assert truth["predicates"]["complete"], truth["predicates"]
-    assert [s["label"] for s in truth["segments"]][:4] == ["approach_teabag", "grasp_teabag", "deliver_teabag", "release_teabag"]
+    labels = [s["label"] for s in truth["segments"]]
+    assert labels[:4] == ["approach_teabag", "grasp_teabag", "deliver_teabag", "release_teabag"]
     assert len(truth["segments"]) == 14
     assert np.allclose(np.diff(demo.t), 0.04)
 
