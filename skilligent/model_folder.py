@@ -12,6 +12,7 @@ MODELS/
 from __future__ import annotations
 
 import platform
+from dataclasses import dataclass
 from pathlib import Path
 
 import networkx as nx
@@ -68,3 +69,43 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
     }
     write_mapping(out / "manifest.yaml", manifest)
     return out / "manifest.yaml"
+
+
+@dataclass
+class ModelFolder:
+    """Everything a model folder holds, loaded and cross-checked."""
+
+    manifest: dict
+    library: object
+    affordances: list
+    graph: nx.DiGraph
+
+
+def load_model_folder(folder: str | Path) -> ModelFolder:
+    """Read a model folder; every file is validated, and the graph must name only affordances that
+    exist and the affordances must share the manifest's variables. Errors name the file and field."""
+    from affordance.files import load_affordance
+    from graphs.files import read_graphml
+    from modelio import Fields, ModelFileError, read_mapping
+    from motion.library_file import load_library
+
+    folder = Path(folder)
+    path = folder / "manifest.yaml"
+    top = Fields(read_mapping(path), str(path))
+    if top.string("format") != FORMAT:
+        raise top.error(f"expected {FORMAT!r}", "format")
+    files = top.sub("files")
+    library = load_library(folder / Path(files.string("library")).parent)
+    rels = files.raw("affordances")
+    if not isinstance(rels, list) or not rels:
+        raise files.error("expected a non-empty list of affordance files", "affordances")
+    affordances = [load_affordance(folder / rel) for rel in rels]
+    names = [v["name"] for v in top.raw("variables")]
+    for rel, aff in zip(rels, affordances):
+        if [v.name for v in aff.variables] != names:
+            raise ModelFileError("its variables differ from the manifest's", str(folder / rel), "variables")
+    graph = read_graphml(folder / files.string("graph"))
+    unknown = sorted(set(graph.nodes) - {a.name for a in affordances})
+    if unknown:
+        raise ModelFileError(f"nodes without an affordance file: {unknown[:5]}", str(folder / files.string("graph")))
+    return ModelFolder(top.data, library, affordances, graph)

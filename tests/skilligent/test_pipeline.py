@@ -59,3 +59,24 @@ def test_learn_writes_a_model_folder(tmp_path, two_demos):
     assert graph.number_of_nodes() > 0 and set(graph.nodes) <= names
     assert graph.graph["nominal"] == manifest["summary"]["nominal_sequence"]
     assert len(load_library(tmp_path / "models" / "library").primitives_) == manifest["summary"]["primitives"]
+
+
+def test_model_folder_loads_back_and_is_cross_checked(tmp_path, two_demos):
+    import networkx as nx
+    import pytest
+
+    from graphs.files import write_graphml
+    from modelio import ModelFileError
+    from skilligent.model_folder import load_model_folder, write_model_folder
+
+    models = learn_models(two_demos)
+    write_model_folder(tmp_path, models, two_demos, seed=0)
+    folder = load_model_folder(tmp_path)
+    assert len(folder.affordances) == len(models.learner.affordances_)
+    assert set(folder.graph.nodes) <= {a.name for a in folder.affordances}
+    assert len(folder.library.primitives_) == len(models.library.primitives_)
+    broken = nx.DiGraph(folder.graph)
+    broken.add_edge("aff_missing", next(iter(broken.nodes)), weight=1.0, count=1)
+    write_graphml(tmp_path / "graph.graphml", broken)
+    with pytest.raises(ModelFileError, match="without an affordance file"):
+        load_model_folder(tmp_path)
