@@ -13,13 +13,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import sys
 import time
 import warnings
 
-# This script shares its name with the package it measures: keep its own folder off the path.
-sys.path = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
+import _path  # noqa: F401,E402  (keeps this folder off the import path)
 
 import numpy as np  # noqa: E402
 

@@ -14,6 +14,7 @@ import json
 import platform
 import time
 
+import _path  # noqa: F401  (keeps this folder off the import path)
 import numpy as np
 
 from motion.dmp import DMP

@@ -14,6 +14,7 @@ import argparse
 import json
 import time
 
+import _path  # noqa: F401  (keeps this folder off the import path)
 import numpy as np
 
 from motion.baselines import zero_velocity_boundaries

@@ -14,12 +14,10 @@ import argparse
 import json
 import os
 import resource
-import sys
 import tempfile
 import time
 
-# This script shares its name with the package it measures: keep its own folder off the path.
-sys.path = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
+import _path  # noqa: F401,E402  (keeps this folder off the import path)
 
 import pybullet  # noqa: E402
 

@@ -22,6 +22,37 @@ import networkx as nx
 import numpy as np
 
 
+class MotivationOperator:
+    """MVP over a fixed graph, compiled once: ``M = (I - d W^T)^-1``, so each call is a
+    matrix-vector product (what a 25 Hz control loop wants).
+
+    Attributes
+    ----------
+    nodes : list
+        Node order of the arrays.
+    """
+
+    def __init__(self, G: nx.DiGraph, decay: float = 0.5, weight: str = "weight"):
+        if not 0.0 <= decay < 1.0:
+            raise ValueError(f"decay must be in [0, 1), got {decay}")
+        self.nodes = list(G.nodes)
+        self.index = {n: k for k, n in enumerate(self.nodes)}
+        W = nx.to_numpy_array(G, nodelist=self.nodes, weight=weight, nonedge=0.0)
+        if np.any(W < 0):
+            raise ValueError("edge weights must be non-negative")
+        out = W.sum(axis=1) if len(self.nodes) else np.zeros(0)
+        if len(out) and decay * out.max() >= 1.0:
+            raise ValueError("decay times the largest out-weight must stay below 1 for the values to exist")
+        self.M = np.linalg.inv(np.eye(len(self.nodes)) - decay * W.T)
+
+    def __call__(self, p: np.ndarray) -> np.ndarray:
+        """Motivation of every node, shape (n_nodes,), from action probabilities in node order."""
+        p = np.asarray(p, dtype=float)
+        if p.shape != (len(self.nodes),) or not np.all(np.isfinite(p)) or np.any((p < 0) | (p > 1)):
+            raise ValueError(f"expected {len(self.nodes)} action probabilities, finite and in [0, 1]")
+        return (self.M @ p) * p
+
+
 def motivation_values(G: nx.DiGraph, mhat: Mapping[Hashable, float], decay: float = 0.5,
                       weight: str = "weight") -> dict[Hashable, float]:
     """Motivation m_i of every node given each node's action probability.
@@ -39,22 +70,14 @@ def motivation_values(G: nx.DiGraph, mhat: Mapping[Hashable, float], decay: floa
     -------
     dict node -> m_i
     """
-    if not 0.0 <= decay < 1.0:
-        raise ValueError(f"decay must be in [0, 1), got {decay}")
     unknown = [n for n in mhat if n not in G]
     if unknown:
         raise ValueError(f"action probabilities for nodes not in the graph: {unknown[:5]}")
-    nodes = list(G.nodes)
-    if not nodes:
+    op = MotivationOperator(G, decay, weight)
+    if not op.nodes:
         return {}
-    p = np.array([float(mhat.get(n, 0.0)) for n in nodes])
-    if not np.all(np.isfinite(p)) or np.any((p < 0) | (p > 1)):
-        raise ValueError("action probabilities must be finite and in [0, 1]")
-    W = nx.to_numpy_array(G, nodelist=nodes, weight=weight, nonedge=0.0)
-    if np.any(W < 0):
-        raise ValueError("edge weights must be non-negative")
-    out = W.sum(axis=1)
-    if np.any(out > 1.0 + 1e-9) and decay * out.max() >= 1.0:
-        raise ValueError("decay times the largest out-weight must stay below 1 for the values to exist")
-    w = np.linalg.solve(np.eye(len(nodes)) - decay * W.T, p)
-    return {n: float(w[k] * p[k]) for k, n in enumerate(nodes)}
+    try:
+        m = op(np.array([float(mhat.get(n, 0.0)) for n in op.nodes]))
+    except ValueError:
+        raise ValueError("action probabilities must be finite and in [0, 1]") from None
+    return {n: float(v) for n, v in zip(op.nodes, m)}

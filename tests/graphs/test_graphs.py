@@ -109,3 +109,16 @@ def test_bad_graph_files_name_file_and_element(tmp_path):
 
 def test_nominal_of_empty_graph():
     assert nominal_sequence(nx.DiGraph()) == []
+
+
+def test_compiled_operator_equals_the_function():
+    from graphs import MotivationOperator
+
+    G = learn_motivation_graph(SEQS + [list("acbd")])
+    op = MotivationOperator(G, decay=0.4)
+    p = {"a": 0.1, "b": 0.7, "c": 0.3, "d": 0.9}
+    m = op([p[n] for n in op.nodes])
+    expected = motivation_values(G, p, decay=0.4)
+    assert [expected[n] for n in op.nodes] == pytest.approx(list(m))
+    with pytest.raises(ValueError, match="action probabilities"):
+        op([0.5])
