@@ -26,6 +26,9 @@ bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[bench]'
 	$(BIN)/python benchmarks/dmp.py
 	$(BIN)/python benchmarks/segmentation.py
+	$(BIN)/python benchmarks/affordance.py
+	$(BIN)/python benchmarks/sim.py
+	$(BIN)/python benchmarks/agent.py
 
 clean:
 	rm -rf $(VENV) $(OUT) .pytest_cache
