@@ -23,7 +23,7 @@ from graphs import learn_motivation_graph
 from graphs.files import to_dot, write_graphml, write_yaml
 from modelio import atomic_write_text, write_mapping
 from motion.library_file import save_library
-from skilligent.pipeline import JOINTS, LearnedModels, demos_hash
+from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, gripper_scale
 
 FORMAT = "skilligent.models/1"
 
@@ -59,6 +59,8 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
         "variables": [{"name": v.name, "kind": v.kind, **({"states": list(v.states)} if v.discrete else {}),
                        "noise": float(v.noise)} for v in models.variables],
         "weight_levels_kg": {k: [float(x) for x in lv.thresholds] for k, lv in models.levels.items()},
+        # The primitives' last dimension is the gripper opening times this (the representative demo's).
+        "gripper_scale": gripper_scale(demos[models.library.representative_]),
         "files": {"library": "library/library.yaml",
                   "affordances": sorted(f"affordances/{a.name}.yaml" for a in models.learner.affordances_),
                   "graph": "graph.graphml", "table": "table.txt"},

@@ -24,13 +24,16 @@ JOINTS = [f"q{k}" for k in range(1, 8)]
 WEIGHT_RESOLUTION_KG = 0.005
 
 
+def gripper_scale(demo) -> float:
+    """Factor that brings the gripper opening to the joints' typical range in this demo."""
+    q = demo.block(JOINTS)
+    return float(np.median(np.ptp(q, axis=0))) / max(float(np.ptp(demo.column("gripper"))), 1e-9)
+
+
 def motion_channels(demo) -> np.ndarray:
     """Segmenter input: the joints and the gripper opening scaled to the joints' typical range
     (channels must be commensurate; the scale is the data's, not a constant)."""
-    q = demo.block(JOINTS)
-    g = demo.column("gripper")
-    scale = float(np.median(np.ptp(q, axis=0))) / max(float(np.ptp(g)), 1e-9)
-    return np.column_stack([q, g * scale])
+    return np.column_stack([demo.block(JOINTS), demo.column("gripper") * gripper_scale(demo)])
 
 
 @dataclass
