@@ -3,11 +3,12 @@
 affordance's discretised network (bench extra), and the held-out top-1 accuracies.
 
 Tuples: the synthetic tea service of affordance/synthetic.py (10 placements x 5 demos, trained on
-7 placements, tested on 3) until the simulator's demonstrations replace it. The discretised network
-gives every distance 5 bins, so pgmpy/pyAgrum answer P(a | Z observed, Y = postcondition) by
-general exact inference on 37 discrete nodes. Prints one JSON object as its last line.
+7 placements, tested on 3), or with ``--demos DIR`` the simulator's demonstrations through the
+learning pipeline (placements 0-6 learn, 7-9 are held out). The discretised network gives every
+distance 5 bins, so pgmpy/pyAgrum answer P(a | Z observed, Y = postcondition) by general exact
+inference on 37 discrete nodes. Prints one JSON object as its last line.
 
-    python benchmarks/affordance.py [--calls 2000]
+    python benchmarks/affordance.py [--calls 2000] [--demos DIR]
 """
 from __future__ import annotations
 
