@@ -37,7 +37,7 @@ def motivation_graph(models: LearnedModels) -> nx.DiGraph:
 def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int) -> Path:
     """Write every learned model as files; returns the manifest's path."""
     out = Path(out)
-    save_library(out / "library", models.library, dimensions=JOINTS + ["gripper_scaled"],
+    save_library(out / "library", models.library, dimensions=JOINTS + ["gripper_command_scaled"],
                  demo_ids=[d.id for d in demos])
     for aff in models.learner.affordances_:
         save_affordance(out / "affordances" / f"{aff.name}.yaml", aff)
@@ -59,7 +59,7 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
         "variables": [{"name": v.name, "kind": v.kind, **({"states": list(v.states)} if v.discrete else {}),
                        "noise": float(v.noise)} for v in models.variables],
         "weight_levels_kg": {k: [float(x) for x in lv.thresholds] for k, lv in models.levels.items()},
-        # The primitives' last dimension is the gripper opening times this (the representative demo's).
+        # The primitives' last dimension is the gripper command times this (the representative demo's).
         "gripper_scale": gripper_scale(demos[models.library.representative_]),
         "files": {"library": "library/library.yaml",
                   "affordances": sorted(f"affordances/{a.name}.yaml" for a in models.learner.affordances_),

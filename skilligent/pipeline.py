@@ -24,16 +24,21 @@ JOINTS = [f"q{k}" for k in range(1, 8)]
 WEIGHT_RESOLUTION_KG = 0.005
 
 
+# The primitives encode the *commanded* gripper opening (what a kinesthetic-teaching button records):
+# the measured opening while holding is the object's width, and commanding that would not squeeze.
+GRIPPER = "gripper_command"
+
+
 def gripper_scale(demo) -> float:
-    """Factor that brings the gripper opening to the joints' typical range in this demo."""
+    """Factor that brings the gripper command to the joints' typical range in this demo."""
     q = demo.block(JOINTS)
-    return float(np.median(np.ptp(q, axis=0))) / max(float(np.ptp(demo.column("gripper"))), 1e-9)
+    return float(np.median(np.ptp(q, axis=0))) / max(float(np.ptp(demo.column(GRIPPER))), 1e-9)
 
 
 def motion_channels(demo) -> np.ndarray:
-    """Segmenter input: the joints and the gripper opening scaled to the joints' typical range
-    (channels must be commensurate; the scale is the data's, not a constant)."""
-    return np.column_stack([demo.block(JOINTS), demo.column("gripper") * gripper_scale(demo)])
+    """Segmenter and primitive input: the joints and the gripper command scaled to the joints'
+    typical range (channels must be commensurate; the scale is the data's, not a constant)."""
+    return np.column_stack([demo.block(JOINTS), demo.column(GRIPPER) * gripper_scale(demo)])
 
 
 @dataclass
