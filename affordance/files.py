@@ -93,9 +93,7 @@ def affordance_to_dict(aff: Affordance) -> dict[str, Any]:
 
 
 def affordance_from_dict(data: Any, path: str | None = None) -> Affordance:
-    top = Fields(data, path)
-    if top.string("format") != FORMAT:
-        raise top.error(f"expected {FORMAT!r}, got {top.raw('format')!r}", "format")
+    top = Fields(data, path).require_format(FORMAT)
     raw_vars = top.raw("variables")
     if not isinstance(raw_vars, list) or not raw_vars:
         raise top.error("expected a non-empty list of variables", "variables")

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import networkx as nx
 
-from modelio import Fields, ModelFileError, atomic_write_text, read_mapping, write_mapping
+from modelio import Fields, ModelFileError, atomic_write_text, read_fields, write_mapping
 
 FORMAT = "skilligent.motivation-graph/1"
 
@@ -65,9 +65,7 @@ def write_yaml(path: str | os.PathLike, G: nx.DiGraph) -> None:
 
 
 def read_yaml(path: str | os.PathLike) -> nx.DiGraph:
-    top = Fields(read_mapping(path), str(path))
-    if top.string("format") != FORMAT:
-        raise top.error(f"expected {FORMAT!r}", "format")
+    top = read_fields(path, FORMAT)
     G = nx.DiGraph()
     for k, node in enumerate(top.raw("nodes") or []):
         f = Fields(node, str(path), f"nodes[{k}]")

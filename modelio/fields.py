@@ -31,6 +31,12 @@ class Fields:
     def error(self, message: str, key: str | None) -> ModelFileError:
         return ModelFileError(message, self.path, self._name(key))
 
+    def require_format(self, expected: str) -> "Fields":
+        """Check the ``format`` field names ``expected`` (the file's kind and version)."""
+        if self.string("format") != expected:
+            raise self.error(f"expected {expected!r}, got {self.raw('format')!r}", "format")
+        return self
+
     def has(self, key: str) -> bool:
         return key in self.data
 

@@ -10,6 +10,7 @@ from typing import Any
 import yaml
 
 from modelio.errors import ModelFileError
+from modelio.fields import Fields
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
@@ -57,3 +58,8 @@ def read_mapping(path: str | os.PathLike) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise ModelFileError(f"expected a mapping at the top level, got {type(data).__name__}", str(path))
     return data
+
+
+def read_fields(path: str | os.PathLike, expected_format: str) -> Fields:
+    """Read a mapping file whose ``format`` must be ``expected_format``, as validated fields."""
+    return Fields(read_mapping(path), str(path)).require_format(expected_format)

@@ -65,9 +65,7 @@ def dmp_from_dict(data: Any, path: str | None = None, prefix: str = "") -> tuple
     ModelFileError
         Naming ``path`` and the field, for anything missing, mistyped or inconsistent.
     """
-    top = Fields(data, path, prefix)
-    if top.string("format") != FORMAT:
-        raise top.error(f"expected {FORMAT!r}, got {top.raw('format')!r}", "format")
+    top = Fields(data, path, prefix).require_format(FORMAT)
     p = top.sub("parameters")
     n_basis = None if p.raw("n_basis", None) is None else p.integer("n_basis", minimum=2)
     damping = None if p.raw("damping", None) is None else p.number("damping", positive=True)

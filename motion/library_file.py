@@ -16,7 +16,7 @@ import os
 from pathlib import Path
 from typing import Any, Sequence
 
-from modelio import Fields, ModelFileError, read_mapping, write_mapping
+from modelio import Fields, ModelFileError, read_fields, write_mapping
 from motion.dmp_file import dmp_to_dict, load_dmp_with_meta
 from motion.library import MotionLibrary, Primitive
 
@@ -54,9 +54,7 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
     """Read a library folder; errors name the file and the field."""
     folder = Path(folder)
     manifest = folder / "library.yaml"
-    top = Fields(read_mapping(manifest), str(manifest))
-    if top.string("format") != FORMAT:
-        raise top.error(f"expected {FORMAT!r}", "format")
+    top = read_fields(manifest, FORMAT)
     entries = top.raw("primitives")
     if not isinstance(entries, list) or not entries:
         raise top.error("expected a non-empty list", "primitives")

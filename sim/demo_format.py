@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from modelio import Fields, ModelFileError, atomic_write_text, read_mapping, write_mapping
+from modelio import Fields, ModelFileError, atomic_write_text, read_fields, read_mapping, write_mapping
 
 FORMAT = "skilligent.demo/1"
 JOINTS = [f"q{k}" for k in range(1, 8)]
@@ -101,9 +101,7 @@ def save_demo(folder: str | os.PathLike, demo: Demo, truth: dict | None = None) 
 def load_demo(manifest_path: str | os.PathLike) -> Demo:
     """Read one demo; any problem is an error naming the file, and the row and column for CSV data."""
     manifest_path = Path(manifest_path)
-    top = Fields(read_mapping(manifest_path), str(manifest_path))
-    if top.string("format") != FORMAT:
-        raise top.error(f"expected {FORMAT!r}", "format")
+    top = read_fields(manifest_path, FORMAT)
     columns = top.raw("columns")
     if not isinstance(columns, list) or not columns:
         raise top.error("expected a list of columns", "columns")

@@ -123,9 +123,7 @@ class ScenarioDriver:
 
 
 def scenario_from_dict(data, path: str | None = None) -> Scenario:
-    top = Fields(data, path)
-    if top.string("format") != FORMAT:
-        raise top.error(f"expected {FORMAT!r}", "format")
+    top = Fields(data, path).require_format(FORMAT)
     pl = top.sub("placement")
     placement = {}
     for e, n in (("teabag", 2), ("cup", 2), ("kettle", 2), ("hand", 3)):

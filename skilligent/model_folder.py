@@ -88,14 +88,12 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     exist and the affordances must share the manifest's variables. Errors name the file and field."""
     from affordance.files import load_affordance
     from graphs.files import read_graphml
-    from modelio import Fields, ModelFileError, read_mapping
+    from modelio import ModelFileError, read_fields
     from motion.library_file import load_library
 
     folder = Path(folder)
     path = folder / "manifest.yaml"
-    top = Fields(read_mapping(path), str(path))
-    if top.string("format") != FORMAT:
-        raise top.error(f"expected {FORMAT!r}", "format")
+    top = read_fields(path, FORMAT)
     files = top.sub("files")
     library = load_library(folder / Path(files.string("library")).parent)
     rels = files.raw("affordances")

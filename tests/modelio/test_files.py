@@ -50,3 +50,12 @@ def test_fields_validate_types_and_name_the_field():
     with pytest.raises(ModelFileError, match="a.missing.*missing"):
         sub.raw("missing")
     assert sub.number("p") == -1.0
+
+
+def test_read_fields_checks_the_format(tmp_path):
+    from modelio import read_fields
+
+    write_mapping(tmp_path / "m.yaml", {"format": "thing/1", "x": 1})
+    assert read_fields(tmp_path / "m.yaml", "thing/1").integer("x") == 1
+    with pytest.raises(ModelFileError, match=r"m.yaml, field 'format': expected 'thing/2', got 'thing/1'"):
+        read_fields(tmp_path / "m.yaml", "thing/2")
