@@ -131,12 +131,12 @@ class AffordanceEvaluator:
 
     def per_affordance(self, option_values: np.ndarray) -> tuple[np.ndarray, list[str]]:
         """Each affordance's best option value and the action that achieves it."""
-        best = np.full(len(self.names), -np.inf)
-        action = [""] * len(self.names)
-        for row, (i, act) in enumerate(self.options):
-            if option_values[row] > best[i]:
-                best[i], action[i] = option_values[row], act
-        return best, action
+        values = np.asarray(option_values, dtype=float)
+        # Rows sorted by affordance, best value first (stable: the first of equal options wins);
+        # every affordance owns at least one option, so each group's first row is its best.
+        order = np.lexsort((-values, self._owner))
+        first = order[np.r_[True, np.diff(self._owner[order]) != 0]]
+        return values[first], [self.options[r][1] for r in first]
 
 
 def action_probability(affordance: Affordance, evidence: Mapping[str, Any], action: str | None = None) -> float:
