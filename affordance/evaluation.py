@@ -31,6 +31,6 @@ def held_out_top1(tuples: TupleSet, indices, learner: AffordanceLearner, missing
         p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
         if p in patterns:
             seen += 1
-            own += k == patterns[p]
+            own += k == learner.affordance_of_cluster(patterns[p])
     return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
             "unseen_patterns": len(indices) - seen}

@@ -30,23 +30,35 @@ class AffordanceLearner:
     Parameters
     ----------
     smoothing : float
-        Laplace pseudo-count for every discrete table (an unseen value never has probability zero).
+        Pseudo-count for every discrete table (an unseen value never has probability zero): uniform
+        (Laplace) for the pre-condition P(Z); for P(Y | S, a) a persistence prior, ``smoothing`` on
+        Y = S and ``smoothing`` times the sensor error rate on every change.
     coverage : float
         Probability mass of the post-values a continuous postcondition interval covers.
     dead_band_factor : float
         Passed to :class:`EffectClustering`.
+    min_support : int
+        Fewest tuples a cluster, and an action within it, needs to be learned. Three is the fewest
+        from which a mean and a spread mean anything; below it a cluster is a one-off (a segment
+        cut in an odd place, a mislabelled primitive), and its postcondition, estimated from one
+        tuple or the cluster's pooled spread, would be so wide that the option looks likely
+        everywhere. Such clusters stay in the table, marked, but get no affordance.
 
     Attributes
     ----------
     clustering_ : EffectClustering
     affordances_ : list of Affordance
-        One per cluster, named ``aff00``, ``aff01``, ... in cluster order.
+        One per supported cluster, named ``affNN`` after its cluster number.
+    clusters_ : list of int
+        The cluster of each affordance.
     """
 
-    def __init__(self, smoothing: float = 1.0, coverage: float = 0.95, dead_band_factor: float = 3.0):
+    def __init__(self, smoothing: float = 1.0, coverage: float = 0.95, dead_band_factor: float = 3.0,
+                 min_support: int = 3):
         self.smoothing = smoothing
         self.coverage = coverage
         self.dead_band_factor = dead_band_factor
+        self.min_support = min_support
 
     def fit(self, tuples: TupleSet) -> "AffordanceLearner":
         if len(tuples) == 0:
@@ -54,13 +66,27 @@ class AffordanceLearner:
         if not (self.smoothing > 0 and 0 < self.coverage < 1):
             raise ValueError("smoothing must be positive and coverage in (0, 1)")
         self.clustering_ = EffectClustering(self.dead_band_factor).fit(tuples)
-        self.affordances_ = [
-            self.learn_cluster(tuples.subset(members), f"aff{k:02d}",
-                               {"pattern": self.clustering_.patterns_[k], "count": int(len(members)),
-                                "primitives": dict(self.clustering_.label_counts_[k].most_common())})
-            for k, members in enumerate(self.clustering_.members_)
-        ]
+        self.affordances_, self.clusters_ = [], []
+        for k, members in enumerate(self.clustering_.members_):
+            counts = Counter(tuples.labels[i] for i in members)
+            keep = [i for i in members if counts[tuples.labels[i]] >= self.min_support]
+            if len(keep) < self.min_support:
+                continue
+            self.affordances_.append(self.learn_cluster(
+                tuples.subset(np.asarray(keep)), f"aff{k:02d}",
+                {"pattern": self.clustering_.patterns_[k], "count": int(len(members)),
+                 "primitives": dict(self.clustering_.label_counts_[k].most_common())}))
+            self.clusters_.append(k)
+        if not self.affordances_:
+            raise ValueError(f"no effect cluster has {self.min_support} tuples of one primitive")
         return self
+
+    def affordance_of_cluster(self, k: int) -> int | None:
+        """Index in ``affordances_`` of cluster ``k``'s affordance (None if it has none)."""
+        try:
+            return self.clusters_.index(k)
+        except ValueError:
+            return None
 
     def learn_cluster(self, tuples: TupleSet, name: str, cluster: dict) -> Affordance:
         """One affordance from the tuples of one cluster."""
@@ -86,7 +112,13 @@ class AffordanceLearner:
         eps = var.noise
         sensor = np.full((k, k), eps / (k - 1))
         np.fill_diagonal(sensor, 1.0 - eps)
-        post = np.full((n_actions, k, k), self.smoothing)
+        # Persistence prior: the pseudo-counts say a discrete variable keeps its value, and changes
+        # only at the sensor's error rate, unless the data show the action changing it. A uniform
+        # prior would give a parent state no tuple had (contact 0 for "lift what you hold") a
+        # post-probability of 1/k, and an action whose precondition fails would look half likely.
+        persistence = np.full((k, k), self.smoothing * eps)
+        np.fill_diagonal(persistence, self.smoothing)
+        post = np.broadcast_to(persistence, (n_actions, k, k)).copy()
         np.add.at(post, (a_index, zi, yi), 1.0)
         post /= post.sum(axis=-1, keepdims=True)
         targets = [int(var.states[np.bincount(yi[a_index == a], minlength=k).argmax()]) for a in range(n_actions)]

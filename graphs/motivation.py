@@ -2,7 +2,8 @@
 
 Nodes are affordances (attributes given by the caller, e.g. ``primitive`` and ``model``); an edge
 i -> j carries ``count``, how often affordance j followed i in the demonstrations, and ``weight``,
-w_ij = count_ij / sum_k count_ik, the share of i's successors that were j.
+w_ij = count_ij / sum_k count_ik, the share of i's successors that were j. Node attributes
+``starts`` and ``ends`` count the demonstrations that began and ended with the node.
 """
 from __future__ import annotations
 
@@ -22,11 +23,13 @@ def learn_motivation_graph(sequences: Iterable[Sequence[Hashable]],
     G = nx.DiGraph()
     counts: Counter = Counter()
     starts: Counter = Counter()
+    ends: Counter = Counter()
     for seq in sequences:
         visits = [s for k, s in enumerate(seq) if k == 0 or s != seq[k - 1]]
         if not visits:
             continue
         starts[visits[0]] += 1
+        ends[visits[-1]] += 1
         G.add_nodes_from(visits)
         counts.update(zip(visits[:-1], visits[1:]))
     for (u, v), c in counts.items():
@@ -36,6 +39,7 @@ def learn_motivation_graph(sequences: Iterable[Sequence[Hashable]],
         for _, v, d in G.out_edges(u, data=True):
             d["weight"] = d["count"] / total
         G.nodes[u]["starts"] = int(starts.get(u, 0))
+        G.nodes[u]["ends"] = int(ends.get(u, 0))
     for node, attrs in (node_attributes or {}).items():
         if node in G:
             G.nodes[node].update(attrs)

@@ -11,16 +11,21 @@ from sim.world import ENTITIES, SAMPLE_HZ, Placement, Reading, TeaWorld
 
 
 def columns() -> list[dict]:
-    """Every column of a recorded demo: robot state, then the twelve entity variables."""
+    """Every column of a recorded demo: robot state, the twelve entity variables, then the tracked
+    entity positions (motion capture; ``tracked`` names the entity)."""
     out = [{"name": n, "unit": u, "kind": "continuous"} for n, u in ROBOT_COLUMNS]
     for spec in variable_specs(ENTITIES):
         out.append({**spec, "entity": spec["name"].rsplit("_", 1)[0]})
+    for e in ENTITIES:
+        out += [{"name": f"{e}_{a}", "unit": "m", "kind": "continuous", "tracked": e} for a in "xyz"]
     return out
 
 
 def reading_row(r: Reading, command: float) -> list[float]:
     row = [r.t, *r.q, r.gripper, 2.0 * command, *r.ee_pos, *r.ee_orn]
     row += [r.entities[spec["name"]] for spec in variable_specs(ENTITIES)]
+    for e in ENTITIES:
+        row += [float(v) for v in r.positions[e]]
     return row
 
 

@@ -58,6 +58,8 @@ class Reading:
     ee_pos: np.ndarray
     ee_orn: np.ndarray
     entities: dict[str, float] = field(default_factory=dict)
+    # Motion capture: each entity's grasp point in the world frame (the paper's robot tracked them).
+    positions: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 class TeaWorld:
@@ -182,7 +184,9 @@ class TeaWorld:
 
     def read(self) -> Reading:
         ee_pos, ee_orn = self.grasp_pose()
-        return Reading(self.t, self.joint_positions(), self.gripper_opening(), ee_pos, ee_orn, self.sensors.values())
+        positions = {e: self.grasp_point(e) for e in ENTITIES}
+        return Reading(self.t, self.joint_positions(), self.gripper_opening(), ee_pos, ee_orn, self.sensors.values(),
+                       positions)
 
     # ------------------------------------------------------------------ water
     def _set_kettle_mass(self) -> None:

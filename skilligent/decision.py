@@ -62,14 +62,18 @@ class Decider:
                 out[name] = value
         return out
 
+    def motivation(self, mhat: np.ndarray) -> np.ndarray:
+        """Motivation of every affordance (in ``names`` order) from their action probabilities."""
+        p_graph = np.zeros(len(self.operator.nodes))
+        inside = self._in_graph >= 0
+        p_graph[self._in_graph[inside]] = mhat[inside]
+        m_graph = self.operator(p_graph)
+        # An affordance the graph does not know is motivated by its own probability alone (w = mhat).
+        return np.where(inside, m_graph[np.maximum(self._in_graph, 0)], mhat * mhat)
+
     def decide(self, readings: Mapping[str, float]) -> Decision:
         options = self.evaluator.evaluate(self.evidence(readings))
         best, actions = self.evaluator.per_affordance(options)
-        p_graph = np.zeros(len(self.operator.nodes))
-        inside = self._in_graph >= 0
-        p_graph[self._in_graph[inside]] = best[inside]
-        m_graph = self.operator(p_graph)
-        # An affordance the graph does not know is motivated by its own probability alone (w = mhat).
-        m = np.where(inside, m_graph[np.maximum(self._in_graph, 0)], best * best)
+        m = self.motivation(best)
         k = int(np.argmax(m))
         return Decision(self.names[k], actions[k], dict(zip(self.names, best.tolist())), dict(zip(self.names, m.tolist())))

@@ -7,6 +7,7 @@ MODELS/
   affordances/affNN.yaml   # one hybrid BN per effect cluster
   graph.graphml, graph.yaml, graph.dot
   table.txt                # the clusters, like the paper's Table I
+  skills.yaml              # per primitive: goal frame and offset, orientation, gripper, duration
 ```
 """
 from __future__ import annotations
@@ -23,6 +24,7 @@ from graphs import learn_motivation_graph
 from graphs.files import to_dot, write_graphml, write_yaml
 from modelio import atomic_write_text, write_mapping
 from motion.library_file import save_library
+from skilligent.skills import load_skills, save_skills
 from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, gripper_scale
 
 FORMAT = "skilligent.models/1"
@@ -32,6 +34,13 @@ def motivation_graph(models: LearnedModels) -> nx.DiGraph:
     attrs = {a.name: {"primitive": a.action, "model": f"affordances/{a.name}.yaml", "pattern": a.cluster["pattern"]}
              for a in models.learner.affordances_}
     return learn_motivation_graph(models.sequences, attrs)
+
+
+def table_text(learner) -> str:
+    """Table I, and which clusters became affordances (the others have too few tuples)."""
+    kept = ", ".join(a.name for a in learner.affordances_)
+    return (learner.clustering_.table() + f"\n{len(learner.affordances_)} affordances (clusters with at least "
+            f"{learner.min_support} tuples of one primitive): {kept}\n")
 
 
 def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int) -> Path:
@@ -45,7 +54,8 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
     write_graphml(out / "graph.graphml", graph)
     write_yaml(out / "graph.yaml", graph)
     atomic_write_text(out / "graph.dot", to_dot(graph))
-    atomic_write_text(out / "table.txt", models.learner.clustering_.table() + "\n")
+    atomic_write_text(out / "table.txt", table_text(models.learner))
+    save_skills(out / "skills.yaml", models.skills)
     import numpy, pgmpy, pybullet, scipy, sklearn  # noqa: E401 - versions for the manifest
 
     manifest = {
@@ -63,7 +73,8 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
         "gripper_scale": gripper_scale(demos[models.library.representative_]),
         "files": {"library": "library/library.yaml",
                   "affordances": sorted(f"affordances/{a.name}.yaml" for a in models.learner.affordances_),
-                  "graph": "graph.graphml", "table": "table.txt"},
+                  "graph": "graph.graphml", "table": "table.txt",
+                  "skills": "skills.yaml"},
         "summary": {"primitives": len(models.library.primitives_), "tuples": len(models.tuples),
                     "affordances": len(models.learner.affordances_),
                     "label_purity": round(float(models.learner.clustering_.purity_), 4),
@@ -81,6 +92,15 @@ class ModelFolder:
     library: object
     affordances: list
     graph: nx.DiGraph
+    skills: dict
+
+    @property
+    def gripper_scale(self) -> float:
+        return float(self.manifest["gripper_scale"])
+
+    @property
+    def weight_levels(self) -> dict[str, list[float]]:
+        return self.manifest.get("weight_levels_kg", {})
 
 
 def load_model_folder(folder: str | Path) -> ModelFolder:
@@ -105,7 +125,12 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
         if [v.name for v in aff.variables] != names:
             raise ModelFileError("its variables differ from the manifest's", str(folder / rel), "variables")
     graph = read_graphml(folder / files.string("graph"))
+    entities = sorted({n.rsplit("_", 1)[0] for n in names})
     unknown = sorted(set(graph.nodes) - {a.name for a in affordances})
     if unknown:
         raise ModelFileError(f"nodes without an affordance file: {unknown[:5]}", str(folder / files.string("graph")))
-    return ModelFolder(top.data, library, affordances, graph)
+    skills = load_skills(folder / files.string("skills"), frames=["world", "start", *entities])
+    missing = sorted({p.name for p in library.primitives_} - set(skills))
+    if missing:
+        raise ModelFileError(f"no skill for primitives {missing[:5]}", str(folder / files.string("skills")), "skills")
+    return ModelFolder(top.data, library, affordances, graph, skills)

@@ -18,6 +18,7 @@ from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
+from skilligent.skills import Skill, learn_skills
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
 # A load below this is "not carried": the sensor's resolution, not a tuning knob.
@@ -126,6 +127,7 @@ class LearnedModels:
     learner: AffordanceLearner
     affordance_of_tuple: np.ndarray
     sequences: list[list[str]]
+    skills: dict[str, Skill]
 
 
 def learn_models(demos, seed: int = 0) -> LearnedModels:
@@ -137,13 +139,17 @@ def learn_models(demos, seed: int = 0) -> LearnedModels:
         values = entity_values(d, variables, levels)
         sets.append(TupleSet.from_segments(variables, values, library.segments_[k], library.segment_names(k)))
     tuples = TupleSet.concatenate(sets)
-    learner = AffordanceLearner().fit(tuples)
-    ids = [learner.affordances_[c].name for c in learner.clustering_.labels_]
+    # A motion appears at most once per demo: with fewer than three demos, ask for all of them.
+    learner = AffordanceLearner(min_support=min(3, len(demos))).fit(tuples)
+    # Tuples of clusters too small for an affordance drop out of the sequences (no node to visit).
+    of = {k: learner.affordances_[i].name for i, k in enumerate(learner.clusters_)}
+    ids = [of.get(int(c)) for c in learner.clustering_.labels_]
     sequences, start = [], 0
     for s in sets:
-        sequences.append(ids[start:start + len(s)])
+        sequences.append([i for i in ids[start:start + len(s)] if i is not None])
         start += len(s)
-    return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences)
+    skills = learn_skills(demos, library.segments_, [library.segment_names(k) for k in range(len(demos))])
+    return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences, skills)
 
 
 def summary_json(models: LearnedModels) -> str:

@@ -12,8 +12,9 @@ from skilligent.decision import Decider
 def setup():
     tuples, config = tea_service_tuples(4, 3, seed=1)
     learner = AffordanceLearner().fit(tuples)
-    ids = [learner.affordances_[c].name for c in learner.clustering_.labels_]
-    sequences = [ids[k:k + 14] for k in range(0, len(ids), 14)]
+    of = {k: learner.affordances_[i].name for i, k in enumerate(learner.clusters_)}
+    ids = [of.get(int(c)) for c in learner.clustering_.labels_]
+    sequences = [[i for i in ids[k:k + 14] if i is not None] for k in range(0, len(ids), 14)]
     graph = learn_motivation_graph(sequences)
     return tuples, learner, graph
 

@@ -17,8 +17,9 @@ def test_learn_models_end_to_end(two_demos):
     assert [v.name for v in models.variables] == [c["name"] for c in two_demos[0].columns if c.get("entity")]
     assert len(models.library.primitives_) >= 10
     assert len(models.tuples) == sum(len(s) for s in models.library.segments_)
-    assert len(models.learner.affordances_) == len(models.learner.clustering_.patterns_)
-    assert [len(s) for s in models.sequences] == [len(s) for s in models.library.segments_]
+    assert 0 < len(models.learner.affordances_) <= len(models.learner.clustering_.patterns_)
+    assert all(len(s) <= len(segs) for s, segs in zip(models.sequences, models.library.segments_))
+    assert set(models.skills) == {p.name for p in models.library.primitives_}
 
 
 def test_weight_levels_from_the_data():

@@ -1,0 +1,279 @@
+"""The skill-inference loop (paper section II-B.3, Fig. 4): sense, decide, move, at 25 Hz.
+
+Every tick the agent turns the robot's readings into evidence, evaluates every affordance in one
+batched call, propagates motivation over the graph and either keeps the running skill or starts
+the most motivated one. A skill is a primitive's DMP started from the current state towards a goal
+in its learned frame (:mod:`skilligent.skills`); the goal follows the entity while it moves.
+
+Choices (docs/design.md, "Skill inference"):
+
+* A running skill is judged by what it must *keep*: the variables its affordance's effect pattern
+  leaves unchanged (``0``). Those it changes are in progress, and their evidence says nothing
+  against it (mid-way, "teabag near the cup" is neither the pre- nor the post-condition). So the
+  running option's mhat is the product over its invariant variables, P(Y_inv in post | Z, a),
+  exact in the BN (the other Y_j are summed out). A snatched teabag breaks "teabag in hand".
+* Pre-emption: another affordance takes over when its motivation exceeds ``margin`` times the
+  running one's for ``patience`` consecutive ticks (clear dominance, not a flicker).
+* A skill completes when its DMP has run its duration and settled (or after 1.5 durations).
+* Done: after completing an affordance at which the demonstrations ended at least as often as
+  they went on (graph node attribute ``ends``). The robot decides from its own sensing and the
+  graph, never from task predicates.
+"""
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Iterable, Mapping
+
+import numpy as np
+
+from modelio import atomic_write_text
+from motion.dmp import DMPStepper
+from skilligent.decision import Decider
+from skilligent.skills import Skill
+
+DT = 1.0 / 25.0
+SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
+
+
+@dataclass
+class Trace:
+    """What one episode did, tick by tick.
+
+    Attributes
+    ----------
+    names : list of str
+        Affordance names (columns of ``mhat`` and ``m``).
+    t : list of float
+    running : list of str
+        Affordance of the running skill at each tick ("" when idle).
+    primitive : list of str
+    events : list of str
+        What happened at each tick ("" for nothing): ``start``, ``preempt``, ``complete``, ``done``
+        and the person's interventions.
+    mhat, m : lists of arrays, shape (n_affordances,)
+    """
+
+    names: list[str]
+    t: list[float] = field(default_factory=list)
+    running: list[str] = field(default_factory=list)
+    primitive: list[str] = field(default_factory=list)
+    events: list[str] = field(default_factory=list)
+    mhat: list[np.ndarray] = field(default_factory=list)
+    m: list[np.ndarray] = field(default_factory=list)
+
+    def skills(self) -> list[tuple[float, str, str]]:
+        """(time, affordance, primitive) of every skill started, in order."""
+        return [(t, a, p) for t, a, p, e in zip(self.t, self.running, self.primitive, self.events)
+                if "start" in e or "preempt" in e]
+
+    def to_csv(self, path: str | Path) -> None:
+        """One row per tick: t, running affordance, primitive, events, then mhat and m per affordance."""
+        import io
+
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(["t", "running", "primitive", "events"] + [f"mhat_{n}" for n in self.names]
+                   + [f"m_{n}" for n in self.names])
+        for k in range(len(self.t)):
+            w.writerow([f"{self.t[k]:.2f}", self.running[k], self.primitive[k], self.events[k]]
+                       + [f"{v:.6g}" for v in self.mhat[k]] + [f"{v:.6g}" for v in self.m[k]])
+        atomic_write_text(path, buf.getvalue())
+
+
+class RunningSkill:
+    """A skill being executed: its DMP stepper and how its goal is recomputed."""
+
+    def __init__(self, affordance: str, primitive: str, option: int, skill: Skill, dmp, x0, xd0, goal, start_ee):
+        self.affordance, self.primitive, self.option, self.skill = affordance, primitive, option, skill
+        self.stepper = DMPStepper(dmp, x0, goal, skill.duration, xd0)
+        self.start_ee = start_ee
+        self.origin: np.ndarray | None = None
+
+    @property
+    def finished(self) -> bool:
+        st = self.stepper
+        settled = np.max(np.abs(st.x - st.goal_target)) < 0.01 and np.max(np.abs(st.xd)) < 0.05
+        return st.t >= self.skill.duration and (settled or st.t >= 1.5 * self.skill.duration)
+
+
+class Agent:
+    """The robot's skill inference over a loaded model folder.
+
+    Parameters
+    ----------
+    models : ModelFolder
+    ik : callable (position (3,), orientation (4,), rest (7,)) -> joints (7,)
+        The arm's inverse kinematics.
+    decay : float
+        MVP decay d.
+    margin : float
+        Pre-emption margin (ratio of motivations).
+    patience : int
+        Ticks the margin must hold.
+    unavailable : iterable of str
+        Sensors the robot does not have (their readings are missing).
+    """
+
+    def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 2.0, patience: int = 3,
+                 unavailable: Iterable[str] = ()):
+        self.models = models
+        self.ik = ik
+        self.margin, self.patience = margin, patience
+        self.decider = Decider(models.affordances, models.graph, models.weight_levels, decay, unavailable)
+        self.names = self.decider.names
+        self.primitives = {p.name: p for p in models.library.primitives_}
+        self.scale = models.gripper_scale
+        ev = self.decider.evaluator
+        self._option_index = {(self.names[i], act): r for r, (i, act) in enumerate(ev.options)}
+        self._invariant = np.array([[ch == "0" for ch in models.affordances[i].cluster.get("pattern", "")]
+                                    or [False] * len(ev.variables) for i, _ in ev.options])
+        G = models.graph
+        self._terminal = {n for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
+            d.get("count", 0) for _, _, d in G.out_edges(n, data=True)))}
+        self.trace = Trace(self.names)
+        self.running: RunningSkill | None = None
+        self.done = False
+        self._x: np.ndarray | None = None
+        self._xd: np.ndarray | None = None
+        self._challenger, self._streak = None, 0
+
+    # ------------------------------------------------------------------ one tick
+    def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
+            readings: Mapping[str, float], events: str = "") -> tuple[np.ndarray, float]:
+        """Decide and move for one tick.
+
+        Parameters
+        ----------
+        t : float
+        q : array, shape (7,)
+            Measured joints.
+        ee : array, shape (3,)
+            Grasp point position.
+        positions : mapping entity -> array, shape (3,)
+            Tracked entity positions.
+        readings : mapping variable -> value
+            Entity variables (NaN or None when missing).
+        events : str
+            What the world reports happened since the last tick (for the trace).
+
+        Returns
+        -------
+        q_command : array, shape (7,)
+        gripper : float
+            Commanded opening, m (both fingers together).
+        """
+        if self._x is None:
+            self._x = np.concatenate([q, [self.skills_gripper_start()]])
+            self._xd = np.zeros_like(self._x)
+        ev = self.decider
+        evidence = ev.evidence(readings)
+        P = ev.evaluator.variable_probabilities(evidence)
+        options = np.prod(P, axis=1)
+        mhat, actions = ev.evaluator.per_affordance(options)
+        tags = [events] if events else []
+        if self.running is not None and self.running.finished:
+            tags.append(f"complete {self.running.affordance}")
+            if self.running.affordance in self._terminal:
+                self.done = True
+                tags.append("done")
+            self.running = None
+        p_sel = mhat.copy()
+        if self.running is not None:
+            r = self.running.option
+            k = self.names.index(self.running.affordance)
+            p_sel[k] = float(np.prod(P[r, self._invariant[r]]))
+        m = ev.motivation(p_sel)
+        if not self.done:
+            best = int(np.argmax(m))
+            if self.running is None:
+                self._start(best, actions[best], ee, positions)
+                tags.append(f"start {self.running.affordance}/{self.running.primitive}")
+            else:
+                k = self.names.index(self.running.affordance)
+                alt = int(np.argmax(np.where(np.arange(len(m)) == k, -np.inf, m)))
+                if m[alt] > self.margin * m[k]:
+                    self._streak = self._streak + 1 if self._challenger == alt else 1
+                    self._challenger = alt
+                else:
+                    self._streak, self._challenger = 0, None
+                if self._streak >= self.patience:
+                    old = self.running.affordance
+                    self._start(alt, actions[alt], ee, positions)
+                    tags.append(f"preempt {old} -> {self.running.affordance}/{self.running.primitive}")
+                    self._streak, self._challenger = 0, None
+        if self.running is not None:
+            self._update_goal(positions)
+            for _ in range(SUBSTEPS):
+                self._x, self._xd, _ = self.running.stepper.step(DT / SUBSTEPS)
+        tr = self.trace
+        tr.t.append(t)
+        tr.running.append(self.running.affordance if self.running else "")
+        tr.primitive.append(self.running.primitive if self.running else "")
+        tr.events.append("; ".join(tags))
+        tr.mhat.append(mhat)
+        tr.m.append(m)
+        return self._x[:7].copy(), float(self._x[7] / self.scale)
+
+    def skills_gripper_start(self) -> float:
+        """The gripper command at rest: the first primitive's demonstrated start (open)."""
+        first = self.models.library.primitives_[0].dmp
+        return float(first.start_[-1]) if hasattr(first, "start_") else 0.08 * self.scale
+
+    # ------------------------------------------------------------------ skills
+    def _frame_origin(self, skill: Skill, ee_start: np.ndarray, positions) -> np.ndarray:
+        frame = skill.goal.frame
+        if frame == "world":
+            return np.zeros(3)
+        if frame == "start":
+            return ee_start
+        return np.asarray(positions[frame], dtype=float)
+
+    def _goal(self, skill: Skill, origin: np.ndarray) -> np.ndarray:
+        q = self.ik(skill.goal.goal(origin), skill.orientation, skill.rest)
+        return np.concatenate([q, [skill.gripper_command * self.scale]])
+
+    def _start(self, k: int, action: str, ee: np.ndarray, positions) -> None:
+        name = self.names[k]
+        skill = self.models.skills[action]
+        origin = self._frame_origin(skill, ee, positions)
+        run = RunningSkill(name, action, self._option_index[(name, action)], skill, self.primitives[action].dmp,
+                           self._x, self._xd, self._goal(skill, origin), np.asarray(ee, dtype=float))
+        run.origin = origin
+        self.running = run
+
+    def _update_goal(self, positions) -> None:
+        run = self.running
+        if run.skill.goal.frame in ("world", "start"):
+            return
+        origin = self._frame_origin(run.skill, run.start_ee, positions)
+        # Re-solve the IK only when the entity has really moved (tracking jitter must not shake the goal).
+        if np.linalg.norm(origin - run.origin) > 0.003:
+            run.origin = origin
+            run.stepper.goal_target = self._goal(run.skill, origin)
+
+
+def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:
+    """Run one episode of ``scenario`` in ``world`` until the agent is done or time runs out."""
+    if recorder is not None:
+        world.sample_hooks.append(recorder)
+    reading = world.read()
+    driver = getattr(world, "scenario_driver", None)
+    logged = 0
+    done_at = None
+    while reading.t < scenario.time_limit:
+        events = ""
+        if driver is not None and len(driver.log) > logged:
+            events = "; ".join(str(e.get("event", e)) for e in driver.log[logged:])
+            logged = len(driver.log)
+        masked = scenario.mask(reading.entities)
+        q, grip = agent.act(reading.t, reading.q, reading.ee_pos, reading.positions, masked, events)
+        world.command(q, grip / 2.0)
+        reading = world.step()
+        if agent.done:
+            done_at = reading.t if done_at is None else done_at
+            if reading.t - done_at >= settle:
+                break
+    return agent.trace
+

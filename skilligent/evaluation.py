@@ -1,0 +1,161 @@
+"""Episodes and their evaluation: one scenario run by the agent, and many, in parallel.
+
+The judge reads the task predicates (sim/predicates.py) after the episode; the agent never does.
+Trials vary a scenario file's placement with a seeded stream of its own (placements the training
+demos, drawn from another stream, did not use); the person's interventions move with the entity
+they act on, so "put the teabag 10 cm nearer the robot" stays that in every trial.
+"""
+from __future__ import annotations
+
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from copy import deepcopy
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from sim.placements import make_placements
+from sim.predicates import predicates
+from sim.scenario import Scenario, load_scenario
+from skilligent.agent import Agent, Trace, run_episode
+from skilligent.model_folder import ModelFolder, load_model_folder
+
+# Trials draw placements from (EVAL_STREAM, seed): a stream the demonstrations (seed, 7919) never use.
+EVAL_STREAM = 4241
+
+
+@dataclass
+class EpisodeResult:
+    scenario: str
+    trial: int
+    success: bool
+    cause: str  # "" on success, else the first failed check
+    predicates: dict
+    done: bool  # the agent said it was done
+    sim_time: float
+    wall_time: float
+    skills: int  # skills started
+    touched_teabag: bool
+
+    def as_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+def trial_scenario(scenario: Scenario, trial: int, seed: int = 0) -> Scenario:
+    """``scenario`` with the placement of trial ``trial`` (events moved along with their entity)."""
+    placement = make_placements(trial + 1, seed * 7 + EVAL_STREAM)[trial].as_dict()
+    out = deepcopy(scenario)
+    old = scenario.placement
+    out.placement = placement
+    for ev in out.events:
+        if "put" in ev.params:
+            ev.params["put"] = (np.asarray(placement["teabag"]) + np.asarray(ev.params["put"])
+                                - np.asarray(old["teabag"])).tolist()
+        if "to" in ev.params:
+            ev.params["to"] = (np.asarray(placement["cup"]) + np.asarray(ev.params["to"]) - np.asarray(old["cup"])).tolist()
+    return out
+
+
+def judge(pred: dict, scenario: Scenario, touched_teabag: bool, done: bool) -> tuple[bool, str]:
+    """Whether the episode served the tea, and if not, the first reason."""
+    if any(ev.type == "insert_teabag" for ev in scenario.events) and touched_teabag:
+        return False, "handled the teabag the person had put in"
+    checks = [("teabag_in_cup", "teabag not in the cup"), ("cup_delivered", "cup not delivered"),
+              ("kettle_upright", "kettle not upright")]
+    for key, cause in checks:
+        if not pred[key]:
+            return False, cause
+    if pred["water_in_cup_ml"] < 100.0:
+        return False, "less than 100 mL poured"
+    if pred["spilled_ml"] >= 10.0:
+        return False, "spilled"
+    if not done:
+        return False, "served, but did not stop"
+    return True, ""
+
+
+def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
+                 trace_path: str | Path | None = None) -> tuple[EpisodeResult, Trace]:
+    """One episode; returns its result and trace (written to ``trace_path`` as CSV if given)."""
+    start = time.perf_counter()
+    world = scenario.world()
+    touched = {"teabag": False}
+
+    def watch(w):  # the judge's eye, not the robot's
+        touched["teabag"] = touched["teabag"] or w.fingers_touch("teabag")
+
+    if any(ev.type == "insert_teabag" for ev in scenario.events):
+        world.sample_hooks.append(watch)
+    try:
+        agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors)
+        trace = run_episode(agent, world, scenario, recorder)
+        pred = predicates(world)
+    finally:
+        world.close()
+    ok, cause = judge(pred, scenario, touched["teabag"], agent.done)
+    result = EpisodeResult(name or scenario.name, trial, ok, cause, pred, agent.done, float(trace.t[-1]) if trace.t else 0.0,
+                           time.perf_counter() - start, len(trace.skills()), touched["teabag"])
+    if trace_path is not None:
+        trace.to_csv(trace_path)
+    return result, trace
+
+
+_MODELS: dict[str, ModelFolder] = {}
+
+
+def _job(job: tuple[str, str, int, int]) -> dict:
+    models_dir, scenario_path, trial, seed = job
+    if models_dir not in _MODELS:
+        _MODELS[models_dir] = load_model_folder(models_dir)
+    base = load_scenario(scenario_path)
+    result, _ = run_scenario(_MODELS[models_dir], trial_scenario(base, trial, seed), Path(scenario_path).stem, trial)
+    return result.as_dict()
+
+
+def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int = 0,
+             workers: int | None = None, progress=None) -> list[dict]:
+    """``trials`` episodes of every scenario, on ``workers`` processes (every core by default)."""
+    jobs = [(str(models_dir), str(p), k, seed) for p in scenario_paths for k in range(trials)]
+    workers = workers or os.cpu_count() or 1
+    results = []
+    if workers == 1:
+        for n, job in enumerate(jobs, 1):
+            results.append(_job(job))
+            if progress:
+                progress(n, len(jobs))
+        return results
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        for n, res in enumerate(pool.map(_job, jobs), 1):
+            results.append(res)
+            if progress:
+                progress(n, len(jobs))
+    return results
+
+
+def summarise(results: list[dict]) -> dict:
+    """Per scenario: trials, successes, rate, failures by cause, mean episode times."""
+    out = {}
+    for r in results:
+        s = out.setdefault(r["scenario"], {"trials": 0, "successes": 0, "failures": {}, "sim_time": 0.0,
+                                           "wall_time": 0.0})
+        s["trials"] += 1
+        s["successes"] += int(r["success"])
+        if not r["success"]:
+            s["failures"][r["cause"]] = s["failures"].get(r["cause"], 0) + 1
+        s["sim_time"] += r["sim_time"]
+        s["wall_time"] += r["wall_time"]
+    for s in out.values():
+        s["rate"] = s["successes"] / s["trials"]
+        s["sim_time"] = round(s["sim_time"] / s["trials"], 2)
+        s["wall_time"] = round(s["wall_time"] / s["trials"], 2)
+    return out
+
+
+def table(summary: dict) -> str:
+    lines = [f"{'scenario':<20} {'trials':>6} {'success':>8} {'rate':>6}  failures by cause"]
+    for name, s in summary.items():
+        causes = ", ".join(f"{c} x{n}" for c, n in sorted(s["failures"].items(), key=lambda cn: -cn[1])) or "-"
+        lines.append(f"{name:<20} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%}  {causes}")
+    return "\n".join(lines)

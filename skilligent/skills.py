@@ -1,0 +1,144 @@
+"""Skills: how to execute each primitive in a new situation, learned from the demonstrations.
+
+A primitive's DMP knows the shape of its motion; a skill adds where the motion must end: the
+grasp point's goal in the frame where the demonstrations agree (an entity, the start, the world;
+see :mod:`motion.goal_frames`), the end orientation, the commanded gripper opening, the posture
+the demonstrator ended in (the null-space target of inverse kinematics), and the duration.
+
+``skills.yaml`` (``format: skilligent.skills/1``)::
+
+    format: skilligent.skills/1
+    skills:
+      m00: {frame: teabag, offset: [0.0, 0.0, 0.02], orientation: [1, 0, 0, 0],
+            gripper_command: 0.08, rest: [7 joint angles], duration: 1.6, spread: 0.004,
+            instances: 50, spreads: {world: 0.05, start: 0.06, teabag: 0.004}}
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from modelio import ModelFileError, read_fields, write_mapping
+from motion.goal_frames import GoalFrame, choose_goal_frame
+
+FORMAT = "skilligent.skills/1"
+EE = ["ee_x", "ee_y", "ee_z"]
+EE_ORN = ["ee_qx", "ee_qy", "ee_qz", "ee_qw"]
+JOINTS = [f"q{k}" for k in range(1, 8)]
+
+
+@dataclass
+class Skill:
+    """Where and how one primitive ends (see the module docstring)."""
+
+    primitive: str
+    goal: GoalFrame
+    orientation: np.ndarray  # (4,) quaternion x, y, z, w, world frame
+    gripper_command: float  # m, opening
+    rest: np.ndarray  # (7,)
+    duration: float  # s
+    instances: int
+    extra: dict = field(default_factory=dict)
+
+
+def tracked_entities(demo) -> list[str]:
+    """Entities whose positions the demo tracked (columns marked ``tracked``)."""
+    seen: list[str] = []
+    for c in demo.columns:
+        if c.get("tracked") and c["tracked"] not in seen:
+            seen.append(c["tracked"])
+    return seen
+
+
+def _tracked(demo, entity: str) -> np.ndarray:
+    return demo.block([f"{entity}_{a}" for a in "xyz"])
+
+
+def mean_quaternion(Q: np.ndarray) -> np.ndarray:
+    """Robust average orientation, shape (4,), of quaternions, shape (n, 4): signs aligned to the
+    first (q and -q are one rotation), component-wise median, normalised."""
+    Q = np.asarray(Q, dtype=float)
+    Q = Q * np.where(Q @ Q[0] < 0, -1.0, 1.0)[:, None]
+    q = np.median(Q, axis=0)
+    return q / np.linalg.norm(q)
+
+
+def learn_skills(demos, segments, labels) -> dict[str, Skill]:
+    """One skill per primitive name from every segment labelled with it.
+
+    Parameters
+    ----------
+    demos : list of Demo
+    segments : list of arrays, shape (n_segments, 2)
+        First and last sample of each segment, per demo.
+    labels : list of list of str
+        Primitive name of each segment, per demo.
+
+    Notes
+    -----
+    An entity is a candidate frame for a primitive only if it stood still during its segments:
+    it moved less than half as far as the grasp point (median over instances). A carried teabag
+    ends exactly where the hand ends, and a goal relative to it would follow the hand forever.
+    """
+    entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
+    rows: dict[str, list] = {}
+    for d, segs, labs in zip(demos, segments, labels):
+        ee, orn, q = d.block(EE), d.block(EE_ORN), d.block(JOINTS)
+        grip, t = d.column("gripper_command"), d.t
+        pos = {e: _tracked(d, e) for e in entities}
+        for (a, b), name in zip(segs, labs):
+            rows.setdefault(name, []).append({
+                "start": ee[a], "end": ee[b], "orn": orn[b], "q": q[b], "grip": grip[b], "T": t[b] - t[a],
+                "entity_start": {e: pos[e][a] for e in entities}, "entity_end": {e: pos[e][b] for e in entities}})
+    skills = {}
+    for name, inst in rows.items():
+        ends = np.array([r["end"] for r in inst])
+        moved = np.median(np.linalg.norm(ends - np.array([r["start"] for r in inst]), axis=1))
+        origins = {"world": np.zeros_like(ends), "start": np.array([r["start"] for r in inst])}
+        for e in entities:
+            e_end = np.array([r["entity_end"][e] for r in inst])
+            e_moved = np.median(np.linalg.norm(e_end - np.array([r["entity_start"][e] for r in inst]), axis=1))
+            if e_moved < 0.5 * moved or moved == 0:
+                origins[e] = e_end
+        skills[name] = Skill(
+            name, choose_goal_frame(ends, origins), mean_quaternion(np.array([r["orn"] for r in inst])),
+            float(np.median([r["grip"] for r in inst])), np.median(np.array([r["q"] for r in inst]), axis=0),
+            float(np.median([r["T"] for r in inst])), len(inst))
+    return skills
+
+
+def save_skills(path: str | os.PathLike, skills: dict[str, Skill]) -> None:
+    data = {"format": FORMAT, "skills": {}}
+    for name, s in skills.items():
+        data["skills"][name] = {
+            "frame": s.goal.frame, "offset": [round(float(v), 6) for v in s.goal.offset],
+            "orientation": [round(float(v), 6) for v in s.orientation], "gripper_command": round(s.gripper_command, 6),
+            "rest": [round(float(v), 6) for v in s.rest], "duration": round(s.duration, 4),
+            "spread": round(s.goal.spread, 6), "instances": int(s.instances),
+            "spreads": {k: round(float(v), 6) for k, v in s.goal.spreads.items()}}
+    write_mapping(path, data)
+
+
+def load_skills(path: str | os.PathLike, frames: list[str] | None = None) -> dict[str, Skill]:
+    """Read ``skills.yaml``; ``frames`` (if given) lists the frame names that may appear."""
+    path = Path(path)
+    top = read_fields(path, FORMAT)
+    entries = top.sub("skills")
+    out = {}
+    for name in entries.data:
+        f = entries.sub(name)
+        frame = f.string("frame", choices=tuple(frames) if frames is not None else None)
+        orn = f.array("orientation", (4,))
+        if not 0.9 < np.linalg.norm(orn) < 1.1:
+            raise f.error(f"not a unit quaternion (norm {np.linalg.norm(orn):.3f})", "orientation")
+        goal = GoalFrame(frame, f.array("offset", (3,)), f.number("spread", default=0.0, nonnegative=True),
+                         {k: float(v) for k, v in f.raw("spreads", {}).items()})
+        out[name] = Skill(name, goal, orn / np.linalg.norm(orn), f.number("gripper_command", nonnegative=True),
+                          f.array("rest", (7,)), f.number("duration", positive=True),
+                          f.integer("instances", default=1, minimum=1))
+    if not out:
+        raise ModelFileError("no skills", str(path), "skills")
+    return out
