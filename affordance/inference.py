@@ -18,6 +18,17 @@ situation (with evidence on Z alone, a is d-separated from Z). Per variable, in 
 
 The hidden S is summed or integrated out exactly; missing readings are marginalised with the
 affordance's own precondition prior P(Z), never imputed.
+
+With ``effects=True`` (what the agent asks) the query also requires the affordance's *effect*, the
+sign pattern of eq. 11 that defines its cluster: P(Y_j in post, sign(Y_j - Z_j) = e_j | z, a). An
+affordance whose effect has already happened (contact is 1, its effect is "contact becomes 1")
+is then not afforded, where the postcondition alone would call it achieved. Per variable:
+
+* discrete: the indicator sits on the hidden true value, sum_s P(s | z) P(y* | s, a) [sign(y* - s) = e]
+  (so a misread contact still leaves the sensor's error rate, not zero); Z missing: summed as above.
+* continuous, Z observed: the interval intersected with Y > z + beta ("+"), Y < z - beta ("-") or
+  |Y - z| <= beta ("0"), beta the cluster's dead band; still one difference of CDFs. Z missing: the
+  reading the sign is taken against is unknown, so the postcondition alone counts.
 """
 from __future__ import annotations
 
@@ -59,7 +70,7 @@ class AffordanceEvaluator:
     variables : list of Variable
     """
 
-    def __init__(self, affordances: Sequence[Affordance]):
+    def __init__(self, affordances: Sequence[Affordance], effects: bool = False):
         if not affordances:
             raise ValueError("no affordances to evaluate")
         self.variables: list[Variable] = list(affordances[0].variables)
@@ -79,13 +90,21 @@ class AffordanceEvaluator:
         self._w, self._c = np.zeros(shape), np.zeros(shape)
         self._s_obs, self._m_miss, self._s_miss = np.ones(shape), np.zeros(shape), np.ones(shape)
         self._lo, self._hi = np.zeros(shape), np.zeros(shape)
+        # Effect condition per continuous option and variable: sign (+1, -1, 0) and dead band;
+        # NaN sign = no condition.
+        self._e_sign, self._e_band = np.full(shape, np.nan), np.zeros(shape)
         for row, (i, action) in enumerate(self.options):
             aff = affordances[i]
             a = aff.actions.index(action)
+            signs = _effect_signs(aff) if effects else None
             for col, j in enumerate(self._disc):
                 c = aff.cpds[self.variables[j].name]
                 y = self.variables[j].states.index(c.postcondition[a])
-                g = c.sensor.values @ c.post.values[a][:, y]  # g[z] = sum_s P(s|z) P(y*|s,a)
+                post_y = c.post.values[a][:, y]
+                if signs is not None:
+                    k = len(self.variables[j].states)
+                    post_y = post_y * (np.sign(y - np.arange(k)) == signs[0][j])
+                g = c.sensor.values @ post_y  # g[z] = sum_s P(s|z) P(y*|s,a) [effect]
                 self._g_obs[row, col, : len(g)] = g
                 self._g_miss[row, col] = c.pre.values @ g
             for col, j in enumerate(self._cont):
@@ -97,7 +116,10 @@ class AffordanceEvaluator:
                 self._m_miss[row, col] = w * c.pre.mean + b
                 self._s_miss[row, col] = np.sqrt(w**2 * c.pre.std**2 + var_obs)
                 self._lo[row, col], self._hi[row, col] = c.postcondition[a]
+                if signs is not None:
+                    self._e_sign[row, col], self._e_band[row, col] = signs[0][j], signs[1][j]
         self._disc_rows = np.arange(len(self._disc))
+        self._effects = effects
 
     def variable_probabilities(self, evidence: Mapping[str, Any]) -> np.ndarray:
         """mhat^j of every option and variable, shape (n_options, n_variables)."""
@@ -114,7 +136,13 @@ class AffordanceEvaluator:
             obs = observed[self._cont]
             mean = np.where(obs, self._w * z + self._c, self._m_miss)
             std = np.where(obs, self._s_obs, self._s_miss)
-            out[:, self._cont] = interval_probability(self._lo, self._hi, mean, std)
+            lo, hi = self._lo, self._hi
+            if self._effects:
+                e, band = self._e_sign, self._e_band
+                use = obs & ~np.isnan(e)
+                lo = np.where(use & (e >= 0), np.maximum(lo, z + np.where(e > 0, band, -band)), lo)
+                hi = np.where(use & (e <= 0), np.minimum(hi, z + np.where(e < 0, -band, band)), hi)
+            out[:, self._cont] = interval_probability(lo, hi, mean, std)
         return out
 
     def evaluate(self, evidence: Mapping[str, Any]) -> np.ndarray:
@@ -137,6 +165,14 @@ class AffordanceEvaluator:
         order = np.lexsort((-values, self._owner))
         first = order[np.r_[True, np.diff(self._owner[order]) != 0]]
         return values[first], [self.options[r][1] for r in first]
+
+
+def _effect_signs(aff: Affordance) -> tuple[np.ndarray, np.ndarray] | None:
+    """The cluster's effect pattern as signs (+1, -1, 0) and dead bands, or None if unknown."""
+    pattern, bands = aff.cluster.get("pattern"), aff.cluster.get("bands")
+    if not pattern or bands is None or len(pattern) != len(aff.variables) or len(bands) != len(aff.variables):
+        return None
+    return np.array([{"+": 1.0, "-": -1.0, "0": 0.0}[ch] for ch in pattern]), np.asarray(bands, dtype=float)
 
 
 def action_probability(affordance: Affordance, evidence: Mapping[str, Any], action: str | None = None) -> float:

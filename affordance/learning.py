@@ -74,7 +74,8 @@ class AffordanceLearner:
                 continue
             self.affordances_.append(self.learn_cluster(
                 tuples.subset(np.asarray(keep)), f"aff{k:02d}",
-                {"pattern": self.clustering_.patterns_[k], "count": int(len(members)),
+                {"pattern": self.clustering_.patterns_[k], "bands": [float(b) for b in self.clustering_.bands_],
+                 "count": int(len(members)),
                  "primitives": dict(self.clustering_.label_counts_[k].most_common())}))
             self.clusters_.append(k)
         if not self.affordances_:

@@ -15,6 +15,9 @@ Choices (docs/design.md, "Skill inference"):
 * Pre-emption: another affordance takes over when its motivation exceeds ``margin`` times the
   running one's for ``patience`` consecutive ticks (clear dominance, not a flicker).
 * A skill completes when its DMP has run its duration and settled (or after 1.5 durations).
+* No immediate repeat: right after a skill completes, options executing the same primitive are
+  not candidates. Its DMP ended at its goal; run again from there it would do nothing, or, with a
+  goal relative to its start, push the same distance further (into the table).
 * Done: after completing an affordance at which the demonstrations ended at least as often as
   they went on (graph node attribute ``ends``). The robot decides from its own sensing and the
   graph, never from task predicates.
@@ -138,6 +141,8 @@ class Agent:
         self._x: np.ndarray | None = None
         self._xd: np.ndarray | None = None
         self._challenger, self._streak = None, 0
+        self._just_done: str | None = None
+        self._uses = np.array([act for _, act in ev.options], dtype=object)
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -175,6 +180,7 @@ class Agent:
         tags = [events] if events else []
         if self.running is not None and self.running.finished:
             tags.append(f"complete {self.running.affordance}")
+            self._just_done = self.running.primitive
             if self.running.affordance in self._terminal:
                 self.done = True
                 tags.append("done")
@@ -186,8 +192,14 @@ class Agent:
             p_sel[k] = float(np.prod(P[r, self._invariant[r]]))
         m = ev.motivation(p_sel)
         if not self.done:
-            best = int(np.argmax(m))
             if self.running is None:
+                if self._just_done is not None:
+                    # Re-rank without the primitive that just ended (see "No immediate repeat").
+                    options = np.where(self._uses == self._just_done, 0.0, options)
+                    fresh, actions = ev.evaluator.per_affordance(options)
+                    m = ev.motivation(fresh)
+                    self._just_done = None
+                best = int(np.argmax(m))
                 self._start(best, actions[best], ee, positions)
                 tags.append(f"start {self.running.affordance}/{self.running.primitive}")
             else:
@@ -236,7 +248,7 @@ class Agent:
 
     def _start(self, k: int, action: str, ee: np.ndarray, positions) -> None:
         name = self.names[k]
-        skill = self.models.skills[action]
+        skill = self.models.skills.get(f"{name}/{action}") or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
         run = RunningSkill(name, action, self._option_index[(name, action)], skill, self.primitives[action].dmp,
                            self._x, self._xd, self._goal(skill, origin), np.asarray(ee, dtype=float))

@@ -23,6 +23,27 @@ def main(argv: list[str] | None = None) -> int:
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")
     learn.add_argument("--seed", type=int, default=0)
+    run = sub.add_parser("run", help="one episode of a scenario with learned models")
+    run.add_argument("--models", default="models/tea_service", help="a model folder")
+    run.add_argument("--scenario", required=True, help="a scenario file (sim/scenarios/*.yaml)")
+    run.add_argument("--record", help="render the episode to this GIF")
+    run.add_argument("--trace", help="write the trace (mhat, m, skills, events per tick) to this CSV")
+    run.add_argument("--plot", help="plot motivation over time to this PNG")
+    run.add_argument("--trial", type=int, default=-1, help="use trial N's randomised placement (default: the file's)")
+    ev = sub.add_parser("eval", help="many episodes of scenarios, in parallel, with a success table")
+    ev.add_argument("--models", default="models/tea_service", help="a model folder")
+    ev.add_argument("--scenarios", default="sim/scenarios", help="a folder of scenario files, or one file")
+    ev.add_argument("--trials", type=int, default=50, help="randomised trials per scenario")
+    ev.add_argument("--seed", type=int, default=0, help="seed of the trials' placements")
+    ev.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
+    ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
+    tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
+    tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")
+    tea.add_argument("--models", default="data/models", help="model folder to learn into")
+    tea.add_argument("--trials", type=int, default=50, help="randomised trials per scenario")
+    tea.add_argument("--seed", type=int, default=0)
+    tea.add_argument("--workers", type=int, default=None)
+    tea.add_argument("--json", default="data/tea_service.json", help="where the results go")
     render = sub.add_parser("render", help="replay a recorded demo and render it to a GIF or PNG frames")
     render.add_argument("demo", help="a demo manifest (.yaml)")
     render.add_argument("--out", required=True, help="a .gif file, or a folder for PNG frames")
@@ -34,6 +55,12 @@ def main(argv: list[str] | None = None) -> int:
         return _render(args)
     if args.command == "learn":
         return _learn(args)
+    if args.command == "run":
+        return _run(args)
+    if args.command == "eval":
+        return _eval(args)
+    if args.command == "tea-service":
+        return _tea_service(args)
     if args.command == "demo":
         from skilligent.motion_demo import run_motion_demo
 
@@ -41,10 +68,10 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _progress(done: int, total: int) -> None:
+def _progress(done: int, total: int, what: str = "demos") -> None:
     width = 30
     filled = int(width * done / total)
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} demos")
+    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {what}")
     if done == total:
         sys.stderr.write("\n")
     sys.stderr.flush()
@@ -76,6 +103,92 @@ def _learn(args) -> int:
     print(models.learner.clustering_.table())
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances from "
           f"{len(demos)} demos in {time.perf_counter() - start:.1f} s; manifest {manifest}")
+    return 0
+
+
+def _run(args) -> int:
+    from sim.render import Recorder
+    from sim.scenario import load_scenario
+    from skilligent.evaluation import run_scenario, trial_scenario
+    from skilligent.model_folder import load_model_folder
+
+    models = load_model_folder(args.models)
+    scenario = load_scenario(args.scenario)
+    if args.trial >= 0:
+        scenario = trial_scenario(scenario, args.trial)
+    recorder = Recorder(every=2) if args.record else None
+    result, trace = run_scenario(models, scenario, trace_path=args.trace, recorder=recorder)
+    for t, aff, prim in trace.skills():
+        print(f"{t:6.2f} s  {aff:>8} {prim}")
+    for t, e in zip(trace.t, trace.events):
+        if e and not e.startswith(("start", "complete")):
+            print(f"{t:6.2f} s  {e}")
+    if recorder is not None:
+        print(f"recorded {len(recorder.frames)} frames to {recorder.save(args.record)}")
+    if args.plot:
+        from skilligent.trace_plot import plot_trace
+
+        print(f"motivation plot: {plot_trace(trace, args.plot)}")
+    print(f"{'served' if result.success else 'FAILED: ' + result.cause} in {result.sim_time:.1f} s of simulated time "
+          f"({result.wall_time:.1f} s wall), {result.skills} skills; predicates {result.predicates}")
+    return 0 if result.success else 1
+
+
+def _scenario_paths(where: str) -> list:
+    from pathlib import Path
+
+    p = Path(where)
+    return sorted(p.glob("*.yaml")) if p.is_dir() else [p]
+
+
+def _evaluate(models: str, paths, trials: int, seed: int, workers, json_path) -> dict:
+    import json
+    import time
+
+    from modelio import atomic_write_text
+    from skilligent.evaluation import evaluate, summarise, table
+
+    start = time.perf_counter()
+    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"))
+    wall = time.perf_counter() - start
+    summary = summarise(results)
+    print(table(summary))
+    report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "wall_s": round(wall, 1),
+              "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
+    print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
+    if json_path:
+        atomic_write_text(json_path, json.dumps(report, indent=1) + "\n")
+    print(json.dumps({"summary": {k: {"trials": v["trials"], "rate": v["rate"]} for k, v in summary.items()},
+                      "episodes_per_min": report["episodes_per_min"]}))
+    return report
+
+
+def _eval(args) -> int:
+    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, args.seed, args.workers, args.json)
+    return 0
+
+
+def _tea_service(args) -> int:
+    from pathlib import Path
+
+    from sim.demo_format import load_demo_folder
+    from sim.generate import generate_demos
+    from skilligent.model_folder import write_model_folder
+    from skilligent.pipeline import learn_models
+
+    demos_dir = Path(args.demos)
+    if not list(demos_dir.glob("*.yaml")):
+        print(f"generating 50 demonstrations into {demos_dir}")
+        generate_demos(demos_dir, 10, 5, args.seed, args.workers, _progress)
+    else:
+        print(f"reusing the demonstrations in {demos_dir}")
+    demos = load_demo_folder(demos_dir)
+    print(f"learning from {len(demos)} demos")
+    models = learn_models(demos, seed=args.seed)
+    write_model_folder(args.models, models, demos, args.seed)
+    print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances -> {args.models}")
+    here = Path(__file__).resolve().parent.parent / "sim" / "scenarios"
+    _evaluate(args.models, sorted(here.glob("*.yaml")), args.trials, args.seed, args.workers, args.json)
     return 0
 
 

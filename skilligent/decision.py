@@ -44,7 +44,8 @@ class Decider:
 
     def __init__(self, affordances, graph, weight_levels: Mapping[str, list[float]], decay: float = 0.5,
                  unavailable: Iterable[str] = ()):
-        self.evaluator = AffordanceEvaluator(affordances)
+        # The agent asks for the effect too: an affordance whose effect already happened is not afforded.
+        self.evaluator = AffordanceEvaluator(affordances, effects=True)
         self.operator = MotivationOperator(graph, decay)
         self.names = self.evaluator.names
         self.levels = {k: np.asarray(v, dtype=float) for k, v in weight_levels.items()}

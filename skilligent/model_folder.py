@@ -130,6 +130,10 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     if unknown:
         raise ModelFileError(f"nodes without an affordance file: {unknown[:5]}", str(folder / files.string("graph")))
     skills = load_skills(folder / files.string("skills"), frames=["world", "start", *entities])
+    unknown = sorted({s.primitive for s in skills.values()} - {p.name for p in library.primitives_})
+    if unknown:
+        raise ModelFileError(f"skills of unknown primitives {unknown[:5]}", str(folder / files.string("skills")),
+                             "skills")
     missing = sorted({p.name for p in library.primitives_} - set(skills))
     if missing:
         raise ModelFileError(f"no skill for primitives {missing[:5]}", str(folder / files.string("skills")), "skills")

@@ -18,7 +18,7 @@ from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
-from skilligent.skills import Skill, learn_skills
+from skilligent.skills import Skill, learn_skills, segment_groups
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
 # A load below this is "not carried": the sensor's resolution, not a tuning knob.
@@ -148,7 +148,17 @@ def learn_models(demos, seed: int = 0) -> LearnedModels:
     for s in sets:
         sequences.append([i for i in ids[start:start + len(s)] if i is not None])
         start += len(s)
-    skills = learn_skills(demos, library.segments_, [library.segment_names(k) for k in range(len(demos))])
+    groups = segment_groups(library.segments_, [library.segment_names(k) for k in range(len(demos))])
+    # An option (affordance, primitive) also gets a skill of its own members: "descend over the
+    # cup" ends at another height with the kettle in hand than with the teabag.
+    where = [(k, int(a), int(b)) for k, segs in enumerate(library.segments_) for a, b in segs]
+    primitives = {}
+    for aff, cluster in zip(learner.affordances_, learner.clusters_):
+        for action in aff.actions:
+            key = f"{aff.name}/{action}"
+            groups[key] = [where[i] for i in learner.clustering_.members_[cluster] if tuples.labels[i] == action]
+            primitives[key] = action
+    skills = learn_skills(demos, groups, primitives)
     return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences, skills)
 
 

@@ -8,8 +8,8 @@ the demonstrator ended in (the null-space target of inverse kinematics), and the
 ``skills.yaml`` (``format: skilligent.skills/1``)::
 
     format: skilligent.skills/1
-    skills:
-      m00: {frame: teabag, offset: [0.0, 0.0, 0.02], orientation: [1, 0, 0, 0],
+    skills:                  # keyed by primitive, and by affordance/primitive for an option's own
+      m00: {primitive: m00, frame: teabag, offset: [0.0, 0.0, 0.02], orientation: [1, 0, 0, 0],
             gripper_command: 0.08, rest: [7 joint angles], duration: 1.6, spread: 0.004,
             instances: 50, spreads: {world: 0.05, start: 0.06, teabag: 0.004}}
 """
@@ -66,47 +66,64 @@ def mean_quaternion(Q: np.ndarray) -> np.ndarray:
     return q / np.linalg.norm(q)
 
 
-def learn_skills(demos, segments, labels) -> dict[str, Skill]:
-    """One skill per primitive name from every segment labelled with it.
+def segment_groups(segments, labels) -> dict[str, list[tuple[int, int, int]]]:
+    """Segments grouped by primitive name: name -> [(demo, first, last sample), ...]."""
+    groups: dict[str, list[tuple[int, int, int]]] = {}
+    for k, (segs, labs) in enumerate(zip(segments, labels)):
+        for (a, b), name in zip(segs, labs):
+            groups.setdefault(name, []).append((k, int(a), int(b)))
+    return groups
+
+
+def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitives: dict[str, str] | None = None
+                 ) -> dict[str, Skill]:
+    """One skill per group of segments.
 
     Parameters
     ----------
     demos : list of Demo
-    segments : list of arrays, shape (n_segments, 2)
-        First and last sample of each segment, per demo.
-    labels : list of list of str
-        Primitive name of each segment, per demo.
+    groups : mapping key -> list of (demo index, first sample, last sample)
+        The segments a skill is learned from: all segments of one primitive (key = its name, see
+        :func:`segment_groups`), or the members of one affordance option (key ``aff/primitive``).
+    primitives : mapping key -> primitive name, optional
+        The primitive each key executes (default: the key itself).
 
     Notes
     -----
-    An entity is a candidate frame for a primitive only if it stood still during its segments:
-    it moved less than half as far as the grasp point (median over instances). A carried teabag
-    ends exactly where the hand ends, and a goal relative to it would follow the hand forever.
+    An entity is a candidate frame only if it stood still during the segments: it moved less
+    than half as far as the grasp point (median over instances). A carried teabag ends exactly
+    where the hand ends, and a goal relative to it would follow the hand forever.
     """
     entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
-    rows: dict[str, list] = {}
-    for d, segs, labs in zip(demos, segments, labels):
-        ee, orn, q = d.block(EE), d.block(EE_ORN), d.block(JOINTS)
-        grip, t = d.column("gripper_command"), d.t
-        pos = {e: _tracked(d, e) for e in entities}
-        for (a, b), name in zip(segs, labs):
-            rows.setdefault(name, []).append({
-                "start": ee[a], "end": ee[b], "orn": orn[b], "q": q[b], "grip": grip[b], "T": t[b] - t[a],
-                "entity_start": {e: pos[e][a] for e in entities}, "entity_end": {e: pos[e][b] for e in entities}})
+    cache: dict[int, dict] = {}
+
+    def arrays(k):
+        if k not in cache:
+            d = demos[k]
+            cache[k] = {"ee": d.block(EE), "orn": d.block(EE_ORN), "q": d.block(JOINTS),
+                        "grip": d.column("gripper_command"), "t": d.t, **{e: _tracked(d, e) for e in entities}}
+        return cache[k]
+
     skills = {}
-    for name, inst in rows.items():
-        ends = np.array([r["end"] for r in inst])
-        moved = np.median(np.linalg.norm(ends - np.array([r["start"] for r in inst]), axis=1))
-        origins = {"world": np.zeros_like(ends), "start": np.array([r["start"] for r in inst])}
+    for key, members in groups.items():
+        A = [arrays(k) for k, _, _ in members]
+        first = np.array([a for _, a, _ in members])
+        last = np.array([b for _, _, b in members])
+        starts = np.array([x["ee"][a] for x, a in zip(A, first)])
+        ends = np.array([x["ee"][b] for x, b in zip(A, last)])
+        moved = np.median(np.linalg.norm(ends - starts, axis=1))
+        origins = {"world": np.zeros_like(ends), "start": starts}
         for e in entities:
-            e_end = np.array([r["entity_end"][e] for r in inst])
-            e_moved = np.median(np.linalg.norm(e_end - np.array([r["entity_start"][e] for r in inst]), axis=1))
+            e_end = np.array([x[e][b] for x, b in zip(A, last)])
+            e_moved = np.median(np.linalg.norm(e_end - np.array([x[e][a] for x, a in zip(A, first)]), axis=1))
             if e_moved < 0.5 * moved or moved == 0:
                 origins[e] = e_end
-        skills[name] = Skill(
-            name, choose_goal_frame(ends, origins), mean_quaternion(np.array([r["orn"] for r in inst])),
-            float(np.median([r["grip"] for r in inst])), np.median(np.array([r["q"] for r in inst]), axis=0),
-            float(np.median([r["T"] for r in inst])), len(inst))
+        skills[key] = Skill(
+            (primitives or {}).get(key, key), choose_goal_frame(ends, origins),
+            mean_quaternion(np.array([x["orn"][b] for x, b in zip(A, last)])),
+            float(np.median([x["grip"][b] for x, b in zip(A, last)])),
+            np.median(np.array([x["q"][b] for x, b in zip(A, last)]), axis=0),
+            float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members))
     return skills
 
 
@@ -114,7 +131,7 @@ def save_skills(path: str | os.PathLike, skills: dict[str, Skill]) -> None:
     data = {"format": FORMAT, "skills": {}}
     for name, s in skills.items():
         data["skills"][name] = {
-            "frame": s.goal.frame, "offset": [round(float(v), 6) for v in s.goal.offset],
+            "primitive": s.primitive, "frame": s.goal.frame, "offset": [round(float(v), 6) for v in s.goal.offset],
             "orientation": [round(float(v), 6) for v in s.orientation], "gripper_command": round(s.gripper_command, 6),
             "rest": [round(float(v), 6) for v in s.rest], "duration": round(s.duration, 4),
             "spread": round(s.goal.spread, 6), "instances": int(s.instances),
@@ -136,7 +153,8 @@ def load_skills(path: str | os.PathLike, frames: list[str] | None = None) -> dic
             raise f.error(f"not a unit quaternion (norm {np.linalg.norm(orn):.3f})", "orientation")
         goal = GoalFrame(frame, f.array("offset", (3,)), f.number("spread", default=0.0, nonnegative=True),
                          {k: float(v) for k, v in f.raw("spreads", {}).items()})
-        out[name] = Skill(name, goal, orn / np.linalg.norm(orn), f.number("gripper_command", nonnegative=True),
+        out[name] = Skill(f.string("primitive", default=name), goal, orn / np.linalg.norm(orn),
+                          f.number("gripper_command", nonnegative=True),
                           f.array("rest", (7,)), f.number("duration", positive=True),
                           f.integer("instances", default=1, minimum=1))
     if not out:

@@ -1,0 +1,204 @@
+format: skilligent.affordance/1
+name: aff46
+action: m10
+actions: [m10]
+action_prior: [1.0]
+cluster:
+  pattern: 000-00-+++00
+  bands: [0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5,
+    0.5, 0.0004242640687119286, 0.5, 0.5]
+  count: 4
+  primitives: {m10: 4}
+variables:
+- {name: teabag_distance, kind: continuous, noise: 0.0001}
+- name: teabag_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: teabag_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- {name: cup_distance, kind: continuous, noise: 0.0001}
+- name: cup_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: cup_weight
+  kind: discrete
+  states: [0, 1, 2, 3, 4]
+  noise: 0.01
+- {name: kettle_distance, kind: continuous, noise: 0.0001}
+- name: kettle_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: kettle_weight
+  kind: discrete
+  states: [0, 1, 2, 3]
+  noise: 0.01
+- {name: hand_distance, kind: continuous, noise: 0.0001}
+- name: hand_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: hand_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+structure:
+- [a, Y_teabag_distance]
+- [a, Y_teabag_contact]
+- [a, Y_teabag_weight]
+- [a, Y_cup_distance]
+- [a, Y_cup_contact]
+- [a, Y_cup_weight]
+- [a, Y_kettle_distance]
+- [a, Y_kettle_contact]
+- [a, Y_kettle_weight]
+- [a, Y_hand_distance]
+- [a, Y_hand_contact]
+- [a, Y_hand_weight]
+- [Z_teabag_distance, S_teabag_distance]
+- [S_teabag_distance, Y_teabag_distance]
+- [Z_teabag_contact, S_teabag_contact]
+- [S_teabag_contact, Y_teabag_contact]
+- [Z_teabag_weight, S_teabag_weight]
+- [S_teabag_weight, Y_teabag_weight]
+- [Z_cup_distance, S_cup_distance]
+- [S_cup_distance, Y_cup_distance]
+- [Z_cup_contact, S_cup_contact]
+- [S_cup_contact, Y_cup_contact]
+- [Z_cup_weight, S_cup_weight]
+- [S_cup_weight, Y_cup_weight]
+- [Z_kettle_distance, S_kettle_distance]
+- [S_kettle_distance, Y_kettle_distance]
+- [Z_kettle_contact, S_kettle_contact]
+- [S_kettle_contact, Y_kettle_contact]
+- [Z_kettle_weight, S_kettle_weight]
+- [S_kettle_weight, Y_kettle_weight]
+- [Z_hand_distance, S_hand_distance]
+- [S_hand_distance, Y_hand_distance]
+- [Z_hand_contact, S_hand_contact]
+- [S_hand_contact, Y_hand_contact]
+- [Z_hand_weight, S_hand_weight]
+- [S_hand_weight, Y_hand_weight]
+cpds:
+  teabag_distance:
+    pre: {mean: 0.25235574255904525, std: 0.05178772986920682}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -0.00023562106224980783, std: 0.0001}
+    postcondition:
+      m10: [0.15079493153236978, 0.35344531146122116]
+  teabag_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  teabag_weight:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  cup_distance:
+    pre: {mean: 0.26040619080241806, std: 0.050524542548267715}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -0.0005601413777697045, std: 0.0001}
+    postcondition:
+      m10: [0.1608687540549783, 0.3588233447943185]
+  cup_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  cup_weight:
+    pre: [0.5555555555555556, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
+    post:
+      m10:
+      - [0.9920634920634922, 0.0019841269841269845, 0.0019841269841269845, 0.0019841269841269845, 0.0019841269841269845]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m10: 0}
+  kettle_distance:
+    pre: {mean: 0.01497489457705795, std: 0.0005100754755257179}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -0.002996791870771308, std: 0.0008949520667785879}
+    postcondition:
+      m10: [0.011080763881672161, 0.012875441530901125]
+  kettle_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.1996007984031936, 0.8003992015968063]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 1}
+  kettle_weight:
+    pre: [0.625, 0.125, 0.125, 0.125]
+    sensor:
+    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    post:
+      m10:
+      - [0.1988071570576541, 0.001988071570576541, 0.20079522862823065, 0.5984095427435387]
+      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+    postcondition: {m10: 3}
+  hand_distance:
+    pre: {mean: 0.3636905732279609, std: 0.012324227567233444}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: 0.0006943548449334647, std: 0.0002512373256755493}
+    postcondition:
+      m10: [0.33988111063633475, 0.38888874550945396]
+  hand_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  hand_weight:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}

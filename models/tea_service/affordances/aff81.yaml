@@ -1,0 +1,204 @@
+format: skilligent.affordance/1
+name: aff81
+action: m10
+actions: [m10]
+action_prior: [1.0]
+cluster:
+  pattern: -00000-+0+00
+  bands: [0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5,
+    0.5, 0.0004242640687119286, 0.5, 0.5]
+  count: 3
+  primitives: {m10: 3}
+variables:
+- {name: teabag_distance, kind: continuous, noise: 0.0001}
+- name: teabag_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: teabag_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- {name: cup_distance, kind: continuous, noise: 0.0001}
+- name: cup_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: cup_weight
+  kind: discrete
+  states: [0, 1, 2, 3, 4]
+  noise: 0.01
+- {name: kettle_distance, kind: continuous, noise: 0.0001}
+- name: kettle_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: kettle_weight
+  kind: discrete
+  states: [0, 1, 2, 3]
+  noise: 0.01
+- {name: hand_distance, kind: continuous, noise: 0.0001}
+- name: hand_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: hand_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+structure:
+- [a, Y_teabag_distance]
+- [a, Y_teabag_contact]
+- [a, Y_teabag_weight]
+- [a, Y_cup_distance]
+- [a, Y_cup_contact]
+- [a, Y_cup_weight]
+- [a, Y_kettle_distance]
+- [a, Y_kettle_contact]
+- [a, Y_kettle_weight]
+- [a, Y_hand_distance]
+- [a, Y_hand_contact]
+- [a, Y_hand_weight]
+- [Z_teabag_distance, S_teabag_distance]
+- [S_teabag_distance, Y_teabag_distance]
+- [Z_teabag_contact, S_teabag_contact]
+- [S_teabag_contact, Y_teabag_contact]
+- [Z_teabag_weight, S_teabag_weight]
+- [S_teabag_weight, Y_teabag_weight]
+- [Z_cup_distance, S_cup_distance]
+- [S_cup_distance, Y_cup_distance]
+- [Z_cup_contact, S_cup_contact]
+- [S_cup_contact, Y_cup_contact]
+- [Z_cup_weight, S_cup_weight]
+- [S_cup_weight, Y_cup_weight]
+- [Z_kettle_distance, S_kettle_distance]
+- [S_kettle_distance, Y_kettle_distance]
+- [Z_kettle_contact, S_kettle_contact]
+- [S_kettle_contact, Y_kettle_contact]
+- [Z_kettle_weight, S_kettle_weight]
+- [S_kettle_weight, Y_kettle_weight]
+- [Z_hand_distance, S_hand_distance]
+- [S_hand_distance, Y_hand_distance]
+- [Z_hand_contact, S_hand_contact]
+- [S_hand_contact, Y_hand_contact]
+- [Z_hand_weight, S_hand_weight]
+- [S_hand_weight, Y_hand_weight]
+cpds:
+  teabag_distance:
+    pre: {mean: 0.29128747804791383, std: 0.004134276023997583}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -0.0005562239396414426, std: 0.0001}
+    postcondition:
+      m10: [0.28250357797706, 0.29895893023948467]
+  teabag_contact:
+    pre: [0.8, 0.2]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9975062344139651, 0.002493765586034913]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  teabag_weight:
+    pre: [0.8, 0.2]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9975062344139651, 0.002493765586034913]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  cup_distance:
+    pre: {mean: 0.2771814010616838, std: 0.004667447778545729}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -0.00026940456717601996, std: 0.00010250250684415764}
+    postcondition:
+      m10: [0.26760523478939785, 0.2862187581996178]
+  cup_contact:
+    pre: [0.8, 0.2]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9975062344139651, 0.002493765586034913]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  cup_weight:
+    pre: [0.5, 0.125, 0.125, 0.125, 0.125]
+    sensor:
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
+    post:
+      m10:
+      - [0.9900990099009903, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m10: 0}
+  kettle_distance:
+    pre: {mean: 0.01442952928076667, std: 0.0007111954901872146}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -0.0026453951547299945, std: 0.0011009079751021541}
+    postcondition:
+      m10: [0.010714593569187199, 0.012853674682886153]
+  kettle_contact:
+    pre: [0.8, 0.2]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.24937655860349128, 0.7506234413965087]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 1}
+  kettle_weight:
+    pre: [0.5714285714285714, 0.14285714285714285, 0.14285714285714285, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    post:
+      m10:
+      - [0.9925558312655088, 0.002481389578163772, 0.002481389578163772, 0.002481389578163772]
+      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+    postcondition: {m10: 0}
+  hand_distance:
+    pre: {mean: 0.332817978348464, std: 0.005790335433195614}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: 0.0005550011005068985, std: 0.0001}
+    postcondition:
+      m10: [0.32180269009044576, 0.344943268807496]
+  hand_contact:
+    pre: [0.8, 0.2]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9975062344139651, 0.002493765586034913]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  hand_weight:
+    pre: [0.8, 0.2]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9975062344139651, 0.002493765586034913]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}

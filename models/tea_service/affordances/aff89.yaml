@@ -1,0 +1,204 @@
+format: skilligent.affordance/1
+name: aff89
+action: m10
+actions: [m10]
+action_prior: [1.0]
+cluster:
+  pattern: 000000-+++00
+  bands: [0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5,
+    0.5, 0.0004242640687119286, 0.5, 0.5]
+  count: 5
+  primitives: {m10: 5}
+variables:
+- {name: teabag_distance, kind: continuous, noise: 0.0001}
+- name: teabag_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: teabag_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- {name: cup_distance, kind: continuous, noise: 0.0001}
+- name: cup_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: cup_weight
+  kind: discrete
+  states: [0, 1, 2, 3, 4]
+  noise: 0.01
+- {name: kettle_distance, kind: continuous, noise: 0.0001}
+- name: kettle_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: kettle_weight
+  kind: discrete
+  states: [0, 1, 2, 3]
+  noise: 0.01
+- {name: hand_distance, kind: continuous, noise: 0.0001}
+- name: hand_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: hand_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+structure:
+- [a, Y_teabag_distance]
+- [a, Y_teabag_contact]
+- [a, Y_teabag_weight]
+- [a, Y_cup_distance]
+- [a, Y_cup_contact]
+- [a, Y_cup_weight]
+- [a, Y_kettle_distance]
+- [a, Y_kettle_contact]
+- [a, Y_kettle_weight]
+- [a, Y_hand_distance]
+- [a, Y_hand_contact]
+- [a, Y_hand_weight]
+- [Z_teabag_distance, S_teabag_distance]
+- [S_teabag_distance, Y_teabag_distance]
+- [Z_teabag_contact, S_teabag_contact]
+- [S_teabag_contact, Y_teabag_contact]
+- [Z_teabag_weight, S_teabag_weight]
+- [S_teabag_weight, Y_teabag_weight]
+- [Z_cup_distance, S_cup_distance]
+- [S_cup_distance, Y_cup_distance]
+- [Z_cup_contact, S_cup_contact]
+- [S_cup_contact, Y_cup_contact]
+- [Z_cup_weight, S_cup_weight]
+- [S_cup_weight, Y_cup_weight]
+- [Z_kettle_distance, S_kettle_distance]
+- [S_kettle_distance, Y_kettle_distance]
+- [Z_kettle_contact, S_kettle_contact]
+- [S_kettle_contact, Y_kettle_contact]
+- [Z_kettle_weight, S_kettle_weight]
+- [S_kettle_weight, Y_kettle_weight]
+- [Z_hand_distance, S_hand_distance]
+- [S_hand_distance, Y_hand_distance]
+- [Z_hand_contact, S_hand_contact]
+- [S_hand_contact, Y_hand_contact]
+- [Z_hand_weight, S_hand_weight]
+- [S_hand_weight, Y_hand_weight]
+cpds:
+  teabag_distance:
+    pre: {mean: 0.30191349014085345, std: 0.03653814309756379}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -1.7155069366614484e-05, std: 0.00010738487625045207}
+    postcondition:
+      m10: [0.23001469392464355, 0.3737779762183301]
+  teabag_contact:
+    pre: [0.8571428571428571, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9983361064891847, 0.0016638935108153079]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  teabag_weight:
+    pre: [0.8571428571428571, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9983361064891847, 0.0016638935108153079]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  cup_distance:
+    pre: {mean: 0.29976992184650825, std: 0.03160159643664321}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -7.33375402891756e-05, std: 0.0002714284031442203}
+    postcondition:
+      m10: [0.2374164544337036, 0.3619767141787345]
+  cup_contact:
+    pre: [0.8571428571428571, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9983361064891847, 0.0016638935108153079]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  cup_weight:
+    pre: [0.6, 0.1, 0.1, 0.1, 0.1]
+    sensor:
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
+    post:
+      m10:
+      - [0.9933774834437088, 0.001655629139072848, 0.001655629139072848, 0.001655629139072848, 0.001655629139072848]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m10: 0}
+  kettle_distance:
+    pre: {mean: 0.014336050102766609, std: 0.000412092043757563}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: -0.0025158276630508824, std: 0.0004165278060103323}
+    postcondition:
+      m10: [0.01093901650852397, 0.012701428370907484]
+  kettle_contact:
+    pre: [0.8571428571428571, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.1663893510815308, 0.8336106489184693]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 1}
+  kettle_weight:
+    pre: [0.6666666666666666, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    post:
+      m10:
+      - [0.1658374792703151, 0.16749585406301826, 0.0016583747927031512, 0.6650082918739636]
+      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+    postcondition: {m10: 3}
+  hand_distance:
+    pre: {mean: 0.3447136501132066, std: 0.04782898611378807}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {bias: 0.0007151594507374348, std: 0.0001}
+    postcondition:
+      m10: [0.25159001634003947, 0.43926760278784865]
+  hand_contact:
+    pre: [0.8571428571428571, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9983361064891847, 0.0016638935108153079]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
+  hand_weight:
+    pre: [0.8571428571428571, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m10:
+      - [0.9983361064891847, 0.0016638935108153079]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m10: 0}
