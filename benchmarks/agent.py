@@ -1,66 +1,69 @@
-"""Agent benchmark: the latency of one decision tick, sense to selection (reading the world's
-sensors, evidence, every affordance's action probability, MVP, the choice).
+"""Agent benchmark: the latency of one decision tick, sense to selection, and episodes per minute.
 
-Episodes per minute need the closed-loop agent, which is not built yet: that figure is reported as
-null ("not measured"), never invented. Prints one JSON object as its last line.
+A tick is what the 25 Hz loop does besides physics: read the world's sensors, build the evidence,
+evaluate every affordance (batched), run MVP, choose, and step the running DMP (``Agent.act``).
+Episodes per minute: nominal episodes of the committed models, one process, wall clock, physics
+included; an episode that does not finish runs to its time limit, so this is also a floor.
+Prints one JSON object as its last line.
 
-    python benchmarks/agent.py [--models MODELS] [--ticks 2000]
-
-Without ``--models`` it records two demonstrations and learns from them first (about a minute).
+    python benchmarks/agent.py [--models models/tea_service] [--ticks 2000] [--episodes 4]
 """
 from __future__ import annotations
 
 import argparse
 import json
-import tempfile
 import time
+from pathlib import Path
 
 import _path  # noqa: F401  (keeps this folder off the import path)
 import numpy as np
 
-from sim.placements import make_placements
-from sim.recording import record_demo
-from sim.world import TeaWorld
-from skilligent.decision import Decider
-from skilligent.model_folder import load_model_folder, write_model_folder
-from skilligent.pipeline import learn_models
+from sim.scenario import load_scenario
+from skilligent.agent import Agent
+from skilligent.evaluation import run_scenario, trial_scenario
+from skilligent.model_folder import load_model_folder
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--models", default=None)
+    parser.add_argument("--models", default=str(ROOT / "models" / "tea_service"))
     parser.add_argument("--ticks", type=int, default=2000)
+    parser.add_argument("--episodes", type=int, default=4)
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        folder = args.models
-        if folder is None:
-            placement = make_placements(1, seed=5)[0]
-            demos = [record_demo(f"d{k}", placement, seed=20 + k)[0] for k in range(2)]
-            write_model_folder(tmp, learn_models(demos), demos, seed=0)
-            folder = tmp
-        models = load_model_folder(folder)
-        decider = Decider(models.affordances, models.graph, models.manifest["weight_levels_kg"])
-        world = TeaWorld(make_placements(1, seed=9)[0])
-        try:
-            for _ in range(20):
-                world.step()
-            times = []
-            for _ in range(args.ticks):
-                start = time.perf_counter()
-                decider.decide(world.read().entities)
-                times.append(time.perf_counter() - start)
-        finally:
-            world.close()
+    models = load_model_folder(args.models)
+    scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
+    world = scenario.world()
+    try:
+        agent = Agent(models, world.ik)
+        reading = world.read()
+        times = []
+        for _ in range(args.ticks):
+            start = time.perf_counter()
+            r = world.read()  # sensing is part of the tick
+            q, grip = agent.act(r.t, r.q, r.ee_pos, r.positions, scenario.mask(r.entities))
+            times.append(time.perf_counter() - start)
+            world.command(q, grip / 2.0)
+            reading = world.step()
+        del reading
+    finally:
+        world.close()
+    start = time.perf_counter()
+    results = [run_scenario(models, trial_scenario(scenario, k))[0] for k in range(args.episodes)]
+    wall = time.perf_counter() - start
     result = {
         "benchmark": "agent",
         "affordances": len(models.affordances),
         "decision_tick_ms_median": float(np.median(times) * 1e3),
         "decision_tick_ms_p95": float(np.percentile(times, 95) * 1e3),
-        "episodes_per_minute": None,
-        "note": "episodes per minute: not measured, the closed-loop agent is not built yet",
+        "episodes": args.episodes,
+        "episodes_per_minute_one_core": round(60 * args.episodes / wall, 2),
+        "mean_sim_s_per_episode": round(float(np.mean([r.sim_time for r in results])), 1),
+        "nominal_successes": int(sum(r.success for r in results)),
     }
     print(f"decision tick {result['decision_tick_ms_median']:.3f} ms median over {args.ticks} ticks, "
-          f"{result['affordances']} affordances")
+          f"{result['affordances']} affordances; {result['episodes_per_minute_one_core']} episodes/min on one core")
     print(json.dumps(result))
 
 

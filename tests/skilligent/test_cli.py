@@ -33,3 +33,21 @@ def test_demos_and_render_verbs(tmp_path, capsys):
     assert main(["render", str(manifest), "--out", str(tmp_path / "run.gif"), "--every", "50"]) == 0
     assert (tmp_path / "run.gif").stat().st_size > 1000
     assert "task complete: True" in capsys.readouterr().out
+
+
+def test_run_writes_a_trace_and_a_plot(tmp_path):
+    from pathlib import Path
+
+    import yaml
+
+    from skilligent.cli import main
+
+    root = Path(__file__).resolve().parents[2]
+    data = yaml.safe_load((root / "sim" / "scenarios" / "nominal.yaml").read_text())
+    data["time_limit"] = 2.0
+    (tmp_path / "short.yaml").write_text(yaml.safe_dump(data))
+    code = main(["run", "--models", str(root / "models" / "tea_service"), "--scenario", str(tmp_path / "short.yaml"),
+                 "--trace", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.png")])
+    assert code == 1  # two seconds cannot serve tea: reported as a failure, not hidden
+    assert len((tmp_path / "t.csv").read_text().splitlines()) == 51
+    assert (tmp_path / "m.png").stat().st_size > 1000

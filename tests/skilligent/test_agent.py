@@ -1,0 +1,79 @@
+"""The skill-inference loop on the committed models (models/tea_service)."""
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from sim.scenario import load_scenario
+from skilligent.agent import Agent, run_episode
+from skilligent.model_folder import load_model_folder
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def models():
+    return load_model_folder(ROOT / "models" / "tea_service")
+
+
+def _episode(models, seconds, name="nominal.yaml"):
+    scenario = load_scenario(ROOT / "sim" / "scenarios" / name)
+    scenario.time_limit = seconds
+    world = scenario.world()
+    agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors)
+    return world, agent, scenario
+
+
+def test_a_short_episode_leaves_a_full_trace(models, tmp_path):
+    world, agent, scenario = _episode(models, 3.0)
+    try:
+        trace = run_episode(agent, world, scenario)
+    finally:
+        world.close()
+    assert len(trace.t) == 75 and np.all(np.diff(trace.t) > 0)
+    assert trace.events[0].startswith("start ") and trace.running[0]
+    mhat, m = np.array(trace.mhat), np.array(trace.m)
+    assert mhat.shape == (75, len(models.affordances)) and np.all((mhat >= 0) & (mhat <= 1))
+    assert np.all(np.isfinite(m)) and np.all(m >= 0)
+    # the selected skill is the most motivated one when it starts
+    k = trace.names.index(trace.running[0])
+    assert m[0, k] == m[0].max()
+    trace.to_csv(tmp_path / "trace.csv")
+    header = (tmp_path / "trace.csv").read_text().splitlines()[0].split(",")
+    assert header[:4] == ["t", "running", "primitive", "events"] and len(header) == 4 + 2 * len(trace.names)
+
+
+def test_the_first_skill_moves_the_hand_to_the_teabag_and_follows_it(models):
+    world, agent, _ = _episode(models, 10.0)
+    try:
+        r = world.read()
+        q, g = agent.act(r.t, r.q, r.ee_pos, r.positions, r.entities)
+        run = agent.running
+        assert run.skill.goal.frame == "teabag"
+        assert np.allclose(run.stepper.start[:7], r.q)  # a new skill starts from the current state
+        goal_before = run.stepper.goal_target.copy()
+        tb = world.bodies["teabag"]
+        pos, orn = p.getBasePositionAndOrientation(tb, physicsClientId=world.cid)
+        p.resetBasePositionAndOrientation(tb, [pos[0] + 0.04, pos[1], pos[2]], orn, physicsClientId=world.cid)
+        while agent.running is run:
+            world.command(q, g / 2)
+            r = world.step()
+            q, g = agent.act(r.t, r.q, r.ee_pos, r.positions, r.entities)
+        assert not np.allclose(run.stepper.goal_target, goal_before)
+        # the hand ended above the teabag's new place, not its old one
+        offset = r.ee_pos - world.grasp_point("teabag")
+        assert np.linalg.norm(offset[:2]) < 0.015
+    finally:
+        world.close()
+
+
+def test_missing_sensors_are_missing_in_the_evidence(models):
+    world, agent, scenario = _episode(models, 1.0, "limited_perception.yaml")
+    try:
+        r = world.read()
+        ev = agent.decider.evidence(scenario.mask(r.entities))
+        assert scenario.unavailable_sensors
+        assert all(ev[name] is None for name in scenario.unavailable_sensors)
+    finally:
+        world.close()
