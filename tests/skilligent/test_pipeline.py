@@ -19,7 +19,10 @@ def test_learn_models_end_to_end(two_demos):
     assert len(models.tuples) == sum(len(s) for s in models.library.segments_)
     assert 0 < len(models.learner.affordances_) <= len(models.learner.clustering_.patterns_)
     assert all(len(s) <= len(segs) for s, segs in zip(models.sequences, models.library.segments_))
-    assert set(models.skills) == {p.name for p in models.library.primitives_}
+    names = {p.name for p in models.library.primitives_}
+    options = {f"{a.name}/{act}" for a in models.learner.affordances_ for act in a.actions}
+    assert set(models.skills) == names | options
+    assert all(models.skills[k].primitive == k.split("/")[-1] for k in options)
 
 
 def test_weight_levels_from_the_data():
