@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-$(shell cat pyproject.toml | cksum | cut -d' ' -f1)
 OUT ?= out
 
-.PHONY: test demo bench clean
+.PHONY: test demo motion-demo bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,9 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 demo: $(STAMP)
+	$(BIN)/skilligent tea-service --trials 10
+
+motion-demo: $(STAMP)
 	$(BIN)/skilligent demo --out $(OUT)
 
 bench: $(STAMP)
@@ -31,4 +34,4 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/agent.py
 
 clean:
-	rm -rf $(VENV) $(OUT) .pytest_cache
+	rm -rf $(VENV) $(OUT) data .pytest_cache
