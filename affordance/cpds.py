@@ -64,17 +64,27 @@ class LinearGaussianCPD:
 
 @dataclass
 class ConditionalLinearGaussianCPD:
-    """N(S + bias[a], std[a]^2) for every action state a."""
+    """N(weight[a] S + bias[a], std[a]^2) for every action state a.
+
+    The paper's eq. 13 is weight 1 (the action adds a displacement); weight 0 is an action that
+    goes to a place whatever the start (a reach to the cup ends at the cup). ``weight`` defaults
+    to ones.
+    """
 
     bias: np.ndarray
     std: np.ndarray
+    weight: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         self.bias = np.asarray(self.bias, dtype=float)
         self.std = np.asarray(self.std, dtype=float)
+        self.weight = np.ones_like(self.bias) if self.weight is None else np.asarray(self.weight, dtype=float)
 
     def problems(self) -> list[str]:
-        bad = [] if np.all(np.isfinite(self.bias)) else ["bias must be finite"]
+        bad = [] if np.all(np.isfinite(self.bias)) and np.all(np.isfinite(self.weight)) else [
+            "weight and bias must be finite"]
+        if self.weight.shape != self.bias.shape:
+            bad.append("one weight per action expected")
         return bad + [p for s in self.std for p in _std_problems(float(s))][:1]
 
 

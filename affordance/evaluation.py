@@ -21,7 +21,8 @@ def held_out_top1(tuples: TupleSet, indices, learner: AffordanceLearner, missing
     """How often the best affordance for a held-out tuple's pre-configuration is its own cluster
     (``own_cluster``, among tuples whose effect pattern was seen in training) and executes its
     primitive (``primitive``)."""
-    evaluator = evaluator or AffordanceEvaluator(learner.affordances_)
+    # The query the agent asks: postcondition and effect (see affordance/inference.py).
+    evaluator = evaluator or AffordanceEvaluator(learner.affordances_, effects=True)
     patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
     own = prim = seen = 0
     for i in indices:

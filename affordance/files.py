@@ -16,7 +16,8 @@ Layout (``format: skilligent.affordance/1``)::
       teabag_distance:
         pre: {mean: 0.11, std: 0.02}                       # P(Z)
         sensor: {weight: 1.0, bias: 0.0, std: 0.003}       # P(S | Z) = N(w Z + b, std^2)
-        post: {release_teabag: {bias: 0.03, std: 0.004}}   # P(Y | S, a) = N(S + bias_a, std_a^2)
+        post: {release_teabag: {weight: 1.0, bias: 0.03, std: 0.004}}   # N(weight_a S + bias_a, std_a^2);
+                                                           # weight may be left out (1, eq. 13)
         postcondition: {release_teabag: [0.02, 0.05]}      # interval the action leaves Y in
       teabag_contact:
         pre: [0.02, 0.98]                                  # P(Z = state)
@@ -76,7 +77,8 @@ def affordance_to_dict(aff: Affordance) -> dict[str, Any]:
             cpds[v.name] = {
                 "pre": {"mean": float(c.pre.mean), "std": float(c.pre.std)},
                 "sensor": {"weight": float(c.sensor.weight), "bias": float(c.sensor.bias), "std": float(c.sensor.std)},
-                "post": {a: {"bias": float(c.post.bias[k]), "std": float(c.post.std[k])} for k, a in enumerate(aff.actions)},
+                "post": {a: {"weight": float(c.post.weight[k]), "bias": float(c.post.bias[k]), "std": float(c.post.std[k])}
+                         for k, a in enumerate(aff.actions)},
                 "postcondition": {a: [float(lo), float(hi)] for a, (lo, hi) in zip(aff.actions, c.postcondition)},
             }
     return {
@@ -156,6 +158,7 @@ def _continuous_cpds(f: Fields, actions: tuple[str, ...]) -> VariableCPDs:
     pre, sensor = f.sub("pre"), f.sub("sensor")
     post = _per_action(f, "post", actions)
     bias = [post.sub(a).number("bias") for a in actions]
+    weight = [post.sub(a).number("weight", default=1.0) for a in actions]
     std = [post.sub(a).number("std", positive=True) for a in actions]
     cond = _per_action(f, "postcondition", actions)
     intervals = []
@@ -167,7 +170,7 @@ def _continuous_cpds(f: Fields, actions: tuple[str, ...]) -> VariableCPDs:
     return VariableCPDs(GaussianCPD(pre.number("mean"), pre.number("std", positive=True)),
                         LinearGaussianCPD(sensor.number("weight"), sensor.number("bias"),
                                           sensor.number("std", positive=True)),
-                        ConditionalLinearGaussianCPD(bias, std), intervals)
+                        ConditionalLinearGaussianCPD(bias, std, weight), intervals)
 
 
 def save_affordance(path: str | os.PathLike, aff: Affordance) -> None:

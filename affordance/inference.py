@@ -13,8 +13,9 @@ independent in the network. Fixing Y to the postcondition is what makes the answ
 situation (with evidence on Z alone, a is d-separated from Z). Per variable, in closed form:
 
 * discrete:   sum_s P(s | z) P(y* | s, a);   Z missing: sum_z P(z) sum_s P(s | z) P(y* | s, a)
-* continuous: Y | z, a ~ N(w z + c + b_a, sigma_S^2 + sigma_a^2), so the interval probability is a
-  difference of normal CDFs; Z missing: N(w mu_Z + c + b_a, w^2 sigma_Z^2 + sigma_S^2 + sigma_a^2).
+* continuous: with S | z ~ N(w z + c, sigma_S^2) and Y | S, a ~ N(v_a S + b_a, sigma_a^2) (v_a = 1 is
+  the paper's eq. 13), Y | z, a ~ N(v_a (w z + c) + b_a, v_a^2 sigma_S^2 + sigma_a^2), so the interval
+  probability is a difference of normal CDFs; Z missing: the same with z ~ N(mu_Z, sigma_Z^2).
 
 The hidden S is summed or integrated out exactly; missing readings are marginalised with the
 affordance's own precondition prior P(Z), never imputed.
@@ -109,8 +110,10 @@ class AffordanceEvaluator:
                 self._g_miss[row, col] = c.pre.values @ g
             for col, j in enumerate(self._cont):
                 c = aff.cpds[self.variables[j].name]
-                w, b = c.sensor.weight, c.sensor.bias + c.post.bias[a]
-                var_obs = c.sensor.std**2 + c.post.std[a] ** 2
+                # Y = v S + b_a + e with S = w Z + c + noise: mean v (w z + c) + b_a.
+                v = c.post.weight[a]
+                w, b = v * c.sensor.weight, v * c.sensor.bias + c.post.bias[a]
+                var_obs = (v * c.sensor.std) ** 2 + c.post.std[a] ** 2
                 self._w[row, col], self._c[row, col] = w, b
                 self._s_obs[row, col] = np.sqrt(var_obs)
                 self._m_miss[row, col] = w * c.pre.mean + b

@@ -82,7 +82,7 @@ def to_pgmpy_linear_gaussian(aff: Affordance, action: str | None = None):
         edges += [(z, s), (s, y)]
         cpds.append(LinearGaussianCPD(z, [c.pre.mean], c.pre.std))
         cpds.append(LinearGaussianCPD(s, [c.sensor.bias, c.sensor.weight], c.sensor.std, [z]))
-        cpds.append(LinearGaussianCPD(y, [c.post.bias[a], 1.0], c.post.std[a], [s]))
+        cpds.append(LinearGaussianCPD(y, [c.post.bias[a], c.post.weight[a]], c.post.std[a], [s]))
     model = LinearGaussianBayesianNetwork(edges)
     model.add_cpds(*cpds)
     return model

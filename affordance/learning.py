@@ -24,6 +24,17 @@ from affordance.variables import Variable
 _STD_FLOOR = 1e-9
 
 
+def regression_weight(z: np.ndarray, y: np.ndarray, noise: float) -> float:
+    """Weight w of Y = w S + b + e, least squares, clipped to [0, 1]: between an action that goes
+    to a place (0) and one that adds a displacement (1, the paper's eq. 13). Where the starts do
+    not vary beyond three times the sensor noise, or with fewer than three tuples, the data cannot
+    tell the two apart and the paper's w = 1 stands."""
+    if len(z) < 3 or np.std(z) <= 3 * noise:
+        return 1.0
+    w = float(np.cov(z, y, ddof=1)[0, 1] / np.var(z, ddof=1))
+    return float(np.clip(w, 0.0, 1.0))
+
+
 class AffordanceLearner:
     """Cluster tuples by effect and learn one hybrid BN per cluster.
 
@@ -34,7 +45,8 @@ class AffordanceLearner:
         (Laplace) for the pre-condition P(Z); for P(Y | S, a) a persistence prior, ``smoothing`` on
         Y = S and ``smoothing`` times the sensor error rate on every change.
     coverage : float
-        Probability mass of the post-values a continuous postcondition interval covers.
+        Probability that a typical post-configuration lies inside the postcondition intervals of
+        all continuous variables together (each interval covers coverage^(1/n_variables)).
     dead_band_factor : float
         Passed to :class:`EffectClustering`.
     min_support : int
@@ -97,12 +109,17 @@ class AffordanceLearner:
         a_index = np.array([actions.index(lab) for lab in tuples.labels])
         prior = np.array([counts[a] for a in actions], dtype=float) + self.smoothing
         cpds = {}
+        # ``coverage`` is for the whole postcondition: per variable c = coverage^(1/n), so a typical
+        # post-configuration lies inside all n intervals with probability ``coverage``. 95 % per
+        # variable would leave only 0.95^12 = 54 % of typical configurations inside all twelve.
+        per_variable = self.coverage ** (1.0 / len(tuples.variables))
+        quantile = float(ndtri(0.5 + per_variable / 2))
         for j, var in enumerate(tuples.variables):
             z, y = tuples.Z[:, j], tuples.Y[:, j]
             if var.discrete:
                 cpds[var.name] = self._discrete(var, z, y, a_index, len(actions))
             else:
-                cpds[var.name] = self._continuous(var, z, y, a_index, len(actions))
+                cpds[var.name] = self._continuous(var, z, y, a_index, len(actions), quantile)
         return Affordance(name, list(tuples.variables), actions, TableCPD(prior / prior.sum()), action, cpds, cluster)
 
     def _discrete(self, var: Variable, z, y, a_index, n_actions) -> VariableCPDs:
@@ -125,20 +142,21 @@ class AffordanceLearner:
         targets = [int(var.states[np.bincount(yi[a_index == a], minlength=k).argmax()]) for a in range(n_actions)]
         return VariableCPDs(TableCPD(pre / pre.sum()), TableCPD(sensor), TableCPD(post), targets)
 
-    def _continuous(self, var: Variable, z, y, a_index, n_actions) -> VariableCPDs:
+    def _continuous(self, var: Variable, z, y, a_index, n_actions, quantile: float) -> VariableCPDs:
         noise = max(var.noise, _STD_FLOOR)
         d = y - z
         pooled = float(np.var(d, ddof=1)) if len(d) > 1 else 0.0
-        bias, std = np.empty(n_actions), np.empty(n_actions)
+        bias, std, weight = np.empty(n_actions), np.empty(n_actions), np.ones(n_actions)
         for a in range(n_actions):
-            da = d[a_index == a]
-            bias[a] = da.mean()
-            var_a = float(np.var(da, ddof=1)) if len(da) > 1 else pooled
+            za, ya = z[a_index == a], y[a_index == a]
+            weight[a] = regression_weight(za, ya, noise)
+            res = ya - weight[a] * za
+            bias[a] = res.mean()
+            var_a = float(np.var(res, ddof=1)) if len(res) > 1 else pooled
             # Observed change = true change + two readings' noise; eq. 14's "sigma" is this variance,
             # kept here as a standard deviation and never below the sensor's own noise.
             std[a] = np.sqrt(max(var_a - noise**2, noise**2))
         z_std = max(float(np.std(z, ddof=1)) if len(z) > 1 else 0.0, noise)
-        quantile = float(ndtri(0.5 + self.coverage / 2))
         pooled_y = float(np.var(y, ddof=1)) if len(y) > 1 else 0.0
         intervals = []
         for a in range(n_actions):
@@ -147,4 +165,4 @@ class AffordanceLearner:
             centre = float(np.mean(ya))
             intervals.append((centre - quantile * spread, centre + quantile * spread))
         return VariableCPDs(GaussianCPD(float(np.mean(z)), z_std), LinearGaussianCPD(1.0, 0.0, noise),
-                            ConditionalLinearGaussianCPD(bias, std), intervals)
+                            ConditionalLinearGaussianCPD(bias, std, weight), intervals)

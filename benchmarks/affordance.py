@@ -162,7 +162,7 @@ def main() -> None:
         source = "synthetic tea service (affordance/synthetic.py)"
     train, test = np.flatnonzero(config < 7), np.flatnonzero(config >= 7)
     learner = AffordanceLearner().fit(tuples.subset(train))
-    evaluator = AffordanceEvaluator(learner.affordances_)
+    evaluator = AffordanceEvaluator(learner.affordances_, effects=True)  # the query the agent asks
     missing = ("teabag_contact", "cup_contact", "kettle_contact", "hand_contact")
     evidences = [evidence_for(tuples, i, missing) for i in test]
     for e in evidences[:50]:

@@ -2,7 +2,11 @@
 
 Primitives are learned from one representative demonstration: the one whose number of segments is
 the most common (the first such demo, so the choice is deterministic). Every other demonstration's
-segments are labelled with the primitive whose nominal reproduction is nearest by DTW.
+segments are labelled by DTW to the primitives' nominal reproductions: by default (``order="task"``)
+as the best *order-preserving* assignment (demonstrations of one task do its motions in the same
+order; a demo may split a motion in two or leave one out), else each segment to its nearest.
+Order matters: "descend over the cup" with the teabag and with the kettle look alike joint by
+joint, and labelled one by one they swap.
 """
 from __future__ import annotations
 
@@ -48,6 +52,9 @@ class MotionLibrary:
         Prototype whose parameters every primitive is fitted with (default ``DMP()``).
     names : sequence of str, optional
         Names for the primitives in order; ``m00``, ``m01``, ... by default.
+    order : {"task", "free"}
+        "task": labels are non-decreasing along each demo (a minimum-cost monotone assignment by
+        dynamic programming over the DTW cost matrix); "free": each segment's nearest primitive.
 
     Attributes
     ----------
@@ -63,10 +70,11 @@ class MotionLibrary:
     """
 
     def __init__(self, segmenter: Segmenter | None = None, dmp: DMP | None = None,
-                 names: Sequence[str] | None = None):
+                 names: Sequence[str] | None = None, order: str = "task"):
         self.segmenter = segmenter
         self.dmp = dmp
         self.names = names
+        self.order = order
 
     def fit(self, demos: Sequence[tuple[np.ndarray, np.ndarray]]) -> "MotionLibrary":
         """Learn the library.
@@ -89,6 +97,8 @@ class MotionLibrary:
         self.representative_ = int(np.flatnonzero(counts == modal)[0])
         t, X = demos[self.representative_]
         names = list(self.names) if self.names is not None else [f"m{k:02d}" for k in range(modal)]
+        if self.order not in ("task", "free"):
+            raise ValueError(f"order must be 'task' or 'free', got {self.order!r}")
         if len(names) != modal:
             raise ValueError(f"{len(names)} names given for {modal} primitives")
         self.primitives_ = []
@@ -110,18 +120,42 @@ class MotionLibrary:
         labels : array of int, shape (n_segments,)
         distances : array of float, shape (n_segments,)
         """
+        if self.order not in ("task", "free"):
+            raise ValueError(f"order must be 'task' or 'free', got {self.order!r}")
         dt = float(np.median(np.diff(t)))
         refs = [p.reproduction(dt) for p in self.primitives_]
-        labels, dists = [], []
-        for a, b in segments:
-            d = [dtw_distance(X[a:b + 1], ref) for ref in refs]
-            labels.append(int(np.argmin(d)))
-            dists.append(float(np.min(d)))
-        return np.array(labels, dtype=int), np.array(dists)
+        C = np.array([[dtw_distance(X[a:b + 1], ref) for ref in refs] for a, b in segments]).reshape(len(segments), -1)
+        labels = monotone_assignment(C) if self.order == "task" else np.argmin(C, axis=1)
+        return labels.astype(int), C[np.arange(len(C)), labels]
 
     def segment_names(self, demo: int) -> list[str]:
         """Primitive names of the segments of demo number ``demo``."""
         return [self.primitives_[k].name for k in self.labels_[demo]]
+
+
+def monotone_assignment(C: np.ndarray) -> np.ndarray:
+    """Labels, shape (n,), non-decreasing, minimising the summed cost ``C[k, label_k]``.
+
+    Parameters
+    ----------
+    C : array, shape (n_segments, n_primitives)
+
+    Notes
+    -----
+    D[k, j] = C[k, j] + min over j' <= j of D[k-1, j'] (a running minimum), then backtrack; O(n m).
+    """
+    n, m = C.shape
+    if n == 0:
+        return np.zeros(0, dtype=int)
+    D = np.empty((n, m))
+    D[0] = C[0]
+    for k in range(1, n):
+        D[k] = C[k] + np.minimum.accumulate(D[k - 1])
+    labels = np.empty(n, dtype=int)
+    labels[-1] = int(np.argmin(D[-1]))
+    for k in range(n - 1, 0, -1):
+        labels[k - 1] = int(np.argmin(D[k - 1, : labels[k] + 1]))
+    return labels
 
 
 def _unfitted(proto, default):

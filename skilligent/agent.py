@@ -12,8 +12,11 @@ Choices (docs/design.md, "Skill inference"):
   against it (mid-way, "teabag near the cup" is neither the pre- nor the post-condition). So the
   running option's mhat is the product over its invariant variables, P(Y_inv in post | Z, a),
   exact in the BN (the other Y_j are summed out). A snatched teabag breaks "teabag in hand".
-* Pre-emption: another affordance takes over when its motivation exceeds ``margin`` times the
-  running one's for ``patience`` consecutive ticks (clear dominance, not a flicker).
+* Pre-emption: when what the running skill must keep is lost, i.e. its keep probability has
+  fallen ``margin`` (10) times below its value when the skill started, for ``patience`` (3)
+  consecutive ticks, the most motivated other affordance takes over if it is more motivated. A
+  fall relative to the start, not an absolute level: a variable that was already off when the
+  skill began (a kettle a little lighter than in the demos) must not make it pre-emptible.
 * A skill completes when its DMP has run its duration and settled (or after 1.5 durations).
 * No immediate repeat: right after a skill completes, options executing the same primitive are
   not candidates. Its DMP ended at its goal; run again from there it would do nothing, or, with a
@@ -93,6 +96,7 @@ class RunningSkill:
         self.stepper = DMPStepper(dmp, x0, goal, skill.duration, xd0)
         self.start_ee = start_ee
         self.origin: np.ndarray | None = None
+        self.keep_at_start: float | None = None
 
     @property
     def finished(self) -> bool:
@@ -112,14 +116,15 @@ class Agent:
     decay : float
         MVP decay d.
     margin : float
-        Pre-emption margin (ratio of motivations).
+        Pre-emption margin: the factor by which the running skill's "keep" probability must fall
+        below its value when the skill started.
     patience : int
-        Ticks the margin must hold.
+        Ticks the fall must last.
     unavailable : iterable of str
         Sensors the robot does not have (their readings are missing).
     """
 
-    def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 2.0, patience: int = 3,
+    def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
                  unavailable: Iterable[str] = ()):
         self.models = models
         self.ik = ik
@@ -140,7 +145,7 @@ class Agent:
         self.done = False
         self._x: np.ndarray | None = None
         self._xd: np.ndarray | None = None
-        self._challenger, self._streak = None, 0
+        self._streak = 0
         self._just_done: str | None = None
         self._uses = np.array([act for _, act in ev.options], dtype=object)
 
@@ -189,7 +194,10 @@ class Agent:
         if self.running is not None:
             r = self.running.option
             k = self.names.index(self.running.affordance)
-            p_sel[k] = float(np.prod(P[r, self._invariant[r]]))
+            keep = float(np.prod(P[r, self._invariant[r]]))
+            if self.running.keep_at_start is None:
+                self.running.keep_at_start = keep
+            p_sel[k] = keep
         m = ev.motivation(p_sel)
         if not self.done:
             if self.running is None:
@@ -204,17 +212,14 @@ class Agent:
                 tags.append(f"start {self.running.affordance}/{self.running.primitive}")
             else:
                 k = self.names.index(self.running.affordance)
+                lost = p_sel[k] < self.running.keep_at_start / self.margin
+                self._streak = self._streak + 1 if lost else 0
                 alt = int(np.argmax(np.where(np.arange(len(m)) == k, -np.inf, m)))
-                if m[alt] > self.margin * m[k]:
-                    self._streak = self._streak + 1 if self._challenger == alt else 1
-                    self._challenger = alt
-                else:
-                    self._streak, self._challenger = 0, None
-                if self._streak >= self.patience:
+                if self._streak >= self.patience and m[alt] > m[k]:
                     old = self.running.affordance
                     self._start(alt, actions[alt], ee, positions)
                     tags.append(f"preempt {old} -> {self.running.affordance}/{self.running.primitive}")
-                    self._streak, self._challenger = 0, None
+                    self._streak = 0
         if self.running is not None:
             self._update_goal(positions)
             for _ in range(SUBSTEPS):

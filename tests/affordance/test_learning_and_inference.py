@@ -67,7 +67,8 @@ def test_held_out_tuples_pick_their_own_primitive(tea):
     own_full, prim_full = full["own_cluster"], full["primitive"]
     own_missing, prim_missing = missing["own_cluster"], missing["primitive"]
     assert prim_full >= 0.95 and prim_missing >= 0.90
-    assert own_full >= 0.75 and own_missing >= 0.75  # siblings of one primitive are indistinguishable
+    # siblings of one primitive are hard to tell apart (measured 0.82 / 0.81 with the effect query)
+    assert own_full >= 0.78 and own_missing >= 0.78
 
 
 def test_interval_probability_tails():
