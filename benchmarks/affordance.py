@@ -123,7 +123,6 @@ def _discrete_evidence(aff, tuples, i, missing, post):
 def pipeline_tuples(folder):
     """Tuples of every demo: primitives learned from the placements 0-6 only, the held-out demos'
     segments labelled by that library (as a robot would label new recordings)."""
-    from motion.segmentation import Segmenter
     from sim.demo_format import load_demo_folder
     from skilligent.pipeline import entity_values, learn_models, motion_channels
     from affordance.tuples import TupleSet
@@ -138,9 +137,7 @@ def pipeline_tuples(folder):
             k = train.index(d)
             segs, names = models.library.segments_[k], models.library.segment_names(k)
         else:
-            X = motion_channels(d)
-            segs = Segmenter().fit(d.t, X).segments_
-            labels, _ = models.library.assign(d.t, X, segs)
+            segs, labels = models.library.segment_like(d.t, motion_channels(d))
             names = [models.library.primitives_[i].name for i in labels]
         values = entity_values(d, models.variables, models.levels)
         sets.append(TupleSet.from_segments(models.variables, values, segs, names))

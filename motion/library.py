@@ -1,12 +1,18 @@
 """A library of labelled motion primitives learned from demonstrations of one task.
 
 Primitives are learned from one representative demonstration: the one whose number of segments is
-the most common (the first such demo, so the choice is deterministic). Every other demonstration's
-segments are labelled by DTW to the primitives' nominal reproductions: by default (``order="task"``)
-as the best *order-preserving* assignment (demonstrations of one task do its motions in the same
-order; a demo may split a motion in two or leave one out), else each segment to its nearest.
-Order matters: "descend over the cup" with the teabag and with the kettle look alike joint by
-joint, and labelled one by one they swap.
+the most common (the first such demo, so the choice is deterministic). The other demonstrations
+are then segmented and labelled in one of three ways (``labelling``):
+
+* ``"align"`` (default): the representative's boundaries are carried to each demo along the DTW
+  path between the two whole demonstrations, and each lands on the demo's own nearest boundary if
+  one is close. Every demo then has the same segments in the same order, labelled by construction.
+  Segmenting each demo on its own cuts at slow-downs that come and go (a via point taken a little
+  faster), so the pieces of different demos do not correspond and their labels are noise.
+* ``"task"``: each demo keeps its own segments, labelled by the best *order-preserving*
+  assignment of DTW distances to the primitives (a demo may split a motion or leave one out).
+* ``"free"``: each own segment gets its nearest primitive by DTW. "Descend over the cup" with the
+  teabag and with the kettle look alike joint by joint, and labelled one by one they swap.
 """
 from __future__ import annotations
 
@@ -16,7 +22,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from motion.dmp import DMP
-from motion.dtw import dtw_distance
+from motion.dtw import dtw_distance, dtw_path
 from motion.segmentation import Segmenter
 
 
@@ -52,9 +58,8 @@ class MotionLibrary:
         Prototype whose parameters every primitive is fitted with (default ``DMP()``).
     names : sequence of str, optional
         Names for the primitives in order; ``m00``, ``m01``, ... by default.
-    order : {"task", "free"}
-        "task": labels are non-decreasing along each demo (a minimum-cost monotone assignment by
-        dynamic programming over the DTW cost matrix); "free": each segment's nearest primitive.
+    labelling : {"align", "task", "free"}
+        How the other demos are segmented and labelled (module docstring).
 
     Attributes
     ----------
@@ -70,11 +75,11 @@ class MotionLibrary:
     """
 
     def __init__(self, segmenter: Segmenter | None = None, dmp: DMP | None = None,
-                 names: Sequence[str] | None = None, order: str = "task"):
+                 names: Sequence[str] | None = None, labelling: str = "align"):
         self.segmenter = segmenter
         self.dmp = dmp
         self.names = names
-        self.order = order
+        self.labelling = labelling
 
     def fit(self, demos: Sequence[tuple[np.ndarray, np.ndarray]]) -> "MotionLibrary":
         """Learn the library.
@@ -97,8 +102,8 @@ class MotionLibrary:
         self.representative_ = int(np.flatnonzero(counts == modal)[0])
         t, X = demos[self.representative_]
         names = list(self.names) if self.names is not None else [f"m{k:02d}" for k in range(modal)]
-        if self.order not in ("task", "free"):
-            raise ValueError(f"order must be 'task' or 'free', got {self.order!r}")
+        if self.labelling not in LABELLINGS:
+            raise ValueError(f"labelling must be one of {LABELLINGS}, got {self.labelling!r}")
         if len(names) != modal:
             raise ValueError(f"{len(names)} names given for {modal} primitives")
         self.primitives_ = []
@@ -106,11 +111,71 @@ class MotionLibrary:
             dmp = _unfitted(self.dmp, DMP).fit(t[a:b + 1] - t[a], X[a:b + 1])
             self.primitives_.append(Primitive(name, dmp, {"demo": self.representative_, "start": int(a), "end": int(b)}))
         self.labels_, self.distances_ = [], []
-        for (t, X), segs in zip(demos, self.segments_):
-            labels, dists = self.assign(t, X, segs)
+        for k, ((t, X), segs) in enumerate(zip(demos, self.segments_)):
+            if self.labelling == "align":
+                if k != self.representative_:
+                    self.segments_[k] = self._transfer(t, X, segs)
+                labels, dists = self._aligned_labels(t, X, self.segments_[k])
+            else:
+                labels, dists = self.assign(t, X, segs)
             self.labels_.append(labels)
             self.distances_.append(dists)
         return self
+
+    def segment_like(self, t: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Segment and label a new demonstration as the training demos were.
+
+        Returns
+        -------
+        segments : array, shape (n_segments, 2)
+        labels : array of int, shape (n_segments,)
+        """
+        own = _unfitted(self.segmenter, Segmenter).fit(t, X).segments_
+        if self.labelling == "align":
+            segs = self._transfer(t, X, own)
+            return segs, self._aligned_labels(t, X, segs)[0]
+        return own, self.assign(t, X, own)[0]
+
+    def _aligned_labels(self, t, X, segments) -> tuple[np.ndarray, np.ndarray]:
+        dt = float(np.median(np.diff(t)))
+        dists = [dtw_distance(X[a:b + 1], self.primitives_[k].reproduction(dt)) for k, (a, b) in enumerate(segments)]
+        return np.arange(len(segments)), np.array(dists)
+
+    def template(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """The task as the primitives reproduce it back to back: samples, shape (n, n_dims), and
+        the first sample of each primitive, shape (n_primitives,). Needs no stored demo, so a
+        library loaded from files segments new demos too."""
+        parts, starts, n = [], [], 0
+        for k, prim in enumerate(self.primitives_):
+            x = prim.reproduction(dt)
+            x = x if k == 0 else x[1:]  # consecutive primitives share their boundary sample
+            starts.append(max(n - 1, 0))
+            parts.append(x)
+            n += len(x)
+        return np.vstack(parts), np.array(starts)
+
+    def _transfer(self, t: np.ndarray, X: np.ndarray, own: np.ndarray) -> np.ndarray:
+        """The representative's segments carried onto ``X`` along the DTW path between ``X`` and the
+        task template (see the module docstring); a carried boundary moves to the demo's own nearest
+        boundary when that is within a quarter of the shorter neighbouring segment (at least two
+        samples)."""
+        R, starts = self.template(float(np.median(np.diff(t))))
+        scale = np.maximum(np.std(R, axis=0), 1e-12)  # channels commensurate, as for the segmenter
+        path = dtw_path(R / scale, np.asarray(X) / scale)
+        lengths = np.diff(np.r_[starts, len(R) - 1])
+        own_b = np.asarray(own)[1:, 0]
+        n = len(X)
+        bounds = [0]
+        for k in range(1, len(starts)):
+            b = int(np.round(np.median(path[path[:, 0] == starts[k], 1])))
+            window = max(2, int(0.25 * min(lengths[k - 1], lengths[k])))
+            if len(own_b):
+                nearest = int(own_b[np.argmin(np.abs(own_b - b))])
+                if abs(nearest - b) <= window:
+                    b = nearest
+            bounds.append(int(np.clip(b, bounds[-1] + 1, n - 1 - (len(starts) - k))))
+        bounds.append(n - 1)
+        return np.array([[a, b] for a, b in zip(bounds[:-1], bounds[1:])], dtype=int)
 
     def assign(self, t: np.ndarray, X: np.ndarray, segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Label segments with the nearest primitive by DTW to its nominal reproduction.
@@ -120,17 +185,18 @@ class MotionLibrary:
         labels : array of int, shape (n_segments,)
         distances : array of float, shape (n_segments,)
         """
-        if self.order not in ("task", "free"):
-            raise ValueError(f"order must be 'task' or 'free', got {self.order!r}")
         dt = float(np.median(np.diff(t)))
         refs = [p.reproduction(dt) for p in self.primitives_]
         C = np.array([[dtw_distance(X[a:b + 1], ref) for ref in refs] for a, b in segments]).reshape(len(segments), -1)
-        labels = monotone_assignment(C) if self.order == "task" else np.argmin(C, axis=1)
+        labels = np.argmin(C, axis=1) if self.labelling == "free" else monotone_assignment(C)
         return labels.astype(int), C[np.arange(len(C)), labels]
 
     def segment_names(self, demo: int) -> list[str]:
         """Primitive names of the segments of demo number ``demo``."""
         return [self.primitives_[k].name for k in self.labels_[demo]]
+
+
+LABELLINGS = ("align", "task", "free")
 
 
 def monotone_assignment(C: np.ndarray) -> np.ndarray:

@@ -70,3 +70,30 @@ def test_dtw_matches_brute_force_recurrence():
         for j in range(1, 6):
             D[i, j] = np.linalg.norm(A[i - 1] - B[j - 1]) + min(D[i - 1, j], D[i, j - 1], D[i - 1, j - 1])
     assert dtw_distance(A, B) == pytest.approx(D[7, 5] / 12)
+
+
+@pytest.mark.parametrize("labelling", ["align", "task", "free"])
+def test_every_labelling_finds_the_motions(labelling):
+    demos, truths = task_demonstrations(n_demos=3, n_motions=6, noise=0.005, seed=1)
+    lib = MotionLibrary(labelling=labelling).fit(demos)
+    r = lib.representative_
+    rep_truth = true_labels(lib.segments_[r], truths[r], len(demos[r][0]))
+    for k, ((t, _), truth) in enumerate(zip(demos, truths)):
+        assert np.array_equal(rep_truth[lib.labels_[k]], true_labels(lib.segments_[k], truth, len(t)))
+    if labelling == "align":
+        assert all(len(s) == len(lib.primitives_) for s in lib.segments_)
+        assert all(np.array_equal(lab, np.arange(len(lib.primitives_))) for lab in lib.labels_)
+
+
+def test_a_loaded_library_segments_new_demos_like_the_training_ones(tmp_path, library_and_demos):
+    lib, demos, _ = library_and_demos
+    save_library(tmp_path / "lib", lib)
+    back = load_library(tmp_path / "lib")
+    t, X = demos[2]
+    segs, labels = back.segment_like(t, X)
+    assert np.array_equal(segs, lib.segments_[2]) and np.array_equal(labels, lib.labels_[2])
+
+
+def test_unknown_labelling_is_refused(library_and_demos):
+    with pytest.raises(ValueError, match="labelling"):
+        MotionLibrary(labelling="guess").fit(library_and_demos[1])

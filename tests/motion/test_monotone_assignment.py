@@ -22,3 +22,15 @@ def test_order_keeps_a_look_alike_in_its_place():
     C = np.array([[0.0, 1.0, 1.0], [1.0, 0.0, 1.0], [0.1, 1.0, 0.2]])
     assert monotone_assignment(C).tolist() == [0, 1, 2]
     assert np.argmin(C, axis=1).tolist() == [0, 1, 0]
+
+
+def test_dtw_path_is_monotone_and_complete():
+    from motion.dtw import dtw_distance, dtw_path
+
+    a = np.sin(np.linspace(0, 3, 40))[:, None]
+    b = np.sin(np.linspace(0, 3, 70) ** 1.3 / 3**0.3)[:, None]
+    path = dtw_path(a, b)
+    assert path[0].tolist() == [0, 0] and path[-1].tolist() == [39, 69]
+    assert np.all(np.diff(path, axis=0) >= 0) and np.all(np.abs(np.diff(path, axis=0)).sum(axis=1) >= 1)
+    cost = np.abs(a[path[:, 0], 0] - b[path[:, 1], 0]).sum() / (40 + 70)
+    assert np.isclose(cost, dtw_distance(a, b))
