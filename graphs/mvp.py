@@ -45,12 +45,22 @@ class MotivationOperator:
             raise ValueError("decay times the largest out-weight must stay below 1 for the values to exist")
         self.M = np.linalg.inv(np.eye(len(self.nodes)) - decay * W.T)
 
-    def __call__(self, p: np.ndarray) -> np.ndarray:
-        """Motivation of every node, shape (n_nodes,), from action probabilities in node order."""
+    def __call__(self, p: np.ndarray, active: int | None = None) -> np.ndarray:
+        """Motivation of every node, shape (n_nodes,), from action probabilities in node order.
+
+        ``active``: index of the node whose skill was just executed. Its w is then 1 (fully active)
+        however improbable its action is now (its effect has happened): its motivation flows on
+        to its successors, w_j = mhat_j + d w_ij * 1, as the paper's recursion starts a chain
+        from the running affordance. Its own m stays w mhat, so it is not chosen again for it.
+        """
         p = np.asarray(p, dtype=float)
         if p.shape != (len(self.nodes),) or not np.all(np.isfinite(p)) or np.any((p < 0) | (p > 1)):
             raise ValueError(f"expected {len(self.nodes)} action probabilities, finite and in [0, 1]")
-        return (self.M @ p) * p
+        source = p
+        if active is not None:
+            source = p.copy()
+            source[active] = 1.0
+        return (self.M @ source) * p
 
 
 def motivation_values(G: nx.DiGraph, mhat: Mapping[Hashable, float], decay: float = 0.5,

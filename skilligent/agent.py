@@ -21,8 +21,11 @@ Choices (docs/design.md, "Skill inference"):
 * No immediate repeat: right after a skill completes, options executing the same primitive are
   not candidates. Its DMP ended at its goal; run again from there it would do nothing, or, with a
   goal relative to its start, push the same distance further (into the table).
-* Done: after completing an affordance at which the demonstrations ended at least as often as
-  they went on (graph node attribute ``ends``). The robot decides from its own sensing and the
+* MVP's source: the affordance running, or executed last, is fully active (w = 1) whatever its
+  mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
+* Done: after completing an affordance, with its own (most common) primitive, at which the
+  demonstrations ended at least as often as they went on (graph node attribute ``ends``). The
+  robot decides from its own sensing and the
   graph, never from task predicates.
 """
 from __future__ import annotations
@@ -147,6 +150,8 @@ class Agent:
         self._xd: np.ndarray | None = None
         self._streak = 0
         self._just_done: str | None = None
+        self._active: str | None = None  # the affordance executed last (MVP's source)
+        self._own_action = {a.name: a.action for a in models.affordances}
         self._uses = np.array([act for _, act in ev.options], dtype=object)
 
     # ------------------------------------------------------------------ one tick
@@ -186,7 +191,9 @@ class Agent:
         if self.running is not None and self.running.finished:
             tags.append(f"complete {self.running.affordance}")
             self._just_done = self.running.primitive
-            if self.running.affordance in self._terminal:
+            self._active = self.running.affordance
+            run = self.running
+            if run.affordance in self._terminal and run.primitive == self._own_action[run.affordance]:
                 self.done = True
                 tags.append("done")
             self.running = None
@@ -198,14 +205,15 @@ class Agent:
             if self.running.keep_at_start is None:
                 self.running.keep_at_start = keep
             p_sel[k] = keep
-        m = ev.motivation(p_sel)
+        active = self.running.affordance if self.running is not None else self._active
+        m = ev.motivation(p_sel, active)
         if not self.done:
             if self.running is None:
                 if self._just_done is not None:
                     # Re-rank without the primitive that just ended (see "No immediate repeat").
                     options = np.where(self._uses == self._just_done, 0.0, options)
                     fresh, actions = ev.evaluator.per_affordance(options)
-                    m = ev.motivation(fresh)
+                    m = ev.motivation(fresh, active)
                     self._just_done = None
                 best = int(np.argmax(m))
                 self._start(best, actions[best], ee, positions)

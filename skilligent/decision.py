@@ -63,12 +63,13 @@ class Decider:
                 out[name] = value
         return out
 
-    def motivation(self, mhat: np.ndarray) -> np.ndarray:
-        """Motivation of every affordance (in ``names`` order) from their action probabilities."""
+    def motivation(self, mhat: np.ndarray, active: str | None = None) -> np.ndarray:
+        """Motivation of every affordance (in ``names`` order) from their action probabilities;
+        ``active`` is the affordance just executed (see :class:`graphs.MotivationOperator`)."""
         p_graph = np.zeros(len(self.operator.nodes))
         inside = self._in_graph >= 0
         p_graph[self._in_graph[inside]] = mhat[inside]
-        m_graph = self.operator(p_graph)
+        m_graph = self.operator(p_graph, self.operator.index.get(active) if active is not None else None)
         # An affordance the graph does not know is motivated by its own probability alone (w = mhat).
         return np.where(inside, m_graph[np.maximum(self._in_graph, 0)], mhat * mhat)
 
