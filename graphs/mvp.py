@@ -51,7 +51,7 @@ class MotivationOperator:
         ``active``: index of the node whose skill was just executed. Its w is then 1 (fully active)
         however improbable its action is now (its effect has happened): its motivation flows on
         to its successors, w_j = mhat_j + d w_ij * 1, as the paper's recursion starts a chain
-        from the running affordance. Its own m stays w mhat, so it is not chosen again for it.
+        from the running affordance. Its own m becomes 1 x mhat: small once its effect has happened.
         """
         p = np.asarray(p, dtype=float)
         if p.shape != (len(self.nodes),) or not np.all(np.isfinite(p)) or np.any((p < 0) | (p > 1)):

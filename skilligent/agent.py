@@ -53,10 +53,10 @@ class Trace:
     Attributes
     ----------
     names : list of str
-        Affordance names (columns of ``mhat`` and ``m``).
+        Option ids, ``affordance/primitive`` (columns of ``mhat`` and ``m``).
     t : list of float
     running : list of str
-        Affordance of the running skill at each tick ("" when idle).
+        Option of the running skill at each tick ("" when idle).
     primitive : list of str
     events : list of str
         What happened at each tick ("" for nothing): ``start``, ``preempt``, ``complete``, ``done``
@@ -96,6 +96,7 @@ class RunningSkill:
 
     def __init__(self, affordance: str, primitive: str, option: int, skill: Skill, dmp, x0, xd0, goal, start_ee):
         self.affordance, self.primitive, self.option, self.skill = affordance, primitive, option, skill
+        self.option_id = f"{affordance}/{primitive}"
         self.stepper = DMPStepper(dmp, x0, goal, skill.duration, xd0)
         self.start_ee = start_ee
         self.origin: np.ndarray | None = None
@@ -133,15 +134,17 @@ class Agent:
         self.ik = ik
         self.margin, self.patience = margin, patience
         self.decider = Decider(models.affordances, models.graph, models.weight_levels, decay, unavailable)
-        self.names = self.decider.names
+        self.names = self.decider.options  # option ids, the rows of every array below
         self.primitives = {p.name: p for p in models.library.primitives_}
         self.scale = models.gripper_scale
         ev = self.decider.evaluator
-        self._option_index = {(self.names[i], act): r for r, (i, act) in enumerate(ev.options)}
         self._invariant = np.array([[ch == "0" for ch in models.affordances[i].cluster.get("pattern", "")]
                                     or [False] * len(ev.variables) for i, _ in ev.options])
+        self._uses = np.array(self.decider.primitives, dtype=object)
         G = models.graph
-        self._terminal = {n for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
+        own = {a.name: f"{a.name}/{a.action}" for a in models.affordances}
+        # Done after an option at which the demonstrations ended at least as often as they went on.
+        self._terminal = {own.get(n, n) for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
             d.get("count", 0) for _, _, d in G.out_edges(n, data=True)))}
         self.trace = Trace(self.names)
         self.running: RunningSkill | None = None
@@ -150,9 +153,7 @@ class Agent:
         self._xd: np.ndarray | None = None
         self._streak = 0
         self._just_done: str | None = None
-        self._active: str | None = None  # the affordance executed last (MVP's source)
-        self._own_action = {a.name: a.action for a in models.affordances}
-        self._uses = np.array([act for _, act in ev.options], dtype=object)
+        self._active: str | None = None  # the option executed last (MVP's source)
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -183,50 +184,43 @@ class Agent:
             self._x = np.concatenate([q, [self.skills_gripper_start()]])
             self._xd = np.zeros_like(self._x)
         ev = self.decider
-        evidence = ev.evidence(readings)
-        P = ev.evaluator.variable_probabilities(evidence)
-        options = np.prod(P, axis=1)
-        mhat, actions = ev.evaluator.per_affordance(options)
+        P = ev.evaluator.variable_probabilities(ev.evidence(readings))
+        mhat = np.prod(P, axis=1)
         tags = [events] if events else []
         if self.running is not None and self.running.finished:
-            tags.append(f"complete {self.running.affordance}")
-            self._just_done = self.running.primitive
-            self._active = self.running.affordance
             run = self.running
-            if run.affordance in self._terminal and run.primitive == self._own_action[run.affordance]:
+            tags.append(f"complete {run.option_id}")
+            self._just_done, self._active = run.primitive, run.option_id
+            if run.option_id in self._terminal:
                 self.done = True
                 tags.append("done")
             self.running = None
         p_sel = mhat.copy()
         if self.running is not None:
             r = self.running.option
-            k = self.names.index(self.running.affordance)
             keep = float(np.prod(P[r, self._invariant[r]]))
             if self.running.keep_at_start is None:
                 self.running.keep_at_start = keep
-            p_sel[k] = keep
-        active = self.running.affordance if self.running is not None else self._active
+            p_sel[r] = keep
+        active = self.running.option_id if self.running is not None else self._active
         m = ev.motivation(p_sel, active)
         if not self.done:
             if self.running is None:
                 if self._just_done is not None:
                     # Re-rank without the primitive that just ended (see "No immediate repeat").
-                    options = np.where(self._uses == self._just_done, 0.0, options)
-                    fresh, actions = ev.evaluator.per_affordance(options)
-                    m = ev.motivation(fresh, active)
+                    m = ev.motivation(np.where(self._uses == self._just_done, 0.0, p_sel), active)
                     self._just_done = None
-                best = int(np.argmax(m))
-                self._start(best, actions[best], ee, positions)
-                tags.append(f"start {self.running.affordance}/{self.running.primitive}")
+                self._start(int(np.argmax(m)), ee, positions)
+                tags.append(f"start {self.running.option_id}")
             else:
-                k = self.names.index(self.running.affordance)
-                lost = p_sel[k] < self.running.keep_at_start / self.margin
+                r = self.running.option
+                lost = p_sel[r] < self.running.keep_at_start / self.margin
                 self._streak = self._streak + 1 if lost else 0
-                alt = int(np.argmax(np.where(np.arange(len(m)) == k, -np.inf, m)))
-                if self._streak >= self.patience and m[alt] > m[k]:
-                    old = self.running.affordance
-                    self._start(alt, actions[alt], ee, positions)
-                    tags.append(f"preempt {old} -> {self.running.affordance}/{self.running.primitive}")
+                alt = int(np.argmax(np.where(np.arange(len(m)) == r, -np.inf, m)))
+                if self._streak >= self.patience and m[alt] > m[r]:
+                    old = self.running.option_id
+                    self._start(alt, ee, positions)
+                    tags.append(f"preempt {old} -> {self.running.option_id}")
                     self._streak = 0
         if self.running is not None:
             self._update_goal(positions)
@@ -234,7 +228,7 @@ class Agent:
                 self._x, self._xd, _ = self.running.stepper.step(DT / SUBSTEPS)
         tr = self.trace
         tr.t.append(t)
-        tr.running.append(self.running.affordance if self.running else "")
+        tr.running.append(self.running.option_id if self.running else "")
         tr.primitive.append(self.running.primitive if self.running else "")
         tr.events.append("; ".join(tags))
         tr.mhat.append(mhat)
@@ -259,12 +253,12 @@ class Agent:
         q = self.ik(skill.goal.goal(origin), skill.orientation, skill.rest)
         return np.concatenate([q, [skill.gripper_command * self.scale]])
 
-    def _start(self, k: int, action: str, ee: np.ndarray, positions) -> None:
-        name = self.names[k]
+    def _start(self, row: int, ee: np.ndarray, positions) -> None:
+        name, action = self.decider.affordance_of[row], self.decider.primitives[row]
         skill = self.models.skills.get(f"{name}/{action}") or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
-        run = RunningSkill(name, action, self._option_index[(name, action)], skill, self.primitives[action].dmp,
-                           self._x, self._xd, self._goal(skill, origin), np.asarray(ee, dtype=float))
+        run = RunningSkill(name, action, row, skill, self.primitives[action].dmp, self._x, self._xd,
+                           self._goal(skill, origin), np.asarray(ee, dtype=float))
         run.origin = origin
         self.running = run
 

@@ -18,39 +18,66 @@ from affordance.inference import AffordanceEvaluator
 from graphs import MotivationOperator
 
 
+def option_id(affordance: str, primitive: str) -> str:
+    """The graph's name for one option: ``aff05/m12``."""
+    return f"{affordance}/{primitive}"
+
+
 @dataclass
 class Decision:
     affordance: str
     primitive: str
-    mhat: dict[str, float]
+    mhat: dict[str, float]  # keyed by option id
     motivation: dict[str, float]
+
+    @property
+    def option(self) -> str:
+        return option_id(self.affordance, self.primitive)
 
 
 class Decider:
     """Chooses the next skill from the entity readings.
 
+    The graph's nodes are *options*, ``affordance/primitive`` (a node named by an affordance
+    alone stands for its own, most common, primitive): what follows an affordance depends on which
+    of its primitives ran (Table I puts approach_teabag and approach_cup in one cluster; after the
+    first comes grasp_teabag, after the second grasp_cup).
+
     Parameters
     ----------
     affordances : list of Affordance
     graph : networkx.DiGraph
-        The motivation graph over affordance names.
+        The motivation graph over option ids.
     weight_levels : mapping name -> thresholds (kg)
         How a load reading becomes a weight level (the model folder's ``weight_levels_kg``).
     decay : float
         MVP decay d.
     unavailable : iterable of str
         Sensors that are missing (limited perception).
+
+    Attributes
+    ----------
+    options : list of str
+        Option ids in the evaluator's row order.
     """
 
     def __init__(self, affordances, graph, weight_levels: Mapping[str, list[float]], decay: float = 0.5,
                  unavailable: Iterable[str] = ()):
         # The agent asks for the effect too: an affordance whose effect already happened is not afforded.
-        self.evaluator = AffordanceEvaluator(affordances, effects=True)
+        self.evaluator = AffordanceEvaluator(affordances, effects=True, outliers=True)
         self.operator = MotivationOperator(graph, decay)
-        self.names = self.evaluator.names
+        names = self.evaluator.names
+        self.options = [option_id(names[i], act) for i, act in self.evaluator.options]
+        self.primitives = [act for _, act in self.evaluator.options]
+        self.affordance_of = [names[i] for i, _ in self.evaluator.options]
+        own = {a.name: option_id(a.name, a.action) for a in affordances}
+        index = {}
+        for node, k in self.operator.index.items():
+            index[own.get(node, node)] = k
+        self._in_graph = np.array([index.get(o, -1) for o in self.options])
+        self._node_of = index
         self.levels = {k: np.asarray(v, dtype=float) for k, v in weight_levels.items()}
         self.unavailable = set(unavailable)
-        self._in_graph = np.array([self.operator.index.get(n, -1) for n in self.names])
 
     def evidence(self, readings: Mapping[str, float]) -> dict:
         out = {}
@@ -64,18 +91,19 @@ class Decider:
         return out
 
     def motivation(self, mhat: np.ndarray, active: str | None = None) -> np.ndarray:
-        """Motivation of every affordance (in ``names`` order) from their action probabilities;
-        ``active`` is the affordance just executed (see :class:`graphs.MotivationOperator`)."""
+        """Motivation of every option (in ``options`` order) from their action probabilities;
+        ``active`` is the option just executed (see :class:`graphs.MotivationOperator`)."""
         p_graph = np.zeros(len(self.operator.nodes))
         inside = self._in_graph >= 0
-        p_graph[self._in_graph[inside]] = mhat[inside]
-        m_graph = self.operator(p_graph, self.operator.index.get(active) if active is not None else None)
-        # An affordance the graph does not know is motivated by its own probability alone (w = mhat).
+        # Several rows may map to one node only through a plain affordance name; keep the best.
+        np.maximum.at(p_graph, self._in_graph[inside], mhat[inside])
+        m_graph = self.operator(p_graph, self._node_of.get(active) if active is not None else None)
+        # An option the graph does not know is motivated by its own probability alone (w = mhat).
         return np.where(inside, m_graph[np.maximum(self._in_graph, 0)], mhat * mhat)
 
     def decide(self, readings: Mapping[str, float]) -> Decision:
         options = self.evaluator.evaluate(self.evidence(readings))
-        best, actions = self.evaluator.per_affordance(options)
-        m = self.motivation(best)
+        m = self.motivation(options)
         k = int(np.argmax(m))
-        return Decision(self.names[k], actions[k], dict(zip(self.names, best.tolist())), dict(zip(self.names, m.tolist())))
+        return Decision(self.affordance_of[k], self.primitives[k], dict(zip(self.options, options.tolist())),
+                        dict(zip(self.options, m.tolist())))

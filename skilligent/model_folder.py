@@ -31,8 +31,9 @@ FORMAT = "skilligent.models/1"
 
 
 def motivation_graph(models: LearnedModels) -> nx.DiGraph:
-    attrs = {a.name: {"primitive": a.action, "model": f"affordances/{a.name}.yaml", "pattern": a.cluster["pattern"]}
-             for a in models.learner.affordances_}
+    attrs = {f"{a.name}/{act}": {"affordance": a.name, "primitive": act, "model": f"affordances/{a.name}.yaml",
+                                 "pattern": a.cluster["pattern"]}
+             for a in models.learner.affordances_ for act in a.actions}
     return learn_motivation_graph(models.sequences, attrs)
 
 
@@ -126,9 +127,12 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
             raise ModelFileError("its variables differ from the manifest's", str(folder / rel), "variables")
     graph = read_graphml(folder / files.string("graph"))
     entities = sorted({n.rsplit("_", 1)[0] for n in names})
-    unknown = sorted(set(graph.nodes) - {a.name for a in affordances})
+    # Nodes are options ("aff05/m12") or affordances ("aff05", its own primitive).
+    known = {a.name for a in affordances} | {f"{a.name}/{act}" for a in affordances for act in a.actions}
+    unknown = sorted(set(graph.nodes) - known)
     if unknown:
-        raise ModelFileError(f"nodes without an affordance file: {unknown[:5]}", str(folder / files.string("graph")))
+        raise ModelFileError(f"nodes that are no affordance or option of one: {unknown[:5]}",
+                             str(folder / files.string("graph")))
     skills = load_skills(folder / files.string("skills"), frames=["world", "start", *entities])
     unknown = sorted({s.primitive for s in skills.values()} - {p.name for p in library.primitives_})
     if unknown:

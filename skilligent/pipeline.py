@@ -84,8 +84,34 @@ def weight_levels(readings: np.ndarray, seed: int = 0) -> WeightLevels:
     return WeightLevels([means[0] / 2] + [float((a + b) / 2) for a, b in zip(means[:-1], means[1:])])
 
 
-def entity_variables(demos, seed: int = 0) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
-    """The affordance stage's variables, named by the demo files' entity columns."""
+def incidental_noise(changes: np.ndarray, seed: int = 0) -> float:
+    """Standard deviation of the changes a segment makes to a distance *incidentally*.
+
+    Over all segments, |Y - Z| of a distance is a mixture: the small changes of segments that do
+    not act on that entity (the demonstrator's tremor, the hand turning a little) and the large
+    ones of segments that do. A two-component Gaussian mixture on log |Y - Z| separates them; the
+    median of the small component, 10^mu, is 0.6745 sigma for zero-mean Gaussian changes. With
+    fewer than ten segments, or no clear second component, it returns 0 (no estimate).
+    """
+    changes = np.abs(np.asarray(changes, dtype=float))
+    changes = changes[changes > 0]
+    if len(changes) < 10:
+        return 0.0
+    logs = np.log10(changes).reshape(-1, 1)
+    gmm = GaussianMixture(2, random_state=seed).fit(logs)
+    low = int(np.argmin(gmm.means_.ravel()))
+    if gmm.bic(logs) >= GaussianMixture(1, random_state=seed).fit(logs).bic(logs):
+        return 0.0
+    return float(10 ** gmm.means_.ravel()[low] / 0.6745)
+
+
+def entity_variables(demos, seed: int = 0, segments=None) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
+    """The affordance stage's variables, named by the demo files' entity columns.
+
+    A distance's noise is the larger of the sensor's white noise (from the readings) and, when the
+    demos' ``segments`` are given, the incidental change of a segment (:func:`incidental_noise`):
+    an effect must stand out from what every segment does to an entity it does not act on.
+    """
     columns = [c for c in demos[0].columns if c.get("entity")]
     variables, levels = [], {}
     for c in columns:
@@ -98,6 +124,10 @@ def entity_variables(demos, seed: int = 0) -> tuple[list[Variable], dict, dict[s
             variables.append(Variable(name, "discrete", levels[name].states, noise=0.01))
         else:
             sigma = float(np.median([noise_std(d.column(name)[:, None])[0] for d in demos]))
+            if segments is not None:
+                changes = np.concatenate([d.column(name)[np.asarray(s)[:, 1]] - d.column(name)[np.asarray(s)[:, 0]]
+                                          for d, s in zip(demos, segments)])
+                sigma = max(sigma, incidental_noise(changes, seed))
             variables.append(Variable(name, "continuous", noise=max(sigma, 1e-4)))
     return variables, {c["name"]: c for c in columns}, levels
 
@@ -133,7 +163,7 @@ class LearnedModels:
 def learn_models(demos, seed: int = 0) -> LearnedModels:
     """Run stages 2-5 on loaded demos (no files written)."""
     library = MotionLibrary().fit([(d.t, motion_channels(d)) for d in demos])
-    variables, _, levels = entity_variables(demos, seed)
+    variables, _, levels = entity_variables(demos, seed, library.segments_)
     sets = []
     for k, d in enumerate(demos):
         values = entity_values(d, variables, levels)
@@ -142,8 +172,10 @@ def learn_models(demos, seed: int = 0) -> LearnedModels:
     # A motion appears at most once per demo: with fewer than three demos, ask for all of them.
     learner = AffordanceLearner(min_support=min(3, len(demos))).fit(tuples)
     # Tuples of clusters too small for an affordance drop out of the sequences (no node to visit).
-    of = {k: learner.affordances_[i].name for i, k in enumerate(learner.clusters_)}
-    ids = [of.get(int(c)) for c in learner.clustering_.labels_]
+    # The graph's nodes are options, affordance/primitive (skilligent/decision.py says why).
+    options = {(k, act): f"{learner.affordances_[i].name}/{act}" for i, k in enumerate(learner.clusters_)
+               for act in learner.affordances_[i].actions}
+    ids = [options.get((int(c), lab)) for c, lab in zip(learner.clustering_.labels_, tuples.labels)]
     sequences, start = [], 0
     for s in sets:
         sequences.append([i for i in ids[start:start + len(s)] if i is not None])

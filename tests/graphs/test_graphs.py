@@ -122,3 +122,17 @@ def test_compiled_operator_equals_the_function():
     assert [expected[n] for n in op.nodes] == pytest.approx(list(m))
     with pytest.raises(ValueError, match="action probabilities"):
         op([0.5])
+
+
+def test_the_active_node_feeds_its_successors():
+    from graphs import MotivationOperator
+    import numpy as np
+
+    G = nx.DiGraph()
+    nx.add_path(G, "abc", weight=1.0)
+    op = MotivationOperator(G, decay=0.5)
+    p = np.array([0.01, 0.4, 0.4])
+    plain, active = op(p), op(p, active=op.index["a"])
+    assert active[0] == pytest.approx(p[0])  # w_a = 1: m_a = mhat_a, still small when its effect is done
+    assert active[1] == pytest.approx((0.4 + 0.5 * 1.0) * 0.4)  # w_b = mhat_b + d w_ab * 1
+    assert active[1] > plain[1] and active[2] > plain[2]

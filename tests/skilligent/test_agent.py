@@ -34,7 +34,8 @@ def test_a_short_episode_leaves_a_full_trace(models, tmp_path):
     assert len(trace.t) == 75 and np.all(np.diff(trace.t) > 0)
     assert trace.events[0].startswith("start ") and trace.running[0]
     mhat, m = np.array(trace.mhat), np.array(trace.m)
-    assert mhat.shape == (75, len(models.affordances)) and np.all((mhat >= 0) & (mhat <= 1))
+    n_options = sum(len(a.actions) for a in models.affordances)
+    assert mhat.shape == (75, n_options) and np.all((mhat >= 0) & (mhat <= 1))
     assert np.all(np.isfinite(m)) and np.all(m >= 0)
     # the selected skill is the most motivated one when it starts
     k = trace.names.index(trace.running[0])

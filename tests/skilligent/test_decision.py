@@ -28,7 +28,7 @@ def test_first_step_is_chosen_at_the_start(setup):
     decider = Decider(learner.affordances_, graph, {})
     decision = decider.decide(readings(tuples, 0))  # the first tuple is the start of a service
     assert decision.primitive == "approach_teabag"
-    assert 0 <= decision.mhat[decision.affordance] <= 1
+    assert 0 <= decision.mhat[decision.option] <= 1
 
 
 def test_cutting_an_edge_changes_the_motivation(setup):
@@ -36,9 +36,10 @@ def test_cutting_an_edge_changes_the_motivation(setup):
     i = tuples.labels.index("grasp_teabag")
     before = Decider(learner.affordances_, graph, {}).decide(readings(tuples, i))
     cut = nx.DiGraph(graph)
-    cut.remove_edges_from(list(cut.in_edges(before.affordance)))
+    node = before.affordance if before.affordance in cut else before.option
+    cut.remove_edges_from(list(cut.in_edges(node)))
     after = Decider(learner.affordances_, cut, {}).decide(readings(tuples, i))
-    assert after.motivation[before.affordance] < before.motivation[before.affordance]
+    assert after.motivation[before.option] < before.motivation[before.option]
 
 
 def test_unavailable_sensors_become_missing_and_weights_levels(setup):
