@@ -7,11 +7,11 @@ in its learned frame (:mod:`skilligent.skills`); the goal follows the entity whi
 
 Choices (docs/design.md, "Skill inference"):
 
-* A running skill is judged by what it must *keep*: the variables its affordance's effect pattern
-  leaves unchanged (``0``). Those it changes are in progress, and their evidence says nothing
-  against it (mid-way, "teabag near the cup" is neither the pre- nor the post-condition). So the
-  running option's mhat is the product over its invariant variables, P(Y_inv in post | Z, a),
-  exact in the BN (the other Y_j are summed out). A snatched teabag breaks "teabag in hand".
+* A running skill is judged by what it must *keep*: the contacts and loads its affordance's effect
+  pattern leaves unchanged (``0``). What it changes is in progress, and distances change along
+  any motion, so their evidence says nothing against it mid-way. The running option's mhat is the
+  product over those variables, P(Y_keep in post | Z, a), exact in the BN (the other Y_j are summed
+  out). A snatched teabag breaks "teabag in hand".
 * Pre-emption: when what the running skill must keep is lost, i.e. its keep probability has
   fallen ``margin`` (10) times below its value when the skill started, for ``patience`` (3)
   consecutive ticks, the most motivated other affordance takes over if it is more motivated. A
@@ -138,8 +138,11 @@ class Agent:
         self.primitives = {p.name: p for p in models.library.primitives_}
         self.scale = models.gripper_scale
         ev = self.decider.evaluator
+        # What a running skill must keep: the discrete variables (contact, load) its effect pattern
+        # leaves unchanged. Distances change along the way as a matter of course.
+        discrete = np.array([v.discrete for v in ev.variables])
         self._invariant = np.array([[ch == "0" for ch in models.affordances[i].cluster.get("pattern", "")]
-                                    or [False] * len(ev.variables) for i, _ in ev.options])
+                                    or [False] * len(ev.variables) for i, _ in ev.options]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
         G = models.graph
         own = {a.name: f"{a.name}/{a.action}" for a in models.affordances}
