@@ -48,19 +48,21 @@ class MotivationOperator:
     def __call__(self, p: np.ndarray, active: int | None = None) -> np.ndarray:
         """Motivation of every node, shape (n_nodes,), from action probabilities in node order.
 
-        ``active``: index of the node whose skill was just executed. Its w is then 1 (fully active)
-        however improbable its action is now (its effect has happened): its motivation flows on
-        to its successors, w_j = mhat_j + d w_ij * 1, as the paper's recursion starts a chain
-        from the running affordance. Its own m becomes 1 x mhat: small once its effect has happened.
+        ``active``: index of the node whose skill is running or was just executed. Motivation then
+        flows from it alone: it is fully active (w = 1), and w_j = mhat_j + sum over paths from it
+        of d^k times the path's weights, i.e. w = mhat + (M e_active - e_active). This is the paper's
+        recursion started at the running affordance (w_(i-1) = 1): its successor gets
+        mhat + d w_(i-1)i, the one after that d^2 w w, and so on. Without ``active`` every node is a
+        source (w = M mhat), the recursion over the whole graph.
         """
         p = np.asarray(p, dtype=float)
         if p.shape != (len(self.nodes),) or not np.all(np.isfinite(p)) or np.any((p < 0) | (p > 1)):
             raise ValueError(f"expected {len(self.nodes)} action probabilities, finite and in [0, 1]")
-        source = p
-        if active is not None:
-            source = p.copy()
-            source[active] = 1.0
-        return (self.M @ source) * p
+        if active is None:
+            return (self.M @ p) * p
+        flow = self.M[:, active].copy()
+        flow[active] -= 1.0
+        return (p + flow) * p
 
 
 def motivation_values(G: nx.DiGraph, mhat: Mapping[Hashable, float], decay: float = 0.5,

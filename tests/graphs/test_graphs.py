@@ -133,6 +133,7 @@ def test_the_active_node_feeds_its_successors():
     op = MotivationOperator(G, decay=0.5)
     p = np.array([0.01, 0.4, 0.4])
     plain, active = op(p), op(p, active=op.index["a"])
-    assert active[0] == pytest.approx(p[0])  # w_a = 1: m_a = mhat_a, still small when its effect is done
+    assert active[0] == pytest.approx(p[0] ** 2)  # the active node gets nothing from itself
     assert active[1] == pytest.approx((0.4 + 0.5 * 1.0) * 0.4)  # w_b = mhat_b + d w_ab * 1
-    assert active[1] > plain[1] and active[2] > plain[2]
+    assert active[2] == pytest.approx((0.4 + 0.25 * 1.0) * 0.4)  # w_c = mhat_c + d^2 w_ab w_bc
+    assert active[1] > plain[1]
