@@ -13,7 +13,7 @@ demos:
 versions: {skilligent: 0.1.0, python: 3.11.7, numpy: 2.4.6, scipy: 1.17.1, scikit-learn: 1.9.1, networkx: 3.6.1,
   pgmpy: 1.1.2, pybullet: unknown}
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0001}
+- {name: teabag_distance, kind: continuous, noise: 0.002472717351181521}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,7 +22,7 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0001}
+- {name: cup_distance, kind: continuous, noise: 0.0015947032180664686}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
@@ -31,7 +31,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0001}
+- {name: kettle_distance, kind: continuous, noise: 0.0003984213207681605}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0001}
+- {name: hand_distance, kind: continuous, noise: 0.0018375466267085713}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -59,26 +59,25 @@ files:
   library: library/library.yaml
   affordances: [affordances/aff00.yaml, affordances/aff01.yaml, affordances/aff02.yaml, affordances/aff03.yaml,
     affordances/aff04.yaml, affordances/aff05.yaml, affordances/aff06.yaml, affordances/aff07.yaml, affordances/aff08.yaml,
-    affordances/aff09.yaml, affordances/aff10.yaml, affordances/aff103.yaml, affordances/aff104.yaml,
-    affordances/aff11.yaml, affordances/aff12.yaml, affordances/aff13.yaml, affordances/aff14.yaml, affordances/aff15.yaml,
-    affordances/aff17.yaml, affordances/aff18.yaml, affordances/aff19.yaml, affordances/aff20.yaml, affordances/aff21.yaml,
-    affordances/aff22.yaml, affordances/aff23.yaml, affordances/aff24.yaml, affordances/aff25.yaml, affordances/aff26.yaml,
-    affordances/aff27.yaml, affordances/aff28.yaml, affordances/aff29.yaml, affordances/aff30.yaml, affordances/aff32.yaml,
-    affordances/aff33.yaml, affordances/aff34.yaml, affordances/aff36.yaml, affordances/aff37.yaml, affordances/aff38.yaml,
-    affordances/aff39.yaml, affordances/aff40.yaml, affordances/aff41.yaml, affordances/aff42.yaml, affordances/aff43.yaml,
-    affordances/aff44.yaml, affordances/aff45.yaml, affordances/aff46.yaml, affordances/aff47.yaml, affordances/aff48.yaml,
-    affordances/aff50.yaml, affordances/aff51.yaml, affordances/aff52.yaml, affordances/aff53.yaml, affordances/aff54.yaml,
-    affordances/aff57.yaml, affordances/aff59.yaml, affordances/aff60.yaml, affordances/aff63.yaml, affordances/aff65.yaml,
-    affordances/aff67.yaml, affordances/aff70.yaml, affordances/aff71.yaml, affordances/aff75.yaml, affordances/aff78.yaml,
-    affordances/aff79.yaml, affordances/aff81.yaml, affordances/aff82.yaml, affordances/aff86.yaml, affordances/aff88.yaml,
-    affordances/aff89.yaml, affordances/aff92.yaml]
+    affordances/aff09.yaml, affordances/aff10.yaml, affordances/aff11.yaml, affordances/aff12.yaml, affordances/aff13.yaml,
+    affordances/aff14.yaml, affordances/aff15.yaml, affordances/aff16.yaml, affordances/aff17.yaml, affordances/aff18.yaml,
+    affordances/aff19.yaml, affordances/aff20.yaml, affordances/aff21.yaml, affordances/aff22.yaml, affordances/aff23.yaml,
+    affordances/aff24.yaml, affordances/aff25.yaml, affordances/aff27.yaml, affordances/aff28.yaml, affordances/aff29.yaml,
+    affordances/aff30.yaml, affordances/aff31.yaml, affordances/aff32.yaml, affordances/aff33.yaml, affordances/aff35.yaml,
+    affordances/aff36.yaml, affordances/aff37.yaml, affordances/aff38.yaml, affordances/aff39.yaml, affordances/aff40.yaml,
+    affordances/aff41.yaml, affordances/aff42.yaml, affordances/aff44.yaml, affordances/aff50.yaml, affordances/aff51.yaml,
+    affordances/aff52.yaml, affordances/aff53.yaml, affordances/aff54.yaml, affordances/aff56.yaml, affordances/aff57.yaml,
+    affordances/aff58.yaml, affordances/aff60.yaml, affordances/aff63.yaml, affordances/aff65.yaml, affordances/aff67.yaml,
+    affordances/aff69.yaml, affordances/aff70.yaml, affordances/aff75.yaml, affordances/aff76.yaml]
   graph: graph.graphml
   table: table.txt
   skills: skills.yaml
 summary:
   primitives: 29
-  tuples: 1440
-  affordances: 70
-  label_purity: 0.7472
-  nominal_sequence: [aff00, aff01, aff24, aff03, aff04, aff05, aff06, aff07, aff08, aff29, aff22, aff23,
-    aff11, aff13, aff14, aff15, aff12, aff48, aff32, aff60]
+  tuples: 1450
+  affordances: 58
+  label_purity: 0.7966
+  nominal_sequence: [aff00/m00, aff42/m01, aff02/m02, aff03/m03, aff04/m04, aff05/m05, aff06/m06, aff19/m07,
+    aff08/m08, aff38/m09, aff10/m10, aff57/m11, aff27/m12, aff28/m13, aff14/m14, aff15/m15, aff16/m16,
+    aff16/m17, aff18/m18, aff05/m19, aff07/m20, aff12/m21, aff00/m22, aff05/m23, aff31/m24, aff32/m25,
+    aff22/m26, aff23/m27, aff24/m28]

@@ -5,12 +5,12 @@ actions: [m08]
 action_prior: [1.0]
 cluster:
   pattern: +00+00-00+00
-  bands: [0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5,
-    0.5, 0.0004242640687119286, 0.5, 0.5]
-  count: 51
-  primitives: {m08: 50, m23: 1}
+  bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
+    0.5, 0.0077960500829525785, 0.5, 0.5]
+  count: 50
+  primitives: {m08: 50}
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0001}
+- {name: teabag_distance, kind: continuous, noise: 0.002472717351181521}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -19,7 +19,7 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0001}
+- {name: cup_distance, kind: continuous, noise: 0.0015947032180664686}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
@@ -28,7 +28,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0001}
+- {name: kettle_distance, kind: continuous, noise: 0.0003984213207681605}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -37,7 +37,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0001}
+- {name: hand_distance, kind: continuous, noise: 0.0018375466267085713}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -85,12 +85,12 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 cpds:
   teabag_distance:
-    pre: {mean: 0.13802516638934356, std: 0.03180753921810396}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.13940873900451375, std: 0.03176326059411398}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.002472717351181521}
     post:
-      m08: {bias: 0.19963024470696505, std: 0.037343246972725626}
+      m08: {weight: 0.47287104751220127, bias: 0.27173305465088915, std: 0.03264658604106966}
     postcondition:
-      m08: [0.26705528569419823, 0.40825553649841895]
+      m08: [0.23447081048016433, 0.44084001171245285]
   teabag_contact:
     pre: [0.9807692307692307, 0.019230769230769232]
     sensor:
@@ -112,12 +112,12 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m08: 0}
   cup_distance:
-    pre: {mean: 0.11750366161404037, std: 0.005336047717221626}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.11888075770675269, std: 0.005477503538069142}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0015947032180664686}
     post:
-      m08: {bias: 0.20535215341651067, std: 0.03512529873230069}
+      m08: {weight: 0.46389419291330075, bias: 0.26770772188125536, std: 0.03437792033510296}
     postcondition:
-      m08: [0.25521998602196605, 0.39049164403913605]
+      m08: [0.22413051945939907, 0.421581110601703]
   cup_contact:
     pre: [0.9807692307692307, 0.019230769230769232]
     sensor:
@@ -145,12 +145,12 @@ cpds:
       - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m08: 0}
   kettle_distance:
-    pre: {mean: 0.2590012822890124, std: 0.043139611028418304}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.2572191201489766, std: 0.04205669259237685}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0003984213207681605}
     post:
-      m08: {bias: -0.12443011421016768, std: 0.04856980906303489}
+      m08: {weight: 0.0, bias: 0.13457116807884476, std: 0.016011830798019402}
     postcondition:
-      m08: [0.10317823061584988, 0.16596410554183963]
+      m08: [0.0887835519615999, 0.1803587841960896]
   kettle_contact:
     pre: [0.9807692307692307, 0.019230769230769232]
     sensor:
@@ -176,12 +176,12 @@ cpds:
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m08: 0}
   hand_distance:
-    pre: {mean: 0.21162503264159882, std: 0.03363511064837532}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.21167776397888904, std: 0.033068379819273866}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0018375466267085713}
     post:
-      m08: {bias: 0.13866281879182302, std: 0.059457921228575475}
+      m08: {weight: 0.0, bias: 0.35028785143342184, std: 0.036572421945605095}
     postcondition:
-      m08: [0.27851653339629745, 0.4220591694705462]
+      m08: [0.24550610477457538, 0.4550695980922683]
   hand_contact:
     pre: [0.9807692307692307, 0.019230769230769232]
     sensor:

@@ -4,13 +4,13 @@ action: m14
 actions: [m14]
 action_prior: [1.0]
 cluster:
-  pattern: +00+0000-+00
-  bands: [0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5, 0.5, 0.0004242640687119286, 0.5,
-    0.5, 0.0004242640687119286, 0.5, 0.5]
-  count: 45
-  primitives: {m14: 42, m15: 2, m13: 1}
+  pattern: 00000000-000
+  bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
+    0.5, 0.0077960500829525785, 0.5, 0.5]
+  count: 42
+  primitives: {m14: 42}
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0001}
+- {name: teabag_distance, kind: continuous, noise: 0.002472717351181521}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -19,7 +19,7 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0001}
+- {name: cup_distance, kind: continuous, noise: 0.0015947032180664686}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
@@ -28,7 +28,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0001}
+- {name: kettle_distance, kind: continuous, noise: 0.0003984213207681605}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -37,7 +37,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0001}
+- {name: hand_distance, kind: continuous, noise: 0.0018375466267085713}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -85,12 +85,12 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 cpds:
   teabag_distance:
-    pre: {mean: 0.21768523741178739, std: 0.033320193728915634}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.21930527504583375, std: 0.0324569736185688}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.002472717351181521}
     post:
-      m14: {bias: 0.0020566432286162053, std: 0.0009029971691379985}
+      m14: {weight: 0.9930846912847946, bias: 0.0036923365294472543, std: 0.002472717351181521}
     postcondition:
-      m14: [0.15468962097710157, 0.28479414030370553]
+      m14: [0.12901299883573897, 0.313949096955193]
   teabag_contact:
     pre: [0.9772727272727273, 0.022727272727272728]
     sensor:
@@ -112,12 +112,12 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m14: 0}
   cup_distance:
-    pre: {mean: 0.19946612860739446, std: 0.00027519090126279803}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.19949268810899207, std: 0.0015947032180664686}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0015947032180664686}
     post:
-      m14: {bias: 0.0020592303348442448, std: 0.0009086759569117235}
+      m14: {weight: 1.0, bias: 0.0022643524573117816, std: 0.0015947032180664686}
     postcondition:
-      m14: [0.1996685456240163, 0.20338217226046124]
+      m14: [0.1959408604467121, 0.20757322068589568]
   cup_contact:
     pre: [0.9772727272727273, 0.022727272727272728]
     sensor:
@@ -145,12 +145,12 @@ cpds:
       - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m14: 0}
   kettle_distance:
-    pre: {mean: 0.015349983946435627, std: 0.0005364705940540991}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.015440054888485892, std: 0.0005382710081076874}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0003984213207681605}
     post:
-      m14: {bias: -1.3600182697879993e-05, std: 0.0001}
+      m14: {weight: 1.0, bias: -1.29599558683313e-05, std: 0.0003984213207681605}
     postcondition:
-      m14: [0.014247502697446051, 0.01642526483002943]
+      m14: [0.013486860984495704, 0.017367328880739424]
   kettle_contact:
     pre: [0.022727272727272728, 0.9772727272727273]
     sensor:
@@ -176,12 +176,12 @@ cpds:
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m14: 1}
   hand_distance:
-    pre: {mean: 0.22045206042884896, std: 0.03126034545651208}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    pre: {mean: 0.224327572884841, std: 0.02917652572386773}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0018375466267085713}
     post:
-      m14: {bias: 0.0012148669902584364, std: 0.0005653040724323448}
+      m14: {weight: 0.9930835987757801, bias: 0.0027285671221753635, std: 0.0018375466267085713}
     postcondition:
-      m14: [0.16096620924104463, 0.2823676455971702]
+      m14: [0.14252007581991483, 0.3084891251946641]
   hand_contact:
     pre: [0.9772727272727273, 0.022727272727272728]
     sensor:
