@@ -14,7 +14,8 @@ Choices (docs/design.md, "Skill inference"):
   out). A snatched teabag breaks "teabag in hand".
 * Pre-emption: when what the running skill must keep is lost, i.e. its keep probability has
   fallen ``margin`` (10) times below its value when the skill started, for ``patience`` (3)
-  consecutive ticks, the most motivated other affordance takes over if it is more motivated. A
+  consecutive ticks, the most motivated other option takes over if it is more motivated, with
+  every node a source of motivation (the robot's place in the task is unknown now). A
   fall relative to the start, not an absolute level: a variable that was already off when the
   skill began (a kettle a little lighter than in the demos) must not make it pre-emptible.
 * A skill completes when its DMP has run its duration and settled (or after 1.5 durations).
@@ -101,6 +102,7 @@ class RunningSkill:
         self.start_ee = start_ee
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
+        self.preempting = False  # started by a pre-emption: no chain flows from it until it completes
 
     @property
     def finished(self) -> bool:
@@ -205,7 +207,9 @@ class Agent:
             if self.running.keep_at_start is None:
                 self.running.keep_at_start = keep
             p_sel[r] = keep
-        active = self.running.option_id if self.running is not None else self._active
+        active = self._active if self.running is None else self.running.option_id
+        if self.running is not None and self.running.preempting:
+            active = None
         m = ev.motivation(p_sel, active)
         if not self.done:
             if self.running is None:
@@ -219,12 +223,18 @@ class Agent:
                 r = self.running.option
                 lost = p_sel[r] < self.running.keep_at_start / self.margin
                 self._streak = self._streak + 1 if lost else 0
-                alt = int(np.argmax(np.where(np.arange(len(m)) == r, -np.inf, m)))
-                if self._streak >= self.patience and m[alt] > m[r]:
-                    old = self.running.option_id
-                    self._start(alt, ee, positions)
-                    tags.append(f"preempt {old} -> {self.running.option_id}")
-                    self._streak = 0
+                if self._streak >= self.patience:
+                    # Where the robot is in the task is now unknown: every node is a source again
+                    # (w = M mhat), the situation alone decides, until a skill completes.
+                    m = ev.motivation(p_sel)
+                    alt = int(np.argmax(np.where(np.arange(len(m)) == r, -np.inf, m)))
+                    if m[alt] > m[r]:
+                        old = self.running.option_id
+                        self._active = None
+                        self._start(alt, ee, positions)
+                        self.running.preempting = True
+                        tags.append(f"preempt {old} -> {self.running.option_id}")
+                        self._streak = 0
         if self.running is not None:
             self._update_goal(positions)
             for _ in range(SUBSTEPS):

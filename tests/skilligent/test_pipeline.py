@@ -60,7 +60,8 @@ def test_learn_writes_a_model_folder(tmp_path, two_demos):
         load_affordance(tmp_path / "models" / rel)
     graph = read_graphml(tmp_path / "models" / "graph.graphml")
     names = {p.split("/")[-1][: -len(".yaml")] for p in manifest["files"]["affordances"]}
-    assert graph.number_of_nodes() > 0 and set(graph.nodes) <= names
+    assert graph.number_of_nodes() > 0 and {n.split("/")[0] for n in graph.nodes} <= names
+    assert all(graph.nodes[n]["primitive"] == n.split("/")[1] for n in graph.nodes)
     assert graph.graph["nominal"] == manifest["summary"]["nominal_sequence"]
     assert len(load_library(tmp_path / "models" / "library").primitives_) == manifest["summary"]["primitives"]
 
@@ -77,10 +78,10 @@ def test_model_folder_loads_back_and_is_cross_checked(tmp_path, two_demos):
     write_model_folder(tmp_path, models, two_demos, seed=0)
     folder = load_model_folder(tmp_path)
     assert len(folder.affordances) == len(models.learner.affordances_)
-    assert set(folder.graph.nodes) <= {a.name for a in folder.affordances}
+    assert set(folder.graph.nodes) <= {f"{a.name}/{act}" for a in folder.affordances for act in a.actions}
     assert len(folder.library.primitives_) == len(models.library.primitives_)
     broken = nx.DiGraph(folder.graph)
     broken.add_edge("aff_missing", next(iter(broken.nodes)), weight=1.0, count=1)
     write_graphml(tmp_path / "graph.graphml", broken)
-    with pytest.raises(ModelFileError, match="without an affordance file"):
+    with pytest.raises(ModelFileError, match="no affordance or option"):
         load_model_folder(tmp_path)
