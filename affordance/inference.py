@@ -20,12 +20,6 @@ situation (with evidence on Z alone, a is d-separated from Z). Per variable, in 
 The hidden S is summed or integrated out exactly; missing readings are marginalised with the
 affordance's own precondition prior P(Z), never imputed.
 
-With ``outliers=True`` (what the agent asks) every variable's CPD is a mixture: with probability
-eps = 1 / (n + 2), n the option's training tuples (Laplace's rule of succession: the chance that the
-next case is unlike all n seen), the variable is not described by the demonstrations (a kettle that
-slipped a centimetre in the grip, a load read while pushing down) and any outcome is accepted:
-mhat^j = eps + (1 - eps) P(...). One glitching variable then costs a factor eps, not 1e-30.
-
 With ``effects=True`` (what the agent asks) the query also requires the affordance's *effect*, the
 sign pattern of eq. 11 that defines its cluster: P(Y_j in post, sign(Y_j - Z_j) = e_j | z, a). An
 affordance whose effect has already happened (contact is 1, its effect is "contact becomes 1")
@@ -77,7 +71,7 @@ class AffordanceEvaluator:
     variables : list of Variable
     """
 
-    def __init__(self, affordances: Sequence[Affordance], effects: bool = False, outliers: bool = False):
+    def __init__(self, affordances: Sequence[Affordance], effects: bool = False):
         if not affordances:
             raise ValueError("no affordances to evaluate")
         self.variables: list[Variable] = list(affordances[0].variables)
@@ -129,12 +123,7 @@ class AffordanceEvaluator:
                     self._e_sign[row, col], self._e_band[row, col] = signs[0][j], signs[1][j]
         self._disc_rows = np.arange(len(self._disc))
         self._effects = effects
-        # Outlier floor per option: 1 / (n + 2), n its training tuples (Laplace's rule of succession).
-        self.outlier_rate = np.zeros(n)
-        if outliers:
-            for row, (i, action) in enumerate(self.options):
-                count = affordances[i].cluster.get("primitives", {}).get(action)
-                self.outlier_rate[row] = 1.0 / (float(count) + 2.0) if count else 0.0
+
 
     def variable_probabilities(self, evidence: Mapping[str, Any]) -> np.ndarray:
         """mhat^j of every option and variable, shape (n_options, n_variables)."""
@@ -158,8 +147,7 @@ class AffordanceEvaluator:
                 lo = np.where(use & (e >= 0), np.maximum(lo, z + np.where(e > 0, band, -band)), lo)
                 hi = np.where(use & (e <= 0), np.minimum(hi, z + np.where(e < 0, -band, band)), hi)
             out[:, self._cont] = interval_probability(lo, hi, mean, std)
-        eps = self.outlier_rate[:, None]
-        return eps + (1.0 - eps) * out
+        return out
 
     def evaluate(self, evidence: Mapping[str, Any]) -> np.ndarray:
         """Action probability of every option, shape (n_options,), each in [0, 1].

@@ -37,6 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--seed", type=int, default=0, help="seed of the trials' placements")
     ev.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
+    ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
     tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")
     tea.add_argument("--models", default="data/models", help="model folder to learn into")
@@ -141,7 +142,7 @@ def _scenario_paths(where: str) -> list:
     return sorted(p.glob("*.yaml")) if p.is_dir() else [p]
 
 
-def _evaluate(models: str, paths, trials: int, seed: int, workers, json_path) -> dict:
+def _evaluate(models: str, paths, trials: int, seed: int, workers, json_path, decay: float = 0.5) -> dict:
     import json
     import time
 
@@ -149,11 +150,11 @@ def _evaluate(models: str, paths, trials: int, seed: int, workers, json_path) ->
     from skilligent.evaluation import evaluate, summarise, table
 
     start = time.perf_counter()
-    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"))
+    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay)
     wall = time.perf_counter() - start
     summary = summarise(results)
     print(table(summary))
-    report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "wall_s": round(wall, 1),
+    report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "wall_s": round(wall, 1),
               "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
     print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
     if json_path:
@@ -164,7 +165,7 @@ def _evaluate(models: str, paths, trials: int, seed: int, workers, json_path) ->
 
 
 def _eval(args) -> int:
-    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, args.seed, args.workers, args.json)
+    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, args.seed, args.workers, args.json, args.decay)
     return 0
 
 

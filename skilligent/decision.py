@@ -64,7 +64,7 @@ class Decider:
     def __init__(self, affordances, graph, weight_levels: Mapping[str, list[float]], decay: float = 0.5,
                  unavailable: Iterable[str] = ()):
         # The agent asks for the effect too: an affordance whose effect already happened is not afforded.
-        self.evaluator = AffordanceEvaluator(affordances, effects=True, outliers=True)
+        self.evaluator = AffordanceEvaluator(affordances, effects=True)
         self.operator = MotivationOperator(graph, decay)
         names = self.evaluator.names
         self.options = [option_id(names[i], act) for i, act in self.evaluator.options]

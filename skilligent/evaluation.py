@@ -77,7 +77,7 @@ def judge(pred: dict, scenario: Scenario, touched_teabag: bool, done: bool) -> t
 
 
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
-                 trace_path: str | Path | None = None) -> tuple[EpisodeResult, Trace]:
+                 trace_path: str | Path | None = None, decay: float = 0.5) -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given)."""
     start = time.perf_counter()
     world = scenario.world()
@@ -89,7 +89,7 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
     if any(ev.type == "insert_teabag" for ev in scenario.events):
         world.sample_hooks.append(watch)
     try:
-        agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors)
+        agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors)
         trace = run_episode(agent, world, scenario, recorder)
         pred = predicates(world)
     finally:
@@ -105,19 +105,20 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
 _MODELS: dict[str, ModelFolder] = {}
 
 
-def _job(job: tuple[str, str, int, int]) -> dict:
-    models_dir, scenario_path, trial, seed = job
+def _job(job: tuple[str, str, int, int, float]) -> dict:
+    models_dir, scenario_path, trial, seed, decay = job
     if models_dir not in _MODELS:
         _MODELS[models_dir] = load_model_folder(models_dir)
     base = load_scenario(scenario_path)
-    result, _ = run_scenario(_MODELS[models_dir], trial_scenario(base, trial, seed), Path(scenario_path).stem, trial)
+    result, _ = run_scenario(_MODELS[models_dir], trial_scenario(base, trial, seed), Path(scenario_path).stem, trial,
+                             decay=decay)
     return result.as_dict()
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int = 0,
-             workers: int | None = None, progress=None) -> list[dict]:
+             workers: int | None = None, progress=None, decay: float = 0.5) -> list[dict]:
     """``trials`` episodes of every scenario, on ``workers`` processes (every core by default)."""
-    jobs = [(str(models_dir), str(p), k, seed) for p in scenario_paths for k in range(trials)]
+    jobs = [(str(models_dir), str(p), k, seed, decay) for p in scenario_paths for k in range(trials)]
     workers = workers or os.cpu_count() or 1
     results = []
     if workers == 1:
