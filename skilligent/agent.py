@@ -19,6 +19,11 @@ Choices (docs/design.md, "Skill inference"):
   fall relative to the start, not an absolute level: a variable that was already off when the
   skill began (a kettle a little lighter than in the demos) must not make it pre-emptible.
 * A skill completes when its DMP has run its duration and settled (or after 1.5 durations).
+* Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
+  ``margin`` (10x) of the most motivated option's: the demonstrated order is left only when the
+  situation clearly says so (a person did the next step). MVP's forward flow alone lets an option
+  two steps ahead win whenever it is a little more probable, and skipping a clearance move (lift
+  after letting go) drags the open hand through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive are
   not candidates. Its DMP ended at its goal; run again from there it would do nothing, or, with a
   goal relative to its start, push the same distance further (into the table).
@@ -151,6 +156,9 @@ class Agent:
         # Done after an option at which the demonstrations ended at least as often as they went on.
         self._terminal = {own.get(n, n) for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
             d.get("count", 0) for _, _, d in G.out_edges(n, data=True)))}
+        index = {o: r for r, o in enumerate(self.names)}
+        self._successors = {own.get(u, u): [index[own.get(v, v)] for v in G.successors(u) if own.get(v, v) in index]
+                            for u in G.nodes}
         self.trace = Trace(self.names)
         self.running: RunningSkill | None = None
         self.done = False
@@ -213,11 +221,13 @@ class Agent:
         m = ev.motivation(p_sel, active)
         if not self.done:
             if self.running is None:
+                candidates = p_sel
                 if self._just_done is not None:
                     # Re-rank without the primitive that just ended (see "No immediate repeat").
-                    m = ev.motivation(np.where(self._uses == self._just_done, 0.0, p_sel), active)
+                    candidates = np.where(self._uses == self._just_done, 0.0, p_sel)
+                    m = ev.motivation(candidates, active)
                     self._just_done = None
-                self._start(int(np.argmax(m)), ee, positions)
+                self._start(self._next(m, candidates, active), ee, positions)
                 tags.append(f"start {self.running.option_id}")
             else:
                 r = self.running.option
@@ -247,6 +257,17 @@ class Agent:
         tr.mhat.append(mhat)
         tr.m.append(m)
         return self._x[:7].copy(), float(self._x[7] / self.scale)
+
+    def _next(self, m: np.ndarray, mhat: np.ndarray, active: str | None) -> int:
+        """The most motivated option, unless a successor of ``active`` in the graph is within
+        ``margin`` of its action probability: then the best such successor (see "Order")."""
+        best = int(np.argmax(m))
+        rows = self._successors.get(active, [])
+        if rows:
+            nxt = max(rows, key=lambda r: m[r])
+            if mhat[nxt] * self.margin >= mhat[best]:
+                return nxt
+        return best
 
     def skills_gripper_start(self) -> float:
         """The gripper command at rest: the first primitive's demonstrated start (open)."""
