@@ -18,7 +18,8 @@ Choices (docs/design.md, "Skill inference"):
   every node a source of motivation (the robot's place in the task is unknown now). A
   fall relative to the start, not an absolute level: a variable that was already off when the
   skill began (a kettle a little lighter than in the demos) must not make it pre-emptible.
-* A skill completes when its DMP has run its duration and settled (or after 1.5 durations).
+* A skill completes when its DMP has run its duration and settled and the measured arm and fingers
+  have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
   ``margin`` (10x) of the most motivated option's: the demonstrated order is left only when the
   situation clearly says so (a person did the next step). MVP's forward flow alone lets an option
@@ -108,12 +109,23 @@ class RunningSkill:
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
         self.preempting = False  # started by a pre-emption: no chain flows from it until it completes
+        self.robot_still = False
+        self._last: np.ndarray | None = None
 
     @property
     def finished(self) -> bool:
         st = self.stepper
         settled = np.max(np.abs(st.x - st.goal_target)) < 0.01 and np.max(np.abs(st.xd)) < 0.05
-        return st.t >= self.skill.duration and (settled or st.t >= 1.5 * self.skill.duration)
+        return st.t >= self.skill.duration and ((settled and self.robot_still) or st.t >= 2.0 * self.skill.duration)
+
+    def observe(self, q: np.ndarray, gripper: float | None) -> None:
+        """The measured state after a tick: the skill is done only once the arm and fingers have
+        come to rest too (fingers lag their command; opening on a kettle handle takes a while)."""
+        state = np.concatenate([q, [gripper if gripper is not None else 0.0]])
+        if self._last is not None:
+            step = np.abs(state - self._last)
+            self.robot_still = bool(np.max(step[:7]) < 0.002 and step[7] < 0.0005)
+        self._last = state
 
 
 class Agent:
@@ -170,7 +182,7 @@ class Agent:
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
-            readings: Mapping[str, float], events: str = "") -> tuple[np.ndarray, float]:
+            readings: Mapping[str, float], events: str = "", gripper: float | None = None) -> tuple[np.ndarray, float]:
         """Decide and move for one tick.
 
         Parameters
@@ -186,6 +198,8 @@ class Agent:
             Entity variables (NaN or None when missing).
         events : str
             What the world reports happened since the last tick (for the trace).
+        gripper : float, optional
+            Measured finger opening, m (a skill completes once the fingers are still too).
 
         Returns
         -------
@@ -196,6 +210,8 @@ class Agent:
         if self._x is None:
             self._x = np.concatenate([q, [self.skills_gripper_start()]])
             self._xd = np.zeros_like(self._x)
+        if self.running is not None:
+            self.running.observe(np.asarray(q, dtype=float), gripper)
         ev = self.decider
         P = ev.evaluator.variable_probabilities(ev.evidence(readings))
         mhat = np.prod(P, axis=1)
@@ -321,7 +337,7 @@ def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.
             events = "; ".join(str(e.get("event", e)) for e in driver.log[logged:])
             logged = len(driver.log)
         masked = scenario.mask(reading.entities)
-        q, grip = agent.act(reading.t, reading.q, reading.ee_pos, reading.positions, masked, events)
+        q, grip = agent.act(reading.t, reading.q, reading.ee_pos, reading.positions, masked, events, reading.gripper)
         world.command(q, grip / 2.0)
         reading = world.step()
         if agent.done:
