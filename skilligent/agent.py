@@ -15,7 +15,9 @@ Choices (docs/design.md, "Skill inference"):
 * Pre-emption: when what the running skill must keep is lost, i.e. its keep probability has
   fallen ``margin`` (10) times below its value when the skill started, for ``patience`` (3)
   consecutive ticks, the most motivated other option takes over if it is more motivated, with
-  every node a source of motivation (the robot's place in the task is unknown now). A
+  every node a source of motivation (the robot's place in the task is unknown now). Until that
+  skill completes, the robot keeps re-planning: any option 10x more motivated takes over (the
+  person may still be holding the teabag when the first choice is made). A
   fall relative to the start, not an absolute level: a variable that was already off when the
   skill began (a kettle a little lighter than in the demos) must not make it pre-emptible.
 * A skill completes when its DMP has run its duration and settled and the measured arm and fingers
@@ -248,6 +250,11 @@ class Agent:
             else:
                 r = self.running.option
                 lost = p_sel[r] < self.running.keep_at_start / self.margin
+                if self.running.preempting:
+                    # Re-planning after a surprise: the situation may still be settling (the
+                    # person is still holding the teabag), so a clearly better option takes over.
+                    others = np.where(np.arange(len(m)) == r, -np.inf, m)
+                    lost = lost or bool(np.max(others) > self.margin * m[r])
                 self._streak = self._streak + 1 if lost else 0
                 if self._streak >= self.patience:
                     # Where the robot is in the task is now unknown: every node is a source again
