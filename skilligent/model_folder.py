@@ -5,7 +5,7 @@ MODELS/
   manifest.yaml            # versions, seed, hash of the demos, variables, weight levels, files
   library/                 # motion library: library.yaml + primitives/*.yaml (DMPs)
   affordances/affNN.yaml   # one hybrid BN per effect cluster
-  graph.graphml, graph.yaml, graph.dot
+  graph.graphml, graph.yaml, graph.dot   # motivation graph over options "affNN/mKK"
   table.txt                # the clusters, like the paper's Table I
   skills.yaml              # per primitive: goal frame and offset, orientation, gripper, duration
 ```

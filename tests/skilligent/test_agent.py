@@ -78,3 +78,31 @@ def test_missing_sensors_are_missing_in_the_evidence(models):
         assert all(ev[name] is None for name in scenario.unavailable_sensors)
     finally:
         world.close()
+
+
+def _second_skill(models_dir):
+    models = load_model_folder(models_dir)
+    world, agent, scenario = _episode(models, 2.5)
+    try:
+        trace = run_episode(agent, world, scenario)
+    finally:
+        world.close()
+    return [o for _, o, _ in trace.skills()]
+
+
+def test_editing_a_model_file_changes_the_selection(tmp_path):
+    import shutil
+
+    import yaml
+
+    shutil.copytree(ROOT / "models" / "tea_service", tmp_path / "m")
+    before = _second_skill(tmp_path / "m")
+    assert len(before) >= 2
+    aff, action = before[1].split("/")
+    path = tmp_path / "m" / "affordances" / f"{aff}.yaml"
+    data = yaml.safe_load(path.read_text())
+    # Say the second skill leaves the teabag 5 m away: it is then never afforded here.
+    data["cpds"]["teabag_distance"]["postcondition"][action] = [5.0, 6.0]
+    path.write_text(yaml.safe_dump(data))
+    after = _second_skill(tmp_path / "m")
+    assert after[0] == before[0] and after[1] != before[1]
