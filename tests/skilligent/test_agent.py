@@ -106,3 +106,30 @@ def test_editing_a_model_file_changes_the_selection(tmp_path):
     path.write_text(yaml.safe_dump(data))
     after = _second_skill(tmp_path / "m")
     assert after[0] == before[0] and after[1] != before[1]
+
+
+def test_a_nominal_episode_serves_the_tea_and_stops(models):
+    from skilligent.evaluation import run_scenario, trial_scenario
+
+    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 0)
+    result, trace = run_scenario(models, scenario)
+    assert result.success and result.done, result.cause
+    assert trace.events[-1] == "" or "done" in " ".join(trace.events[-30:])
+    started = [p for _, _, p in trace.skills()]
+    assert all(a != b for a, b in zip(started, started[1:]))  # no immediate repeat
+    assert started[0] == "m00" and started[-1] == "m28"
+
+
+def test_a_snatched_teabag_pre_empts_the_running_skill(models):
+    from skilligent.evaluation import trial_scenario
+
+    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "snatch_teabag.yaml"), 0)
+    scenario.time_limit = 6.0
+    world = scenario.world()
+    try:
+        trace = run_episode(Agent(models, world.ik), world, scenario)
+    finally:
+        world.close()
+    grab = next(k for k, e in enumerate(trace.events) if "hand grabs teabag" in e)
+    assert any("preempt" in e for e in trace.events[grab:])
+    assert not any("preempt" in e for e in trace.events[:grab])
