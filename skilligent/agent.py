@@ -27,9 +27,10 @@ Choices (docs/design.md, "Skill inference"):
   situation clearly says so (a person did the next step). MVP's forward flow alone lets an option
   two steps ahead win whenever it is a little more probable, and skipping a clearance move (lift
   after letting go) drags the open hand through the kettle.
-* No immediate repeat: right after a skill completes, options executing the same primitive are
-  not candidates. Its DMP ended at its goal; run again from there it would do nothing, or, with a
-  goal relative to its start, push the same distance further (into the table).
+* No immediate repeat: right after a skill completes, options executing the same primitive, or
+  the one before it, are not candidates (in the aligned demonstrations every primitive occurs
+  once per service; A, B, A, B is a loop, not a task). A DMP run again from its own goal does
+  nothing, or, with a goal relative to its start, pushes the same distance further (into the table).
 * MVP's source: the affordance running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an affordance, with its own (most common) primitive, at which the
@@ -52,6 +53,7 @@ from skilligent.decision import Decider
 from skilligent.skills import Skill
 
 DT = 1.0 / 25.0
+RECENT = 2  # the last this many completed primitives are not candidates for the next skill
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
 
 
@@ -180,6 +182,7 @@ class Agent:
         self._xd: np.ndarray | None = None
         self._streak = 0
         self._just_done: str | None = None
+        self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
 
     # ------------------------------------------------------------------ one tick
@@ -222,6 +225,7 @@ class Agent:
             run = self.running
             tags.append(f"complete {run.option_id}")
             self._just_done, self._active = run.primitive, run.option_id
+            self._recent = (self._recent + [run.primitive])[-RECENT:]
             if run.option_id in self._terminal:
                 self.done = True
                 tags.append("done")
@@ -241,8 +245,8 @@ class Agent:
             if self.running is None:
                 candidates = p_sel
                 if self._just_done is not None:
-                    # Re-rank without the primitive that just ended (see "No immediate repeat").
-                    candidates = np.where(self._uses == self._just_done, 0.0, p_sel)
+                    # Re-rank without the primitives that just ended (see "No immediate repeat").
+                    candidates = np.where(np.isin(self._uses, self._recent), 0.0, p_sel)
                     m = ev.motivation(candidates, active)
                     self._just_done = None
                 self._start(self._next(m, candidates, active), ee, positions)
