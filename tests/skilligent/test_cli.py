@@ -47,7 +47,8 @@ def test_run_writes_a_trace_and_a_plot(tmp_path):
     data["time_limit"] = 2.0
     (tmp_path / "short.yaml").write_text(yaml.safe_dump(data))
     code = main(["run", "--models", str(root / "models" / "tea_service"), "--scenario", str(tmp_path / "short.yaml"),
-                 "--trace", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.png")])
+                 "--trace", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.png"), "--record", str(tmp_path / "e.gif")])
     assert code == 1  # two seconds cannot serve tea: reported as a failure, not hidden
     assert len((tmp_path / "t.csv").read_text().splitlines()) == 51
     assert (tmp_path / "m.png").stat().st_size > 1000
+    assert (tmp_path / "e.gif").read_bytes()[:6] == b"GIF89a"
