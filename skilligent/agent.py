@@ -7,9 +7,10 @@ in its learned frame (:mod:`skilligent.skills`); the goal follows the entity whi
 
 Choices (docs/design.md, "Skill inference"):
 
-* A running skill is judged by what it must *keep*: the contacts and loads its affordance's effect
-  pattern leaves unchanged (``0``). What it changes is in progress, and distances change along
-  any motion, so their evidence says nothing against it mid-way. The running option's mhat is the
+* A running skill is judged by what it must *keep*: the contacts its affordance's effect pattern
+  leaves unchanged (``0``). What it changes is in progress, distances change along any motion,
+  and a load level dips whenever a held object is set down or pressed, so their evidence says
+  nothing against it mid-way. The running option's mhat is the
   product over those variables, P(Y_keep in post | Z, a), exact in the BN (the other Y_j are summed
   out). A snatched teabag breaks "teabag in hand".
 * Pre-emption: when what the running skill must keep is lost, i.e. its keep probability has
@@ -161,9 +162,10 @@ class Agent:
         self.primitives = {p.name: p for p in models.library.primitives_}
         self.scale = models.gripper_scale
         ev = self.decider.evaluator
-        # What a running skill must keep: the discrete variables (contact, load) its effect pattern
-        # leaves unchanged. Distances change along the way as a matter of course.
-        discrete = np.array([v.discrete for v in ev.variables])
+        # What a running skill must keep: the contacts its effect pattern leaves unchanged. Distances
+        # change along the way as a matter of course, and a load level dips when a held object is
+        # set down or pressed (a negative load reads "not carried"); contact says it is still held.
+        discrete = np.array([v.discrete and v.name not in self.decider.levels for v in ev.variables])
         self._invariant = np.array([[ch == "0" for ch in models.affordances[i].cluster.get("pattern", "")]
                                     or [False] * len(ev.variables) for i, _ in ev.options]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
