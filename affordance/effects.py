@@ -34,6 +34,12 @@ def pattern_string(signs: Sequence[int]) -> str:
     return "".join(SIGNS[int(s)] for s in signs)
 
 
+def pattern_signs(pattern: str) -> np.ndarray:
+    """The inverse of :func:`pattern_string`: signs -1, 0, +1 per variable, shape (n_variables,)."""
+    codes = {ch: s for s, ch in SIGNS.items()}
+    return np.array([codes[ch] for ch in pattern], dtype=int)
+
+
 class EffectClustering:
     """Cluster tuples by exact equality of their effect patterns.
 

@@ -38,6 +38,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 from scipy.special import ndtr
 
+from affordance.effects import pattern_signs
 from affordance.model import Affordance
 from affordance.variables import Variable, parse_evidence
 
@@ -124,7 +125,6 @@ class AffordanceEvaluator:
         self._disc_rows = np.arange(len(self._disc))
         self._effects = effects
 
-
     def variable_probabilities(self, evidence: Mapping[str, Any]) -> np.ndarray:
         """mhat^j of every option and variable, shape (n_options, n_variables)."""
         values, observed = parse_evidence(self.variables, evidence)
@@ -176,7 +176,7 @@ def _effect_signs(aff: Affordance) -> tuple[np.ndarray, np.ndarray] | None:
     pattern, bands = aff.cluster.get("pattern"), aff.cluster.get("bands")
     if not pattern or bands is None or len(pattern) != len(aff.variables) or len(bands) != len(aff.variables):
         return None
-    return np.array([{"+": 1.0, "-": -1.0, "0": 0.0}[ch] for ch in pattern]), np.asarray(bands, dtype=float)
+    return pattern_signs(pattern).astype(float), np.asarray(bands, dtype=float)
 
 
 def action_probability(affordance: Affordance, evidence: Mapping[str, Any], action: str | None = None) -> float:

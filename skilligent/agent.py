@@ -10,17 +10,17 @@ Choices (docs/design.md, "Skill inference"):
 * A running skill is judged by what it must *keep*: the contacts its affordance's effect pattern
   leaves unchanged (``0``). What it changes is in progress, distances change along any motion,
   and a load level dips whenever a held object is set down or pressed, so their evidence says
-  nothing against it mid-way. The running option's mhat is the
-  product over those variables, P(Y_keep in post | Z, a), exact in the BN (the other Y_j are summed
-  out). A snatched teabag breaks "teabag in hand".
+  nothing against it mid-way. The running option's mhat is the product over those variables,
+  P(Y_keep in post | Z, a), exact in the BN (the other Y_j are summed out). A snatched teabag
+  breaks "teabag in hand".
 * Pre-emption: when what the running skill must keep is lost, i.e. its keep probability has
   fallen ``margin`` (10) times below its value when the skill started, for ``patience`` (3)
   consecutive ticks, the most motivated other option takes over if it is more motivated, with
   every node a source of motivation (the robot's place in the task is unknown now). Until that
   skill completes, the robot keeps re-planning: any option 10x more motivated takes over (the
-  person may still be holding the teabag when the first choice is made). A
-  fall relative to the start, not an absolute level: a variable that was already off when the
-  skill began (a kettle a little lighter than in the demos) must not make it pre-emptible.
+  person may still be holding the teabag when the first choice is made). A fall relative to the
+  start, not an absolute level: a variable that was already off when the skill began must not make
+  it pre-emptible.
 * A skill completes when its DMP has run its duration and settled and the measured arm and fingers
   have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
@@ -32,16 +32,16 @@ Choices (docs/design.md, "Skill inference"):
   the one before it, are not candidates (in the aligned demonstrations every primitive occurs
   once per service; A, B, A, B is a loop, not a task). A DMP run again from its own goal does
   nothing, or, with a goal relative to its start, pushes the same distance further (into the table).
-* MVP's source: the affordance running, or executed last, is fully active (w = 1) whatever its
+* MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
-* Done: after completing an affordance, with its own (most common) primitive, at which the
-  demonstrations ended at least as often as they went on (graph node attribute ``ends``). The
-  robot decides from its own sensing and the
-  graph, never from task predicates.
+* Done: after completing an option, with its affordance's own (most common) primitive, at which
+  the demonstrations ended at least as often as they went on (graph node attribute ``ends``). The
+  robot decides from its own sensing and the graph, never from task predicates.
 """
 from __future__ import annotations
 
 import csv
+import io
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Mapping
@@ -50,7 +50,7 @@ import numpy as np
 
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
-from skilligent.decision import Decider
+from skilligent.decision import Decider, option_id
 from skilligent.skills import Skill
 
 DT = 1.0 / 25.0
@@ -73,7 +73,7 @@ class Trace:
     events : list of str
         What happened at each tick ("" for nothing): ``start``, ``preempt``, ``complete``, ``done``
         and the person's interventions.
-    mhat, m : lists of arrays, shape (n_affordances,)
+    mhat, m : lists of arrays, shape (n_options,)
     """
 
     names: list[str]
@@ -85,14 +85,12 @@ class Trace:
     m: list[np.ndarray] = field(default_factory=list)
 
     def skills(self) -> list[tuple[float, str, str]]:
-        """(time, affordance, primitive) of every skill started, in order."""
+        """(time, option, primitive) of every skill started, in order."""
         return [(t, a, p) for t, a, p, e in zip(self.t, self.running, self.primitive, self.events)
                 if "start" in e or "preempt" in e]
 
     def to_csv(self, path: str | Path) -> None:
-        """One row per tick: t, running affordance, primitive, events, then mhat and m per affordance."""
-        import io
-
+        """One row per tick: t, running option, primitive, events, then mhat and m per option."""
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
         w.writerow(["t", "running", "primitive", "events"] + [f"mhat_{n}" for n in self.names]
@@ -108,7 +106,7 @@ class RunningSkill:
 
     def __init__(self, affordance: str, primitive: str, option: int, skill: Skill, dmp, x0, xd0, goal, start_ee):
         self.affordance, self.primitive, self.option, self.skill = affordance, primitive, option, skill
-        self.option_id = f"{affordance}/{primitive}"
+        self.option_id = option_id(affordance, primitive)
         self.stepper = DMPStepper(dmp, x0, goal, skill.duration, xd0)
         self.start_ee = start_ee
         self.origin: np.ndarray | None = None
@@ -169,13 +167,12 @@ class Agent:
         self._invariant = np.array([[ch == "0" for ch in models.affordances[i].cluster.get("pattern", "")]
                                     or [False] * len(ev.variables) for i, _ in ev.options]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
-        G = models.graph
-        own = {a.name: f"{a.name}/{a.action}" for a in models.affordances}
+        G, option_of = models.graph, self.decider.option_of_node
         # Done after an option at which the demonstrations ended at least as often as they went on.
-        self._terminal = {own.get(n, n) for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
+        self._terminal = {option_of[n] for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
             d.get("count", 0) for _, _, d in G.out_edges(n, data=True)))}
-        index = {o: r for r, o in enumerate(self.names)}
-        self._successors = {own.get(u, u): [index[own.get(v, v)] for v in G.successors(u) if own.get(v, v) in index]
+        row = {o: r for r, o in enumerate(self.names)}
+        self._successors = {option_of[u]: [row[option_of[v]] for v in G.successors(u) if option_of[v] in row]
                             for u in G.nodes}
         self.trace = Trace(self.names)
         self.running: RunningSkill | None = None
@@ -183,7 +180,6 @@ class Agent:
         self._x: np.ndarray | None = None
         self._xd: np.ndarray | None = None
         self._streak = 0
-        self._just_done: str | None = None
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
 
@@ -215,7 +211,8 @@ class Agent:
             Commanded opening, m (both fingers together).
         """
         if self._x is None:
-            self._x = np.concatenate([q, [self.skills_gripper_start()]])
+            # The gripper at rest: the first primitive's demonstrated start (open).
+            self._x = np.concatenate([q, [self.models.library.primitives_[0].dmp.start_[-1]]])
             self._xd = np.zeros_like(self._x)
         if self.running is not None:
             self.running.observe(np.asarray(q, dtype=float), gripper)
@@ -226,7 +223,7 @@ class Agent:
         if self.running is not None and self.running.finished:
             run = self.running
             tags.append(f"complete {run.option_id}")
-            self._just_done, self._active = run.primitive, run.option_id
+            self._active = run.option_id
             self._recent = (self._recent + [run.primitive])[-RECENT:]
             if run.option_id in self._terminal:
                 self.done = True
@@ -245,12 +242,12 @@ class Agent:
         m = ev.motivation(p_sel, active)
         if not self.done:
             if self.running is None:
-                candidates = p_sel
-                if self._just_done is not None:
+                if self._recent:
                     # Re-rank without the primitives that just ended (see "No immediate repeat").
                     candidates = np.where(np.isin(self._uses, self._recent), 0.0, p_sel)
                     m = ev.motivation(candidates, active)
-                    self._just_done = None
+                else:
+                    candidates = p_sel
                 self._start(self._next(m, candidates, active), ee, positions)
                 tags.append(f"start {self.running.option_id}")
             else:
@@ -298,11 +295,6 @@ class Agent:
                 return nxt
         return best
 
-    def skills_gripper_start(self) -> float:
-        """The gripper command at rest: the first primitive's demonstrated start (open)."""
-        first = self.models.library.primitives_[0].dmp
-        return float(first.start_[-1]) if hasattr(first, "start_") else 0.08 * self.scale
-
     # ------------------------------------------------------------------ skills
     def _frame_origin(self, skill: Skill, ee_start: np.ndarray, positions) -> np.ndarray:
         frame = skill.goal.frame
@@ -318,7 +310,7 @@ class Agent:
 
     def _start(self, row: int, ee: np.ndarray, positions) -> None:
         name, action = self.decider.affordance_of[row], self.decider.primitives[row]
-        skill = self.models.skills.get(f"{name}/{action}") or self.models.skills[action]
+        skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
         run = RunningSkill(name, action, row, skill, self.primitives[action].dmp, self._x, self._xd,
                            self._goal(skill, origin), np.asarray(ee, dtype=float))

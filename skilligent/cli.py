@@ -50,22 +50,15 @@ def main(argv: list[str] | None = None) -> int:
     render.add_argument("--out", required=True, help="a .gif file, or a folder for PNG frames")
     render.add_argument("--every", type=int, default=2, help="render every n-th 25 Hz sample")
     args = parser.parse_args(argv)
-    if args.command == "demos":
-        return _demos(args)
-    if args.command == "render":
-        return _render(args)
-    if args.command == "learn":
-        return _learn(args)
-    if args.command == "run":
-        return _run(args)
-    if args.command == "eval":
-        return _eval(args)
-    if args.command == "tea-service":
-        return _tea_service(args)
-    if args.command == "demo":
-        from skilligent.motion_demo import run_motion_demo
+    verbs = {"demo": _motion_demo, "demos": _demos, "render": _render, "learn": _learn, "run": _run, "eval": _eval,
+             "tea-service": _tea_service}
+    return verbs[args.command](args)
 
-        run_motion_demo(args.out, seed=args.seed, n_demos=args.demos, noise=args.noise)
+
+def _motion_demo(args) -> int:
+    from skilligent.motion_demo import run_motion_demo
+
+    run_motion_demo(args.out, seed=args.seed, n_demos=args.demos, noise=args.noise)
     return 0
 
 

@@ -59,6 +59,8 @@ class Decider:
     ----------
     options : list of str
         Option ids in the evaluator's row order.
+    option_of_node : dict
+        Graph node -> the option id it stands for.
     """
 
     def __init__(self, affordances, graph, weight_levels: Mapping[str, list[float]], decay: float = 0.5,
@@ -71,11 +73,9 @@ class Decider:
         self.primitives = [act for _, act in self.evaluator.options]
         self.affordance_of = [names[i] for i, _ in self.evaluator.options]
         own = {a.name: option_id(a.name, a.action) for a in affordances}
-        index = {}
-        for node, k in self.operator.index.items():
-            index[own.get(node, node)] = k
-        self._in_graph = np.array([index.get(o, -1) for o in self.options])
-        self._node_of = index
+        self.option_of_node = {node: own.get(node, node) for node in self.operator.nodes}
+        self._node_of = {self.option_of_node[node]: k for node, k in self.operator.index.items()}
+        self._in_graph = np.array([self._node_of.get(o, -1) for o in self.options])
         self.levels = {k: np.asarray(v, dtype=float) for k, v in weight_levels.items()}
         self.unavailable = set(unavailable)
 

@@ -24,6 +24,7 @@ from graphs import learn_motivation_graph
 from graphs.files import to_dot, write_graphml, write_yaml
 from modelio import atomic_write_text, write_mapping
 from motion.library_file import save_library
+from skilligent.decision import option_id
 from skilligent.skills import load_skills, save_skills
 from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, gripper_scale
 
@@ -31,7 +32,7 @@ FORMAT = "skilligent.models/1"
 
 
 def motivation_graph(models: LearnedModels) -> nx.DiGraph:
-    attrs = {f"{a.name}/{act}": {"affordance": a.name, "primitive": act, "model": f"affordances/{a.name}.yaml",
+    attrs = {option_id(a.name, act): {"affordance": a.name, "primitive": act, "model": f"affordances/{a.name}.yaml",
                                  "pattern": a.cluster["pattern"]}
              for a in models.learner.affordances_ for act in a.actions}
     return learn_motivation_graph(models.sequences, attrs)
@@ -128,7 +129,7 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     graph = read_graphml(folder / files.string("graph"))
     entities = sorted({n.rsplit("_", 1)[0] for n in names})
     # Nodes are options ("aff05/m12") or affordances ("aff05", its own primitive).
-    known = {a.name for a in affordances} | {f"{a.name}/{act}" for a in affordances for act in a.actions}
+    known = {a.name for a in affordances} | {option_id(a.name, act) for a in affordances for act in a.actions}
     unknown = sorted(set(graph.nodes) - known)
     if unknown:
         raise ModelFileError(f"nodes that are no affordance or option of one: {unknown[:5]}",

@@ -18,6 +18,7 @@ from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
+from skilligent.decision import option_id
 from skilligent.skills import Skill, learn_skills, segment_groups
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
@@ -171,26 +172,24 @@ def learn_models(demos, seed: int = 0) -> LearnedModels:
     tuples = TupleSet.concatenate(sets)
     # A motion appears at most once per demo: with fewer than three demos, ask for all of them.
     learner = AffordanceLearner(min_support=min(3, len(demos))).fit(tuples)
-    # Tuples of clusters too small for an affordance drop out of the sequences (no node to visit).
-    # The graph's nodes are options, affordance/primitive (skilligent/decision.py says why).
-    options = {(k, act): f"{learner.affordances_[i].name}/{act}" for i, k in enumerate(learner.clusters_)
-               for act in learner.affordances_[i].actions}
+    # Skills per primitive, and per option (affordance, primitive) from its own members: "descend
+    # over the cup" ends at another height with the kettle in hand than with the teabag.
+    groups = segment_groups(library.segments_, [library.segment_names(k) for k in range(len(demos))])
+    where = [(k, int(a), int(b)) for k, segs in enumerate(library.segments_) for a, b in segs]
+    options, primitives = {}, {}
+    for aff, cluster in zip(learner.affordances_, learner.clusters_):
+        for action in aff.actions:
+            key = options[(cluster, action)] = option_id(aff.name, action)
+            groups[key] = [where[i] for i in learner.clustering_.members_[cluster] if tuples.labels[i] == action]
+            primitives[key] = action
+    skills = learn_skills(demos, groups, primitives)
+    # The graph's nodes are options (skilligent/decision.py says why); tuples of clusters too small
+    # for an affordance drop out of the sequences (no node to visit).
     ids = [options.get((int(c), lab)) for c, lab in zip(learner.clustering_.labels_, tuples.labels)]
     sequences, start = [], 0
     for s in sets:
         sequences.append([i for i in ids[start:start + len(s)] if i is not None])
         start += len(s)
-    groups = segment_groups(library.segments_, [library.segment_names(k) for k in range(len(demos))])
-    # An option (affordance, primitive) also gets a skill of its own members: "descend over the
-    # cup" ends at another height with the kettle in hand than with the teabag.
-    where = [(k, int(a), int(b)) for k, segs in enumerate(library.segments_) for a, b in segs]
-    primitives = {}
-    for aff, cluster in zip(learner.affordances_, learner.clusters_):
-        for action in aff.actions:
-            key = f"{aff.name}/{action}"
-            groups[key] = [where[i] for i in learner.clustering_.members_[cluster] if tuples.labels[i] == action]
-            primitives[key] = action
-    skills = learn_skills(demos, groups, primitives)
     return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences, skills)
 
 
