@@ -48,6 +48,7 @@ from typing import Callable, Iterable, Mapping
 
 import numpy as np
 
+from affordance.effects import pattern_signs
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
 from skilligent.decision import Decider, option_id
@@ -164,8 +165,9 @@ class Agent:
         # change along the way as a matter of course, and a load level dips when a held object is
         # set down or pressed (a negative load reads "not carried"); contact says it is still held.
         discrete = np.array([v.discrete and v.name not in self.decider.levels for v in ev.variables])
-        self._invariant = np.array([[ch == "0" for ch in models.affordances[i].cluster.get("pattern", "")]
-                                    or [False] * len(ev.variables) for i, _ in ev.options]) & discrete
+        patterns = [models.affordances[i].cluster.get("pattern") for i, _ in ev.options]
+        self._invariant = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool)
+                                    for p in patterns]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
         G, option_of = models.graph, self.decider.option_of_node
         # Done after an option at which the demonstrations ended at least as often as they went on.
