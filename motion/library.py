@@ -5,10 +5,11 @@ the most common (the first such demo, so the choice is deterministic). The other
 are then segmented and labelled in one of three ways (``labelling``):
 
 * ``"align"`` (default): the representative's boundaries are carried to each demo along the DTW
-  path between the two whole demonstrations, and each lands on the demo's own nearest boundary if
-  one is close. Every demo then has the same segments in the same order, labelled by construction.
-  Segmenting each demo on its own cuts at slow-downs that come and go (a via point taken a little
-  faster), so the pieces of different demos do not correspond and their labels are noise.
+  path between the demo and the task template (the primitives reproduced back to back), and each
+  lands on the demo's own nearest boundary if one is close. Every demo then has the same segments
+  in the same order, labelled by construction. Segmenting each demo on its own cuts at slow-downs
+  that come and go (a via point taken a little faster), so the pieces of different demos do not
+  correspond and their labels are noise.
 * ``"task"``: each demo keeps its own segments, labelled by the best *order-preserving*
   assignment of DTW distances to the primitives (a demo may split a motion or leave one out).
 * ``"free"``: each own segment gets its nearest primitive by DTW. "Descend over the cup" with the
@@ -138,16 +139,20 @@ class MotionLibrary:
 
     def _aligned_labels(self, t, X, segments) -> tuple[np.ndarray, np.ndarray]:
         dt = float(np.median(np.diff(t)))
-        dists = [dtw_distance(X[a:b + 1], self.primitives_[k].reproduction(dt)) for k, (a, b) in enumerate(segments)]
+        refs = self.reproductions(dt)
+        dists = [dtw_distance(X[a:b + 1], refs[k]) for k, (a, b) in enumerate(segments)]
         return np.arange(len(segments)), np.array(dists)
+
+    def reproductions(self, dt: float) -> list[np.ndarray]:
+        """Every primitive's nominal reproduction sampled every ``dt`` seconds."""
+        return [p.reproduction(dt) for p in self.primitives_]
 
     def template(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """The task as the primitives reproduce it back to back: samples, shape (n, n_dims), and
         the first sample of each primitive, shape (n_primitives,). Needs no stored demo, so a
         library loaded from files segments new demos too."""
         parts, starts, n = [], [], 0
-        for k, prim in enumerate(self.primitives_):
-            x = prim.reproduction(dt)
+        for k, x in enumerate(self.reproductions(dt)):
             x = x if k == 0 else x[1:]  # consecutive primitives share their boundary sample
             starts.append(max(n - 1, 0))
             parts.append(x)
@@ -186,7 +191,7 @@ class MotionLibrary:
         distances : array of float, shape (n_segments,)
         """
         dt = float(np.median(np.diff(t)))
-        refs = [p.reproduction(dt) for p in self.primitives_]
+        refs = self.reproductions(dt)
         C = np.array([[dtw_distance(X[a:b + 1], ref) for ref in refs] for a, b in segments]).reshape(len(segments), -1)
         labels = np.argmin(C, axis=1) if self.labelling == "free" else monotone_assignment(C)
         return labels.astype(int), C[np.arange(len(C)), labels]

@@ -50,11 +50,9 @@ def trial_scenario(scenario: Scenario, trial: int, seed: int = 0) -> Scenario:
     old = scenario.placement
     out.placement = placement
     for ev in out.events:
-        if "put" in ev.params:
-            ev.params["put"] = (np.asarray(placement["teabag"]) + np.asarray(ev.params["put"])
-                                - np.asarray(old["teabag"])).tolist()
-        if "to" in ev.params:
-            ev.params["to"] = (np.asarray(placement["cup"]) + np.asarray(ev.params["to"]) - np.asarray(old["cup"])).tolist()
+        for key, entity in (("put", "teabag"), ("to", "cup")):  # targets relative to their entity
+            if key in ev.params:
+                ev.params[key] = (np.add(placement[entity], ev.params[key]) - np.asarray(old[entity])).tolist()
     return out
 
 
