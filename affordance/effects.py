@@ -19,8 +19,10 @@ SIGNS = {-1: "-", 0: "0", 1: "+"}
 
 
 def dead_bands(variables: Sequence[Variable], factor: float = 3.0) -> np.ndarray:
-    """Per-variable dead band: ``factor sqrt(2) noise`` (continuous), 0.5 (discrete: any change)."""
-    return np.array([0.5 if v.discrete else factor * np.sqrt(2.0) * v.noise for v in variables])
+    """Per-variable dead band: ``factor sqrt(2) noise`` (continuous), 0.5 (discrete: any change),
+    infinite for a variable that is not part of effects (its sign is always 0)."""
+    return np.array([np.inf if not v.effect else 0.5 if v.discrete else factor * np.sqrt(2.0) * v.noise
+                     for v in variables])
 
 
 def effect_signs(Z: np.ndarray, Y: np.ndarray, bands: np.ndarray) -> np.ndarray:
@@ -84,7 +86,11 @@ class EffectClustering:
         """A table like the paper's Table I: cluster, count, pattern and member labels."""
         names = ", ".join(v.name for v in self.variables_)
         width = len(self.variables_)
-        lines = [f"effect pattern order: {names}", f"{'cluster':>7} {'count':>5}  {'pattern':<{width}}  primitives"]
+        lines = [f"effect pattern order: {names}"]
+        context = [v.name for v in self.variables_ if not v.effect]
+        if context:
+            lines.append(f"context only, never part of an effect (always 0): {', '.join(context)}")
+        lines.append(f"{'cluster':>7} {'count':>5}  {'pattern':<{width}}  primitives")
         for k, (pattern, counts) in enumerate(zip(self.patterns_, self.label_counts_)):
             labels = ", ".join(f"{lab} x{n}" for lab, n in counts.most_common())
             lines.append(f"{k:>7} {sum(counts.values()):>5}  {pattern}  {labels}")

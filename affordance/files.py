@@ -50,14 +50,18 @@ def variable_to_dict(v: Variable) -> dict[str, Any]:
     if v.discrete:
         out["states"] = list(v.states)
     out["noise"] = float(v.noise)
+    if not v.effect:
+        out["effect"] = False
     return out
 
 
 def variable_from_fields(f: Fields) -> Variable:
     kind = f.string("kind", choices=KINDS)
     states = tuple(int(s) for s in f.array("states", (None,))) if kind == "discrete" else ()
+    name, effect = f.string("name"), f.boolean("effect", default=True)
+    noise = f.number("noise", default=0.0, nonnegative=True)
     try:
-        return Variable(f.string("name"), kind, states, f.number("noise", default=0.0, nonnegative=True))
+        return Variable(name, kind, states, noise, effect)
     except ValueError as exc:
         raise f.error(str(exc), None) from None
 

@@ -125,12 +125,20 @@ class AffordanceEvaluator:
         self._disc_rows = np.arange(len(self._disc))
         self._effects = effects
 
-    def variable_probabilities(self, evidence: Mapping[str, Any]) -> np.ndarray:
-        """mhat^j of every option and variable, shape (n_options, n_variables)."""
-        values, observed = parse_evidence(self.variables, evidence)
-        return self._per_variable(values, observed)
+    def variable_probabilities(self, evidence: Mapping[str, Any], outlier: float = 0.0) -> np.ndarray:
+        """mhat^j of every option and variable, shape (n_options, n_variables).
 
-    def _per_variable(self, values: np.ndarray, observed: np.ndarray) -> np.ndarray:
+        ``outlier`` is the probability that a distance reading does not represent the situation
+        the affordance was learned in (a placement outside the demonstrated range): that share of
+        each observed distance's answer is the missing-reading answer, so one reading outside the
+        training range bounds an option's probability from below instead of zeroing it.
+        """
+        if not 0.0 <= outlier < 1.0:
+            raise ValueError(f"outlier must be in [0, 1), got {outlier}")
+        values, observed = parse_evidence(self.variables, evidence)
+        return self._per_variable(values, observed, outlier)
+
+    def _per_variable(self, values: np.ndarray, observed: np.ndarray, outlier: float = 0.0) -> np.ndarray:
         out = np.empty((len(self.options), len(self.variables)))
         if self._disc:
             z = values[self._disc].astype(int)
@@ -146,7 +154,11 @@ class AffordanceEvaluator:
                 use = obs & ~np.isnan(e)
                 lo = np.where(use & (e >= 0), np.maximum(lo, z + np.where(e > 0, band, -band)), lo)
                 hi = np.where(use & (e <= 0), np.minimum(hi, z + np.where(e < 0, -band, band)), hi)
-            out[:, self._cont] = interval_probability(lo, hi, mean, std)
+            p = interval_probability(lo, hi, mean, std)
+            if outlier > 0:
+                p_miss = interval_probability(self._lo, self._hi, self._m_miss, self._s_miss)
+                p = np.where(obs, (1.0 - outlier) * p + outlier * p_miss, p)
+            out[:, self._cont] = p
         return out
 
     def evaluate(self, evidence: Mapping[str, Any]) -> np.ndarray:

@@ -27,12 +27,16 @@ class Variable:
     noise : float
         Continuous: the sensor's noise standard deviation (same unit as the variable).
         Discrete: the sensor's error rate, the probability that a reading is wrong.
+    effect : bool
+        Whether its change is part of an effect pattern (eq. 11). A variable that is not (a
+        relation between two entities) is context: pre- and postcondition only.
     """
 
     name: str
     kind: str
     states: tuple[int, ...] = field(default=())
     noise: float = 0.0
+    effect: bool = True
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:

@@ -77,6 +77,12 @@ class Fields:
             raise self.error(f"must not be negative, got {value}", key)
         return value
 
+    def boolean(self, key: str, default: Any = ...) -> bool:
+        value = self.raw(key, default)
+        if not isinstance(value, bool):
+            self._bad(key, "true or false")
+        return value
+
     def integer(self, key: str, default: Any = ..., minimum: int | None = None) -> int:
         value = self.raw(key, default)
         if isinstance(value, bool) or not isinstance(value, int):

@@ -52,10 +52,12 @@ from affordance.effects import pattern_signs
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
 from skilligent.decision import Decider, option_id
+from skilligent.relations import pair_distances, pair_name
 from skilligent.skills import Skill
 
 DT = 1.0 / 25.0
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
+OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
 
 
@@ -113,6 +115,7 @@ class RunningSkill:
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
         self.preempting = False  # started by a pre-emption: no chain flows from it until it completes
+        self.releasing = False  # it opens the gripper: letting go of what it held is its own doing
         self.robot_still = False
         self._last: np.ndarray | None = None
 
@@ -166,8 +169,12 @@ class Agent:
         # set down or pressed (a negative load reads "not carried"); contact says it is still held.
         discrete = np.array([v.discrete and v.name not in self.decider.levels for v in ev.variables])
         patterns = [models.affordances[i].cluster.get("pattern") for i, _ in ev.options]
-        self._invariant = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool)
-                                    for p in patterns]) & discrete
+        unchanged = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool) for p in patterns])
+        # ... and of those, the ones it holds (post state not 0): touching the cup a little early
+        # on the way down to it is the next step arriving, not a surprise; losing a held teabag is.
+        held = np.array([[v.discrete and _post_state(models.affordances[i], v.name, act) != 0 for v in ev.variables]
+                         for i, act in ev.options])
+        self._invariant = unchanged & discrete & held
         self._uses = np.array(self.decider.primitives, dtype=object)
         G, option_of = models.graph, self.decider.option_of_node
         # Done after an option at which the demonstrations ended at least as often as they went on.
@@ -184,6 +191,7 @@ class Agent:
         self._streak = 0
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
+        self._pairs: list[tuple[str, str]] | None = None  # entity pairs whose distance is a variable
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -219,7 +227,8 @@ class Agent:
         if self.running is not None:
             self.running.observe(np.asarray(q, dtype=float), gripper)
         ev = self.decider
-        P = ev.evaluator.variable_probabilities(ev.evidence(readings))
+        evidence = self.sense(readings, positions)
+        P = ev.evaluator.variable_probabilities(evidence)
         mhat = np.prod(P, axis=1)
         tags = [events] if events else []
         if self.running is not None and self.running.finished:
@@ -232,29 +241,34 @@ class Agent:
                 tags.append("done")
             self.running = None
         p_sel = mhat.copy()
+        keep = 1.0
         if self.running is not None:
             r = self.running.option
             keep = float(np.prod(P[r, self._invariant[r]]))
             if self.running.keep_at_start is None:
                 self.running.keep_at_start = keep
-            p_sel[r] = keep
+            if not self.running.preempting:
+                # Re-planning after a surprise judges the running option by the whole situation.
+                p_sel[r] = keep
         active = self._active if self.running is None else self.running.option_id
         if self.running is not None and self.running.preempting:
             active = None
         m = ev.motivation(p_sel, active)
         if not self.done:
             if self.running is None:
+                # The order rule's view: a placement outside the demonstrated range may put a
+                # distance out of every option's range (see "Order").
+                robust = np.prod(ev.evaluator.variable_probabilities(evidence, OUTLIER), axis=1)
                 if self._recent:
                     # Re-rank without the primitives that just ended (see "No immediate repeat").
-                    candidates = np.where(np.isin(self._uses, self._recent), 0.0, p_sel)
-                    m = ev.motivation(candidates, active)
-                else:
-                    candidates = p_sel
-                self._start(self._next(m, candidates, active), ee, positions)
+                    repeat = np.isin(self._uses, self._recent)
+                    m = ev.motivation(np.where(repeat, 0.0, p_sel), active)
+                    robust = np.where(repeat, 0.0, robust)
+                self._start(self._next(m, robust, ev.motivation(robust, active), active), ee, positions)
                 tags.append(f"start {self.running.option_id}")
             else:
                 r = self.running.option
-                lost = p_sel[r] < self.running.keep_at_start / self.margin
+                lost = keep < self.running.keep_at_start / self.margin and not self.running.releasing
                 if self.running.preempting:
                     # Re-planning after a surprise: the situation may still be settling (the
                     # person is still holding the teabag), so a clearly better option takes over.
@@ -286,14 +300,23 @@ class Agent:
         tr.m.append(m)
         return self._x[:7].copy(), float(self._x[7] / self.scale)
 
-    def _next(self, m: np.ndarray, mhat: np.ndarray, active: str | None) -> int:
+    def sense(self, readings: Mapping[str, float], positions: Mapping[str, np.ndarray]) -> dict:
+        """Evidence for the affordances: the readings (levels for loads, None where missing) and the
+        distance of every entity pair that is a variable, from the tracked positions."""
+        if self._pairs is None:
+            names = {v.name for v in self.decider.evaluator.variables}
+            self._pairs = [(a, b) for a in positions for b in positions if a != b and pair_name(a, b) in names]
+        return self.decider.evidence({**readings, **pair_distances(positions, self._pairs)})
+
+    def _next(self, m: np.ndarray, robust: np.ndarray, m_robust: np.ndarray, active: str | None) -> int:
         """The most motivated option, unless a successor of ``active`` in the graph is within
-        ``margin`` of its action probability: then the best such successor (see "Order")."""
+        ``margin`` of its robust action probability: then the successor most motivated by the
+        robust probabilities (see "Order")."""
         best = int(np.argmax(m))
         rows = self._successors.get(active, [])
         if rows:
-            nxt = max(rows, key=lambda r: m[r])
-            if mhat[nxt] * self.margin >= mhat[best]:
+            nxt = max(rows, key=lambda r: m_robust[r])
+            if robust[nxt] * self.margin >= robust[best]:
                 return nxt
         return best
 
@@ -317,6 +340,8 @@ class Agent:
         run = RunningSkill(name, action, row, skill, self.primitives[action].dmp, self._x, self._xd,
                            self._goal(skill, origin), np.asarray(ee, dtype=float))
         run.origin = origin
+        # The robot knows its own command (1 mm: well above the command's numerical noise).
+        run.releasing = skill.gripper_command > self._x[7] / self.scale + 1e-3
         self.running = run
 
     def _update_goal(self, positions) -> None:
@@ -328,6 +353,11 @@ class Agent:
         if np.linalg.norm(origin - run.origin) > 0.003:
             run.origin = origin
             run.stepper.goal_target = self._goal(run.skill, origin)
+
+
+def _post_state(affordance, variable: str, action: str):
+    """The state a discrete variable ends in after ``action`` in ``affordance``."""
+    return affordance.cpds[variable].postcondition[affordance.actions.index(action)]
 
 
 def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:

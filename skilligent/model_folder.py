@@ -19,7 +19,7 @@ from pathlib import Path
 import networkx as nx
 
 import skilligent
-from affordance.files import save_affordance
+from affordance.files import save_affordance, variable_to_dict
 from graphs import learn_motivation_graph
 from graphs.files import to_dot, write_graphml, write_yaml
 from modelio import atomic_write_text, write_mapping
@@ -68,8 +68,7 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
                      "numpy": numpy.__version__, "scipy": scipy.__version__, "scikit-learn": sklearn.__version__,
                      "networkx": nx.__version__, "pgmpy": pgmpy.__version__,
                      "pybullet": str(getattr(pybullet, "__version__", "unknown"))},
-        "variables": [{"name": v.name, "kind": v.kind, **({"states": list(v.states)} if v.discrete else {}),
-                       "noise": float(v.noise)} for v in models.variables],
+        "variables": [variable_to_dict(v) for v in models.variables],
         "weight_levels_kg": {k: [float(x) for x in lv.thresholds] for k, lv in models.levels.items()},
         # The primitives' last dimension is the gripper command times this (the representative demo's).
         "gripper_scale": gripper_scale(demos[models.library.representative_]),

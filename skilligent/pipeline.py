@@ -19,7 +19,8 @@ from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
 from skilligent.decision import option_id
-from skilligent.skills import Skill, learn_skills, segment_groups
+from skilligent.relations import entity_pairs, pair_name, pair_series
+from skilligent.skills import Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
 # A load below this is "not carried": the sensor's resolution, not a tuning knob.
@@ -107,7 +108,8 @@ def incidental_noise(changes: np.ndarray, seed: int = 0) -> float:
 
 
 def entity_variables(demos, seed: int = 0, segments=None) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
-    """The affordance stage's variables, named by the demo files' entity columns.
+    """The affordance stage's variables: the demo files' entity columns, then the distance of every
+    pair of entities all demos tracked (:mod:`skilligent.relations`).
 
     A distance's noise is the larger of the sensor's white noise (from the readings) and, when the
     demos' ``segments`` are given, the incidental change of a segment (:func:`incidental_noise`):
@@ -124,19 +126,47 @@ def entity_variables(demos, seed: int = 0, segments=None) -> tuple[list[Variable
             levels[name] = weight_levels(held, seed)
             variables.append(Variable(name, "discrete", levels[name].states, noise=0.01))
         else:
-            sigma = float(np.median([noise_std(d.column(name)[:, None])[0] for d in demos]))
-            if segments is not None:
-                changes = np.concatenate([d.column(name)[np.asarray(s)[:, 1]] - d.column(name)[np.asarray(s)[:, 0]]
-                                          for d, s in zip(demos, segments)])
-                sigma = max(sigma, incidental_noise(changes, seed))
-            variables.append(Variable(name, "continuous", noise=max(sigma, 1e-4)))
+            variables.append(_distance_variable(name, [d.column(name) for d in demos], segments, seed))
+    # Relations are context, not effect: a carried entity changes its distance to every other one
+    # in a direction the placement sets, and clustering on those signs splits one action into
+    # placement-specific clusters (260 clusters instead of 96 on the default demos).
+    for name in shared_pairs(demos):
+        variables.append(_distance_variable(name, [variable_series(d, name) for d in demos], segments, seed,
+                                            effect=False))
     return variables, {c["name"]: c for c in columns}, levels
+
+
+def _distance_variable(name: str, series: list[np.ndarray], segments, seed: int, effect: bool = True) -> Variable:
+    sigma = float(np.median([noise_std(x[:, None])[0] for x in series]))
+    if segments is not None:
+        changes = np.concatenate([x[np.asarray(s)[:, 1]] - x[np.asarray(s)[:, 0]] for x, s in zip(series, segments)])
+        sigma = max(sigma, incidental_noise(changes, seed))
+    return Variable(name, "continuous", noise=max(sigma, 1e-4), effect=effect)
+
+
+def _pairs(demo) -> dict[str, tuple[str, str]]:
+    return {pair_name(a, b): (a, b) for a, b in entity_pairs(tracked_entities(demo))}
+
+
+def shared_pairs(demos) -> list[str]:
+    """Names of the entity-pair distances every demo can give (both entities tracked)."""
+    first = _pairs(demos[0])
+    return [n for n in first if all(n in _pairs(d) for d in demos[1:])]
+
+
+def variable_series(demo, name: str) -> np.ndarray:
+    """A variable's raw values over a demo, shape (n,): its column, or an entity-pair distance
+    computed from the tracked positions."""
+    pair = _pairs(demo).get(name)
+    if pair is None:
+        return demo.column(name)
+    return pair_series({e: tracked_positions(demo, e) for e in pair}, *pair)
 
 
 def entity_values(demo, variables: list[Variable], levels: dict[str, WeightLevels]) -> np.ndarray:
     cols = []
     for v in variables:
-        x = demo.column(v.name)
+        x = variable_series(demo, v.name)
         cols.append(levels[v.name](x) if v.name in levels else x)
     return np.column_stack(cols)
 

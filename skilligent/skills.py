@@ -53,7 +53,8 @@ def tracked_entities(demo) -> list[str]:
     return seen
 
 
-def _tracked(demo, entity: str) -> np.ndarray:
+def tracked_positions(demo, entity: str) -> np.ndarray:
+    """An entity's tracked positions over a demo, shape (n, 3)."""
     return demo.block([f"{entity}_{a}" for a in "xyz"])
 
 
@@ -101,7 +102,7 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
         if k not in cache:
             d = demos[k]
             cache[k] = {"ee": d.block(EE), "orn": d.block(EE_ORN), "q": d.block(JOINTS),
-                        "grip": d.column("gripper_command"), "t": d.t, **{e: _tracked(d, e) for e in entities}}
+                        "grip": d.column("gripper_command"), "t": d.t, **{e: tracked_positions(d, e) for e in entities}}
         return cache[k]
 
     skills = {}

@@ -4,179 +4,179 @@ nominal: [aff00/m00, aff42/m01, aff02/m02, aff03/m03, aff04/m04, aff05/m05, aff0
   aff05/m19, aff07/m20, aff12/m21, aff00/m22, aff05/m23, aff31/m24, aff32/m25, aff22/m26, aff23/m27, aff24/m28]
 nodes:
 - {id: aff00/m00, starts: 45, ends: 0, affordance: aff00, primitive: m00, model: affordances/aff00.yaml,
-  pattern: -00-00+00+00}
+  pattern: -00-00+00+00000000}
 - {id: aff01/m01, starts: 0, ends: 0, affordance: aff01, primitive: m01, model: affordances/aff01.yaml,
-  pattern: -00000+00+00}
+  pattern: -00000+00+00000000}
 - {id: aff02/m02, starts: 0, ends: 0, affordance: aff02, primitive: m02, model: affordances/aff02.yaml,
-  pattern: 0+0000000000}
+  pattern: 0+0000000000000000}
 - {id: aff03/m03, starts: 0, ends: 0, affordance: aff03, primitive: m03, model: affordances/aff03.yaml,
-  pattern: 00++00-00-00}
+  pattern: 00++00-00-00000000}
 - {id: aff04/m04, starts: 0, ends: 0, affordance: aff04, primitive: m04, model: affordances/aff04.yaml,
-  pattern: 000-00-00-00}
+  pattern: 000-00-00-00000000}
 - {id: aff05/m05, starts: 0, ends: 0, affordance: aff05, primitive: m05, model: affordances/aff05.yaml,
-  pattern: '000000000000'}
+  pattern: '000000000000000000'}
 - {id: aff06/m06, starts: 0, ends: 0, affordance: aff06, primitive: m06, model: affordances/aff06.yaml,
-  pattern: +--000000000}
+  pattern: +--000000000000000}
 - {id: aff07/m07, starts: 0, ends: 0, affordance: aff07, primitive: m07, model: affordances/aff07.yaml,
-  pattern: +00+00+00-00}
+  pattern: +00+00+00-00000000}
 - {id: aff08/m08, starts: 0, ends: 0, affordance: aff08, primitive: m08, model: affordances/aff08.yaml,
-  pattern: +00+00-00+00}
+  pattern: +00+00-00+00000000}
 - {id: aff09/m09, starts: 0, ends: 0, affordance: aff09, primitive: m09, model: affordances/aff09.yaml,
-  pattern: -00-00-00+00}
+  pattern: -00-00-00+00000000}
 - {id: aff10/m10, starts: 0, ends: 0, affordance: aff10, primitive: m10, model: affordances/aff10.yaml,
-  pattern: 000000-++000}
+  pattern: 000000-++000000000}
 - {id: aff11/m11, starts: 0, ends: 0, affordance: aff11, primitive: m11, model: affordances/aff11.yaml,
-  pattern: +00+00000-00}
+  pattern: +00+00000-00000000}
 - {id: aff12/m12, starts: 0, ends: 0, affordance: aff12, primitive: m12, model: affordances/aff12.yaml,
-  pattern: -00-00+00-00}
+  pattern: -00-00+00-00000000}
 - {id: aff13/m13, starts: 0, ends: 0, affordance: aff13, primitive: m13, model: affordances/aff13.yaml,
-  pattern: +00+0000--00}
+  pattern: +00+0000--00000000}
 - {id: aff14/m14, starts: 0, ends: 0, affordance: aff14, primitive: m14, model: affordances/aff14.yaml,
-  pattern: 00000000-000}
+  pattern: 00000000-000000000}
 - {id: aff15/m15, starts: 0, ends: 0, affordance: aff15, primitive: m15, model: affordances/aff15.yaml,
-  pattern: +00+00000+00}
+  pattern: +00+00000+00000000}
 - {id: aff16/m16, starts: 0, ends: 0, affordance: aff16, primitive: m16, model: affordances/aff16.yaml,
-  pattern: -00-00000+00}
+  pattern: -00-00000+00000000}
 - {id: aff16/m17, starts: 0, ends: 0, affordance: aff16, primitive: m17, model: affordances/aff16.yaml,
-  pattern: -00-00000+00}
+  pattern: -00-00000+00000000}
 - {id: aff17/m18, starts: 0, ends: 0, affordance: aff17, primitive: m18, model: affordances/aff17.yaml,
-  pattern: 000000-00000}
+  pattern: 000000-00000000000}
 - {id: aff18/m19, starts: 0, ends: 0, affordance: aff18, primitive: m19, model: affordances/aff18.yaml,
-  pattern: 000000+--000}
+  pattern: 000000+--000000000}
 - {id: aff19/m20, starts: 0, ends: 0, affordance: aff19, primitive: m20, model: affordances/aff19.yaml,
-  pattern: +00+00+00000}
+  pattern: +00+00+00000000000}
 - {id: aff12/m21, starts: 0, ends: 0, affordance: aff12, primitive: m21, model: affordances/aff12.yaml,
-  pattern: -00-00+00-00}
+  pattern: -00-00+00-00000000}
 - {id: aff00/m22, starts: 0, ends: 0, affordance: aff00, primitive: m22, model: affordances/aff00.yaml,
-  pattern: -00-00+00+00}
+  pattern: -00-00+00+00000000}
 - {id: aff05/m23, starts: 0, ends: 0, affordance: aff05, primitive: m23, model: affordances/aff05.yaml,
-  pattern: '000000000000'}
+  pattern: '000000000000000000'}
 - {id: aff20/m24, starts: 0, ends: 0, affordance: aff20, primitive: m24, model: affordances/aff20.yaml,
-  pattern: 0000+0000000}
+  pattern: 0000+0000000000000}
 - {id: aff21/m25, starts: 0, ends: 0, affordance: aff21, primitive: m25, model: affordances/aff21.yaml,
-  pattern: 000+0++00-00}
+  pattern: 000+0++00-00000000}
 - {id: aff22/m26, starts: 0, ends: 0, affordance: aff22, primitive: m26, model: affordances/aff22.yaml,
-  pattern: 000000-00-00}
+  pattern: 000000-00-00000000}
 - {id: aff23/m27, starts: 0, ends: 0, affordance: aff23, primitive: m27, model: affordances/aff23.yaml,
-  pattern: 0000--000000}
+  pattern: 0000--000000000000}
 - {id: aff24/m28, starts: 0, ends: 49, affordance: aff24, primitive: m28, model: affordances/aff24.yaml,
-  pattern: +00+00+00+00}
+  pattern: +00+00+00+00000000}
 - {id: aff25/m10, starts: 0, ends: 0, affordance: aff25, primitive: m10, model: affordances/aff25.yaml,
-  pattern: 000000-+0000}
+  pattern: 000000-+0000000000}
 - {id: aff27/m12, starts: 0, ends: 0, affordance: aff27, primitive: m12, model: affordances/aff27.yaml,
-  pattern: -00-00000-00}
+  pattern: -00-00000-00000000}
 - {id: aff28/m13, starts: 0, ends: 0, affordance: aff28, primitive: m13, model: affordances/aff28.yaml,
-  pattern: +00+00+0--00}
+  pattern: +00+00+0--00000000}
 - {id: aff05/m18, starts: 0, ends: 0, affordance: aff05, primitive: m18, model: affordances/aff05.yaml,
-  pattern: '000000000000'}
+  pattern: '000000000000000000'}
 - {id: aff29/m19, starts: 0, ends: 0, affordance: aff29, primitive: m19, model: affordances/aff29.yaml,
-  pattern: 000000+00000}
+  pattern: 000000+00000000000}
 - {id: aff11/m20, starts: 0, ends: 0, affordance: aff11, primitive: m20, model: affordances/aff11.yaml,
-  pattern: +00+00000-00}
+  pattern: +00+00000-00000000}
 - {id: aff30/m21, starts: 0, ends: 1, affordance: aff30, primitive: m21, model: affordances/aff30.yaml,
-  pattern: -00-00+---00}
+  pattern: -00-00+---00000000}
 - {id: aff09/m22, starts: 0, ends: 0, affordance: aff09, primitive: m22, model: affordances/aff09.yaml,
-  pattern: -00-00-00+00}
+  pattern: -00-00-00+00000000}
 - {id: aff31/m24, starts: 0, ends: 0, affordance: aff31, primitive: m24, model: affordances/aff31.yaml,
-  pattern: 0000++000000}
+  pattern: 0000++000000000000}
 - {id: aff32/m25, starts: 0, ends: 0, affordance: aff32, primitive: m25, model: affordances/aff32.yaml,
-  pattern: 000000+00-00}
+  pattern: 000000+00-00000000}
 - {id: aff33/m27, starts: 0, ends: 0, affordance: aff33, primitive: m27, model: affordances/aff33.yaml,
-  pattern: 0000---00000}
+  pattern: 0000---00000000000}
 - {id: aff18/m18, starts: 0, ends: 0, affordance: aff18, primitive: m18, model: affordances/aff18.yaml,
-  pattern: 000000+--000}
+  pattern: 000000+--000000000}
 - {id: aff07/m20, starts: 0, ends: 0, affordance: aff07, primitive: m20, model: affordances/aff07.yaml,
-  pattern: +00+00+00-00}
+  pattern: +00+00+00-00000000}
 - {id: aff35/m25, starts: 0, ends: 0, affordance: aff35, primitive: m25, model: affordances/aff35.yaml,
-  pattern: 00000++00-00}
+  pattern: 00000++00-00000000}
 - {id: aff36/m02, starts: 0, ends: 0, affordance: aff36, primitive: m02, model: affordances/aff36.yaml,
-  pattern: 0++000000000}
+  pattern: 0++000000000000000}
 - {id: aff37/m03, starts: 0, ends: 0, affordance: aff37, primitive: m03, model: affordances/aff37.yaml,
-  pattern: 000+00-00-00}
+  pattern: 000+00-00-00000000}
 - {id: aff38/m09, starts: 0, ends: 0, affordance: aff38, primitive: m09, model: affordances/aff38.yaml,
-  pattern: -00-00-00000}
+  pattern: -00-00-00000000000}
 - {id: aff39/m25, starts: 0, ends: 0, affordance: aff39, primitive: m25, model: affordances/aff39.yaml,
-  pattern: 000+00+00-00}
+  pattern: 000+00+00-00000000}
 - {id: aff40/m10, starts: 0, ends: 0, affordance: aff40, primitive: m10, model: affordances/aff40.yaml,
-  pattern: 0000000++000}
+  pattern: 0000000++000000000}
 - {id: aff05/m19, starts: 0, ends: 0, affordance: aff05, primitive: m19, model: affordances/aff05.yaml,
-  pattern: '000000000000'}
+  pattern: '000000000000000000'}
 - {id: aff41/m00, starts: 5, ends: 0, affordance: aff41, primitive: m00, model: affordances/aff41.yaml,
-  pattern: -00+00+00+00}
+  pattern: -00+00+00+00000000}
 - {id: aff42/m01, starts: 0, ends: 0, affordance: aff42, primitive: m01, model: affordances/aff42.yaml,
-  pattern: -00000+00000}
+  pattern: -00000+00000000000}
 - {id: aff22/m03, starts: 0, ends: 0, affordance: aff22, primitive: m03, model: affordances/aff22.yaml,
-  pattern: 000000-00-00}
+  pattern: 000000-00-00000000}
 - {id: aff19/m07, starts: 0, ends: 0, affordance: aff19, primitive: m07, model: affordances/aff19.yaml,
-  pattern: +00+00+00000}
+  pattern: +00+00+00000000000}
 - {id: aff19/m11, starts: 0, ends: 0, affordance: aff19, primitive: m11, model: affordances/aff19.yaml,
-  pattern: +00+00+00000}
+  pattern: +00+00+00000000000}
 - {id: aff44/m12, starts: 0, ends: 0, affordance: aff44, primitive: m12, model: affordances/aff44.yaml,
-  pattern: -00-00-00-00}
+  pattern: -00-00-00-00000000}
 - {id: aff29/m18, starts: 0, ends: 0, affordance: aff29, primitive: m18, model: affordances/aff29.yaml,
-  pattern: 000000+00000}
+  pattern: 000000+00000000000}
 - {id: aff50/m05, starts: 0, ends: 0, affordance: aff50, primitive: m05, model: affordances/aff50.yaml,
-  pattern: 000-00000000}
+  pattern: 000-00000000000000}
 - {id: aff44/m09, starts: 0, ends: 0, affordance: aff44, primitive: m09, model: affordances/aff44.yaml,
-  pattern: -00-00-00-00}
+  pattern: -00-00-00-00000000}
 - {id: aff51/m10, starts: 0, ends: 0, affordance: aff51, primitive: m10, model: affordances/aff51.yaml,
-  pattern: 0000000+0000}
+  pattern: 0000000+0000000000}
 - {id: aff52/m11, starts: 0, ends: 0, affordance: aff52, primitive: m11, model: affordances/aff52.yaml,
-  pattern: +00+0000+000}
+  pattern: +00+0000+000000000}
 - {id: aff53/m14, starts: 0, ends: 0, affordance: aff53, primitive: m14, model: affordances/aff53.yaml,
-  pattern: 000+0000-000}
+  pattern: 000+0000-000000000}
 - {id: aff19/m19, starts: 0, ends: 0, affordance: aff19, primitive: m19, model: affordances/aff19.yaml,
-  pattern: +00+00+00000}
+  pattern: +00+00+00000000000}
 - {id: aff04/m26, starts: 0, ends: 0, affordance: aff04, primitive: m26, model: affordances/aff04.yaml,
-  pattern: 000-00-00-00}
+  pattern: 000-00-00-00000000}
 - {id: aff54/m03, starts: 0, ends: 0, affordance: aff54, primitive: m03, model: affordances/aff54.yaml,
-  pattern: 00+000-00-00}
+  pattern: 00+000-00-00000000}
 - {id: aff56/m14, starts: 0, ends: 0, affordance: aff56, primitive: m14, model: affordances/aff56.yaml,
-  pattern: +00+0000-+00}
+  pattern: +00+0000-+00000000}
 - {id: aff57/m07, starts: 0, ends: 0, affordance: aff57, primitive: m07, model: affordances/aff57.yaml,
-  pattern: +00+00000000}
+  pattern: +00+00000000000000}
 - {id: aff56/m13, starts: 0, ends: 0, affordance: aff56, primitive: m13, model: affordances/aff56.yaml,
-  pattern: +00+0000-+00}
+  pattern: +00+0000-+00000000}
 - {id: aff27/m16, starts: 0, ends: 0, affordance: aff27, primitive: m16, model: affordances/aff27.yaml,
-  pattern: -00-00000-00}
+  pattern: -00-00000-00000000}
 - {id: aff58/m17, starts: 0, ends: 0, affordance: aff58, primitive: m17, model: affordances/aff58.yaml,
-  pattern: -00-00000000}
+  pattern: -00-00000000000000}
 - {id: aff60/m21, starts: 0, ends: 0, affordance: aff60, primitive: m21, model: affordances/aff60.yaml,
-  pattern: -00-00+00000}
+  pattern: -00-00+00000000000}
 - {id: aff16/m22, starts: 0, ends: 0, affordance: aff16, primitive: m22, model: affordances/aff16.yaml,
-  pattern: -00-00000+00}
+  pattern: -00-00000+00000000}
 - {id: aff63/m13, starts: 0, ends: 0, affordance: aff63, primitive: m13, model: affordances/aff63.yaml,
-  pattern: +00+00+0-+00}
+  pattern: +00+00+0-+00000000}
 - {id: aff65/m06, starts: 0, ends: 0, affordance: aff65, primitive: m06, model: affordances/aff65.yaml,
-  pattern: '+00000000000'}
+  pattern: '+00000000000000000'}
 - {id: aff57/m11, starts: 0, ends: 0, affordance: aff57, primitive: m11, model: affordances/aff57.yaml,
-  pattern: +00+00000000}
+  pattern: +00+00000000000000}
 - {id: aff06/m05, starts: 0, ends: 0, affordance: aff06, primitive: m05, model: affordances/aff06.yaml,
-  pattern: +--000000000}
+  pattern: +--000000000000000}
 - {id: aff67/m01, starts: 0, ends: 0, affordance: aff67, primitive: m01, model: affordances/aff67.yaml,
-  pattern: '-00000000000'}
+  pattern: '-00000000000000000'}
 - {id: aff69/m02, starts: 0, ends: 0, affordance: aff69, primitive: m02, model: affordances/aff69.yaml,
-  pattern: -+0000+00000}
+  pattern: -+0000+00000000000}
 - {id: aff70/m07, starts: 0, ends: 0, affordance: aff70, primitive: m07, model: affordances/aff70.yaml,
-  pattern: +00+00-00000}
+  pattern: +00+00-00000000000}
 - {id: aff75/m20, starts: 0, ends: 0, affordance: aff75, primitive: m20, model: affordances/aff75.yaml,
-  pattern: 000+00+00000}
+  pattern: 000+00+00000000000}
 - {id: aff05/m01, starts: 0, ends: 0, affordance: aff05, primitive: m01, model: affordances/aff05.yaml,
-  pattern: '000000000000'}
+  pattern: '000000000000000000'}
 - {id: aff76/m02, starts: 0, ends: 0, affordance: aff76, primitive: m02, model: affordances/aff76.yaml,
-  pattern: -++000+00000}
+  pattern: -++000+00000000000}
 - {id: aff75/m19, starts: 0, ends: 0, affordance: aff75, primitive: m19, model: affordances/aff75.yaml,
-  pattern: 000+00+00000}
+  pattern: 000+00+00000000000}
 - {id: aff37/m26, starts: 0, ends: 0, affordance: aff37, primitive: m26, model: affordances/aff37.yaml,
-  pattern: 000+00-00-00}
+  pattern: 000+00-00-00000000}
 - {id: aff58/m16, starts: 0, ends: 0, affordance: aff58, primitive: m16, model: affordances/aff58.yaml,
-  pattern: -00-00000000}
+  pattern: -00-00000000000000}
 - {id: aff07/m11, starts: 0, ends: 0, affordance: aff07, primitive: m11, model: affordances/aff07.yaml,
-  pattern: +00+00+00-00}
+  pattern: +00+00+00-00000000}
 - {id: aff00/m21, starts: 0, ends: 0, affordance: aff00, primitive: m21, model: affordances/aff00.yaml,
-  pattern: -00-00+00+00}
+  pattern: -00-00+00+00000000}
 - {id: aff11/m07, starts: 0, ends: 0, affordance: aff11, primitive: m07, model: affordances/aff11.yaml,
-  pattern: +00+00000-00}
+  pattern: +00+00000-00000000}
 edges:
 - {from: aff00/m00, to: aff01/m01, count: 14, weight: 0.3111111111111111}
 - {from: aff00/m00, to: aff42/m01, count: 22, weight: 0.4888888888888889}

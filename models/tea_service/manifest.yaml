@@ -49,6 +49,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 weight_levels_kg:
   teabag_weight: [0.01500369321319368]
   cup_weight: [0.04428263785991186, 0.2594058104908865, 0.45596324910103264, 0.5815300273790523]

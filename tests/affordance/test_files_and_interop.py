@@ -1,3 +1,4 @@
+import dataclasses
 import warnings
 
 import numpy as np
@@ -26,6 +27,12 @@ def test_round_trip_gives_identical_answers(tmp_path, tea):
         for i in test[:5]:
             assert np.array_equal(AffordanceEvaluator([back]).evaluate(evidence(tuples, i)),
                                   AffordanceEvaluator([aff]).evaluate(evidence(tuples, i)))
+    context = dataclasses.replace(aff, variables=[dataclasses.replace(v, effect=False) if k == 0 else v
+                                                  for k, v in enumerate(aff.variables)])
+    save_affordance(tmp_path / "context.yaml", context)
+    assert load_affordance(tmp_path / "context.yaml").variables == context.variables
+    assert "effect: false" in (tmp_path / "context.yaml").read_text()
+    assert "effect:" not in (tmp_path / f"{aff.name}.yaml").read_text()
     save_affordance(tmp_path / "a.json", learner.affordances_[0])
     assert load_affordance(tmp_path / "a.json").name == learner.affordances_[0].name
 
@@ -62,6 +69,8 @@ def broken(data, how):
         cpds["cup_distance"]["postcondition"][data["action"]] = [0.3, 0.1]
     elif how == "kind":
         data["variables"][0]["kind"] = "fuzzy"
+    elif how == "effect":
+        data["variables"][0]["effect"] = "no"
     return data
 
 
@@ -74,6 +83,7 @@ def broken(data, how):
     ("state", "cpds.teabag_contact.postcondition"),
     ("interval", "cpds.cup_distance.postcondition"),
     ("kind", "variables[0].kind"),
+    ("effect", "variables[0].effect"),
 ])
 def test_malformed_files_name_file_and_field(tmp_path, tea, how, field):
     data = broken(affordance_to_dict(tea[3].affordances_[0]), how)

@@ -69,3 +69,15 @@ def test_cluster_count_shrinks_with_a_wider_dead_band(tea):
     curve = cluster_count_curve(tuples.subset(train), [0.5, 3.0, 10.0])
     counts = [n for _, n, _ in curve]
     assert counts[0] > counts[1] > counts[2] >= 14 - 2
+
+
+def test_a_context_variable_never_forms_part_of_an_effect():
+    context = Variable("ab", "continuous", noise=0.001, effect=False)
+    bands = dead_bands([VARS[0], context])
+    assert np.isfinite(bands[0]) and np.isinf(bands[1])
+    Z = np.array([[0.0, 0.0], [0.0, 0.0]])
+    Y = np.array([[0.5, 0.3], [0.5, -0.4]])
+    assert effect_signs(Z, Y, bands).tolist() == [[1, 0], [1, 0]]
+    tuples = TupleSet([VARS[0], context], Z, Y, ["a", "a"])
+    # The two tuples moved the context variable in opposite directions: still one cluster.
+    assert len(EffectClustering().fit(tuples).patterns_) == 1

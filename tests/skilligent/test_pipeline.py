@@ -14,7 +14,11 @@ def two_demos():
 
 def test_learn_models_end_to_end(two_demos):
     models = learn_models(two_demos)
-    assert [v.name for v in models.variables] == [c["name"] for c in two_demos[0].columns if c.get("entity")]
+    recorded = [c["name"] for c in two_demos[0].columns if c.get("entity")]
+    pairs = ["teabag_cup_distance", "teabag_kettle_distance", "teabag_hand_distance", "cup_kettle_distance",
+             "cup_hand_distance", "kettle_hand_distance"]
+    assert [v.name for v in models.variables] == recorded + pairs
+    assert all(v.effect == (v.name in recorded) for v in models.variables)
     assert len(models.library.primitives_) >= 10
     assert len(models.tuples) == sum(len(s) for s in models.library.segments_)
     assert 0 < len(models.learner.affordances_) <= len(models.learner.clustering_.patterns_)

@@ -4,9 +4,9 @@ action: m00
 actions: [m00, m21, m22]
 action_prior: [0.5897435897435898, 0.05128205128205128, 0.358974358974359]
 cluster:
-  pattern: -00-00+00+00
+  pattern: -00-00+00+00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 75
   primitives: {m00: 45, m22: 27, m21: 3}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.34296894423264246, std: 0.1635553425250619}
@@ -92,9 +116,9 @@ cpds:
       m21: {weight: 1.0, bias: -0.1360052165680484, std: 0.02184166386165536}
       m22: {weight: 0.23002470678086454, bias: 0.004573696397322665, std: 0.005758700126182264}
     postcondition:
-      m00: [0.017576580497338463, 0.0413075164914185]
-      m21: [0.0013424899131169177, 0.26687931996762976]
-      m22: [0.005542582259548123, 0.06604940243898338]
+      m00: [0.017053012842230292, 0.04183108414652667]
+      m21: [-0.0045159598122196665, 0.27273776969296637]
+      m22: [0.004207640647160754, 0.06738434405137075]
   teabag_contact:
     pre: [0.987012987012987, 0.012987012987012988]
     sensor:
@@ -135,9 +159,9 @@ cpds:
       m21: {weight: 1.0, bias: -0.14015608715771244, std: 0.004345930555641981}
       m22: {weight: 0.0019017793905062104, bias: 0.0014832698952803496, std: 0.0015947032180664686}
     postcondition:
-      m00: [0.12156618121502019, 0.41552863739886126]
-      m21: [0.10238681440326401, 0.13270537655949766]
-      m22: [-0.003040378380465227, 0.00646076292461014]
+      m00: [0.11508058646593797, 0.4220142321479434]
+      m21: [0.1017179061689512, 0.13337428479381047]
+      m22: [-0.003249998863837254, 0.006670383407982167]
   cup_contact:
     pre: [0.987012987012987, 0.012987012987012988]
     sensor:
@@ -190,9 +214,9 @@ cpds:
       m21: {weight: 1.0, bias: 0.1531495935395226, std: 0.008968767386150024}
       m22: {weight: 0.827794383890049, bias: 0.04447912281577312, std: 0.0027839297956334824}
     postcondition:
-      m00: [0.34616115956844906, 0.6880828499937259]
-      m21: [0.19667165290060695, 0.24868024984017273]
-      m22: [0.18924413725600625, 0.2573800180054695]
+      m00: [0.33861745637312457, 0.6956265531890504]
+      m21: [0.1955242047278123, 0.2498276980129674]
+      m22: [0.18774087824752783, 0.2588832770139479]
   kettle_contact:
     pre: [0.987012987012987, 0.012987012987012988]
     sensor:
@@ -241,9 +265,9 @@ cpds:
       m21: {weight: 1.0, bias: 0.013555957656959272, std: 0.0030872166908914407}
       m22: {weight: 0.9456922944673595, bias: 0.05401915022055214, std: 0.009953335504055407}
     postcondition:
-      m00: [0.3050404789968651, 0.5525592381947908]
-      m21: [0.24417048883971676, 0.26740157217685084]
-      m22: [0.1601914979923183, 0.35029022022756046]
+      m00: [0.2995795559055522, 0.5580201612861038]
+      m21: [0.24365794926557272, 0.2679141117509949]
+      m22: [0.15599741385401908, 0.35448430436585965]
   hand_contact:
     pre: [0.987012987012987, 0.012987012987012988]
     sensor:
@@ -276,3 +300,69 @@ cpds:
       - [0.9996429846483398, 0.00035701535166012135]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m00: 0, m21: 0, m22: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.17827876610805415, std: 0.12245408901574881}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999960036070026, bias: -1.3250333455434706e-05, std: 0.0001}
+      m21: {weight: 0.9999974800620063, bias: 1.0842299892621643e-07, std: 0.0001}
+      m22: {weight: 1.0, bias: -0.0020897006841628027, std: 0.005504458275426029}
+    postcondition:
+      m00: [0.12116575246565678, 0.4235465499310862]
+      m21: [0.023080271469969493, 0.053360967042434496]
+      m22: [0.008012719029989498, 0.0618503673982186]
+  teabag_kettle_distance:
+    pre: {mean: 0.40665411169479176, std: 0.15038245543350465}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.999990797698572, bias: -1.0173982908688748e-05, std: 0.0001}
+      m21: {weight: 1.0, bias: -1.6762900853506402e-07, std: 0.0001}
+      m22: {weight: 0.8524608978479884, bias: 0.03644966510694898, std: 0.005741344184981897}
+    postcondition:
+      m00: [0.3460543960085961, 0.6992147621955477]
+      m21: [0.2010494407989029, 0.2782432872949812]
+      m22: [0.1941589391216389, 0.27408576885686653]
+  teabag_hand_distance:
+    pre: {mean: 0.37384015003451415, std: 0.09279862811218967}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.999981302198487, bias: -2.581038769686492e-06, std: 0.0001}
+      m21: {weight: 1.0, bias: 3.5586095958883845e-08, std: 0.0001}
+      m22: {weight: 0.9082457028724533, bias: 0.028546619816507086, std: 0.008712659156437486}
+    postcondition:
+      m00: [0.317576594460978, 0.5654487818343612]
+      m21: [0.24588525481892876, 0.39380889005656483]
+      m22: [0.16528763759261192, 0.37687013281566584]
+  cup_kettle_distance:
+    pre: {mean: 0.2508415381052555, std: 0.03860000095949987}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999998995022085, bias: 1.2381990350930474e-07, std: 0.0001}
+      m21: {weight: 0.9998541113175978, bias: 3.3531966542682534e-05, std: 0.0001}
+      m22: {weight: 0.9982666935694421, bias: 0.0003640479761673055, std: 0.0001}
+    postcondition:
+      m00: [0.14819053660120682, 0.3887650021875191]
+      m21: [0.22552099738293857, 0.23464276115558708]
+      m22: [0.18842091669096045, 0.25904071992185196]
+  cup_hand_distance:
+    pre: {mean: 0.2584371387000882, std: 0.03486540468650664}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.9556285311016374e-06, std: 0.0001}
+      m21: {weight: 1.0, bias: -7.386886089847759e-08, std: 0.0001}
+      m22: {weight: 1.0, bias: 9.423877118338422e-05, std: 0.0002415808425265891}
+    postcondition:
+      m00: [0.15270315504416654, 0.3601253485059024]
+      m21: [0.30795182990825803, 0.3085740798308401]
+      m22: [0.1564058878969426, 0.3563208846921602]
+  kettle_hand_distance:
+    pre: {mean: 0.32440374689470874, std: 0.050856043430949655}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -7.887805929862602e-07, std: 0.0001}
+      m21: {weight: 1.0, bias: -2.586978403718021e-08, std: 0.0001}
+      m22: {weight: 0.9999999741012384, bias: -3.763405471002701e-09, std: 0.0001}
+    postcondition:
+      m00: [0.24830102082697966, 0.45784518890865833]
+      m21: [0.25549650359861925, 0.2702594686356998]
+      m22: [0.16137997417105743, 0.4055327270985938]

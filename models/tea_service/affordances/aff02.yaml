@@ -4,9 +4,9 @@ action: m02
 actions: [m02]
 action_prior: [1.0]
 cluster:
-  pattern: 0+0000000000
+  pattern: 0+0000000000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 29
   primitives: {m02: 29}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.010194318626253121, std: 0.002472717351181521}
@@ -90,7 +114,7 @@ cpds:
     post:
       m02: {weight: 1.0, bias: -0.002236895404323912, std: 0.002472717351181521}
     postcondition:
-      m02: [0.00030858577331813186, 0.01560626067054028]
+      m02: [-2.89216800981075e-05, 0.01594376812395652]
   teabag_contact:
     pre: [0.967741935483871, 0.03225806451612903]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m02: {weight: 0.9994001220428566, bias: 0.0005799497423026696, std: 0.0015947032180664686}
     postcondition:
-      m02: [0.10891739092092287, 0.44574669211645734]
+      m02: [0.10148603939552739, 0.4531780436418529]
   cup_contact:
     pre: [0.967741935483871, 0.03225806451612903]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m02: {weight: 1.0, bias: 0.0005412192772323681, std: 0.0003984213207681605}
     postcondition:
-      m02: [0.36613656271094097, 0.656352720980637]
+      m02: [0.35973362127206676, 0.6627556624195112]
   kettle_contact:
     pre: [0.967741935483871, 0.03225806451612903]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m02: {weight: 0.9989482250734031, bias: 0.0015570687074261086, std: 0.0018375466267085713}
     postcondition:
-      m02: [0.3268133141275962, 0.5518996779266699]
+      m02: [0.3218473094272125, 0.5568656826270536]
   hand_contact:
     pre: [0.967741935483871, 0.03225806451612903]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9996667777407531, 0.0003332222592469177]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m02: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.27875268233237693, std: 0.05872673950371621}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: -0.0005547070059275756, std: 0.0026199865386494006}
+    postcondition:
+      m02: [0.10194931228495199, 0.45444663836794685]
+  teabag_kettle_distance:
+    pre: {mean: 0.5128072048622593, std: 0.050378823740751}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: -0.0005650492893180804, std: 0.00263440248548669}
+    postcondition:
+      m02: [0.36050317398030307, 0.6639811371655793]
+  teabag_hand_distance:
+    pre: {mean: 0.44307380367093974, std: 0.03949403476701977}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.9968716534095299, bias: 0.0010598223110314415, std: 0.001790769336372003}
+    postcondition:
+      m02: [0.3251459250193729, 0.5603491500984882]
+  cup_kettle_distance:
+    pre: {mean: 0.2536252344789814, std: 0.0375322777895487}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 1.8302663656685854e-09, std: 0.0001}
+    postcondition:
+      m02: [0.14163055117117912, 0.3656199214473164]
+  cup_hand_distance:
+    pre: {mean: 0.2617115121363813, std: 0.033342901010355606}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 0.0, std: 0.0001}
+    postcondition:
+      m02: [0.16221765310431735, 0.3612053711684452]
+  kettle_hand_distance:
+    pre: {mean: 0.3504079141324664, std: 0.031679489387140526}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.9999999105434656, bias: 5.0992927709882754e-08, std: 0.0001}
+    postcondition:
+      m02: [0.2558775899418122, 0.44493827761642046]

@@ -4,9 +4,9 @@ action: m04
 actions: [m04, m26]
 action_prior: [0.8947368421052632, 0.10526315789473684]
 cluster:
-  pattern: 000-00-00-00
+  pattern: 000-00-00-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 55
   primitives: {m04: 50, m26: 5}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.012670246912495907, std: 0.008059516110983761}
@@ -91,8 +115,8 @@ cpds:
       m04: {weight: 1.0, bias: 0.003273360452610755, std: 0.002472717351181521}
       m26: {weight: 1.0, bias: -0.0027604032792257296, std: 0.002472717351181521}
     postcondition:
-      m04: [0.0062365456654839575, 0.021404686324771473]
-      m26: [-0.014534694872644107, 0.07681420953876339]
+      m04: [0.00590189608236953, 0.021739335907885897]
+      m26: [-0.016550095010730192, 0.07882960967684947]
   teabag_contact:
     pre: [0.10526315789473684, 0.8947368421052632]
     sensor:
@@ -126,8 +150,8 @@ cpds:
       m04: {weight: 0.0, bias: 0.08933392689125828, std: 0.0064890135808115075}
       m26: {weight: 1.0, bias: -0.00905423964435309, std: 0.0015947032180664686}
     postcondition:
-      m04: [0.06970126483485584, 0.10896658894766073]
-      m26: [-0.002264898660389423, 0.010068257425309222]
+      m04: [0.0688349672021821, 0.10983288658033447]
+      m26: [-0.002537000932861235, 0.010340359697781035]
   cup_contact:
     pre: [0.8947368421052632, 0.10526315789473684]
     sensor:
@@ -170,8 +194,8 @@ cpds:
       m04: {weight: 0.4533249389169954, bias: 0.02574190689869319, std: 0.03493074678587477}
       m26: {weight: 1.0, bias: -0.03104144633533379, std: 0.005042206749709138}
     postcondition:
-      m04: [0.12970023390552726, 0.37999185380375483]
-      m26: [0.12070862601414781, 0.4416456581349557]
+      m04: [0.12417813412168263, 0.38551395358759943]
+      m26: [0.11362790027341915, 0.4487263838756843]
   kettle_contact:
     pre: [0.9824561403508771, 0.017543859649122806]
     sensor:
@@ -211,8 +235,8 @@ cpds:
       m04: {weight: 0.0, bias: 0.2167802647985223, std: 0.03405487557979116}
       m26: {weight: 1.0, bias: -0.05861769380507258, std: 0.0018375466267085713}
     postcondition:
-      m04: [0.11917384294133776, 0.31438668665570685]
-      m26: [0.06265573118893289, 0.07349575060707203]
+      m04: [0.11486692766180448, 0.3186936019352401]
+      m26: [0.06241657148830001, 0.0737349103077049]
   hand_contact:
     pre: [0.9824561403508771, 0.017543859649122806]
     sensor:
@@ -239,3 +263,57 @@ cpds:
       - [0.9983361064891847, 0.0016638935108153079]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m04: 0, m26: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.26561153566057416, std: 0.09060245127401025}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m04: {weight: 0.0, bias: 0.08284195378994318, std: 0.006671815617154642}
+      m26: {weight: 0.9968574989149093, bias: 0.0002590999076871065, std: 0.00032608656540267407}
+    postcondition:
+      m04: [0.06292914521030218, 0.10275476236958417]
+      m26: [-0.014282589806130359, 0.07496945144845539]
+  teabag_kettle_distance:
+    pre: {mean: 0.4902823209525156, std: 0.08222971356165479}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m04: {weight: 0.47325052265878587, bias: 0.0024307635715897407, std: 0.03477136341577362}
+      m26: {weight: 1.0, bias: -0.026488220827128373, std: 0.00860201379304413}
+    postcondition:
+      m04: [0.11190966354793896, 0.37480240337598747]
+      m26: [0.11967341799863088, 0.431838906023308]
+  teabag_hand_distance:
+    pre: {mean: 0.3724392272474651, std: 0.0967360179458431}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m04: {weight: 0.0, bias: 0.21826750080739693, std: 0.033600676618056144}
+      m26: {weight: 1.0, bias: -0.059114700240057515, std: 0.0007495509057600136}
+    postcondition:
+      m04: [0.11800401272197618, 0.31853098889281767]
+      m26: [-0.04227620997388751, 0.13824685113389723]
+  cup_kettle_distance:
+    pre: {mean: 0.26653071322100635, std: 0.045701678451293255}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m04: {weight: 0.999999481870755, bias: 1.6894198542782846e-07, std: 0.0001}
+      m26: {weight: 1.0, bias: -0.029800196696724818, std: 0.004712279034139695}
+    postcondition:
+      m04: [0.13495793672839937, 0.3894806924177018]
+      m26: [0.10614167203280986, 0.4535479955450097]
+  cup_hand_distance:
+    pre: {mean: 0.24328585764311764, std: 0.04901014050766024}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m04: {weight: 0.9999999679146565, bias: 1.6725202190981393e-08, std: 0.0001}
+      m26: {weight: 1.0, bias: -0.05912485590354701, std: 0.0003604879264998473}
+    postcondition:
+      m04: [0.15592818290516164, 0.35410347556996413]
+      m26: [0.06551181836786742, 0.06821092408101011]
+  kettle_hand_distance:
+    pre: {mean: 0.34768158986564757, std: 0.04629601186988679}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m04: {weight: 0.9999997016353803, bias: 9.530633617638173e-08, std: 0.0001}
+      m26: {weight: 0.9999997354070953, bias: 8.04830505296561e-08, std: 0.0001}
+    postcondition:
+      m04: [0.2526151048983128, 0.460239224602574]
+      m26: [0.08140434891628928, 0.43904713559897574]

@@ -4,9 +4,9 @@ action: m07
 actions: [m07, m11, m20]
 action_prior: [0.4074074074074074, 0.18518518518518517, 0.4074074074074074]
 cluster:
-  pattern: +00+00+00-00
+  pattern: +00+00+00-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 24
   primitives: {m07: 10, m20: 10, m11: 4}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.19347135083024214, std: 0.07755346172986068}
@@ -92,9 +116,9 @@ cpds:
       m11: {weight: 0.9256739075836629, bias: 0.07834779761839875, std: 0.0045837305899436576}
       m20: {weight: 1.0, bias: 0.023920105246441732, std: 0.005317254342620014}
     postcondition:
-      m07: [0.04934580700092349, 0.23297050080832843]
-      m11: [0.25365580032018475, 0.4079807007593985]
-      m20: [0.21633235001728365, 0.3244075325463604]
+      m07: [0.04529455717324363, 0.2370217506360083]
+      m11: [0.25025098197387435, 0.4113855191057089]
+      m20: [0.2139479236336698, 0.32679195892997426]
   teabag_contact:
     pre: [0.9615384615384616, 0.038461538461538464]
     sensor:
@@ -135,9 +159,9 @@ cpds:
       m11: {weight: 0.9586519675233373, bias: 0.06368099720465892, std: 0.007799724284908972}
       m20: {weight: 1.0, bias: 0.021477270137624124, std: 0.0015947032180664686}
     postcondition:
-      m07: [0.11127713352290425, 0.13081438804263604]
-      m11: [0.2211113976544215, 0.40685918765260126]
-      m20: [0.2528601455274549, 0.26237909838711143]
+      m07: [0.11084608965094322, 0.13124543191459706]
+      m11: [0.21701330666993052, 0.41095727863709225]
+      m20: [0.2526501320737479, 0.2625891118408184]
   cup_contact:
     pre: [0.9615384615384616, 0.038461538461538464]
     sensor:
@@ -190,9 +214,9 @@ cpds:
       m11: {weight: 1.0, bias: 0.0026008678626058403, std: 0.0003984213207681605}
       m20: {weight: 0.0, bias: 0.06954082958219061, std: 0.0003984213207681605}
     postcondition:
-      m07: [0.19710366519739983, 0.29551745521507056]
-      m11: [0.012305523141651824, 0.015644484217556317]
-      m20: [0.06772817977479431, 0.07135347938958692]
+      m07: [0.19493239486559694, 0.2976887255468735]
+      m11: [0.01223185676703243, 0.01571815059217571]
+      m20: [0.0676481960093476, 0.07143346315503363]
   kettle_contact:
     pre: [0.8076923076923077, 0.19230769230769232]
     sensor:
@@ -241,9 +265,9 @@ cpds:
       m11: {weight: 1.0, bias: -0.014601021969284658, std: 0.004279885474560813}
       m20: {weight: 1.0, bias: -0.010622301849770737, std: 0.0018375466267085713}
     postcondition:
-      m07: [0.1758434668955543, 0.29242810004176395]
-      m11: [0.2004094555270362, 0.4116848692561684]
-      m20: [0.1912991540872197, 0.3533820918506187]
+      m07: [0.17327129936650132, 0.29500026757081693]
+      m11: [0.19574815717050426, 0.4163461676127003]
+      m20: [0.18772317277409342, 0.35695807316374495]
   hand_contact:
     pre: [0.9615384615384616, 0.038461538461538464]
     sensor:
@@ -276,3 +300,69 @@ cpds:
       - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m07: 0, m11: 0, m20: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03703107633107692, std: 0.005502045380598292}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.743392392041626, bias: 0.01010393418063667, std: 0.004572859767439767}
+      m11: {weight: 0.9999935172049846, bias: 2.593937729836876e-07, std: 0.0001}
+      m20: {weight: 1.0, bias: -4.124846365973281e-06, std: 0.0001}
+    postcondition:
+      m07: [0.017766638024418423, 0.0561694686467621]
+      m11: [0.025776158167272106, 0.05225000619215189]
+      m20: [0.02045447186199838, 0.05380158533664721]
+  teabag_kettle_distance:
+    pre: {mean: 0.25155493552198016, std: 0.02145810994870977}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.979125835867581, bias: 0.00598514443319699, std: 0.002016322004221486}
+      m11: {weight: 1.0, bias: 0.054571528685965286, std: 0.010024131898695854}
+      m20: {weight: 1.0, bias: -9.919893908694188e-07, std: 0.0001}
+    postcondition:
+      m07: [0.20153686173056864, 0.3164626481150983]
+      m11: [0.22336081860506812, 0.4240317198508193]
+      m20: [0.20665281201043334, 0.26869175088811614]
+  teabag_hand_distance:
+    pre: {mean: 0.3019344193915289, std: 0.025934916150231017}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9798363092130284, bias: 0.007136156932479848, std: 0.002954876886762713}
+      m11: {weight: 0.999991537482865, bias: 2.7754741474123046e-06, std: 0.0001}
+      m20: {weight: 1.0, bias: -0.0001876941558909162, std: 0.0005851555409039117}
+    postcondition:
+      m07: [0.22176958914157127, 0.38048798244081206]
+      m11: [0.25525738714282675, 0.3809633666233756]
+      m20: [0.21712649527817734, 0.37720990481809386]
+  cup_kettle_distance:
+    pre: {mean: 0.24240859344404098, std: 0.021103206354501847}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9996319164468275, bias: 9.118694095225088e-05, std: 0.0001}
+      m11: {weight: 1.0, bias: 0.049156982434441845, std: 0.004811975228411649}
+      m20: {weight: 1.0, bias: -2.1443487111111326e-06, std: 0.0001}
+    postcondition:
+      m07: [0.19261406426810868, 0.30729019346273767]
+      m11: [0.19837977380857924, 0.41662537799400085]
+      m20: [0.2224307397685652, 0.23454385430638303]
+  cup_hand_distance:
+    pre: {mean: 0.28835845419819955, std: 0.017416590604211232}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9995283342657132, bias: 0.00013021745157383856, std: 0.0001}
+      m11: {weight: 1.0, bias: 5.1645656473642276e-08, std: 0.0001}
+      m20: {weight: 1.0, bias: -9.835877224917411e-08, std: 0.0001}
+    postcondition:
+      m07: [0.23874322198125464, 0.33554866041215803]
+      m11: [0.27415480401725306, 0.33259801841677233]
+      m20: [0.22754052697279226, 0.3395764425852723]
+  kettle_hand_distance:
+    pre: {mean: 0.32149465179984915, std: 0.03995967448159265}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9999980664110059, bias: 6.373082787169971e-07, std: 0.0001}
+      m11: {weight: 1.0, bias: -0.018908632668376057, std: 0.0030795017992154925}
+      m20: {weight: 1.0, bias: -4.5694448774002975e-06, std: 0.0001}
+    postcondition:
+      m07: [0.2595407718507103, 0.44342439528534944]
+      m11: [0.20431720185212804, 0.40743348233793547]
+      m20: [0.21128733546137868, 0.36908542271204015]

@@ -4,9 +4,9 @@ action: m10
 actions: [m10]
 action_prior: [1.0]
 cluster:
-  pattern: 000000-++000
+  pattern: 000000-++000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 32
   primitives: {m10: 32}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.2767822095284034, std: 0.04192330622804836}
@@ -90,7 +114,7 @@ cpds:
     post:
       m10: {weight: 1.0, bias: -0.0014410344772202753, std: 0.002472717351181521}
     postcondition:
-      m10: [0.1548170994748238, 0.3958652506275423]
+      m10: [0.14949893523137925, 0.40118341487098685]
   teabag_contact:
     pre: [0.9705882352941176, 0.029411764705882353]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m10: {weight: 1.0, bias: -0.0011090372029800002, std: 0.0015947032180664686}
     postcondition:
-      m10: [0.1425063432000203, 0.3889554050855635]
+      m10: [0.13706902048054515, 0.39439272780503865]
   cup_contact:
     pre: [0.9705882352941176, 0.029411764705882353]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m10: {weight: 0.02642222750926401, bias: 0.011173990051920542, std: 0.0005476814091904121}
     postcondition:
-      m10: [0.009341316481910913, 0.013880103631954539]
+      m10: [0.009241178748372873, 0.013980241365492578]
   kettle_contact:
     pre: [0.9705882352941176, 0.029411764705882353]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m10: {weight: 0.9907307916597208, bias: 0.004099083799881555, std: 0.0018375466267085713}
     postcondition:
-      m10: [0.251629769439398, 0.4568781512721077]
+      m10: [0.24710144345943225, 0.46140647725207345]
   hand_contact:
     pre: [0.9705882352941176, 0.029411764705882353]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9996970614965163, 0.0003029385034837928]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m10: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03767810640584606, std: 0.004778672039402411}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {weight: 1.0, bias: -4.241602841795135e-06, std: 0.0001}
+    postcondition:
+      m10: [0.023366274844079542, 0.05198145476192898]
+  teabag_kettle_distance:
+    pre: {mean: 0.27175559739793675, std: 0.0430107503275133}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {weight: 0.9892776231670681, bias: 0.002638890800860617, std: 0.0026017317372364446}
+    postcondition:
+      m10: [0.1442771709587098, 0.39868407359536656]
+  teabag_hand_distance:
+    pre: {mean: 0.27277132829910444, std: 0.036173359236585385}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {weight: 1.0, bias: -3.1771919739419924e-06, std: 0.0001}
+    postcondition:
+      m10: [0.16482804032837706, 0.380708261885884]
+  cup_kettle_distance:
+    pre: {mean: 0.26296590379634804, std: 0.04398180236023436}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {weight: 0.9911837037073358, bias: 0.0019349686070691662, std: 0.002735642064610377}
+    postcondition:
+      m10: [0.13224365784663064, 0.39292131631473004]
+  cup_hand_distance:
+    pre: {mean: 0.25920389437746955, std: 0.03330792328917302}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {weight: 0.9999876923402828, bias: 2.581132225447369e-06, std: 0.0001}
+    postcondition:
+      m10: [0.1598150198040571, 0.3585915508286741]
+  kettle_hand_distance:
+    pre: {mean: 0.35749445416274883, std: 0.03608758463829456}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m10: {weight: 0.9852359206318716, bias: 0.004537472454298041, std: 0.0018782185994168164}
+    postcondition:
+      m10: [0.2505115306405281, 0.4629961696037166]

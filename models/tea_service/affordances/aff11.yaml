@@ -4,9 +4,9 @@ action: m11
 actions: [m07, m11, m20]
 action_prior: [0.2777777777777778, 0.5, 0.2222222222222222]
 cluster:
-  pattern: +00+00000-00
+  pattern: +00+00000-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 15
   primitives: {m11: 8, m07: 4, m20: 3}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.21940615154900917, std: 0.07398834041483705}
@@ -92,9 +116,9 @@ cpds:
       m11: {weight: 1.0, bias: 0.06906552960387219, std: 0.010730533601583792}
       m20: {weight: 1.0, bias: 0.022544383047335276, std: 0.007009849053085378}
     postcondition:
-      m07: [0.03462177114019156, 0.2469878212813017]
-      m11: [0.2624623255660234, 0.40688936300451856]
-      m20: [0.19618741920806043, 0.3395316668625545]
+      m07: [0.029936410439513672, 0.2516731819819796]
+      m11: [0.25927588044035466, 0.4100758081301873]
+      m20: [0.19302486330902507, 0.34269422276158984]
   teabag_contact:
     pre: [0.9411764705882353, 0.058823529411764705]
     sensor:
@@ -135,9 +159,9 @@ cpds:
       m11: {weight: 0.7985133287198665, bias: 0.11113737536478133, std: 0.00862719642834632}
       m20: {weight: 1.0, bias: 0.020347942748871767, std: 0.0015947032180664686}
     postcondition:
-      m07: [0.10743711966965859, 0.1319464330271217]
-      m11: [0.2703241950542189, 0.35521543325631266]
-      m20: [0.25121276406484644, 0.2621296163563966]
+      m07: [0.10689637893671491, 0.13248717376006539]
+      m11: [0.26845126823263094, 0.3570883600779006]
+      m20: [0.25097190922638263, 0.2623704711948604]
   cup_contact:
     pre: [0.9411764705882353, 0.058823529411764705]
     sensor:
@@ -190,9 +214,9 @@ cpds:
       m11: {weight: 1.0, bias: 0.00024088601545187052, std: 0.0003984213207681605}
       m20: {weight: 1.0, bias: -1.4328086989566965e-05, std: 0.0005429069056300216}
     postcondition:
-      m07: [0.2168656499260272, 0.2869945142020244]
-      m11: [0.00957509027439082, 0.014613827589590216]
-      m20: [0.029884779862938814, 0.035527648341508095]
+      m07: [0.21531842039266438, 0.28854174373538716]
+      m11: [0.009463922308597853, 0.014724995555383183]
+      m20: [0.02976028315458541, 0.0356521450498615]
   kettle_contact:
     pre: [0.29411764705882354, 0.7058823529411765]
     sensor:
@@ -241,9 +265,9 @@ cpds:
       m11: {weight: 1.0, bias: -0.013726679827711356, std: 0.0018375466267085713}
       m20: {weight: 1.0, bias: -0.010675102804029205, std: 0.0018375466267085713}
     postcondition:
-      m07: [0.1486271886732869, 0.29389842158426266]
-      m11: [0.27229880134257295, 0.40374440518807225]
-      m20: [0.15205179125461793, 0.37802741907361087]
+      m07: [0.14542211834699018, 0.2971034919105594]
+      m11: [0.2693987612178668, 0.4066444453127784]
+      m20: [0.14706616702141023, 0.38301304330681857]
   hand_contact:
     pre: [0.9411764705882353, 0.058823529411764705]
     sensor:
@@ -276,3 +300,69 @@ cpds:
       - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m07: 0, m11: 0, m20: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03833972910196247, std: 0.004081776223927545}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9133149515072607, bias: 0.0030349607800321497, std: 0.0001}
+      m11: {weight: 0.9999140773639555, bias: 3.08466347417706e-06, std: 0.0001}
+      m20: {weight: 0.9995554356969066, bias: 1.787558449720117e-05, std: 0.0001}
+    postcondition:
+      m07: [0.023758063484902302, 0.05087395555795227]
+      m11: [0.027915404788363872, 0.0498223304840752]
+      m20: [0.02171374522165229, 0.05429085338711255]
+  teabag_kettle_distance:
+    pre: {mean: 0.2530963711687394, std: 0.02616745245910293}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9675153205649974, bias: 0.008615261240098343, std: 0.0001}
+      m11: {weight: 1.0, bias: 0.06470787741064106, std: 0.011048902198793172}
+      m20: {weight: 1.0, bias: 0.023171194379934423, std: 0.007535123284291776}
+    postcondition:
+      m07: [0.25843786351671705, 0.27569799991983]
+      m11: [0.2460546652028739, 0.4056697832643348]
+      m20: [0.16208327072505896, 0.31005214515845514]
+  teabag_hand_distance:
+    pre: {mean: 0.29961915519315685, std: 0.017870186771825003}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9369653485799886, bias: 0.018175709464432782, std: 0.0001}
+      m11: {weight: 1.0, bias: -2.7865115205805147e-06, std: 0.0001}
+      m20: {weight: 1.0, bias: -7.066544756776742e-06, std: 0.0001}
+    postcondition:
+      m07: [0.2825562804027224, 0.30189057026279276]
+      m11: [0.2396132493178458, 0.3575519080189338]
+      m20: [0.24389274212211395, 0.37987108664071767]
+  cup_kettle_distance:
+    pre: {mean: 0.24251997730699745, std: 0.02392534725240117}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: 7.601879272567391e-06, std: 0.0001}
+      m11: {weight: 0.8892652050144455, bias: 0.08292873135963512, std: 0.007962642626039086}
+      m20: {weight: 0.0, bias: 0.22441022050184053, std: 0.00018762039429552922}
+    postcondition:
+      m07: [0.22394964065251632, 0.29267386379787497]
+      m11: [0.2566022025509817, 0.3524854838600289]
+      m20: [0.223709142993484, 0.22511129801019708]
+  cup_hand_distance:
+    pre: {mean: 0.2814953624290348, std: 0.018332895861193046}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: 3.931068594698051e-06, std: 0.0001}
+      m11: {weight: 1.0, bias: 1.5514618364326216e-07, std: 0.0001}
+      m20: {weight: 0.9999730773691201, bias: 7.572554791076176e-06, std: 0.0001}
+    postcondition:
+      m07: [0.21178294483676102, 0.3402310627551381]
+      m11: [0.2316366698190185, 0.3231168075568009]
+      m20: [0.25707898094629206, 0.34252367271703593]
+  kettle_hand_distance:
+    pre: {mean: 0.33358771386143293, std: 0.041200431944792434}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: 6.893633759663675e-08, std: 0.0001}
+      m11: {weight: 1.0, bias: -0.018567351526386083, std: 0.001581028824992736}
+      m20: {weight: 1.0, bias: -0.013329057972668368, std: 0.0008461804288861159}
+    postcondition:
+      m07: [0.28025154888130427, 0.3990285238171902]
+      m11: [0.26872911836582636, 0.404574249906139]
+      m20: [0.15433837620678847, 0.3546725431618122]

@@ -4,9 +4,9 @@ action: m21
 actions: [m12, m21]
 action_prior: [0.2909090909090909, 0.7090909090909091]
 cluster:
-  pattern: -00-00+00-00
+  pattern: -00-00+00-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 53
   primitives: {m21: 38, m12: 15}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.29263303250436473, std: 0.04270024648872932}
@@ -91,8 +115,8 @@ cpds:
       m12: {weight: 0.16267617045712912, bias: 0.13201195342730404, std: 0.02287524489246898}
       m21: {weight: 1.0, bias: -0.1217447845576235, std: 0.01884100137275711}
     postcondition:
-      m12: [0.1208752720276846, 0.2568342516865627]
-      m21: [0.05204144804189724, 0.24490080028449035]
+      m12: [0.11787565481121005, 0.2598338689030373]
+      m21: [0.04778645705272916, 0.24915579127365844]
   teabag_contact:
     pre: [0.9818181818181818, 0.01818181818181818]
     sensor:
@@ -126,8 +150,8 @@ cpds:
       m12: {weight: 0.0, bias: 0.1668921663964449, std: 0.0021558226233566796}
       m21: {weight: 1.0, bias: -0.12972360005894387, std: 0.013222514306193662}
     postcondition:
-      m12: [0.15797600523271735, 0.17580832756017248]
-      m21: [0.08854081233487712, 0.16565728872805272]
+      m12: [0.1575825767059855, 0.17620175608690433]
+      m21: [0.08683941746678378, 0.16735868359614606]
   cup_contact:
     pre: [0.9818181818181818, 0.01818181818181818]
     sensor:
@@ -170,8 +194,8 @@ cpds:
       m12: {weight: 1.0, bias: 0.0024531352911485033, std: 0.0003984213207681605}
       m21: {weight: 0.0, bias: 0.21723768750778033, std: 0.01846654421483138}
     postcondition:
-      m12: [0.012145880650701869, 0.016410280307867606]
-      m21: [0.16443864985783174, 0.2700367251577289]
+      m12: [0.01205179663608469, 0.016504364322484786]
+      m21: [0.16210887505744057, 0.27236649995812007]
   kettle_contact:
     pre: [0.7090909090909091, 0.2909090909090909]
     sensor:
@@ -211,8 +235,8 @@ cpds:
       m12: {weight: 0.0, bias: 0.212211299820308, std: 0.039174208666746736}
       m21: {weight: 0.3479882554101907, bias: 0.10527139301712415, std: 0.02498944502050361}
     postcondition:
-      m12: [0.10001151834790094, 0.32441108129271506]
-      m21: [0.11834124395963493, 0.29024314185123407]
+      m12: [0.09506066630364851, 0.3293619333369675]
+      m21: [0.11454863023339165, 0.2940357555774773]
   hand_contact:
     pre: [0.9818181818181818, 0.01818181818181818]
     sensor:
@@ -239,3 +263,57 @@ cpds:
       - [0.9997436554729557, 0.0002563445270443476]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m12: 0, m21: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03789332503988765, std: 0.004743484363499851}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m12: {weight: 0.9943826986990242, bias: 0.0002291924292239784, std: 0.0001}
+      m21: {weight: 0.9973860259704855, bias: 0.00010612048401054649, std: 0.0001}
+    postcondition:
+      m12: [0.024641139006121263, 0.05222572187140445]
+      m21: [0.023325533364859513, 0.052060500871854376]
+  teabag_kettle_distance:
+    pre: {mean: 0.26109755657597533, std: 0.05676371159704128}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m12: {weight: 0.14562758066601722, bias: 0.1248660708025343, std: 0.023356428648697334}
+      m21: {weight: 0.9994097302214412, bias: 0.0001421009921736622, std: 0.0001}
+    postcondition:
+      m12: [0.1034283736282317, 0.2459907734561237]
+      m21: [0.17286463053952222, 0.28526320146667006]
+  teabag_hand_distance:
+    pre: {mean: 0.26411892436696033, std: 0.03619618291958515}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m12: {weight: 0.9961846028763471, bias: 0.0011900410826718537, std: 0.0006322068835381937}
+      m21: {weight: 1.0, bias: -2.8808373401742326e-05, std: 0.00010356666539914254}
+    postcondition:
+      m12: [0.175856056543566, 0.36266265649684387]
+      m21: [0.14832754852805632, 0.37592339456554136]
+  cup_kettle_distance:
+    pre: {mean: 0.24913688803060127, std: 0.05330121356074203}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m12: {weight: 0.0, bias: 0.15272835177712718, std: 0.002793655965648882}
+      m21: {weight: 0.9993761566481029, bias: 0.00014127587417397288, std: 0.0001}
+    postcondition:
+      m12: [0.14438155929658344, 0.16107514425767092]
+      m21: [0.1686912635446395, 0.27014218193348705]
+  cup_hand_distance:
+    pre: {mean: 0.24961473007375576, std: 0.028927152963444343}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m12: {weight: 1.0, bias: 1.9231063519253853e-06, std: 0.0001}
+      m21: {weight: 0.9999623858636022, bias: 8.571820280092004e-06, std: 0.0001}
+    postcondition:
+      m12: [0.17208316136105917, 0.333317572432819]
+      m21: [0.15915608202996834, 0.3376373244160405]
+  kettle_hand_distance:
+    pre: {mean: 0.30575923756733175, std: 0.04972913916933329}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m12: {weight: 0.0, bias: 0.2115240779363461, std: 0.038653341314903014}
+      m21: {weight: 0.9999582265751469, bias: 1.3531996810832081e-05, std: 0.0001}
+    postcondition:
+      m12: [0.09618382800939584, 0.32686432786329633]
+      m21: [0.15021213396411806, 0.4275820218622396]

@@ -4,9 +4,9 @@ action: m17
 actions: [m16, m17, m22]
 action_prior: [0.3424657534246575, 0.589041095890411, 0.0684931506849315]
 cluster:
-  pattern: -00-00000+00
+  pattern: -00-00000+00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 70
   primitives: {m17: 42, m16: 24, m22: 4}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.2979812171243439, std: 0.046963160704774944}
@@ -92,9 +116,9 @@ cpds:
       m17: {weight: 0.49175685566255956, bias: 0.10230412892835442, std: 0.002472717351181521}
       m22: {weight: 0.25339646216703343, bias: -0.0009255627736675298, std: 0.002472717351181521}
     postcondition:
-      m16: [0.23682107228451885, 0.36767817377712575]
-      m17: [0.20772487466864925, 0.2869821280150979]
-      m22: [0.010965848455509984, 0.06652895775570333]
+      m16: [0.23393401608918685, 0.3705652299724578]
+      m17: [0.20597624855903157, 0.2887307541247156]
+      m22: [0.009739978272636528, 0.06775482793857679]
   teabag_contact:
     pre: [0.9861111111111112, 0.013888888888888888]
     sensor:
@@ -135,9 +159,9 @@ cpds:
       m17: {weight: 1.0, bias: -0.0405349083745356, std: 0.0015947032180664686}
       m22: {weight: 1.0, bias: -0.13182250052989458, std: 0.003187249426164177}
     postcondition:
-      m16: [0.2713775393728926, 0.28270530253895615]
-      m17: [0.23167878864686656, 0.24180212192295356]
-      m22: [-0.0031092197089206603, 0.007215898295689001]
+      m16: [0.2711276187460806, 0.28295522316576815]
+      m17: [0.23145544095141277, 0.24202546961840735]
+      m22: [-0.0033370193129370032, 0.007443697899705344]
   cup_contact:
     pre: [0.9861111111111112, 0.013888888888888888]
     sensor:
@@ -190,9 +214,9 @@ cpds:
       m17: {weight: 1.0, bias: -0.00015288233244582056, std: 0.0003984213207681605}
       m22: {weight: 1.0, bias: -6.887772001613196e-05, std: 0.0007618777115178115}
     postcondition:
-      m16: [0.013107908088379819, 0.017518830045315806]
-      m17: [0.01317257219820122, 0.017223172402456844]
-      m22: [0.16346406720599949, 0.26611942122633797]
+      m16: [0.013010591401569226, 0.017616146732126397]
+      m17: [0.013083205168967656, 0.017312539431690407]
+      m22: [0.16119921667494014, 0.2683842717573973]
   kettle_contact:
     pre: [0.06944444444444445, 0.9305555555555556]
     sensor:
@@ -241,9 +265,9 @@ cpds:
       m17: {weight: 1.0, bias: 0.03411344290278915, std: 0.012121329762197385}
       m22: {weight: 0.6303443937262624, bias: 0.1101172960968132, std: 0.0018375466267085713}
     postcondition:
-      m16: [0.23601986484801685, 0.3309693672884918]
-      m17: [0.16409653136582955, 0.4204164382732083]
-      m22: [0.17279192172855437, 0.2926448945698964]
+      m16: [0.23392502592725753, 0.33306420620925115]
+      m17: [0.158441431514289, 0.42607153812474885]
+      m22: [0.17014764592064108, 0.29528917037780966]
   hand_contact:
     pre: [0.9861111111111112, 0.013888888888888888]
     sensor:
@@ -276,3 +300,69 @@ cpds:
       - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m16: 0, m17: 0, m22: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.038099763974411054, std: 0.00460256057209775}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 1.0, bias: -1.7517352604932545e-05, std: 0.0001}
+      m17: {weight: 1.0, bias: -2.0652120315225514e-06, std: 0.0001}
+      m22: {weight: 1.0, bias: -0.0016508217660419836, std: 0.003298621807928754}
+    postcondition:
+      m16: [0.025455128225791917, 0.05182607256424089]
+      m17: [0.023350446401632967, 0.0520342504596454]
+      m22: [0.014518775634451565, 0.060191220470310246]
+  teabag_kettle_distance:
+    pre: {mean: 0.288261012902755, std: 0.03443156822613742}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 0.8276925769483535, bias: 0.029651867185286385, std: 0.0023149858123163777}
+      m17: {weight: 0.4651651333063212, bias: 0.10320292883938295, std: 0.0015235130692406091}
+      m22: {weight: 0.9506995873372246, bias: 0.011853342123975444, std: 0.0002850135927539523}
+    postcondition:
+      m16: [0.221049297366874, 0.3547862004303122]
+      m17: [0.19580639795921778, 0.27176585852415225]
+      m22: [0.1388536800589572, 0.3122392364878191]
+  teabag_hand_distance:
+    pre: {mean: 0.26977575750412003, std: 0.03819881506169178}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 0.9966404225876881, bias: 0.0009389345167228903, std: 0.00011143328078435092}
+      m17: {weight: 1.0, bias: -9.630769810321793e-05, std: 0.00043082264781355673}
+      m22: {weight: 0.9282195382241507, bias: 0.019035945859973022, std: 0.0014255369747379646}
+    postcondition:
+      m16: [0.18422376449215366, 0.3658194181887566]
+      m17: [0.14194585225873385, 0.3957039035396019]
+      m22: [0.16661290079047758, 0.33067505963974475]
+  cup_kettle_distance:
+    pre: {mean: 0.2674761119322821, std: 0.016632427824329762}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 0.0, bias: 0.26292014212626774, std: 0.001449799316818291}
+      m17: {weight: 0.06669837992831076, bias: 0.20598427148094936, std: 0.0007325189702466734}
+      m22: {weight: 0.9850709451459408, bias: 0.003354613686712672, std: 0.0001}
+    postcondition:
+      m16: [0.2585734863933794, 0.2672667978591561]
+      m17: [0.22129288593381663, 0.2257817076062808]
+      m22: [0.16212236394872806, 0.26887325221789005]
+  cup_hand_distance:
+    pre: {mean: 0.25517435241305975, std: 0.03258190316372138}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 0.9988333099828829, bias: 0.0003219858104149484, std: 0.0001}
+      m17: {weight: 1.0, bias: -1.212493899850223e-05, std: 0.0001}
+      m22: {weight: 0.9975779803652132, bias: 0.0007129585629740004, std: 0.0002724346054030429}
+    postcondition:
+      m16: [0.17294253183590536, 0.34204841628447613]
+      m17: [0.15014749708484096, 0.3616224141079797]
+      m22: [0.17150655286341598, 0.2963639611437002]
+  kettle_hand_distance:
+    pre: {mean: 0.25154543473948127, std: 0.03160526581613946}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 0.7435758386194619, bias: 0.08932306191855972, std: 0.008914163674994473}
+      m17: {weight: 1.0, bias: 0.036332527777301164, std: 0.011128326224966815}
+      m22: {weight: 1.0, bias: -3.5873115054874116e-08, std: 0.0001}
+    postcondition:
+      m16: [0.22681445861559396, 0.32864254539003185]
+      m17: [0.15660382383570617, 0.4205285690193855]
+      m22: [0.10232825302684889, 0.36432399357132095]

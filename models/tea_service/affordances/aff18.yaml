@@ -4,9 +4,9 @@ action: m18
 actions: [m18, m19]
 action_prior: [0.717948717948718, 0.28205128205128205]
 cluster:
-  pattern: 000000+--000
+  pattern: 000000+--000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 37
   primitives: {m18: 27, m19: 10}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.2468096800395633, std: 0.012702627549883378}
@@ -91,8 +115,8 @@ cpds:
       m18: {weight: 0.9729924124596901, bias: 0.005218756290430509, std: 0.002472717351181521}
       m19: {weight: 1.0, bias: 0.00275178341800352, std: 0.002472717351181521}
     postcondition:
-      m18: [0.2054565710653882, 0.28277616339334555]
-      m19: [0.22242709880647316, 0.28361284949967436]
+      m18: [0.20375069491877656, 0.2844820395399572]
+      m19: [0.22107717817862838, 0.28496277012751914]
   teabag_contact:
     pre: [0.9743589743589743, 0.02564102564102564]
     sensor:
@@ -126,8 +150,8 @@ cpds:
       m18: {weight: 1.0, bias: -0.0011867405080266474, std: 0.0015947032180664686}
       m19: {weight: 1.0, bias: 0.0021342011299016308, std: 0.0017888046362168394}
     postcondition:
-      m18: [0.2307309742829073, 0.24001029435620086]
-      m19: [0.22985061274533453, 0.24534525648121763]
+      m18: [0.2305262477667267, 0.24021502087238145]
+      m19: [0.22950875963471315, 0.245687109591839]
   cup_contact:
     pre: [0.9743589743589743, 0.02564102564102564]
     sensor:
@@ -170,8 +194,8 @@ cpds:
       m18: {weight: 1.0, bias: 0.004711426700332835, std: 0.0008945134437919327}
       m19: {weight: 0.0, bias: 0.03171482009273167, std: 0.012163039624633132}
     postcondition:
-      m18: [0.017650144796349618, 0.022213749419103784]
-      m19: [-0.0030825106325210044, 0.06651215081798434]
+      m18: [0.01754945952326253, 0.02231443469219087]
+      m19: [-0.004617954228710287, 0.06804759441417363]
   kettle_contact:
     pre: [0.02564102564102564, 0.9743589743589743]
     sensor:
@@ -211,8 +235,8 @@ cpds:
       m18: {weight: 0.9968744096972646, bias: 0.0015589975333009478, std: 0.0018375466267085713}
       m19: {weight: 0.9918153283125715, bias: 0.001506387745554641, std: 0.0018375466267085713}
     postcondition:
-      m18: [0.14611855539121615, 0.4068795694161202]
-      m19: [0.1654134038283373, 0.43121854807195087]
+      m18: [0.14036547288782456, 0.4126326519195118]
+      m19: [0.1595490343773374, 0.4370829175229508]
   hand_contact:
     pre: [0.9743589743589743, 0.02564102564102564]
     sensor:
@@ -239,3 +263,57 @@ cpds:
       - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m18: 0, m19: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.037557931096202986, std: 0.004827027307785282}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 1.0, bias: -7.78461343980012e-07, std: 0.0001}
+      m19: {weight: 1.0, bias: -1.575887151304134e-05, std: 0.0001}
+    postcondition:
+      m18: [0.021460418819808234, 0.05184190225601182]
+      m19: [0.030750346334423067, 0.04922635543848135]
+  teabag_kettle_distance:
+    pre: {mean: 0.23369698418556278, std: 0.0118687775090402}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.8368328695820959, bias: 0.04232424410874997, std: 0.00268045329342454}
+      m19: {weight: 0.1654411684016565, bias: 0.1887606289309989, std: 0.012996252085169871}
+    postcondition:
+      m18: [0.2039754789601341, 0.26906879303116676]
+      m19: [0.18914324018684275, 0.2671640524696328]
+  teabag_hand_distance:
+    pre: {mean: 0.26700913190196773, std: 0.03787923298965814}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9971237380308099, bias: 0.0008308617664967268, std: 0.00034665039038289793}
+      m19: {weight: 0.999788879475294, bias: 5.9179743730139456e-05, std: 0.0001}
+    postcondition:
+      m18: [0.13791474142001056, 0.3927466479006402]
+      m19: [0.21146043009289345, 0.3319916621064783]
+  cup_kettle_distance:
+    pre: {mean: 0.2235835132111286, std: 0.0017692495590180546}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 1.0, bias: 0.0053117359248387504, std: 0.0026180384490091337}
+      m19: {weight: 0.0, bias: 0.21465119243110492, std: 0.014260353307167557}
+    postcondition:
+      m18: [0.22037102913984077, 0.23700924322741027]
+      m19: [0.17209697773306398, 0.25720540712914586]
+  cup_hand_distance:
+    pre: {mean: 0.2539082046272667, std: 0.03156212129887881}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9999780517012775, bias: 4.782185650826488e-06, std: 0.0001}
+      m19: {weight: 0.999930901070043, bias: 1.526715027095893e-05, std: 0.0001}
+    postcondition:
+      m18: [0.14971693627637583, 0.35987186597775744]
+      m19: [0.19232567048523905, 0.31069667863985473]
+  kettle_hand_distance:
+    pre: {mean: 0.2787038067715967, std: 0.04620085031729746}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9805265251275295, bias: 0.01445231618282158, std: 0.002465910495152215}
+      m19: {weight: 0.8376331080245437, bias: 0.04466925778397977, std: 0.01309141550383588}
+    postcondition:
+      m18: [0.1487983112111872, 0.4141295379314032]
+      m19: [0.16991663795116335, 0.41522509892935683]

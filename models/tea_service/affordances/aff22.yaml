@@ -4,9 +4,9 @@ action: m26
 actions: [m03, m26]
 action_prior: [0.20408163265306123, 0.7959183673469388]
 cluster:
-  pattern: 000000-00-00
+  pattern: 000000-00-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 47
   primitives: {m26: 38, m03: 9}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.03298672836148453, std: 0.01513007036031089}
@@ -91,8 +115,8 @@ cpds:
       m03: {weight: 1.0, bias: 0.0038006086053907575, std: 0.002472717351181521}
       m26: {weight: 0.9644458185281317, bias: 0.0014262255172158545, std: 0.002472717351181521}
     postcondition:
-      m03: [0.0011035444844639235, 0.022307224611246783]
-      m26: [0.01108146782956997, 0.06685731594777632]
+      m03: [0.0006357348251056581, 0.022775034270605052]
+      m26: [0.009850904061743718, 0.06808787971560257]
   teabag_contact:
     pre: [0.7959183673469388, 0.20408163265306123]
     sensor:
@@ -126,8 +150,8 @@ cpds:
       m03: {weight: 0.9534950024320896, bias: 0.017460306102280238, std: 0.002292428739144793}
       m26: {weight: 1.0, bias: 0.00040802377638206176, std: 0.0025537890747926503}
     postcondition:
-      m03: [0.18578331672282392, 0.4435266737775784]
-      m26: [-0.0034240171158728535, 0.01840263322916168]
+      m03: [0.18009681176968892, 0.4492131787307133]
+      m26: [-0.003905571157519859, 0.018884187270808688]
   cup_contact:
     pre: [0.20408163265306123, 0.7959183673469388]
     sensor:
@@ -170,8 +194,8 @@ cpds:
       m03: {weight: 1.0, bias: -0.015729907163616594, std: 0.0019159416625008092}
       m26: {weight: 1.0, bias: -0.030329604729768082, std: 0.004485306934389006}
     postcondition:
-      m03: [0.43446369795800915, 0.602477492565847]
-      m26: [0.19174767702716972, 0.4340345177863783]
+      m03: [0.43075686614612463, 0.6061843243777315]
+      m26: [0.18640218399177025, 0.4393800108217778]
   kettle_contact:
     pre: [0.9795918367346939, 0.02040816326530612]
     sensor:
@@ -211,8 +235,8 @@ cpds:
       m03: {weight: 1.0, bias: -0.03690796038392687, std: 0.0033070959250111457}
       m26: {weight: 1.0, bias: -0.05780527966532136, std: 0.0018375466267085713}
     postcondition:
-      m03: [0.34917026189194045, 0.49070986269918904]
-      m26: [0.06254252423770122, 0.07321758628614032]
+      m03: [0.34604752130901173, 0.49383260328211775]
+      m26: [0.062307003936006015, 0.07345310658783553]
   hand_contact:
     pre: [0.9795918367346939, 0.02040816326530612]
     sensor:
@@ -239,3 +263,57 @@ cpds:
       - [0.9997436554729557, 0.0002563445270443476]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m03: 0, m26: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.0898357084190491, std: 0.11150914092855009}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 0.9207883184408492, bias: 0.02986388335466534, std: 0.0061845437600246906}
+      m26: {weight: 1.0, bias: 2.6303908051984847e-05, std: 0.0003400385896871842}
+    postcondition:
+      m03: [0.18940192838331796, 0.4458712411735629]
+      m26: [0.010562909285949527, 0.06367499989671992]
+  teabag_kettle_distance:
+    pre: {mean: 0.3652085566284654, std: 0.09359110114566505}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 0.9812401889089623, bias: -0.0019924496045725906, std: 0.006335952903018894}
+      m26: {weight: 1.0, bias: -0.026447199390904744, std: 0.006239777221201108}
+    postcondition:
+      m03: [0.4379545115527169, 0.6085908272729724]
+      m26: [0.1589547833530236, 0.4379948021659086]
+  teabag_hand_distance:
+    pre: {mean: 0.16365769616669373, std: 0.14731963150247976}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 1.0, bias: -0.034519456316927, std: 0.006381320475954981}
+      m26: {weight: 0.9819156247546453, bias: -0.05532966739345638, std: 0.0014451006203872615}
+    postcondition:
+      m03: [0.3423406600654487, 0.5084518463439546]
+      m26: [-0.02653730633126381, 0.09947915631773643]
+  cup_kettle_distance:
+    pre: {mean: 0.3244630598577455, std: 0.05409672633154913}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 1.0, bias: 1.2791341550781135e-08, std: 0.0001}
+      m26: {weight: 1.0, bias: -0.030803554645870257, std: 0.005074734416560246}
+    postcondition:
+      m03: [0.12669757671065673, 0.3795443712652843]
+      m26: [0.1770048541619339, 0.44410778194339795]
+  cup_hand_distance:
+    pre: {mean: 0.14815171779218256, std: 0.051276672880680316}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 0.9999999999999999, bias: 4.0091387000352874e-17, std: 0.0001}
+      m26: {weight: 0.12916545539603755, bias: 0.05097498700821569, std: 0.0004786951324099118}
+    postcondition:
+      m03: [0.13540453774461134, 0.35936661787680235]
+      m26: [0.0655015060159864, 0.06864914774679451]
+  kettle_hand_distance:
+    pre: {mean: 0.30086221264450386, std: 0.048228564878053354}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 0.9999999255660342, bias: 5.7155166149285776e-08, std: 0.0001}
+      m26: {weight: 1.0, bias: -3.241902585563625e-09, std: 0.0001}
+    postcondition:
+      m03: [0.2533107829458218, 0.4422934405529166]
+      m26: [0.1558960944993008, 0.42359365006685507]

@@ -4,9 +4,9 @@ action: m27
 actions: [m27]
 action_prior: [1.0]
 cluster:
-  pattern: 0000--000000
+  pattern: 0000--000000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 37
   primitives: {m27: 37}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.03737226242931978, std: 0.011078609957089463}
@@ -90,7 +114,7 @@ cpds:
     post:
       m27: {weight: 1.0, bias: 0.00266099137239423, std: 0.005216148100222374}
     postcondition:
-      m27: [-0.008043924769200787, 0.08811043237262883]
+      m27: [-0.010165345993788807, 0.09023185359721685]
   teabag_contact:
     pre: [0.9743589743589743, 0.02564102564102564]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m27: {weight: 1.0, bias: 0.00046460729007929237, std: 0.002929263498544803}
     postcondition:
-      m27: [0.0031896894283324033, 0.012574065973624298]
+      m27: [0.0029826450865628133, 0.012781110315393888]
   cup_contact:
     pre: [0.02564102564102564, 0.9743589743589743]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m27: {weight: 0.997902295702467, bias: -0.00033740543291421054, std: 0.0003984213207681605}
     postcondition:
-      m27: [0.1744852939419045, 0.4371586396376024]
+      m27: [0.1686900203083815, 0.4429539132711253]
   kettle_contact:
     pre: [0.9743589743589743, 0.02564102564102564]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m27: {weight: 1.0, bias: 6.366446500665824e-05, std: 0.0018375466267085713}
     postcondition:
-      m27: [0.06264748463791972, 0.0733349596638978]
+      m27: [0.062411690472878166, 0.07357075382893935]
   hand_contact:
     pre: [0.9743589743589743, 0.02564102564102564]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9997369113391213, 0.00026308866087871614]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m27: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03556743078864035, std: 0.010327888617730829}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 1.0, bias: -2.246350129440634e-05, std: 0.0001}
+    postcondition:
+      m27: [0.004695183903977201, 0.0663947506707147]
+  teabag_kettle_distance:
+    pre: {mean: 0.2942257506103248, std: 0.04910800894056669}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.9427993421577094, bias: 0.015317531397823197, std: 0.003865710249043687}
+    postcondition:
+      m27: [0.15407830718938803, 0.4313484438488033]
+  teabag_hand_distance:
+    pre: {mean: 0.039735563367115076, std: 0.023368550650304198}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 1.0, bias: -0.007152029008046308, std: 0.0013302113569810376}
+    postcondition:
+      m27: [-0.037814414912237075, 0.1029814836303746]
+  cup_kettle_distance:
+    pre: {mean: 0.30441268203395966, std: 0.0484962799900966}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.9468973684583755, bias: 0.01411706657536233, std: 0.003919522184793837}
+    postcondition:
+      m27: [0.1648399821991088, 0.43988928603824096]
+  cup_hand_distance:
+    pre: {mean: 0.06706583037118469, std: 0.00048465921703356475}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.02782570119967571, bias: 0.058393032388109126, std: 0.0001}
+    postcondition:
+      m27: [0.05974248858853874, 0.06077588370091294]
+  kettle_hand_distance:
+    pre: {mean: 0.28432219959335286, std: 0.04861581432423632}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 1.0, bias: -2.6941319715685904e-09, std: 0.0001}
+    postcondition:
+      m27: [0.13925493026733082, 0.42938946353111096]

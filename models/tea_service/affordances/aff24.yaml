@@ -4,9 +4,9 @@ action: m28
 actions: [m28]
 action_prior: [1.0]
 cluster:
-  pattern: +00+00+00+00
+  pattern: +00+00+00+00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 49
   primitives: {m28: 49}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.040889531492075464, std: 0.015542725423251948}
@@ -90,7 +114,7 @@ cpds:
     post:
       m28: {weight: 1.0, bias: 0.03665771860235231, std: 0.007793222612159635}
     postcondition:
-      m28: [0.012748413750863954, 0.14234608643799163]
+      m28: [0.009889143909455153, 0.1452053562794004]
   teabag_contact:
     pre: [0.9803921568627451, 0.0196078431372549]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m28: {weight: 1.0, bias: 0.039597132891933624, std: 0.0015947032180664686}
     postcondition:
-      m28: [0.03861013418340103, 0.05664259860219318]
+      m28: [0.038212289989058096, 0.05704044279653611]
   cup_contact:
     pre: [0.9803921568627451, 0.0196078431372549]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m28: {weight: 0.9553454919826093, bias: 0.03458196674481029, std: 0.002107321190452984}
     postcondition:
-      m28: [0.2118469183867621, 0.4432129881598107]
+      m28: [0.20674236664666693, 0.44831753989990586]
   kettle_contact:
     pre: [0.9803921568627451, 0.0196078431372549]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m28: {weight: 1.0, bias: 0.03945976482920684, std: 0.0018375466267085713}
     postcondition:
-      m28: [0.101393546150794, 0.11370956956553523]
+      m28: [0.10112182187067618, 0.11398129384565305]
   hand_contact:
     pre: [0.9803921568627451, 0.0196078431372549]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9998000399920016, 0.00019996000799840034]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m28: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03610256159357932, std: 0.009659650265328622}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 0.9948107659600839, bias: 0.00028144106046656584, std: 0.0006159751411219638}
+    postcondition:
+      m28: [0.007460410585183312, 0.06493290543980934]
+  teabag_kettle_distance:
+    pre: {mean: 0.29303949356454406, std: 0.04305847105263731}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 0.9766034529368987, bias: 0.005041288606430421, std: 0.01265757583693833}
+    postcondition:
+      m28: [0.16018475743307317, 0.42226458230381536]
+  teabag_hand_distance:
+    pre: {mean: 0.032362398080139645, std: 0.02380115512858344}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 0.8699664928295606, bias: 0.0030802853521796647, std: 0.007604559232827601}
+    postcondition:
+      m28: [-0.03458816261884773, 0.09705713723787343]
+  cup_kettle_distance:
+    pre: {mean: 0.3031712142000817, std: 0.042434607273974995}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 1.0, bias: -0.000726655279085174, std: 0.005206389829823651}
+    postcondition:
+      m28: [0.17389046479132025, 0.4309986530506728]
+  cup_hand_distance:
+    pre: {mean: 0.06039368051572272, std: 0.0007436981924271166}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 1.0, bias: 7.722664814625064e-05, std: 0.00023341345587471607}
+    postcondition:
+      m28: [0.05750488052658337, 0.0634369338011546]
+  kettle_hand_distance:
+    pre: {mean: 0.2837479656557469, std: 0.04508710738591867}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 0.9999999889488438, bias: 3.004446647252392e-09, std: 0.0001}
+    postcondition:
+      m28: [0.14921014849057646, 0.4182857825583245]

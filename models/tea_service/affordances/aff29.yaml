@@ -4,9 +4,9 @@ action: m19
 actions: [m18, m19]
 action_prior: [0.22727272727272727, 0.7727272727272727]
 cluster:
-  pattern: 000000+00000
+  pattern: 000000+00000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 21
   primitives: {m19: 16, m18: 4, m23: 1}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.24402951184477964, std: 0.01409549391068731}
@@ -91,8 +115,8 @@ cpds:
       m18: {weight: 0.9838823914579596, bias: 0.0024614846488464973, std: 0.002472717351181521}
       m19: {weight: 1.0, bias: 0.0017888737804746657, std: 0.002472717351181521}
     postcondition:
-      m18: [0.19061913556540747, 0.2855281805812784]
-      m19: [0.20509309491829053, 0.28882248847206077]
+      m18: [0.1885251892431928, 0.287622126903493]
+      m19: [0.20324580148420465, 0.2906697819061467]
   teabag_contact:
     pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
@@ -126,8 +150,8 @@ cpds:
       m18: {weight: 1.0, bias: -0.0013829767792964826, std: 0.0015947032180664686}
       m19: {weight: 1.0, bias: 0.001553103996811231, std: 0.0015947032180664686}
     postcondition:
-      m18: [0.23052459341135792, 0.2398298480329368]
-      m19: [0.23071620455580807, 0.24306557993806624]
+      m18: [0.23031929470996576, 0.24003514673432896]
+      m19: [0.23044374444245425, 0.24333804005142007]
   cup_contact:
     pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
@@ -170,8 +194,8 @@ cpds:
       m18: {weight: 1.0, bias: 0.002219888627408266, std: 0.0003984213207681605}
       m19: {weight: 0.0, bias: 0.028503506506805307, std: 0.004377106740880534}
     postcondition:
-      m18: [0.01642575497070988, 0.018989799032876162]
-      m19: [0.015891208001753865, 0.04111580501185675]
+      m18: [0.016369185329396227, 0.019046368674189816]
+      m19: [0.015334686206283064, 0.04167232680732755]
   kettle_contact:
     pre: [0.5, 0.5]
     sensor:
@@ -211,8 +235,8 @@ cpds:
       m18: {weight: 1.0, bias: 0.0006553187039357658, std: 0.0018375466267085713}
       m19: {weight: 0.9960558917102368, bias: 0.00014441252864016985, std: 0.0018375466267085713}
     postcondition:
-      m18: [0.12504298870278668, 0.45225856495907396]
-      m19: [0.14516467515619497, 0.39140827994742683]
+      m18: [0.11782374155559827, 0.4594778121062624]
+      m19: [0.13973188536745293, 0.39684106973616884]
   hand_contact:
     pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
@@ -239,3 +263,57 @@ cpds:
       - [0.9994121105232215, 0.0005878894767783657]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m18: 0, m19: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.037653950196967184, std: 0.004374532497782876}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9997621656948972, bias: 9.70228179986328e-06, std: 0.0001}
+      m19: {weight: 0.9999154367335733, bias: 3.355205525035817e-06, std: 0.0001}
+    postcondition:
+      m18: [0.020909042270866176, 0.05221284894545425]
+      m19: [0.025147337759631787, 0.05070786433822325]
+  teabag_kettle_distance:
+    pre: {mean: 0.23402995280006564, std: 0.01314149147657136}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9766375259251806, bias: 0.0008472399822591001, std: 0.00030278211266550364}
+      m19: {weight: 1.0, bias: -0.006815857612240963, std: 0.010805072741875815}
+    postcondition:
+      m18: [0.1765226922316785, 0.2669694757385225]
+      m19: [0.17663273579203861, 0.28171891128518567]
+  teabag_hand_distance:
+    pre: {mean: 0.2676997138942978, std: 0.04100110482534216}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9998700486569387, bias: 2.5854989007555174e-05, std: 0.0001}
+      m19: {weight: 0.9999589051394557, bias: 8.22545266404226e-06, std: 0.0001}
+    postcondition:
+      m18: [0.09966388011857821, 0.4082658647193492]
+      m19: [0.15435310267227087, 0.38790433801755675]
+  cup_kettle_distance:
+    pre: {mean: 0.22614740320197302, std: 0.004030478078371319}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 1.0, bias: -0.004511201593201834, std: 0.00026825302474674424}
+      m19: {weight: 1.0, bias: -0.006898441574687509, std: 0.011279621042112872}
+    postcondition:
+      m18: [0.21768325504995506, 0.21966751161693682]
+      m19: [0.18018021225900316, 0.25979812013323045]
+  cup_hand_distance:
+    pre: {mean: 0.2581006240918521, std: 0.036639721360708165}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9999867016508662, bias: 2.9725889344606182e-06, std: 0.0001}
+      m19: {weight: 0.9999952492481113, bias: 1.1317329497786965e-06, std: 0.0001}
+    postcondition:
+      m18: [0.11506294275202222, 0.38780353252360833]
+      m19: [0.15351570794964275, 0.36601884321476774]
+  kettle_hand_distance:
+    pre: {mean: 0.274554435229539, std: 0.043852425710062}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m18: {weight: 0.9884234116164184, bias: 0.0018446998120211222, std: 0.0007511835827548056}
+      m19: {weight: 1.0, bias: -0.0035497738401960768, std: 0.006949558520211166}
+    postcondition:
+      m18: [0.11427825127870345, 0.45031041635454]
+      m19: [0.13865791907974093, 0.398761466656801]

@@ -4,9 +4,9 @@ action: m21
 actions: [m21]
 action_prior: [1.0]
 cluster:
-  pattern: -00-00+---00
+  pattern: -00-00+---00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 4
   primitives: {m21: 4}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.2688482775842953, std: 0.020450214705787718}
@@ -90,7 +114,7 @@ cpds:
     post:
       m21: {weight: 1.0, bias: -0.1195429964295156, std: 0.019287783964929067}
     postcondition:
-      m21: [0.04693391520211346, 0.25167664710744597]
+      m21: [0.04241674520633845, 0.256193817103221]
   teabag_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m21: {weight: 1.0, bias: -0.12777372786651697, std: 0.01174446920760614}
     postcondition:
-      m21: [0.10111442799463624, 0.1520870873740626]
+      m21: [0.09998983536362618, 0.15321168000507265]
   cup_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m21: {weight: 1.0, bias: 0.16779312859347223, std: 0.027092169532532618}
     postcondition:
-      m21: [0.1220078773324231, 0.2777503689422488]
+      m21: [0.11857178314915102, 0.2811864631255209]
   kettle_contact:
     pre: [0.16666666666666666, 0.8333333333333334]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m21: {weight: 0.447098351202778, bias: 0.08142767363290021, std: 0.028214800124154404}
     postcondition:
-      m21: [0.0968488075281344, 0.3175701261548196]
+      m21: [0.09197910735050192, 0.3224398263324521]
   hand_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m21: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03888694405503626, std: 0.004442646931208114}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 0.9999403081180015, bias: 1.5600435233718152e-06, std: 0.0001}
+    postcondition:
+      m21: [0.02562699762658422, 0.052145368100783414]
+  teabag_kettle_distance:
+    pre: {mean: 0.23787569134013564, std: 0.020575160571314755}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 0.7635379503791706, bias: 0.03284259640575555, std: 0.021863127137579902}
+    postcondition:
+      m21: [0.1341346101015251, 0.29480481833173683]
+  teabag_hand_distance:
+    pre: {mean: 0.2702101919354583, std: 0.028782794734993476}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 0.9995731260355573, bias: 0.00010886115161170412, std: 0.0001}
+    postcondition:
+      m21: [0.18435354821939753, 0.35605386656301385]
+  cup_kettle_distance:
+    pre: {mean: 0.22281354705517667, std: 0.005620189309743906}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 1.0, bias: -0.020627104684139273, std: 0.023319150761978682}
+    postcondition:
+      m21: [0.11623667714248224, 0.2881362075995925]
+  cup_hand_distance:
+    pre: {mean: 0.2537464166811835, std: 0.0376573850730486}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 1.0, bias: 3.554630439300821e-08, std: 0.0001}
+    postcondition:
+      m21: [0.1413783083634263, 0.36611459609154945]
+  kettle_hand_distance:
+    pre: {mean: 0.26345545139625826, std: 0.05720576425138798}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 1.0, bias: 0.01672062201823553, std: 0.016915377709264434}
+    postcondition:
+      m21: [0.0655380092824458, 0.4948141375465417]

@@ -4,9 +4,9 @@ action: m25
 actions: [m25]
 action_prior: [1.0]
 cluster:
-  pattern: 000000+00-00
+  pattern: 000000+00-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 17
   primitives: {m25: 17}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.03740537425542684, std: 0.01035776660353366}
@@ -90,7 +114,7 @@ cpds:
     post:
       m25: {weight: 1.0, bias: 0.0006258622076071173, std: 0.002472717351181521}
     postcondition:
-      m25: [0.007058979566153579, 0.06900349335991435]
+      m25: [0.005692318603353563, 0.07037015432271436]
   teabag_contact:
     pre: [0.9473684210526315, 0.05263157894736842]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m25: {weight: 1.0, bias: 0.0024023774334112195, std: 0.0015947032180664686}
     postcondition:
-      m25: [-0.01639717535164648, 0.027810810002908293]
+      m25: [-0.017372521256035355, 0.02878615590729717]
   cup_contact:
     pre: [0.05263157894736842, 0.9473684210526315]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m25: {weight: 0.39364860266066093, bias: 0.25328052616800756, std: 0.03264457135996255}
     postcondition:
-      m25: [0.239709759049182, 0.43463388355593924]
+      m25: [0.23540921368436896, 0.4389344289207523]
   kettle_contact:
     pre: [0.9473684210526315, 0.05263157894736842]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m25: {weight: 0.0, bias: 0.1253587526842754, std: 0.0018375466267085713}
     postcondition:
-      m25: [0.11767469166654139, 0.13304281370200943]
+      m25: [0.11733562996162028, 0.13338187540693053]
   hand_contact:
     pre: [0.9473684210526315, 0.05263157894736842]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9994447529150471, 0.0005552470849528039]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m25: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03575500871459875, std: 0.00917338400763317}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.9912305178028368, bias: 0.0005484735668690411, std: 0.0006654720796971334}
+    postcondition:
+      m25: [0.008781254963253174, 0.06319860377491823]
+  teabag_kettle_distance:
+    pre: {mean: 0.22514150721395643, std: 0.02741994629292932}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.006628393590454358, bias: 0.32102421887545235, std: 0.03442481763389262}
+    postcondition:
+      m25: [0.21979245476263276, 0.4252406360349964]
+  teabag_hand_distance:
+    pre: {mean: 0.2700272257946153, std: 0.04010109251302068}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.09699090714287927, std: 0.024018005489991577}
+    postcondition:
+      m25: [0.02532123662721715, 0.16866057765854137]
+  cup_kettle_distance:
+    pre: {mean: 0.21391540070040896, std: 0.024296608794413407}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.3390260362642551, bias: 0.2632892987162576, std: 0.03351610820908904}
+    postcondition:
+      m25: [0.23282495172908205, 0.4387994264941121]
+  cup_hand_distance:
+    pre: {mean: 0.2538353547264027, std: 0.03789115832186392}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.12309242312016057, std: 0.00455530668824696}
+    postcondition:
+      m25: [0.10949308566238329, 0.13669176057793783]
+  kettle_hand_distance:
+    pre: {mean: 0.27898439145179404, std: 0.03946775192941121}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.9999625557368232, bias: 1.1784080914167501e-05, std: 0.0001}
+    postcondition:
+      m25: [0.16122012477499473, 0.3967513335604702]

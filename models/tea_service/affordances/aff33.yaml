@@ -4,9 +4,9 @@ action: m27
 actions: [m27]
 action_prior: [1.0]
 cluster:
-  pattern: 0000---00000
+  pattern: 0000---00000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 8
   primitives: {m27: 8}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.0423377653088836, std: 0.002472717351181521}
@@ -90,7 +114,7 @@ cpds:
     post:
       m27: {weight: 1.0, bias: 0.005215940226156846, std: 0.002472717351181521}
     postcondition:
-      m27: [0.0383719140102267, 0.05673549705985419]
+      m27: [0.03796676445695683, 0.05714064661312406]
   teabag_contact:
     pre: [0.9, 0.1]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m27: {weight: 1.0, bias: -0.0009122314646025128, std: 0.0030021569238206907}
     postcondition:
-      m27: [0.0025021442979050457, 0.011992700302656225]
+      m27: [0.0022927573544519976, 0.012202087246109272]
   cup_contact:
     pre: [0.1, 0.9]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m27: {weight: 0.9967768511643215, bias: -0.00084080851805729, std: 0.0003984213207681605}
     postcondition:
-      m27: [0.22588002347295744, 0.40119628991751843]
+      m27: [0.2220120796823039, 0.40506423370817196]
   kettle_contact:
     pre: [0.9, 0.1]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m27: {weight: 1.0, bias: -0.00013939037810676604, std: 0.0018375466267085713}
     postcondition:
-      m27: [0.062083475706304125, 0.07283975192330344]
+      m27: [0.06184616360373746, 0.07307706402587011]
   hand_contact:
     pre: [0.9, 0.1]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9988901220865705, 0.0011098779134295228]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m27: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.040371064461279436, std: 0.0021896458329119907}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.9758471380861926, bias: 0.0009838167504513367, std: 0.0001}
+    postcondition:
+      m27: [0.03399680891135862, 0.04676280002160954]
+  teabag_kettle_distance:
+    pre: {mean: 0.292507412553241, std: 0.03471350619459006}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.9710968818003531, bias: 0.00668812956895181, std: 0.003526859219201826}
+    postcondition:
+      m27: [0.18960191478739277, 0.3918804168183945]
+  teabag_hand_distance:
+    pre: {mean: 0.02735779136133278, std: 0.0024202504608596526}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.6833429952706787, bias: 0.00232097918416122, std: 0.0010763622498769266}
+    postcondition:
+      m27: [0.015112487332259023, 0.02691898122175029]
+  cup_kettle_distance:
+    pre: {mean: 0.3119866291584081, std: 0.0318136665213628}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.9662878378268911, bias: 0.008164027598508906, std: 0.003312191085203419}
+    postcondition:
+      m27: [0.21737108885096482, 0.40189473698680955]
+  cup_hand_distance:
+    pre: {mean: 0.06684376150830751, std: 0.0005014292633813871}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.0, bias: 0.06036692124222185, std: 0.00015995288561840052}
+    postcondition:
+      m27: [0.05972983010283978, 0.06100401238160392]
+  kettle_hand_distance:
+    pre: {mean: 0.2859503661470095, std: 0.03313688790211987}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m27: {weight: 0.9999999994074183, bias: 5.6022306862968385e-09, std: 0.0001}
+    postcondition:
+      m27: [0.1870712417867209, 0.3848295013728617]

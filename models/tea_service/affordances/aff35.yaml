@@ -4,9 +4,9 @@ action: m25
 actions: [m25]
 action_prior: [1.0]
 cluster:
-  pattern: 00000++00-00
+  pattern: 00000++00-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 12
   primitives: {m25: 12}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.03928720605739917, std: 0.008037646971012913}
@@ -90,7 +114,7 @@ cpds:
     post:
       m25: {weight: 1.0, bias: 0.00012144021648322183, std: 0.002472717351181521}
     postcondition:
-      m25: [0.014985048021306544, 0.06383224452645826]
+      m25: [0.013907348762449236, 0.06490994378531556]
   teabag_contact:
     pre: [0.9285714285714286, 0.07142857142857142]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m25: {weight: 1.0, bias: 0.0022235184599425657, std: 0.0015947032180664686}
     postcondition:
-      m25: [-0.003258931233822725, 0.010518602382935867]
+      m25: [-0.003562900321712885, 0.010822571470826027]
   cup_contact:
     pre: [0.07142857142857142, 0.9285714285714286]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m25: {weight: 0.0, bias: 0.3537642102369618, std: 0.03196586890166535}
     postcondition:
-      m25: [0.262396596898212, 0.4451318235757116]
+      m25: [0.25836497108450346, 0.44916344938942016]
   kettle_contact:
     pre: [0.9285714285714286, 0.07142857142857142]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m25: {weight: 0.0, bias: 0.12574699028290862, std: 0.0018375466267085713}
     postcondition:
-      m25: [0.11955698453170557, 0.13193699603411166]
+      m25: [0.11928384850394232, 0.1322101320618749]
   hand_contact:
     pre: [0.9285714285714286, 0.07142857142857142]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9992313604919293, 0.0007686395080707148]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m25: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03822215294994543, std: 0.007396430644056557}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 1.0, bias: -5.020960751903232e-05, std: 0.00016394274175031507}
+    postcondition:
+      m25: [0.015592276116466786, 0.060751610568386016]
+  teabag_kettle_distance:
+    pre: {mean: 0.23447511676827404, std: 0.015847798850138317}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.1290644466139802, bias: 0.3032677123991571, std: 0.028173463035449396}
+    postcondition:
+      m25: [0.24923970985114247, 0.4178205173280633]
+  teabag_hand_distance:
+    pre: {mean: 0.2747403966266461, std: 0.038386723027597776}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.08942501442423317, std: 0.016692582491828943}
+    postcondition:
+      m25: [0.039613464379416576, 0.13923656446904978]
+  cup_kettle_distance:
+    pre: {mean: 0.2207104920280557, std: 0.01689121645949528}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.35158031048256727, std: 0.03199908701927075}
+    postcondition:
+      m25: [0.25609583460873236, 0.4470647863564022]
+  cup_hand_distance:
+    pre: {mean: 0.25386142034842324, std: 0.03337811476462352}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.12452867856608159, std: 0.001099174011658696}
+    postcondition:
+      m25: [0.12122176708128414, 0.12783559005087902]
+  kettle_hand_distance:
+    pre: {mean: 0.30377294183771997, std: 0.035522036808428616}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 1.0, bias: 4.012405617713025e-08, std: 0.0001}
+    postcondition:
+      m25: [0.19777670643544537, 0.40976925748810694]

@@ -4,9 +4,9 @@ action: m02
 actions: [m02]
 action_prior: [1.0]
 cluster:
-  pattern: 0++000000000
+  pattern: 0++000000000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 12
   primitives: {m02: 12}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.009878767831031322, std: 0.002472717351181521}
@@ -90,7 +114,7 @@ cpds:
     post:
       m02: {weight: 1.0, bias: -0.0015546691011909307, std: 0.002472717351181521}
     postcondition:
-      m02: [-9.733047772806855e-05, 0.01674552793740885]
+      m02: [-0.0004689287951282761, 0.01711712625480906]
   teabag_contact:
     pre: [0.9285714285714286, 0.07142857142857142]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m02: {weight: 0.9990928377301631, bias: 0.00044084927942860075, std: 0.0015947032180664686}
     postcondition:
-      m02: [0.09673995173247674, 0.45245915883936805]
+      m02: [0.08889183856962662, 0.46030727200221816]
   cup_contact:
     pre: [0.9285714285714286, 0.07142857142857142]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m02: {weight: 0.999033112583687, bias: 0.000784458226884092, std: 0.0003984213207681605}
     postcondition:
-      m02: [0.34190368215514855, 0.6785881567568407]
+      m02: [0.3344755258901572, 0.686016313021832]
   kettle_contact:
     pre: [0.9285714285714286, 0.07142857142857142]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m02: {weight: 0.9950992733071397, bias: 0.002840241534895163, std: 0.0018375466267085713}
     postcondition:
-      m02: [0.3074197520807578, 0.554295945323063]
+      m02: [0.3019730057058929, 0.5597426916979279]
   hand_contact:
     pre: [0.9285714285714286, 0.07142857142857142]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9992313604919293, 0.0007686395080707148]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m02: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.2768014858572365, std: 0.062167465194964695}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.9726973691547012, bias: 0.005477639965440251, std: 0.00373353333543849}
+    postcondition:
+      m02: [0.09393803568687104, 0.4555053983869018]
+  teabag_kettle_distance:
+    pre: {mean: 0.512794394758222, std: 0.05905814192283723}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.9630213378391466, bias: 0.016800761839158445, std: 0.0035791094989889244}
+    postcondition:
+      m02: [0.34058678546413634, 0.6806786263671373]
+  teabag_hand_distance:
+    pre: {mean: 0.43500805995960873, std: 0.04305909351705098}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.9815292315149758, bias: 0.006415431647374487, std: 0.003012417731289783}
+    postcondition:
+      m02: [0.306955142378302, 0.5598219745063975]
+  cup_kettle_distance:
+    pre: {mean: 0.25583505335380147, std: 0.04423145652816957}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.9999999990962847, bias: 2.186712325102924e-09, std: 0.0001}
+    postcondition:
+      m02: [0.12385044634473213, 0.3878196642738913]
+  cup_hand_distance:
+    pre: {mean: 0.2618744203559426, std: 0.026832654663688112}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 0.0, std: 0.0001}
+    postcondition:
+      m02: [0.1818066754203606, 0.3419421652915246]
+  kettle_hand_distance:
+    pre: {mean: 0.36155709400042174, std: 0.03359830568592915}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.9999999045657547, bias: 5.2704567423308056e-08, std: 0.0001}
+    postcondition:
+      m02: [0.2613011524118574, 0.4618130719882643]

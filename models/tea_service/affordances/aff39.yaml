@@ -4,9 +4,9 @@ action: m25
 actions: [m25]
 action_prior: [1.0]
 cluster:
-  pattern: 000+00+00-00
+  pattern: 000+00+00-00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 11
   primitives: {m25: 11}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.037936899486305846, std: 0.009875635234713803}
@@ -90,7 +114,7 @@ cpds:
     post:
       m25: {weight: 0.9770113593320023, bias: 0.002661112426100012, std: 0.002472717351181521}
     postcondition:
-      m25: [0.011163928567260239, 0.06828785975685421]
+      m25: [0.009903622496275213, 0.06954816582783924]
   teabag_contact:
     pre: [0.9230769230769231, 0.07692307692307693]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m25: {weight: 1.0, bias: 0.01074337288164619, std: 0.0015947032180664686}
     postcondition:
-      m25: [0.006514016335778277, 0.01844680525954256]
+      m25: [0.00625074722927213, 0.01871007436604871]
   cup_contact:
     pre: [0.07692307692307693, 0.9230769230769231]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m25: {weight: 0.0, bias: 0.3526485835106651, std: 0.037780037514790935}
     postcondition:
-      m25: [0.24466717489994044, 0.4606299921213897]
+      m25: [0.23990245993752196, 0.4653947070838082]
   kettle_contact:
     pre: [0.9230769230769231, 0.07692307692307693]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m25: {weight: 0.0, bias: 0.1259069907527499, std: 0.0018375466267085713}
     postcondition:
-      m25: [0.12026241044720648, 0.1315515710582933]
+      m25: [0.1200133414955747, 0.13180064000992506]
   hand_contact:
     pre: [0.9230769230769231, 0.07692307692307693]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9991673605328892, 0.0008326394671107411]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m25: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03711457057995613, std: 0.009043426555338142}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 1.0, bias: -0.00013988274309920744, std: 0.00017777280699518346}
+    postcondition:
+      m25: [0.009604042923794066, 0.06434533274991977]
+  teabag_kettle_distance:
+    pre: {mean: 0.23670855071238223, std: 0.01288921834797926}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.3381695013068295, std: 0.04821127160966196}
+    postcondition:
+      m25: [0.19430905785046576, 0.4820299447631932]
+  teabag_hand_distance:
+    pre: {mean: 0.2733325990112665, std: 0.03658776512100317}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.09530889419209662, std: 0.023680424069836274}
+    postcondition:
+      m25: [0.024646530648399098, 0.16597125773579413]
+  cup_kettle_distance:
+    pre: {mean: 0.22309393731130261, std: 0.011373285870323064}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.3520721801101266, std: 0.04382427891332667}
+    postcondition:
+      m25: [0.22130222340903763, 0.48284213681121557]
+  cup_hand_distance:
+    pre: {mean: 0.2561687168927062, std: 0.03235539270654965}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.0, bias: 0.12527810319803345, std: 0.0007010306529820232}
+    postcondition:
+      m25: [0.12314412502134818, 0.1274120813747187]
+  kettle_hand_distance:
+    pre: {mean: 0.3011772306049558, std: 0.04298379804636407}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m25: {weight: 0.9999991414805683, bias: 3.065181820481978e-07, std: 0.0001}
+    postcondition:
+      m25: [0.17291571516308735, 0.4294388419501787]

@@ -4,9 +4,9 @@ action: m00
 actions: [m00]
 action_prior: [1.0]
 cluster:
-  pattern: -00+00+00+00
+  pattern: -00+00+00+00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 5
   primitives: {m00: 5}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.48812573029664297, std: 0.002472717351181521}
@@ -90,7 +114,7 @@ cpds:
     post:
       m00: {weight: 1.0, bias: -0.46038591387583105, std: 0.002472717351181521}
     postcondition:
-      m00: [0.020625830023027814, 0.034853802818595826]
+      m00: [0.020311923047113475, 0.035167709794510164]
   teabag_contact:
     pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m00: {weight: 1.0, bias: 0.010906956001215561, std: 0.0015947032180664686}
     postcondition:
-      m00: [0.35759811056509777, 0.3723238533991749]
+      m00: [0.35727322145632906, 0.3726487425079436]
   cup_contact:
     pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m00: {weight: 1.0, bias: 0.16602383195602138, std: 0.0025132353104821608}
     postcondition:
-      m00: [0.5110609419502818, 0.5250456495556333]
+      m00: [0.5107524020523977, 0.5253541894535174]
   kettle_contact:
     pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m00: {weight: 1.0, bias: 0.09049786500115028, std: 0.0018375466267085713}
     postcondition:
-      m00: [0.41731600746453973, 0.4301541768093539]
+      m00: [0.41703276325447475, 0.4304374210194189]
   hand_contact:
     pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9983361064891847, 0.0016638935108153079]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m00: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.36812085938736744, std: 0.0001}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.3540618308038876e-05, std: 0.0001}
+    postcondition:
+      m00: [0.36780890454121484, 0.3684057329969038]
+  teabag_kettle_distance:
+    pre: {mean: 0.52396990144563, std: 0.0001}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.4603581487282469e-05, std: 0.0001}
+    postcondition:
+      m00: [0.5236568769408321, 0.5242537187874536]
+  teabag_hand_distance:
+    pre: {mean: 0.4350323998441407, std: 0.0001}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -9.33985581301755e-06, std: 0.0001}
+    postcondition:
+      m00: [0.4347246614857425, 0.43532145849091286]
+  cup_kettle_distance:
+    pre: {mean: 0.20589257939056166, std: 0.0001}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: 1.409277561870148e-07, std: 0.0001}
+    postcondition:
+      m00: [0.2055943257318998, 0.20619111490473588]
+  cup_hand_distance:
+    pre: {mean: 0.24243186607884715, std: 0.0001}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.9251078490489792e-06, std: 0.0001}
+    postcondition:
+      m00: [0.24213154638458007, 0.24272833555741613]
+  kettle_hand_distance:
+    pre: {mean: 0.38661381539825823, std: 0.0001}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -6.176172364646959e-07, std: 0.0001}
+    postcondition:
+      m00: [0.3863148031946037, 0.3869115923674398]

@@ -4,9 +4,9 @@ action: m05
 actions: [m05]
 action_prior: [1.0]
 cluster:
-  pattern: 000-00000000
+  pattern: 000-00000000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 6
   primitives: {m05: 6}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.014398596651170903, std: 0.002472717351181521}
@@ -90,7 +114,7 @@ cpds:
     post:
       m05: {weight: 1.0, bias: -0.00284282462170722, std: 0.002472717351181521}
     postcondition:
-      m05: [0.0023669015531648935, 0.020744642505762478]
+      m05: [0.0019614396388460825, 0.02115010442008129]
   teabag_contact:
     pre: [0.125, 0.875]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m05: {weight: 0.8732835137129887, bias: 0.0024089684464088956, std: 0.0015947032180664686}
     postcondition:
-      m05: [0.07011138767763632, 0.10091491966001893]
+      m05: [0.06943177971724702, 0.10159452762040823]
   cup_contact:
     pre: [0.875, 0.125]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m05: {weight: 0.9981404511100579, bias: -0.0006804528196876167, std: 0.0003984213207681605}
     postcondition:
-      m05: [0.147628316871259, 0.3233519693060885]
+      m05: [0.14375138506059215, 0.32722890111675534]
   kettle_contact:
     pre: [0.875, 0.125]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m05: {weight: 1.0, bias: 0.0029012413378230275, std: 0.0018375466267085713}
     postcondition:
-      m05: [0.10885352000512616, 0.33501667801200213]
+      m05: [0.10386375835648921, 0.3400064396606391]
   hand_contact:
     pre: [0.875, 0.125]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9985734664764623, 0.0014265335235378032]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m05: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.08871235687794993, std: 0.005469087574665519}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m05: {weight: 0.8537394378887494, bias: 0.003018681149355928, std: 0.0016804458198713809}
+    postcondition:
+      m05: [0.06394246818701535, 0.09356936950123068]
+  teabag_kettle_distance:
+    pre: {mean: 0.22453924040800455, std: 0.029860808799194248}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m05: {weight: 1.0, bias: 0.002563000058716791, std: 0.002627037299527884}
+    postcondition:
+      m05: [0.13722272570475452, 0.3169817552286882]
+  teabag_hand_distance:
+    pre: {mean: 0.2199529321184348, std: 0.03886968447688236}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m05: {weight: 1.0, bias: 0.0037488092525536456, std: 0.0013387292233849777}
+    postcondition:
+      m05: [0.10728391710277396, 0.34011956563920304]
+  cup_kettle_distance:
+    pre: {mean: 0.2443155655362178, std: 0.029559363833559355}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m05: {weight: 0.9999996843440029, bias: 1.2562229427988866e-07, std: 0.0001}
+    postcondition:
+      m05: [0.15611159568518312, 0.33251963239249427]
+  cup_hand_distance:
+    pre: {mean: 0.2611622250664413, std: 0.03864007112676328}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m05: {weight: 1.0, bias: 1.049968956223779e-08, std: 0.0001}
+    postcondition:
+      m05: [0.1458619604242391, 0.37646251070802245]
+  kettle_hand_distance:
+    pre: {mean: 0.3496602567958298, std: 0.028181994731615027}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m05: {weight: 0.9999992966876562, bias: 1.6402864770152328e-07, std: 0.0001}
+    postcondition:
+      m05: [0.2655661580186963, 0.43375419178950925]

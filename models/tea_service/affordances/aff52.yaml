@@ -4,9 +4,9 @@ action: m11
 actions: [m11]
 action_prior: [1.0]
 cluster:
-  pattern: +00+0000+000
+  pattern: +00+0000+000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 11
   primitives: {m11: 10, m20: 1}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.28017457046911576, std: 0.04758835077911075}
@@ -90,7 +114,7 @@ cpds:
     post:
       m11: {weight: 0.8102431050511614, bias: 0.12409779039315286, std: 0.01811055274105373}
     postcondition:
-      m11: [0.22895499298061475, 0.4732596156722345]
+      m11: [0.223564982301447, 0.47864962635140224]
   teabag_contact:
     pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m11: {weight: 0.7924417726429924, bias: 0.11620956132305267, std: 0.011487635188736946}
     postcondition:
-      m11: [0.21013771364508338, 0.44738605795566233]
+      m11: [0.2049033832613188, 0.4526203883394269]
   cup_contact:
     pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m11: {weight: 1.0, bias: 0.00015148236018600012, std: 0.0003984213207681605}
     postcondition:
-      m11: [0.010283711473694094, 0.014062591286502743]
+      m11: [0.010200339320020029, 0.014145963440176807]
   kettle_contact:
     pre: [0.08333333333333333, 0.9166666666666666]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m11: {weight: 1.0, bias: 0.0017655792690269901, std: 0.0024454442616075748}
     postcondition:
-      m11: [0.2331259117838838, 0.4699615270799546]
+      m11: [0.22790068730147833, 0.47518675156236007]
   hand_contact:
     pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m11: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.039921010894091155, std: 0.002901748465433357}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m11: {weight: 0.9999561691521714, bias: 1.430490278142571e-06, std: 0.0001}
+    postcondition:
+      m11: [0.031257268729247396, 0.04858411449598387]
+  teabag_kettle_distance:
+    pre: {mean: 0.27501506783352025, std: 0.04807212751754146}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m11: {weight: 0.8126020219693975, bias: 0.12000119085081033, std: 0.0182067471453245}
+    postcondition:
+      m11: [0.21487600262672915, 0.4720819794620307]
+  teabag_hand_distance:
+    pre: {mean: 0.25181221133261744, std: 0.03156483434467861}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m11: {weight: 0.9999581099858796, bias: 1.1779604328415738e-05, std: 0.0001}
+    postcondition:
+      m11: [0.15762915375991238, 0.3459977312798026]
+  cup_kettle_distance:
+    pre: {mean: 0.26434190254977524, std: 0.050592570745644154}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m11: {weight: 0.8048314703516463, bias: 0.10904378211422643, std: 0.011158797427907558}
+    postcondition:
+      m11: [0.19581205637236726, 0.44777687206545996]
+  cup_hand_distance:
+    pre: {mean: 0.23255252864668732, std: 0.023701132557007232}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m11: {weight: 0.9999864772946948, bias: 2.422402503482468e-06, std: 0.0001}
+    postcondition:
+      m11: [0.1618292365158262, 0.30327437610392977]
+  kettle_hand_distance:
+    pre: {mean: 0.35125529999370275, std: 0.04076779502623143}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m11: {weight: 1.0, bias: -0.001861391574775051, std: 0.002713586211713555}
+    postcondition:
+      m11: [0.22690331096010852, 0.4718845058777468]

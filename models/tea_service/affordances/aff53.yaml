@@ -4,9 +4,9 @@ action: m14
 actions: [m14]
 action_prior: [1.0]
 cluster:
-  pattern: 000+0000-000
+  pattern: 000+0000-000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 4
   primitives: {m14: 4}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.22256205556659486, std: 0.0362029311368376}
@@ -90,7 +114,7 @@ cpds:
     post:
       m14: {weight: 1.0, bias: 0.00928515287317546, std: 0.002472717351181521}
     postcondition:
-      m14: [0.12556239095220534, 0.3381320259273354]
+      m14: [0.12087253862784306, 0.34282187825169763]
   teabag_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m14: {weight: 1.0, bias: 0.009325024484306721, std: 0.0015947032180664686}
     postcondition:
-      m14: [0.20320908109045993, 0.21450449852793435]
+      m14: [0.20295987409657307, 0.21475370552182121]
   cup_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m14: {weight: 1.0, bias: -5.020357911300535e-06, std: 0.0003984213207681605}
     postcondition:
-      m14: [0.014089274961088784, 0.017098676601651968]
+      m14: [0.014022879545390835, 0.017165072017349917]
   kettle_contact:
     pre: [0.16666666666666666, 0.8333333333333334]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m14: {weight: 0.9849123911161188, bias: 0.0073439649132020016, std: 0.0018375466267085713}
     postcondition:
-      m14: [0.11446840169249828, 0.319721489365366]
+      m14: [0.10993997188916466, 0.3242499191686996]
   hand_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m14: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.038737245083878116, std: 0.004798927563487021}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m14: {weight: 0.9868513675829823, bias: 0.0005388864663439172, std: 0.0001}
+    postcondition:
+      m14: [0.024632183561163402, 0.05290139594636898]
+  teabag_kettle_distance:
+    pre: {mean: 0.2091905599844016, std: 0.036144887996664245}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m14: {weight: 1.0, bias: 0.009208438273132308, std: 0.0010808425371907108}
+    postcondition:
+      m14: [0.10797044940239117, 0.3288275471126766]
+  teabag_hand_distance:
+    pre: {mean: 0.24871970361686463, std: 0.01806856348988479}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m14: {weight: 1.0, bias: -1.2011391389774029e-06, std: 0.0001}
+    postcondition:
+      m14: [0.19479562978047116, 0.30264137517498013]
+  cup_kettle_distance:
+    pre: {mean: 0.18620393233990817, std: 0.0001002475711045965}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m14: {weight: 1.0, bias: 0.009245916467499088, std: 0.0010195198468428246}
+    postcondition:
+      m14: [0.19256669917091385, 0.19833299844390073]
+  cup_hand_distance:
+    pre: {mean: 0.23291169433406755, std: 0.027943864923615294}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m14: {weight: 0.9999908138325988, bias: 1.011485488741637e-06, std: 0.0001}
+    postcondition:
+      m14: [0.1495278180068187, 0.3162933145006662]
+  kettle_hand_distance:
+    pre: {mean: 0.20657480409167817, std: 0.036379964953013745}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m14: {weight: 0.986578377004878, bias: 0.006489774697205776, std: 0.00035481433497381204}
+    postcondition:
+      m14: [0.10318709489759673, 0.3173969243985518]

@@ -4,9 +4,9 @@ action: m11
 actions: [m07, m11]
 action_prior: [0.3157894736842105, 0.6842105263157895]
 cluster:
-  pattern: +00+00000000
+  pattern: +00+00000000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 18
   primitives: {m11: 12, m07: 5, m20: 1}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.23307575270839778, std: 0.10310668335666968}
@@ -91,8 +115,8 @@ cpds:
       m07: {weight: 0.9537258484013457, bias: 0.036688000120839934, std: 0.002472717351181521}
       m11: {weight: 0.8721920595972475, bias: 0.10038885374493021, std: 0.01937386657520152}
     postcondition:
-      m07: [0.01361783347879321, 0.2495631457580983]
-      m11: [0.19839360004936304, 0.5060390172378424]
+      m07: [0.008412251452249567, 0.25476872778464194]
+      m11: [0.19160612273610714, 0.5128264945510983]
   teabag_contact:
     pre: [0.9473684210526315, 0.05263157894736842]
     sensor:
@@ -126,8 +150,8 @@ cpds:
       m07: {weight: 1.0, bias: 0.03207965573764887, std: 0.002942244139357247}
       m11: {weight: 0.8047769281737138, bias: 0.11342880063458671, std: 0.008302219503460561}
     postcondition:
-      m07: [0.10010037380602212, 0.13942080215308988]
-      m11: [0.207957110125704, 0.4711514824395891]
+      m07: [0.09923286042717103, 0.14028831553194096]
+      m11: [0.20215034125723527, 0.4769582513080578]
   cup_contact:
     pre: [0.9473684210526315, 0.05263157894736842]
     sensor:
@@ -170,8 +194,8 @@ cpds:
       m07: {weight: 1.0, bias: -0.0005916702373800376, std: 0.0008329354188672405}
       m11: {weight: 1.0, bias: 0.0005756456741882054, std: 0.0003984213207681605}
     postcondition:
-      m07: [0.1865561266463735, 0.3915423342432342]
-      m11: [0.008360508110236047, 0.015406751434280318]
+      m07: [0.18203358492834865, 0.39606487596125906]
+      m11: [0.008205049214918485, 0.01556221032959788]
   kettle_contact:
     pre: [0.3157894736842105, 0.6842105263157895]
     sensor:
@@ -211,8 +235,8 @@ cpds:
       m07: {weight: 1.0, bias: -0.0033651180773930367, std: 0.0018375466267085713}
       m11: {weight: 0.9514010288008965, bias: 0.017030906548635177, std: 0.002842507011691731}
     postcondition:
-      m07: [0.07796221267931057, 0.27725805939027065]
-      m11: [0.2508862455269881, 0.4881189403583406]
+      m07: [0.07356521547864033, 0.2816550565909409]
+      m11: [0.2456522604124175, 0.4933529254729112]
   hand_contact:
     pre: [0.9473684210526315, 0.05263157894736842]
     sensor:
@@ -239,3 +263,57 @@ cpds:
       - [0.9992313604919293, 0.0007686395080707148]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m07: 0, m11: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03739911244456547, std: 0.004923338127735311}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9896925853155492, bias: 0.0004116864476340812, std: 0.0001}
+      m11: {weight: 0.9942405203542373, bias: 0.00023339713383312288, std: 0.0001}
+    postcondition:
+      m07: [0.0229850171321428, 0.05214567191293596]
+      m11: [0.022115988844011874, 0.052601000385233854]
+  teabag_kettle_distance:
+    pre: {mean: 0.2896629826794518, std: 0.05271624782323402}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: -5.4245217900728006e-05, std: 0.0001}
+      m11: {weight: 0.8791210512829205, bias: 0.09433246957755802, std: 0.020777315613490086}
+    postcondition:
+      m07: [0.1825972377260643, 0.4207778746480897]
+      m11: [0.1801127588028116, 0.5090008788739164]
+  teabag_hand_distance:
+    pre: {mean: 0.24704013437155267, std: 0.03530131129124406}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: 1.239011921682076e-05, std: 0.0001}
+      m11: {weight: 1.0, bias: -1.5790342454513145e-05, std: 0.0001}
+    postcondition:
+      m07: [0.13590905201604195, 0.3260341089276698]
+      m11: [0.14703463498093094, 0.36041483975969346]
+  cup_kettle_distance:
+    pre: {mean: 0.2828575502315036, std: 0.050730408113089}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: -2.663085291620959e-07, std: 0.0001}
+      m11: {weight: 0.813304001141479, bias: 0.10657129630403077, std: 0.009327806494488597}
+    postcondition:
+      m07: [0.19729467756387276, 0.394682167257267]
+      m11: [0.19136855511165518, 0.47297271931620377]
+  cup_hand_distance:
+    pre: {mean: 0.23509484103175668, std: 0.032664318699145906}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: -3.836174457599873e-06, std: 0.0001}
+      m11: {weight: 1.0, bias: 4.89578703527042e-06, std: 0.0001}
+    postcondition:
+      m07: [0.13767382924026106, 0.30273129232200147]
+      m11: [0.14093291095705224, 0.3416735994106715]
+  kettle_hand_distance:
+    pre: {mean: 0.36778453252633886, std: 0.041854631932436145}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9999996916548113, bias: 1.482639832794952e-07, std: 0.0001}
+      m11: {weight: 0.9424562905815282, bias: 0.016413836539492615, std: 0.004409303144462783}
+    postcondition:
+      m07: [0.23872613352252364, 0.47670692052973956]
+      m11: [0.24355418332511258, 0.4904224246837132]

@@ -4,9 +4,9 @@ action: m13
 actions: [m13]
 action_prior: [1.0]
 cluster:
-  pattern: +00+00+0-+00
+  pattern: +00+00+0-+00000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 11
   primitives: {m13: 11}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.17561009130835178, std: 0.030291666755209133}
@@ -90,7 +114,7 @@ cpds:
     post:
       m13: {weight: 1.0, bias: 0.031667208934140545, std: 0.00774277696729842}
     postcondition:
-      m13: [0.09874939884179786, 0.3158052016431868]
+      m13: [0.09396056970633121, 0.32059403077865345]
   teabag_contact:
     pre: [0.9230769230769231, 0.07692307692307693]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m13: {weight: 1.0, bias: 0.031153798896028605, std: 0.0015947032180664686}
     postcondition:
-      m13: [0.19477761927494966, 0.20403557482660187]
+      m13: [0.19457336411702064, 0.20423982998453089]
   cup_contact:
     pre: [0.9230769230769231, 0.07692307692307693]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m13: {weight: 1.0, bias: 0.002628662375726046, std: 0.0005850686926245265}
     postcondition:
-      m13: [0.01386043778024019, 0.017104025876560132]
+      m13: [0.01378887558757528, 0.01717558806922504]
   kettle_contact:
     pre: [0.07692307692307693, 0.9230769230769231]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m13: {weight: 1.0, bias: 0.03333451082683448, std: 0.013530499663943749}
     postcondition:
-      m13: [0.10900604399912818, 0.34586882766664684]
+      m13: [0.1037802201100859, 0.3510946515556891]
   hand_contact:
     pre: [0.9230769230769231, 0.07692307692307693]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9991673605328892, 0.0008326394671107411]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m13: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03702295516471963, std: 0.004777483426030783}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 0.9974331665285033, bias: 0.00010328677070266687, std: 0.0001}
+    postcondition:
+      m13: [0.02280878445163985, 0.051253635898143704]
+  teabag_kettle_distance:
+    pre: {mean: 0.1638686694464494, std: 0.029030476941056288}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 1.0, bias: 0.03017773066545496, std: 0.009535656945134937}
+    postcondition:
+      m13: [0.08074540632597803, 0.3073473938978307]
+  teabag_hand_distance:
+    pre: {mean: 0.2664111078502413, std: 0.054654491317099964}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 0.9997203534550582, bias: 6.703241946131386e-05, std: 0.0001}
+    postcondition:
+      m13: [0.10336273772877266, 0.4294445409189437]
+  cup_kettle_distance:
+    pre: {mean: 0.1563706110963651, std: 0.0023121923958196343}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 0.0, bias: 0.1861844347430839, std: 0.0002457839004744334}
+    postcondition:
+      m13: [0.18533828889036938, 0.18703058059579844]
+  cup_hand_distance:
+    pre: {mean: 0.25935318299449417, std: 0.05049241106534644}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 0.9998499781981222, bias: 2.884518348341994e-05, std: 0.0001}
+    postcondition:
+      m13: [0.10869878929075141, 0.40998744980153257]
+  kettle_hand_distance:
+    pre: {mean: 0.19397745265475, std: 0.03702687882579524}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 1.0, bias: 0.02590117867109891, std: 0.012584112933352298}
+    postcondition:
+      m13: [0.09104679947127617, 0.34871046318042154]

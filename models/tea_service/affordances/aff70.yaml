@@ -4,9 +4,9 @@ action: m07
 actions: [m07]
 action_prior: [1.0]
 cluster:
-  pattern: +00+00-00000
+  pattern: +00+00-00000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 5
   primitives: {m07: 4, m20: 1}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.10822367791076168, std: 0.030278087876712503}
@@ -90,7 +114,7 @@ cpds:
     post:
       m07: {weight: 0.936327288900951, bias: 0.03887652275058294, std: 0.002472717351181521}
     postcondition:
-      m07: [0.0585361870896534, 0.22188242427765892]
+      m07: [0.0549323340264366, 0.22548627734087573]
   teabag_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m07: {weight: 1.0, bias: 0.03255329174086522, std: 0.0034549240526177845}
     postcondition:
-      m07: [0.0960423828490472, 0.14084977425240872]
+      m07: [0.09505381245071043, 0.1418383446507455]
   cup_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m07: {weight: 0.9462929995478422, bias: 0.011772540469895544, std: 0.0018769960168258585}
     postcondition:
-      m07: [0.21614606959396304, 0.3950917082676168]
+      m07: [0.21219805218514398, 0.39903972567643586]
   kettle_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m07: {weight: 0.9343037733057586, bias: 0.008319018585799469, std: 0.0018375466267085713}
     postcondition:
-      m07: [0.13161216293679673, 0.22188490219772694]
+      m07: [0.12962050586828383, 0.22387655926623984]
   hand_contact:
     pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m07: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.03810439215384427, std: 0.0045626075077162325}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.8922930044536944, bias: 0.004062668260686573, std: 0.0006614736982228714}
+    postcondition:
+      m07: [0.025748225206284364, 0.05037767643075976]
+  teabag_kettle_distance:
+    pre: {mean: 0.32384850431467704, std: 0.029549778732110368}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9945904475419505, bias: 0.0016226527269464636, std: 0.00048415489447828553}
+    postcondition:
+      m07: [0.23600841458810234, 0.4114301485500425]
+  teabag_hand_distance:
+    pre: {mean: 0.23265767419038197, std: 0.01906316810009555}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9828946274518953, bias: 0.003725447021787835, std: 0.0003217951570510198}
+    postcondition:
+      m07: [0.17648313902449217, 0.28832371101344334]
+  cup_kettle_distance:
+    pre: {mean: 0.3160697041570445, std: 0.03128621032851784}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9999905327919304, bias: 2.509001294753732e-06, std: 0.0001}
+    postcondition:
+      m07: [0.22271326944652994, 0.4094251722748412]
+  cup_hand_distance:
+    pre: {mean: 0.21713764150242243, std: 0.014836122772220649}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9995961670257189, bias: 8.176681111657369e-05, std: 0.0001}
+    postcondition:
+      m07: [0.17287838917544598, 0.2613850527724394]
+  kettle_hand_distance:
+    pre: {mean: 0.3725053116597301, std: 0.038469002823310616}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 0.9999995825736431, bias: 1.879992197334479e-07, std: 0.0001}
+    postcondition:
+      m07: [0.25771558237058034, 0.48729510596024894]

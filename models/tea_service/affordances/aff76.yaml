@@ -4,9 +4,9 @@ action: m02
 actions: [m02]
 action_prior: [1.0]
 cluster:
-  pattern: -++000+00000
+  pattern: -++000+00000000000
   bands: [0.010490851241868548, 0.5, 0.5, 0.006765752756848859, 0.5, 0.5, 0.0016903585061068017, 0.5,
-    0.5, 0.0077960500829525785, 0.5, 0.5]
+    0.5, 0.0077960500829525785, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 3
   primitives: {m02: 3}
 variables:
@@ -46,6 +46,12 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
 - [a, Y_teabag_distance]
 - [a, Y_teabag_contact]
@@ -59,6 +65,12 @@ structure:
 - [a, Y_hand_distance]
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
 - [S_teabag_distance, Y_teabag_distance]
 - [Z_teabag_contact, S_teabag_contact]
@@ -83,6 +95,18 @@ structure:
 - [S_hand_contact, Y_hand_contact]
 - [Z_hand_weight, S_hand_weight]
 - [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
     pre: {mean: 0.025359456343047298, std: 0.002472717351181521}
@@ -90,7 +114,7 @@ cpds:
     post:
       m02: {weight: 1.0, bias: -0.017659757938623524, std: 0.002472717351181521}
     postcondition:
-      m02: [0.0005476116371125311, 0.014851785171735021]
+      m02: [0.00023202346993484758, 0.015167373338912705]
   teabag_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -117,7 +141,7 @@ cpds:
     post:
       m02: {weight: 1.0, bias: 0.002187442073573594, std: 0.0015947032180664686}
     postcondition:
-      m02: [0.2600396410109358, 0.3832348382756505]
+      m02: [0.2573216268302661, 0.3859528524563202]
   cup_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -150,7 +174,7 @@ cpds:
     post:
       m02: {weight: 0.9752704839700821, bias: 0.01738385041447384, std: 0.0003984213207681605}
     postcondition:
-      m02: [0.5184024609664164, 0.6130730436003493]
+      m02: [0.5163137757594891, 0.6151617288072766]
   kettle_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -181,7 +205,7 @@ cpds:
     post:
       m02: {weight: 1.0, bias: 0.006344453487937496, std: 0.0018375466267085713}
     postcondition:
-      m02: [0.4511064080981619, 0.49417632068874423]
+      m02: [0.45015617111019013, 0.495126557676716]
   hand_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -202,3 +226,45 @@ cpds:
       - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m02: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.32435265503325644, std: 0.020202467944434022}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: -7.153329665197476e-05, std: 0.002317579437188604}
+    postcondition:
+      m02: [0.25795386761636663, 0.39060837585684227]
+  teabag_kettle_distance:
+    pre: {mean: 0.568414649897688, std: 0.018152843983889503}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.8871029191769394, bias: 0.06409209563536568, std: 0.001236046078073191}
+    postcondition:
+      m02: [0.5201394048250714, 0.6165293769000142]
+  teabag_hand_distance:
+    pre: {mean: 0.47722239093910884, std: 0.007824735094618541}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 0.7918786550142325, bias: 0.09914858465504939, std: 0.0008860364409062554}
+    postcondition:
+      m02: [0.45836872063175077, 0.4957328988374235]
+  cup_kettle_distance:
+    pre: {mean: 0.28977193555134695, std: 0.035686707730849164}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 1.8218941096511305e-08, std: 0.0001}
+    postcondition:
+      m02: [0.18328430666698692, 0.39625960087358925]
+  cup_hand_distance:
+    pre: {mean: 0.20753325581809465, std: 0.018078581356528286}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 0.0, std: 0.0001}
+    postcondition:
+      m02: [0.15358692248432376, 0.26147958915186553]
+  kettle_hand_distance:
+    pre: {mean: 0.3422693274416598, std: 0.02349167334594205}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 3.284342479463002e-08, std: 0.0001}
+    postcondition:
+      m02: [0.2721707977544876, 0.4123679228156816]
