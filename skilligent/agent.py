@@ -17,15 +17,18 @@ Choices (docs/design.md, "Skill inference"):
   fallen ``margin`` (10) times below its value when the skill started, for ``patience`` (3)
   consecutive ticks, the most motivated other option takes over if it is more motivated, with
   every node a source of motivation (the robot's place in the task is unknown now). Until that
-  skill completes, the robot keeps re-planning: any option 10x more motivated takes over (the
-  person may still be holding the teabag when the first choice is made). A fall relative to the
+  skill completes, the robot keeps re-planning: any option 10x more motivated than the running
+  one (judged now by its whole action probability) takes over (the person may still be holding
+  the teabag when the first choice is made). A fall relative to the
   start, not an absolute level: a variable that was already off when the skill began must not make
   it pre-emptible.
 * A skill completes when its DMP has run its duration and settled and the measured arm and fingers
   have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
-  ``margin`` (10x) of the most motivated option's: the demonstrated order is left only when the
-  situation clearly says so (a person did the next step). MVP's forward flow alone lets an option
+  ``margin`` (10x) of the most motivated option's, both robust to one reading outside an option's
+  learned range (``OUTLIER``; an unseen placement often puts the successor a millimetre outside):
+  the demonstrated order is left only when the situation clearly says so (a person did the next
+  step). MVP's forward flow alone lets an option
   two steps ahead win whenever it is a little more probable, and skipping a clearance move (lift
   after letting go) drags the open hand through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive, or
@@ -115,7 +118,6 @@ class RunningSkill:
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
         self.preempting = False  # started by a pre-emption: no chain flows from it until it completes
-        self.releasing = False  # it opens the gripper: letting go of what it held is its own doing
         self.robot_still = False
         self._last: np.ndarray | None = None
 
@@ -169,12 +171,8 @@ class Agent:
         # set down or pressed (a negative load reads "not carried"); contact says it is still held.
         discrete = np.array([v.discrete and v.name not in self.decider.levels for v in ev.variables])
         patterns = [models.affordances[i].cluster.get("pattern") for i, _ in ev.options]
-        unchanged = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool) for p in patterns])
-        # ... and of those, the ones it holds (post state not 0): touching the cup a little early
-        # on the way down to it is the next step arriving, not a surprise; losing a held teabag is.
-        held = np.array([[v.discrete and _post_state(models.affordances[i], v.name, act) != 0 for v in ev.variables]
-                         for i, act in ev.options])
-        self._invariant = unchanged & discrete & held
+        self._invariant = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool)
+                                    for p in patterns]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
         G, option_of = models.graph, self.decider.option_of_node
         # Done after an option at which the demonstrations ended at least as often as they went on.
@@ -264,11 +262,11 @@ class Agent:
                     repeat = np.isin(self._uses, self._recent)
                     m = ev.motivation(np.where(repeat, 0.0, p_sel), active)
                     robust = np.where(repeat, 0.0, robust)
-                self._start(self._next(m, robust, ev.motivation(robust, active), active), ee, positions)
+                self._start(self._next(m, robust, active), ee, positions)
                 tags.append(f"start {self.running.option_id}")
             else:
                 r = self.running.option
-                lost = keep < self.running.keep_at_start / self.margin and not self.running.releasing
+                lost = keep < self.running.keep_at_start / self.margin
                 if self.running.preempting:
                     # Re-planning after a surprise: the situation may still be settling (the
                     # person is still holding the teabag), so a clearly better option takes over.
@@ -308,14 +306,14 @@ class Agent:
             self._pairs = [(a, b) for a in positions for b in positions if a != b and pair_name(a, b) in names]
         return self.decider.evidence({**readings, **pair_distances(positions, self._pairs)})
 
-    def _next(self, m: np.ndarray, robust: np.ndarray, m_robust: np.ndarray, active: str | None) -> int:
+    def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
         """The most motivated option, unless a successor of ``active`` in the graph is within
-        ``margin`` of its robust action probability: then the successor most motivated by the
-        robust probabilities (see "Order")."""
+        ``margin`` of its robust action probability: then the most probable such successor
+        (see "Order")."""
         best = int(np.argmax(m))
         rows = self._successors.get(active, [])
         if rows:
-            nxt = max(rows, key=lambda r: m_robust[r])
+            nxt = max(rows, key=lambda r: robust[r])
             if robust[nxt] * self.margin >= robust[best]:
                 return nxt
         return best
@@ -340,8 +338,6 @@ class Agent:
         run = RunningSkill(name, action, row, skill, self.primitives[action].dmp, self._x, self._xd,
                            self._goal(skill, origin), np.asarray(ee, dtype=float))
         run.origin = origin
-        # The robot knows its own command (1 mm: well above the command's numerical noise).
-        run.releasing = skill.gripper_command > self._x[7] / self.scale + 1e-3
         self.running = run
 
     def _update_goal(self, positions) -> None:
@@ -353,11 +349,6 @@ class Agent:
         if np.linalg.norm(origin - run.origin) > 0.003:
             run.origin = origin
             run.stepper.goal_target = self._goal(run.skill, origin)
-
-
-def _post_state(affordance, variable: str, action: str):
-    """The state a discrete variable ends in after ``action`` in ``affordance``."""
-    return affordance.cpds[variable].postcondition[affordance.actions.index(action)]
 
 
 def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:

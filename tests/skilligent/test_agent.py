@@ -111,8 +111,8 @@ def test_editing_a_model_file_changes_the_selection(tmp_path):
 def test_a_nominal_episode_serves_the_tea_and_stops(models):
     from skilligent.evaluation import run_scenario, trial_scenario
 
-    # Trial 2, not 0: in trial 0 the kettle stays hooked on a finger after it is put down (the
-    # failure docs/results.md counts under "cup not delivered").
+    # Trial 2: trial 0 is one of the nominal failures docs/results.md counts (the robot skips the
+    # descent over the cup and the teabag misses it).
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 2)
     result, trace = run_scenario(models, scenario)
     assert result.success and result.done, result.cause
