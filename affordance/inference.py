@@ -47,7 +47,10 @@ def interval_probability(lo: np.ndarray, hi: np.ndarray, mean: np.ndarray, std: 
     """P(lo < X < hi) for X ~ N(mean, std^2), accurate in both tails."""
     a = (lo - mean) / std
     b = (hi - mean) / std
-    p = np.where(a > 0, ndtr(-a) - ndtr(-b), ndtr(b) - ndtr(a))
+    # Both ends in the upper tail: mirror to the lower one, where ndtr keeps its precision
+    # (1 - 1e-17 is 1). Two CDF evaluations per element, not four.
+    upper = a > 0
+    p = ndtr(np.where(upper, -a, b)) - ndtr(np.where(upper, -b, a))
     return np.clip(p, 0.0, 1.0)
 
 
@@ -76,6 +79,7 @@ class AffordanceEvaluator:
         if not affordances:
             raise ValueError("no affordances to evaluate")
         self.variables: list[Variable] = list(affordances[0].variables)
+        self._index = {v.name: k for k, v in enumerate(self.variables)}
         for aff in affordances:
             if aff.variables != self.variables:
                 raise ValueError(f"affordance {aff.name!r} has different variables from {affordances[0].name!r}")
@@ -124,6 +128,15 @@ class AffordanceEvaluator:
                     self._e_sign[row, col], self._e_band[row, col] = signs[0][j], signs[1][j]
         self._disc_rows = np.arange(len(self._disc))
         self._effects = effects
+        # The effect condition as offsets of the interval's ends from the reading z: Y > z + beta
+        # ("+"), Y < z - beta ("-"), |Y - z| <= beta ("0"); no condition (NaN) or an infinite band
+        # leaves that end where it is.
+        e, band = self._e_sign, self._e_band
+        with np.errstate(invalid="ignore"):
+            self._off_lo = np.where(e > 0, band, np.where(e == 0, -band, -np.inf))
+            self._off_hi = np.where(e < 0, -band, np.where(e == 0, band, np.inf))
+        # The missing-reading answer does not depend on the evidence (the ``outlier`` share).
+        self._p_miss = interval_probability(self._lo, self._hi, self._m_miss, self._s_miss)
 
     def variable_probabilities(self, evidence: Mapping[str, Any], outlier: float = 0.0) -> np.ndarray:
         """mhat^j of every option and variable, shape (n_options, n_variables).
@@ -135,7 +148,7 @@ class AffordanceEvaluator:
         """
         if not 0.0 <= outlier < 1.0:
             raise ValueError(f"outlier must be in [0, 1), got {outlier}")
-        values, observed = parse_evidence(self.variables, evidence)
+        values, observed = parse_evidence(self.variables, evidence, self._index)
         return self._per_variable(values, observed, outlier)
 
     def _per_variable(self, values: np.ndarray, observed: np.ndarray, outlier: float = 0.0) -> np.ndarray:
@@ -150,14 +163,11 @@ class AffordanceEvaluator:
             std = np.where(obs, self._s_obs, self._s_miss)
             lo, hi = self._lo, self._hi
             if self._effects:
-                e, band = self._e_sign, self._e_band
-                use = obs & ~np.isnan(e)
-                lo = np.where(use & (e >= 0), np.maximum(lo, z + np.where(e > 0, band, -band)), lo)
-                hi = np.where(use & (e <= 0), np.minimum(hi, z + np.where(e < 0, -band, band)), hi)
+                lo = np.where(obs, np.maximum(lo, z + self._off_lo), lo)
+                hi = np.where(obs, np.minimum(hi, z + self._off_hi), hi)
             p = interval_probability(lo, hi, mean, std)
             if outlier > 0:
-                p_miss = interval_probability(self._lo, self._hi, self._m_miss, self._s_miss)
-                p = np.where(obs, (1.0 - outlier) * p + outlier * p_miss, p)
+                p = np.where(obs, (1.0 - outlier) * p + outlier * self._p_miss, p)
             out[:, self._cont] = p
         return out
 

@@ -70,7 +70,8 @@ def is_missing(value: Any) -> bool:
     return value is None or (isinstance(value, (float, np.floating)) and math.isnan(value))
 
 
-def parse_evidence(variables: Sequence[Variable], evidence: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+def parse_evidence(variables: Sequence[Variable], evidence: Mapping[str, Any],
+                   index: Mapping[str, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Evidence as arrays: values (state indices for discrete variables) and an observed mask.
 
     Parameters
@@ -78,6 +79,8 @@ def parse_evidence(variables: Sequence[Variable], evidence: Mapping[str, Any]) -
     variables : sequence of Variable
     evidence : mapping name -> value
         ``None`` or NaN, or leaving a name out, means missing.
+    index : mapping name -> position in ``variables``, optional
+        Precomputed by a caller that parses evidence at every tick.
 
     Returns
     -------
@@ -90,24 +93,25 @@ def parse_evidence(variables: Sequence[Variable], evidence: Mapping[str, Any]) -
     ValueError
         For a name no variable has, or a value of the wrong kind.
     """
-    index = {v.name: k for k, v in enumerate(variables)}
-    unknown = [name for name in evidence if name not in index]
-    if unknown:
+    if index is None:
+        index = {v.name: k for k, v in enumerate(variables)}
+    if not index.keys() >= evidence.keys():
+        unknown = [n for n in evidence if n not in index]
         raise ValueError(f"unknown variable(s) {unknown}; known: {[v.name for v in variables]}")
     values = np.zeros(len(variables))
     observed = np.zeros(len(variables), dtype=bool)
     for name, value in evidence.items():
+        k = index[name]
         if is_missing(value):
             continue
-        k = index[name]
         var = variables[k]
-        if var.discrete:
+        if var.kind == "discrete":
             values[k] = var.state_index(value)
         else:
             if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
                 raise ValueError(f"variable {name!r} is continuous, got {value!r}")
-            if not math.isfinite(float(value)):
+            if not math.isfinite(value):
                 raise ValueError(f"variable {name!r}: infinite value {value!r}")
-            values[k] = float(value)
+            values[k] = value
         observed[k] = True
     return values, observed
