@@ -98,7 +98,7 @@ class AffordanceEvaluator:
         self._lo, self._hi = np.zeros(shape), np.zeros(shape)
         # Effect condition per continuous option and variable: sign (+1, -1, 0) and dead band;
         # NaN sign = no condition.
-        self._e_sign, self._e_band = np.full(shape, np.nan), np.zeros(shape)
+        e, band = np.full(shape, np.nan), np.zeros(shape)
         for row, (i, action) in enumerate(self.options):
             aff = affordances[i]
             a = aff.actions.index(action)
@@ -125,13 +125,12 @@ class AffordanceEvaluator:
                 self._s_miss[row, col] = np.sqrt(w**2 * c.pre.std**2 + var_obs)
                 self._lo[row, col], self._hi[row, col] = c.postcondition[a]
                 if signs is not None:
-                    self._e_sign[row, col], self._e_band[row, col] = signs[0][j], signs[1][j]
+                    e[row, col], band[row, col] = signs[0][j], signs[1][j]
         self._disc_rows = np.arange(len(self._disc))
         self._effects = effects
         # The effect condition as offsets of the interval's ends from the reading z: Y > z + beta
         # ("+"), Y < z - beta ("-"), |Y - z| <= beta ("0"); no condition (NaN) or an infinite band
         # leaves that end where it is.
-        e, band = self._e_sign, self._e_band
         with np.errstate(invalid="ignore"):
             self._off_lo = np.where(e > 0, band, np.where(e == 0, -band, -np.inf))
             self._off_hi = np.where(e < 0, -band, np.where(e == 0, band, np.inf))

@@ -19,7 +19,7 @@ from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
 from skilligent.decision import option_id
-from skilligent.relations import entity_pairs, pair_name, pair_series
+from skilligent.relations import distance, entity_pairs, pair_name
 from skilligent.skills import Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
@@ -150,8 +150,8 @@ def _pairs(demo) -> dict[str, tuple[str, str]]:
 
 def shared_pairs(demos) -> list[str]:
     """Names of the entity-pair distances every demo can give (both entities tracked)."""
-    first = _pairs(demos[0])
-    return [n for n in first if all(n in _pairs(d) for d in demos[1:])]
+    others = [_pairs(d) for d in demos[1:]]
+    return [n for n in _pairs(demos[0]) if all(n in pairs for pairs in others)]
 
 
 def variable_series(demo, name: str) -> np.ndarray:
@@ -160,7 +160,7 @@ def variable_series(demo, name: str) -> np.ndarray:
     pair = _pairs(demo).get(name)
     if pair is None:
         return demo.column(name)
-    return pair_series({e: tracked_positions(demo, e) for e in pair}, *pair)
+    return distance(*(tracked_positions(demo, e) for e in pair))
 
 
 def entity_values(demo, variables: list[Variable], levels: dict[str, WeightLevels]) -> np.ndarray:

@@ -34,10 +34,10 @@ def pair_distances(positions: Mapping[str, np.ndarray], pairs: Sequence[tuple[st
     for a, b in pairs:
         pa, pb = positions.get(a), positions.get(b)
         if pa is not None and pb is not None:
-            out[pair_name(a, b)] = float(np.linalg.norm(np.asarray(pa, dtype=float) - np.asarray(pb, dtype=float)))
+            out[pair_name(a, b)] = float(distance(pa, pb))
     return out
 
 
-def pair_series(tracks: Mapping[str, np.ndarray], a: str, b: str) -> np.ndarray:
-    """Distance over time between two tracked entities, shape (n,), from tracks of shape (n, 3)."""
-    return np.linalg.norm(np.asarray(tracks[a], dtype=float) - np.asarray(tracks[b], dtype=float), axis=1)
+def distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Euclidean distance between positions, shape (..., 3) -> (...): one pair (3,) or a track (n, 3)."""
+    return np.linalg.norm(np.asarray(a, dtype=float) - np.asarray(b, dtype=float), axis=-1)
