@@ -21,7 +21,10 @@ Choices (docs/design.md, "Skill inference"):
   one (judged now by its whole action probability) takes over (the person may still be holding
   the teabag when the first choice is made). A fall relative to the
   start, not an absolute level: a variable that was already off when the skill began must not make
-  it pre-emptible.
+  it pre-emptible. A skill that commands the fingers wider than they were when it started lets go
+  of what it holds on purpose (an efference copy): the contacts it loses then are its own doing
+  and do not pre-empt it (the release of the kettle was pre-empted a tick before it ended, and the
+  clearance moves after it were skipped).
 * A skill completes when its DMP has run its duration and settled and the measured arm and fingers
   have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
@@ -118,6 +121,7 @@ class RunningSkill:
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
         self.preempting = False  # started by a pre-emption: no chain flows from it until it completes
+        self.lets_go = False  # commands the fingers wider than they were when it started
         self.robot_still = False
         self._last: np.ndarray | None = None
 
@@ -190,6 +194,7 @@ class Agent:
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
         self._pairs: list[tuple[str, str]] | None = None  # entity pairs whose distance is a variable
+        self._gripper: float | None = None  # measured finger opening at the last tick, m
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -224,6 +229,7 @@ class Agent:
             self._xd = np.zeros_like(self._x)
         if self.running is not None:
             self.running.observe(np.asarray(q, dtype=float), gripper)
+        self._gripper = gripper
         ev = self.decider
         evidence = self.sense(readings, positions)
         P = ev.evaluator.variable_probabilities(evidence)
@@ -266,7 +272,8 @@ class Agent:
                 tags.append(f"start {self.running.option_id}")
             else:
                 r = self.running.option
-                lost = keep < self.running.keep_at_start / self.margin
+                # A skill that opens the hand loses its contacts by its own command, not by surprise.
+                lost = keep < self.running.keep_at_start / self.margin and not self.running.lets_go
                 if self.running.preempting:
                     # Re-planning after a surprise: the situation may still be settling (the
                     # person is still holding the teabag), so a clearly better option takes over.
@@ -338,6 +345,7 @@ class Agent:
         run = RunningSkill(name, action, row, skill, self.primitives[action].dmp, self._x, self._xd,
                            self._goal(skill, origin), np.asarray(ee, dtype=float))
         run.origin = origin
+        run.lets_go = self._gripper is not None and skill.gripper_command > self._gripper
         self.running = run
 
     def _update_goal(self, positions) -> None:

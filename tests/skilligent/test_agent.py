@@ -147,3 +147,23 @@ def test_the_agent_senses_entity_pair_distances_from_tracked_positions(models):
         assert set(ev) == {v.name for v in agent.decider.evaluator.variables}
     finally:
         world.close()
+
+
+def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models):
+    from skilligent.evaluation import trial_scenario
+
+    # Nominal trial 12: the kettle's contact ends a tick before the set-down skill does. Without
+    # the efference copy the release was pre-empted, the clearance moves were skipped and the open
+    # hand dragged the kettle (docs/results.md).
+    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 12)
+    scenario.time_limit = 17.5
+    world = scenario.world()
+    try:
+        agent = Agent(models, world.ik)
+        trace = run_episode(agent, world, scenario)
+    finally:
+        world.close()
+    assert not any("preempt" in e for e in trace.events)
+    started = [p for _, _, p in trace.skills()]
+    k = started.index("m18")
+    assert started[k:k + 3] == ["m18", "m19", "m20"], started
