@@ -8,12 +8,21 @@ import numpy as np
 from affordance.effects import effect_signs, pattern_string
 from affordance.inference import AffordanceEvaluator
 from affordance.learning import AffordanceLearner
+from affordance.recognition import TransitionLikelihood
 from affordance.tuples import TupleSet
 
 
-def evidence_for(tuples: TupleSet, i: int, missing: Sequence[str] = ()) -> dict:
-    """The pre-configuration of tuple ``i`` as evidence, with the ``missing`` variables left out."""
-    return {v.name: (None if v.name in missing else tuples.Z[i, j]) for j, v in enumerate(tuples.variables)}
+def evidence_for(tuples: TupleSet, i: int, missing: Sequence[str] = (), post: bool = False) -> dict:
+    """The pre-configuration (``post``: the post-configuration) of tuple ``i`` as evidence, with
+    the ``missing`` variables left out."""
+    X = tuples.Y if post else tuples.Z
+    return {v.name: (None if v.name in missing else X[i, j]) for j, v in enumerate(tuples.variables)}
+
+
+def _own_pattern(tuples: TupleSet, i: int, learner: AffordanceLearner, patterns: dict) -> int | None:
+    """The cluster of tuple ``i``'s effect pattern, or None if training never saw that pattern."""
+    p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
+    return patterns.get(p)
 
 
 def held_out_top1(tuples: TupleSet, indices, learner: AffordanceLearner, missing: Sequence[str] = (),
@@ -29,9 +38,30 @@ def held_out_top1(tuples: TupleSet, indices, learner: AffordanceLearner, missing
         best, acts = evaluator.per_affordance(evaluator.log_evaluate(evidence_for(tuples, i, missing)))
         k = int(np.argmax(best))
         prim += acts[k] == tuples.labels[i]
-        p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
-        if p in patterns:
+        cluster = _own_pattern(tuples, i, learner, patterns)
+        if cluster is not None:
             seen += 1
-            own += k == learner.affordance_of_cluster(patterns[p])
+            own += k == learner.affordance_of_cluster(cluster)
+    return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
+            "unseen_patterns": len(indices) - seen}
+
+
+def held_out_recognition(tuples: TupleSet, indices, learner: AffordanceLearner, missing: Sequence[str] = (),
+                         likelihood: TransitionLikelihood | None = None) -> dict:
+    """How often the option of highest likelihood p(Y | Z, a) for a held-out tuple's observed
+    pre- and post-configuration (both with the ``missing`` variables left out) is its own cluster
+    (``own_cluster``, among tuples whose pattern training saw) and its primitive (``primitive``):
+    labelling recorded segments, the question :mod:`affordance.recognition` answers."""
+    likelihood = likelihood or TransitionLikelihood(learner.affordances_)
+    patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
+    own = prim = seen = 0
+    for i in indices:
+        ll = likelihood.log_likelihood(evidence_for(tuples, i, missing), evidence_for(tuples, i, missing, post=True))
+        aff, action = likelihood.options[int(np.argmax(ll))]
+        prim += action == tuples.labels[i]
+        cluster = _own_pattern(tuples, i, learner, patterns)
+        if cluster is not None:
+            seen += 1
+            own += aff == learner.affordance_of_cluster(cluster)
     return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
             "unseen_patterns": len(indices) - seen}

@@ -21,7 +21,7 @@ import _path  # noqa: F401,E402  (keeps this folder off the import path)
 
 import numpy as np  # noqa: E402
 
-from affordance.evaluation import evidence_for, held_out_top1  # noqa: E402
+from affordance.evaluation import evidence_for, held_out_recognition, held_out_top1  # noqa: E402
 from affordance.inference import AffordanceEvaluator  # noqa: E402
 from affordance.learning import AffordanceLearner  # noqa: E402
 from affordance.structure import ACTION, node_name  # noqa: E402
@@ -183,6 +183,10 @@ def main() -> None:
         "top1_full": held_out_top1(tuples, test, learner, evaluator=evaluator),
         "top1_contact_weight_missing": held_out_top1(
             tuples, test, learner, [v.name for v in tuples.variables if v.discrete], evaluator=evaluator),
+        # Labelling recorded segments: Z and Y both observed, likelihood p(Y | Z, a).
+        "recognition_full": held_out_recognition(tuples, test, learner),
+        "recognition_contact_weight_missing": held_out_recognition(
+            tuples, test, learner, [v.name for v in tuples.variables if v.discrete]),
     }
     aff = max(learner.affordances_, key=lambda a: a.cluster["count"])
     rows = list(test[:20])
