@@ -34,7 +34,7 @@ def main() -> None:
     args = parser.parse_args()
     models = load_model_folder(args.models)
     scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
-    world = scenario.world()
+    world = scenario.world(**models.physics)
     try:
         agent = Agent(models, world.ik)
         reading = world.read()

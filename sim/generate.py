@@ -12,16 +12,19 @@ from sim.placements import make_placements, placement_from_dict
 from sim.recording import record_demo
 
 
-def _one(job: tuple[str, dict, int, str]) -> tuple[str, dict]:
-    demo_id, placement, seed, out = job
-    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed)
+def _one(job: tuple[str, dict, int, str, bool]) -> tuple[str, dict]:
+    demo_id, placement, seed, out, coupled = job
+    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, coupled_fingers=coupled)
     save_demo(out, demo, truth)
     return demo_id, truth["predicates"]
 
 
 def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 5, seed: int = 0,
-                   workers: int | None = None, progress: Callable[[int, int], None] | None = None) -> dict:
+                   workers: int | None = None, progress: Callable[[int, int], None] | None = None,
+                   coupled_fingers: bool = False) -> dict:
     """Write ``configs * per_config`` demos into ``out``; returns a summary.
+
+    ``coupled_fingers`` selects the world's finger model (:class:`sim.world.TeaWorld`).
 
     Demo ``k`` of configuration ``c`` is seeded by (seed, c, k) alone, so the files do not depend on
     the number of workers or the order they finish in.
@@ -32,7 +35,8 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     jobs = []
     for c, placement in enumerate(placements):
         for k in range(per_config):
-            jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), int(seed * 1_000_003 + c * 1000 + k), str(out)))
+            jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), int(seed * 1_000_003 + c * 1000 + k), str(out),
+                         bool(coupled_fingers)))
     results = {}
     workers = workers or os.cpu_count() or 1
     if workers == 1:

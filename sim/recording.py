@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from sim.demo_format import ROBOT_COLUMNS, Demo
+from sim.physics import physics_settings
 from sim.predicates import predicates
 from sim.sensors import variable_specs
 from sim.teacher import Teacher
@@ -40,13 +41,16 @@ def truth_from(labels: list[str], world: TeaWorld) -> dict:
     return {"segments": segments, "predicates": predicates(world)}
 
 
-def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3) -> tuple[Demo, dict]:
+def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3,
+                coupled_fingers: bool = False) -> tuple[Demo, dict]:
     """Demonstrate the tea service in ``placement``; a failed attempt is redone, as a person would.
 
-    Returns the demo and its ground truth (which says how many attempts it took).
+    Returns the demo and its ground truth (which says how many attempts it took). The world's
+    physics settings are part of the demo's metadata (``world``), so learning and evaluation can
+    use the same physics.
     """
     for attempt in range(attempts):
-        world = TeaWorld(placement)
+        world = TeaWorld(placement, coupled_fingers=coupled_fingers)
         commands: list[float] = []
         original = world.command
 
@@ -63,7 +67,8 @@ def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3
         if truth["predicates"]["complete"] or attempt == attempts - 1:
             break
     data = np.array([reading_row(r, c) for r, c in zip(demo.readings, commands)])
-    meta = {"rate_hz": SAMPLE_HZ, "placement": placement.as_dict(), "seed": int(seed), "attempts": attempt + 1}
+    meta = {"rate_hz": SAMPLE_HZ, "placement": placement.as_dict(), "seed": int(seed), "attempts": attempt + 1,
+            "world": {"coupled_fingers": bool(coupled_fingers)}}
     truth["attempts"] = attempt + 1
     return Demo(demo_id, data, columns(), meta), truth
 
@@ -73,7 +78,7 @@ def replay(demo: Demo, placement: Placement, recorder=None) -> dict:
 
     ``recorder`` (e.g. :class:`sim.render.Recorder`) is called with the world after every sample.
     """
-    world = TeaWorld(placement)
+    world = TeaWorld(placement, **physics_settings(demo.meta.get("world")))
     if recorder is not None:
         world.sample_hooks.append(recorder)
     try:

@@ -65,9 +65,10 @@ class Scenario:
     unavailable_sensors: list[str]
     events: list[Event]
 
-    def world(self, gui: bool = False) -> TeaWorld:
-        """A world set up for this scenario, its events armed (see :class:`ScenarioDriver`)."""
-        world = TeaWorld(placement_from_dict(self.placement), gui=gui)
+    def world(self, gui: bool = False, **physics) -> TeaWorld:
+        """A world set up for this scenario, its events armed (see :class:`ScenarioDriver`);
+        ``physics`` are :class:`TeaWorld`'s settings (those the models were learned in)."""
+        world = TeaWorld(placement_from_dict(self.placement), gui=gui, **physics)
         driver = ScenarioDriver(self, world)
         world.step_hooks.append(driver.physics_step)
         world.sample_hooks.append(driver.sample)

@@ -72,9 +72,14 @@ class TeaWorld:
         Open pybullet's GUI (needs a display); DIRECT otherwise.
     water_ml : float
         Water in the kettle at the start (1 mL weighs 1 g).
+    coupled_fingers : bool
+        Couple the two finger joints by a gear constraint, mirror images as in the real Panda
+        hand (bullet3's panda_sim_grasp.py). Off by default: the committed demonstrations and
+        models were made with independent finger motors (docs/results.md measures both).
     """
 
-    def __init__(self, placement: Placement, gui: bool = False, water_ml: float = 250.0):
+    def __init__(self, placement: Placement, gui: bool = False, water_ml: float = 250.0,
+                 coupled_fingers: bool = False):
         self.cid = p.connect(p.GUI if gui else p.DIRECT)
         cid = self.cid
         p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=cid)
@@ -88,6 +93,13 @@ class TeaWorld:
             p.resetJointState(self.robot, j, q, physicsClientId=cid)
         for j in FINGER_JOINTS:
             p.resetJointState(self.robot, j, 0.04, physicsClientId=cid)
+        self.coupled_fingers = bool(coupled_fingers)
+        if self.coupled_fingers:
+            # Independent finger motors let one finger close to its stop while the other yields:
+            # a grasped bar slides off centre while carried and, put down, leans on a finger.
+            gear = p.createConstraint(self.robot, FINGER_JOINTS[0], self.robot, FINGER_JOINTS[1], p.JOINT_GEAR,
+                                      [1, 0, 0], [0, 0, 0], [0, 0, 0], physicsClientId=cid)
+            p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=cid)
         self.placement = placement
         self.bodies = {
             "teabag": bodies.make_teabag(cid, (*placement.teabag, 0.0)).uid,

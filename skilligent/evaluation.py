@@ -78,7 +78,7 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
                  trace_path: str | Path | None = None, decay: float = 0.5) -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given)."""
     start = time.perf_counter()
-    world = scenario.world()
+    world = scenario.world(**models.physics)
     touched = {"teabag": False}
 
     def watch(w):  # the judge's eye, not the robot's

@@ -26,7 +26,7 @@ from modelio import atomic_write_text, write_mapping
 from motion.library_file import save_library
 from skilligent.decision import option_id
 from skilligent.skills import load_skills, save_skills
-from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, gripper_scale
+from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, demos_physics, gripper_scale
 
 FORMAT = "skilligent.models/1"
 
@@ -64,6 +64,8 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
         "format": FORMAT,
         "seed": int(seed),
         "demos": {"count": len(demos), "sha256": demos_hash(demos), "ids": [d.id for d in demos]},
+        # The physics the demos were recorded in: evaluation runs the models in the same world.
+        "world": demos_physics(demos),
         "versions": {"skilligent": skilligent.__version__, "python": platform.python_version(),
                      "numpy": numpy.__version__, "scipy": scipy.__version__, "scikit-learn": sklearn.__version__,
                      "networkx": nx.__version__, "pgmpy": pgmpy.__version__,
@@ -100,6 +102,13 @@ class ModelFolder:
         return float(self.manifest["gripper_scale"])
 
     @property
+    def physics(self) -> dict:
+        """The world's physics settings the models were learned in (sim.physics)."""
+        from sim.physics import physics_settings
+
+        return physics_settings(self.manifest.get("world"))
+
+    @property
     def weight_levels(self) -> dict[str, list[float]]:
         return self.manifest.get("weight_levels_kg", {})
 
@@ -115,6 +124,16 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     folder = Path(folder)
     path = folder / "manifest.yaml"
     top = read_fields(path, FORMAT)
+    if top.has("world"):
+        from sim.physics import physics_settings
+
+        world = top.raw("world")
+        if not isinstance(world, dict):
+            raise top.error("expected a mapping of physics settings", "world")
+        try:
+            physics_settings(world)
+        except ValueError as exc:
+            raise top.error(str(exc), "world") from None
     files = top.sub("files")
     library = load_library(folder / Path(files.string("library")).parent)
     rels = files.raw("affordances")

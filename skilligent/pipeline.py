@@ -171,6 +171,21 @@ def entity_values(demo, variables: list[Variable], levels: dict[str, WeightLevel
     return np.column_stack(cols)
 
 
+def demos_physics(demos) -> dict:
+    """The physics settings the demos were recorded with (sim.physics); all must agree, since the
+    models will be run in that world."""
+    from sim.physics import physics_settings
+
+    settings = {d.id: physics_settings(d.meta.get("world")) for d in demos}
+    distinct = {tuple(sorted(s.items())) for s in settings.values()}
+    if len(distinct) > 1:
+        first = next(iter(settings.values()))
+        odd = [i for i, s in settings.items() if s != first]
+        raise ValueError(f"the demos were recorded with different physics settings ({odd[:3]} differ from "
+                         f"{next(iter(settings))}); learn from one world at a time")
+    return next(iter(settings.values()), physics_settings(None))
+
+
 def demos_hash(demos) -> str:
     h = hashlib.sha256()
     for d in demos:

@@ -67,3 +67,24 @@ def test_checksum_catches_edits(tmp_path, recorded):
     csv_path.write_text(csv_path.read_text().replace("0.04,", "0.05,", 1))
     with pytest.raises(ModelFileError, match="sha256"):
         load_demo(manifest)
+
+
+def test_the_physics_settings_are_recorded_and_read_back(tmp_path, recorded):
+    _, demo, _ = recorded
+    assert demo.meta["world"] == {"coupled_fingers": False}
+    assert load_demo(save_demo(tmp_path, demo)).meta["world"] == {"coupled_fingers": False}
+
+
+@pytest.mark.parametrize("world, words", [
+    ({"coupled_fingers": "yes"}, "true or false"),
+    ({"gravity": 3.0}, "unknown physics setting"),
+    ("coupled", "mapping"),
+])
+def test_a_bad_physics_setting_names_file_and_field(tmp_path, recorded, world, words):
+    manifest = save_demo(tmp_path, recorded[1])
+    data = yaml.safe_load(manifest.read_text())
+    data["world"] = world
+    manifest.write_text(yaml.safe_dump(data, sort_keys=False))
+    with pytest.raises(ModelFileError) as info:
+        load_demo(manifest)
+    assert info.value.field == "world" and words in str(info.value) and manifest.name in str(info.value)

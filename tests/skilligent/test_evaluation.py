@@ -37,3 +37,17 @@ def test_summary_and_table():
     s = summarise(rows)
     assert s["nominal"]["trials"] == 2 and s["nominal"]["rate"] == 0.5 and s["nominal"]["failures"] == {"spilled": 1}
     assert "spilled x1" in table(s)
+
+
+def test_an_episode_runs_in_the_physics_the_models_were_learned_in():
+    from skilligent.evaluation import run_scenario
+    from skilligent.model_folder import load_model_folder
+
+    models = load_model_folder(ROOT / "models" / "tea_service")
+    scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
+    scenario.time_limit = 0.2
+    for coupled in (False, True):
+        models.manifest["world"] = {"coupled_fingers": coupled}
+        seen = []
+        run_scenario(models, scenario, recorder=lambda w: seen.append(w.coupled_fingers))
+        assert seen and set(seen) == {coupled}

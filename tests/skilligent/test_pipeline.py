@@ -89,3 +89,27 @@ def test_model_folder_loads_back_and_is_cross_checked(tmp_path, two_demos):
     write_graphml(tmp_path / "graph.graphml", broken)
     with pytest.raises(ModelFileError, match="no affordance or option"):
         load_model_folder(tmp_path)
+
+
+def test_the_models_carry_the_physics_of_their_demos(tmp_path, two_demos):
+    import dataclasses
+
+    import yaml
+
+    from modelio import ModelFileError
+    from skilligent.model_folder import load_model_folder, write_model_folder
+    from skilligent.pipeline import demos_physics
+
+    assert demos_physics(two_demos) == {"coupled_fingers": False}
+    coupled = dataclasses.replace(two_demos[1], meta={**two_demos[1].meta, "world": {"coupled_fingers": True}})
+    with pytest.raises(ValueError, match="different physics settings"):
+        demos_physics([two_demos[0], coupled])
+    write_model_folder(tmp_path, learn_models(two_demos), two_demos, seed=0)
+    assert load_model_folder(tmp_path).physics == {"coupled_fingers": False}
+    manifest = tmp_path / "manifest.yaml"
+    data = yaml.safe_load(manifest.read_text())
+    data["world"] = {"coupled_fingers": "sometimes"}
+    manifest.write_text(yaml.safe_dump(data, sort_keys=False))
+    with pytest.raises(ModelFileError) as info:
+        load_model_folder(tmp_path)
+    assert info.value.field == "world" and "manifest.yaml" in str(info.value)
