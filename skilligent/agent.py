@@ -28,7 +28,9 @@ Choices (docs/design.md, "Skill inference"):
 * A skill completes when its DMP has run its duration and settled and the measured arm and fingers
   have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
-  ``margin`` (10x) of the most motivated option's, both robust to one reading outside an option's
+  ``margin`` (10x) of the most motivated option's, both in a lenient view: postconditions widened
+  to tolerance intervals (:mod:`affordance.tolerance`: an interval estimated from 35 tuples
+  covers fewer new placements than it covers of its own tuples) and robust to one reading outside an option's
   learned range (``OUTLIER``; an unseen placement often puts the successor a millimetre outside):
   the demonstrated order is left only when the situation clearly says so (a person did the next
   step). MVP's forward flow alone lets an option
@@ -55,6 +57,8 @@ from typing import Callable, Iterable, Mapping
 import numpy as np
 
 from affordance.effects import pattern_signs
+from affordance.inference import AffordanceEvaluator
+from affordance.tolerance import with_tolerance_intervals
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
 from skilligent.decision import Decider, option_id
@@ -170,6 +174,9 @@ class Agent:
         self.primitives = {p.name: p for p in models.library.primitives_}
         self.scale = models.gripper_scale
         ev = self.decider.evaluator
+        # The order rule's view (see "Order"): the same networks with tolerance intervals, rows in
+        # the same order as the decider's.
+        self._lenient = AffordanceEvaluator([with_tolerance_intervals(a) for a in models.affordances], effects=True)
         # What a running skill must keep: the contacts its effect pattern leaves unchanged. Distances
         # change along the way as a matter of course, and a load level dips when a held object is
         # set down or pressed (a negative load reads "not carried"); contact says it is still held.
@@ -262,7 +269,7 @@ class Agent:
             if self.running is None:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
-                robust = np.prod(ev.evaluator.variable_probabilities(evidence, OUTLIER), axis=1)
+                robust = np.prod(self._lenient.variable_probabilities(evidence, OUTLIER), axis=1)
                 if self._recent:
                     # Re-rank without the primitives that just ended (see "No immediate repeat").
                     repeat = np.isin(self._uses, self._recent)
