@@ -8,3 +8,14 @@ def test_readme_usage_example_runs(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     exec(compile(code, "README.md", "exec"), {})
     assert (tmp_path / "reach.yaml").exists()
+
+
+def test_readme_affordance_query_example_runs(monkeypatch):
+    root = Path(__file__).parents[1]
+    text = (root / "README.md").read_text()
+    code = re.search(r"labelling a recorded transition:\s+```python\n(.*?)```", text, re.S).group(1)
+    monkeypatch.chdir(root)
+    scope: dict = {}
+    exec(compile(code, "README.md", "exec"), scope)
+    assert scope["mhat"].shape == scope["ll"].shape == (len(scope["lik"].options),)
+    assert len(scope["best"]) == len(scope["models"].affordances)
