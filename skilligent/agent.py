@@ -29,13 +29,13 @@ Choices (docs/design.md, "Skill inference"):
   have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
   ``margin`` (10x) of the most motivated option's, both in a lenient view: postconditions widened
-  to tolerance intervals (:mod:`affordance.tolerance`: an interval estimated from 35 tuples
-  covers fewer new placements than it covers of its own tuples) and robust to one reading outside an option's
-  learned range (``OUTLIER``; an unseen placement often puts the successor a millimetre outside):
-  the demonstrated order is left only when the situation clearly says so (a person did the next
-  step). MVP's forward flow alone lets an option
-  two steps ahead win whenever it is a little more probable, and skipping a clearance move (lift
-  after letting go) drags the open hand through the kettle.
+  to tolerance intervals (:mod:`affordance.tolerance`; an interval estimated from 35 tuples covers
+  fewer new placements than it covers of its own tuples), and robust to one reading outside an
+  option's learned range (``OUTLIER``; an unseen placement often puts the successor a millimetre
+  outside). The demonstrated order is left only when the situation clearly says so (a person did
+  the next step). MVP's forward flow alone lets an option two steps ahead win whenever it is a
+  little more probable, and skipping a clearance move (lift after letting go) drags the open hand
+  through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive, or
   the one before it, are not candidates (in the aligned demonstrations every primitive occurs
   once per service; A, B, A, B is a loop, not a task). A DMP run again from its own goal does
