@@ -19,10 +19,20 @@ def evidence_for(tuples: TupleSet, i: int, missing: Sequence[str] = (), post: bo
     return {v.name: (None if v.name in missing else X[i, j]) for j, v in enumerate(tuples.variables)}
 
 
-def _own_pattern(tuples: TupleSet, i: int, learner: AffordanceLearner, patterns: dict) -> int | None:
-    """The cluster of tuple ``i``'s effect pattern, or None if training never saw that pattern."""
-    p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
-    return patterns.get(p)
+def _score(tuples: TupleSet, indices, learner: AffordanceLearner, pick) -> dict:
+    """How often ``pick(i)`` -> (affordance index, action) is tuple ``i``'s own cluster (among the
+    tuples whose effect pattern training saw) and its primitive."""
+    patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
+    own = prim = seen = 0
+    for i in indices:
+        aff, action = pick(i)
+        prim += action == tuples.labels[i]
+        p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
+        if p in patterns:
+            seen += 1
+            own += aff == learner.affordance_of_cluster(patterns[p])
+    return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
+            "unseen_patterns": len(indices) - seen}
 
 
 def held_out_top1(tuples: TupleSet, indices, learner: AffordanceLearner, missing: Sequence[str] = (),
@@ -32,18 +42,13 @@ def held_out_top1(tuples: TupleSet, indices, learner: AffordanceLearner, missing
     primitive (``primitive``)."""
     # The query the agent asks: postcondition and effect (see affordance/inference.py).
     evaluator = evaluator or AffordanceEvaluator(learner.affordances_, effects=True)
-    patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
-    own = prim = seen = 0
-    for i in indices:
+
+    def pick(i):
         best, acts = evaluator.per_affordance(evaluator.log_evaluate(evidence_for(tuples, i, missing)))
         k = int(np.argmax(best))
-        prim += acts[k] == tuples.labels[i]
-        cluster = _own_pattern(tuples, i, learner, patterns)
-        if cluster is not None:
-            seen += 1
-            own += k == learner.affordance_of_cluster(cluster)
-    return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
-            "unseen_patterns": len(indices) - seen}
+        return k, acts[k]
+
+    return _score(tuples, indices, learner, pick)
 
 
 def held_out_recognition(tuples: TupleSet, indices, learner: AffordanceLearner, missing: Sequence[str] = (),
@@ -53,15 +58,9 @@ def held_out_recognition(tuples: TupleSet, indices, learner: AffordanceLearner, 
     (``own_cluster``, among tuples whose pattern training saw) and its primitive (``primitive``):
     labelling recorded segments, the question :mod:`affordance.recognition` answers."""
     likelihood = likelihood or TransitionLikelihood(learner.affordances_)
-    patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
-    own = prim = seen = 0
-    for i in indices:
+
+    def pick(i):
         ll = likelihood.log_likelihood(evidence_for(tuples, i, missing), evidence_for(tuples, i, missing, post=True))
-        aff, action = likelihood.options[int(np.argmax(ll))]
-        prim += action == tuples.labels[i]
-        cluster = _own_pattern(tuples, i, learner, patterns)
-        if cluster is not None:
-            seen += 1
-            own += aff == learner.affordance_of_cluster(cluster)
-    return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
-            "unseen_patterns": len(indices) - seen}
+        return likelihood.options[int(np.argmax(ll))]
+
+    return _score(tuples, indices, learner, pick)
