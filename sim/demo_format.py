@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from modelio import Fields, ModelFileError, atomic_write_text, read_fields, read_mapping, write_mapping
-from sim.physics import physics_settings
+from sim.physics import read_physics
 
 FORMAT = "skilligent.demo/1"
 JOINTS = [f"q{k}" for k in range(1, 8)]
@@ -157,12 +157,7 @@ def load_demo(manifest_path: str | os.PathLike) -> Demo:
         raise ModelFileError("column 't [s]': time does not increase", str(csv_path), f"row {r}")
     meta = {k: v for k, v in top.data.items() if k not in ("format", "id", "csv", "sha256", "n_samples", "columns")}
     if "world" in meta:
-        if not isinstance(meta["world"], dict):
-            raise top.error("expected a mapping of physics settings", "world")
-        try:
-            meta["world"] = physics_settings(meta["world"])
-        except ValueError as exc:
-            raise top.error(str(exc), "world") from None
+        meta["world"] = read_physics(top)
     return Demo(top.string("id"), data, columns, meta)
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
+from modelio import Fields
+
 PHYSICS_DEFAULTS = {"coupled_fingers": False}
 
 
@@ -17,3 +19,17 @@ def physics_settings(data: Mapping[str, Any] | None) -> dict:
     if bad:
         raise ValueError(f"physics setting {bad[0]!r} must be true or false, got {data[bad[0]]!r}")
     return {**PHYSICS_DEFAULTS, **data}
+
+
+def read_physics(fields: Fields, key: str = "world") -> dict:
+    """The physics settings under ``key`` of a loaded file (the defaults if absent); a bad one is
+    a :class:`modelio.ModelFileError` naming the file and the field."""
+    if not fields.has(key):
+        return physics_settings(None)
+    data = fields.raw(key)
+    if not isinstance(data, dict):
+        raise fields.error("expected a mapping of physics settings", key)
+    try:
+        return physics_settings(data)
+    except ValueError as exc:
+        raise fields.error(str(exc), key) from None

@@ -124,16 +124,9 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     folder = Path(folder)
     path = folder / "manifest.yaml"
     top = read_fields(path, FORMAT)
-    if top.has("world"):
-        from sim.physics import physics_settings
+    from sim.physics import read_physics
 
-        world = top.raw("world")
-        if not isinstance(world, dict):
-            raise top.error("expected a mapping of physics settings", "world")
-        try:
-            physics_settings(world)
-        except ValueError as exc:
-            raise top.error(str(exc), "world") from None
+    read_physics(top)  # validated here, so that a bad setting names the manifest
     files = top.sub("files")
     library = load_library(folder / Path(files.string("library")).parent)
     rels = files.raw("affordances")
