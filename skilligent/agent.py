@@ -201,7 +201,6 @@ class Agent:
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
         self._pairs: list[tuple[str, str]] | None = None  # entity pairs whose distance is a variable
-        self._gripper: float | None = None  # measured finger opening at the last tick, m
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -236,7 +235,6 @@ class Agent:
             self._xd = np.zeros_like(self._x)
         if self.running is not None:
             self.running.observe(np.asarray(q, dtype=float), gripper)
-        self._gripper = gripper
         ev = self.decider
         evidence = self.sense(readings, positions)
         P = ev.evaluator.variable_probabilities(evidence)
@@ -275,7 +273,7 @@ class Agent:
                     repeat = np.isin(self._uses, self._recent)
                     m = ev.motivation(np.where(repeat, 0.0, p_sel), active)
                     robust = np.where(repeat, 0.0, robust)
-                self._start(self._next(m, robust, active), ee, positions)
+                self._start(self._next(m, robust, active), ee, positions, gripper)
                 tags.append(f"start {self.running.option_id}")
             else:
                 r = self.running.option
@@ -295,7 +293,7 @@ class Agent:
                     if m[alt] > m[r]:
                         old = self.running.option_id
                         self._active = None
-                        self._start(alt, ee, positions)
+                        self._start(alt, ee, positions, gripper)
                         self.running.preempting = True
                         tags.append(f"preempt {old} -> {self.running.option_id}")
                         self._streak = 0
@@ -345,14 +343,16 @@ class Agent:
         q = self.ik(skill.goal.goal(origin), skill.orientation, skill.rest)
         return np.concatenate([q, [skill.gripper_command * self.scale]])
 
-    def _start(self, row: int, ee: np.ndarray, positions) -> None:
+    def _start(self, row: int, ee: np.ndarray, positions, gripper: float | None) -> None:
+        """Start option ``row``'s skill from the current state; ``gripper`` is the measured finger
+        opening (a skill commanding wider lets go on purpose, see "Pre-emption")."""
         name, action = self.decider.affordance_of[row], self.decider.primitives[row]
         skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
         run = RunningSkill(name, action, row, skill, self.primitives[action].dmp, self._x, self._xd,
                            self._goal(skill, origin), np.asarray(ee, dtype=float))
         run.origin = origin
-        run.lets_go = self._gripper is not None and skill.gripper_command > self._gripper
+        run.lets_go = gripper is not None and skill.gripper_command > gripper
         self.running = run
 
     def _update_goal(self, positions) -> None:
