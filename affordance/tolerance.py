@@ -14,7 +14,7 @@ propagates.
 """
 from __future__ import annotations
 
-import copy
+from dataclasses import replace
 
 import numpy as np
 from scipy.stats import chi2
@@ -34,14 +34,14 @@ def tolerance_factor(n: int, confidence: float = 0.95) -> float:
 def with_tolerance_intervals(aff: Affordance, confidence: float = 0.95) -> Affordance:
     """A copy of ``aff`` whose distance postconditions are tolerance intervals: same centre, half
     width times :func:`tolerance_factor` of the number of the cluster's tuples with that action
-    (``cluster["primitives"]``). Discrete postconditions and every CPD are unchanged."""
-    out = copy.deepcopy(aff)
+    (``cluster["primitives"]``). Discrete postconditions and every CPD are shared, unchanged."""
     counts = aff.cluster.get("primitives", {})
     factors = [tolerance_factor(int(counts.get(a, 0)), confidence) for a in aff.actions]
+    cpds = dict(aff.cpds)
     for v in aff.variables:
-        if v.discrete:
-            continue
-        cpds = out.cpds[v.name]
-        cpds.postcondition = [((lo + hi) / 2 - k * (hi - lo) / 2, (lo + hi) / 2 + k * (hi - lo) / 2)
-                              for (lo, hi), k in zip(cpds.postcondition, factors)]
-    return out
+        if not v.discrete:
+            c = cpds[v.name]
+            cpds[v.name] = replace(c, postcondition=[
+                ((lo + hi) / 2 - k * (hi - lo) / 2, (lo + hi) / 2 + k * (hi - lo) / 2)
+                for (lo, hi), k in zip(c.postcondition, factors)])
+    return replace(aff, cpds=cpds)
