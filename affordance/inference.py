@@ -54,6 +54,31 @@ def interval_probability(lo: np.ndarray, hi: np.ndarray, mean: np.ndarray, std: 
     return np.clip(p, 0.0, 1.0)
 
 
+def shared_variables(affordances: Sequence[Affordance], what: str = "evaluate") -> list[Variable]:
+    """The variables every affordance of a task shares (same names, kinds and states, in order)."""
+    if not affordances:
+        raise ValueError(f"no affordances to {what}")
+    variables = list(affordances[0].variables)
+    for aff in affordances:
+        if aff.variables != variables:
+            raise ValueError(f"affordance {aff.name!r} has different variables from {affordances[0].name!r}")
+    return variables
+
+
+def options_of(affordances: Sequence[Affordance]) -> list[tuple[int, str]]:
+    """Affordance index and action of every option, in the order every batched array uses."""
+    return [(i, act) for i, aff in enumerate(affordances) for act in aff.actions]
+
+
+def predictive_gaussian(cpds, a: int) -> tuple[float, float, float, float, float]:
+    """Y | Z = z, a of one distance with the hidden S integrated out: N(w z + b, s^2), and with Z
+    missing N(m, s_miss^2) (z ~ the precondition prior). Returns (w, b, s, m, s_miss)."""
+    v = cpds.post.weight[a]
+    w, b = v * cpds.sensor.weight, v * cpds.sensor.bias + cpds.post.bias[a]
+    var = (v * cpds.sensor.std) ** 2 + cpds.post.std[a] ** 2
+    return w, b, float(np.sqrt(var)), w * cpds.pre.mean + b, float(np.sqrt(w**2 * cpds.pre.std**2 + var))
+
+
 class AffordanceEvaluator:
     """Every affordance of a task compiled into arrays: one call evaluates them all.
 
@@ -76,15 +101,10 @@ class AffordanceEvaluator:
     """
 
     def __init__(self, affordances: Sequence[Affordance], effects: bool = False):
-        if not affordances:
-            raise ValueError("no affordances to evaluate")
-        self.variables: list[Variable] = list(affordances[0].variables)
+        self.variables: list[Variable] = shared_variables(affordances)
         self._index = {v.name: k for k, v in enumerate(self.variables)}
-        for aff in affordances:
-            if aff.variables != self.variables:
-                raise ValueError(f"affordance {aff.name!r} has different variables from {affordances[0].name!r}")
         self.names = [a.name for a in affordances]
-        self.options = [(i, act) for i, aff in enumerate(affordances) for act in aff.actions]
+        self.options = options_of(affordances)
         n = len(self.options)
         self._owner = np.array([i for i, _ in self.options])
         self._disc = [j for j, v in enumerate(self.variables) if v.discrete]
@@ -116,13 +136,8 @@ class AffordanceEvaluator:
             for col, j in enumerate(self._cont):
                 c = aff.cpds[self.variables[j].name]
                 # Y = v S + b_a + e with S = w Z + c + noise: mean v (w z + c) + b_a.
-                v = c.post.weight[a]
-                w, b = v * c.sensor.weight, v * c.sensor.bias + c.post.bias[a]
-                var_obs = (v * c.sensor.std) ** 2 + c.post.std[a] ** 2
-                self._w[row, col], self._c[row, col] = w, b
-                self._s_obs[row, col] = np.sqrt(var_obs)
-                self._m_miss[row, col] = w * c.pre.mean + b
-                self._s_miss[row, col] = np.sqrt(w**2 * c.pre.std**2 + var_obs)
+                (self._w[row, col], self._c[row, col], self._s_obs[row, col],
+                 self._m_miss[row, col], self._s_miss[row, col]) = predictive_gaussian(c, a)
                 self._lo[row, col], self._hi[row, col] = c.postcondition[a]
                 if signs is not None:
                     e[row, col], band[row, col] = signs[0][j], signs[1][j]

@@ -19,6 +19,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from affordance.inference import options_of, predictive_gaussian, shared_variables
 from affordance.model import Affordance
 from affordance.variables import Variable, parse_evidence
 
@@ -41,14 +42,9 @@ class TransitionLikelihood:
     """
 
     def __init__(self, affordances: Sequence[Affordance]):
-        if not affordances:
-            raise ValueError("no affordances to compare")
-        self.variables: list[Variable] = list(affordances[0].variables)
-        for aff in affordances:
-            if aff.variables != self.variables:
-                raise ValueError(f"affordance {aff.name!r} has different variables from {affordances[0].name!r}")
+        self.variables: list[Variable] = shared_variables(affordances, "compare")
         self._index = {v.name: k for k, v in enumerate(self.variables)}
-        self.options = [(i, act) for i, aff in enumerate(affordances) for act in aff.actions]
+        self.options = options_of(affordances)
         self._disc = [j for j, v in enumerate(self.variables) if v.discrete]
         self._cont = [j for j, v in enumerate(self.variables) if not v.discrete]
         n, kmax = len(self.options), max([len(self.variables[j].states) for j in self._disc], default=1)
@@ -69,12 +65,8 @@ class TransitionLikelihood:
                 self._L_miss[row, col, :k] = c.pre.values @ L
             for col, j in enumerate(self._cont):
                 c = aff.cpds[self.variables[j].name]
-                v = c.post.weight[a]
-                w, b = v * c.sensor.weight, v * c.sensor.bias + c.post.bias[a]
-                var = (v * c.sensor.std) ** 2 + c.post.std[a] ** 2
-                self._w[row, col], self._c[row, col], self._s[row, col] = w, b, np.sqrt(var)
-                self._m_miss[row, col] = w * c.pre.mean + b
-                self._s_miss[row, col] = np.sqrt(w**2 * c.pre.std**2 + var)
+                (self._w[row, col], self._c[row, col], self._s[row, col],
+                 self._m_miss[row, col], self._s_miss[row, col]) = predictive_gaussian(c, a)
         self._rows = np.arange(len(self._disc))
 
     def log_likelihood(self, pre: Mapping[str, Any], post: Mapping[str, Any]) -> np.ndarray:
