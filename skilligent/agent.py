@@ -40,6 +40,12 @@ Choices (docs/design.md, "Skill inference"):
   the one before it, are not candidates (in the aligned demonstrations every primitive occurs
   once per service; A, B, A, B is a loop, not a task). A DMP run again from its own goal does
   nothing, or, with a goal relative to its start, pushes the same distance further (into the table).
+* Hand state: with the hand commanded open nothing is held, so no option whose primitive was
+  demonstrated starting with the hand closed (carrying, pouring, handing over, letting go) is a
+  candidate. The robot knows its own command (proprioception); contact and weight may be missing,
+  and without them "at the cup, open" and "at the cup, holding it" differ in no entity variable.
+  Open and closed are the two halves of the commanded range the primitives span. The converse is
+  not a rule: a skill demonstrated from an open hand may start closed (it opens on the way).
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -192,6 +198,10 @@ class Agent:
         row = {o: r for r, o in enumerate(self.names)}
         self._successors = {option_of[u]: [row[option_of[v]] for v in G.successors(u) if option_of[v] in row]
                             for u in G.nodes}
+        # Which options presuppose a closed hand (see "Hand state"), in the motion layer's units.
+        grip = np.array([[p.dmp.start_[-1], p.dmp.goal_[-1]] for p in models.library.primitives_])
+        self._half_open = 0.5 * (grip.max() + grip.min())
+        self._holds = np.array([self.primitives[p].dmp.start_[-1] < self._half_open for p in self._uses])
         self.trace = Trace(self.names)
         self.running: RunningSkill | None = None
         self.done = False
@@ -268,11 +278,12 @@ class Agent:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
                 robust = np.prod(self._lenient.variable_probabilities(evidence, OUTLIER), axis=1)
-                if self._recent:
-                    # Re-rank without the primitives that just ended (see "No immediate repeat").
-                    repeat = np.isin(self._uses, self._recent)
-                    m = ev.motivation(np.where(repeat, 0.0, p_sel), active)
-                    robust = np.where(repeat, 0.0, robust)
+                # Re-rank without the primitives that just ended (see "No immediate repeat") and
+                # those the hand's state rules out (see "Hand state").
+                excluded = self._unavailable_now()
+                if excluded.any():
+                    m = ev.motivation(np.where(excluded, 0.0, p_sel), active)
+                    robust = np.where(excluded, 0.0, robust)
                 self._start(self._next(m, robust, active), ee, positions, gripper)
                 tags.append(f"start {self.running.option_id}")
             else:
@@ -288,7 +299,7 @@ class Agent:
                 if self._streak >= self.patience:
                     # Where the robot is in the task is now unknown: every node is a source again
                     # (w = M mhat), the situation alone decides, until a skill completes.
-                    m = ev.motivation(p_sel)
+                    m = ev.motivation(np.where(self._hand_rules_out(), 0.0, p_sel))
                     alt = int(np.argmax(np.where(np.arange(len(m)) == r, -np.inf, m)))
                     if m[alt] > m[r]:
                         old = self.running.option_id
@@ -317,6 +328,16 @@ class Agent:
             names = {v.name for v in self.decider.evaluator.variables}
             self._pairs = [(a, b) for a in positions for b in positions if a != b and pair_name(a, b) in names]
         return self.decider.evidence({**readings, **pair_distances(positions, self._pairs)})
+
+    def _hand_rules_out(self) -> np.ndarray:
+        """Options the hand's state rules out now, shape (n_options,): with the hand commanded
+        open, those that start holding something (see "Hand state")."""
+        return self._holds & (self._x[-1] >= self._half_open)
+
+    def _unavailable_now(self) -> np.ndarray:
+        """Options that may not start after a skill completes, shape (n_options,): those of the
+        primitives that just ended (see "No immediate repeat") and those the hand rules out."""
+        return self._hand_rules_out() | np.isin(self._uses, self._recent)
 
     def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
         """The most motivated option, unless a successor of ``active`` in the graph is within

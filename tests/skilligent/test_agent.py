@@ -167,3 +167,35 @@ def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models
     started = [p for _, _, p in trace.skills()]
     k = started.index("m18")
     assert started[k:k + 3] == ["m18", "m19", "m20"], started
+
+
+def test_an_open_hand_rules_out_the_skills_that_start_holding_something(models):
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    starts = {p.name: p.dmp.start_[-1] for p in models.library.primitives_}
+    closed = {name for name, g in starts.items() if g < agent._half_open}
+    assert {"m03", "m25"} <= closed and "m00" not in closed  # carrying the teabag, handing the cup over
+    agent._x = np.concatenate([np.zeros(7), [max(starts.values())]])  # commanded open
+    ruled_out = {agent.decider.primitives[r] for r in np.flatnonzero(agent._hand_rules_out())}
+    assert ruled_out == closed
+    agent._x[-1] = min(starts.values())  # commanded closed: nothing is ruled out by the hand
+    assert not agent._hand_rules_out().any()
+
+
+def test_without_contact_sensors_the_open_hand_grasps_the_cup_before_handing_it_over(models):
+    from skilligent.evaluation import trial_scenario
+
+    # Limited perception, seed 1, trial 11: the kettle was set down 14 cm from the cup (the
+    # demonstrations put it 17-27 cm away), so the cup grasp's context distances are out of range;
+    # without contact and weight, "at the cup, open" reads like "at the cup, holding it" and the
+    # open hand went on to the hand-over (m25) without the cup (docs/results.md).
+    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "limited_perception.yaml"), 11, seed=1)
+    scenario.time_limit = 20.5
+    world = scenario.world()
+    try:
+        agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors)
+        trace = run_episode(agent, world, scenario)
+    finally:
+        world.close()
+    started = [p for _, _, p in trace.skills()]
+    assert started[-2:] == ["m22", "m23"], started
