@@ -4,27 +4,28 @@ from __future__ import annotations
 import os
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Mapping
 
 from modelio import write_mapping
 from sim.demo_format import save_demo
+from sim.physics import physics_settings
 from sim.placements import make_placements, placement_from_dict
 from sim.recording import record_demo
 
 
-def _one(job: tuple[str, dict, int, str, bool]) -> tuple[str, dict]:
-    demo_id, placement, seed, out, coupled = job
-    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, coupled_fingers=coupled)
+def _one(job: tuple[str, dict, int, str, dict]) -> tuple[str, dict]:
+    demo_id, placement, seed, out, physics = job
+    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, physics=physics)
     save_demo(out, demo, truth)
     return demo_id, truth["predicates"]
 
 
 def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 5, seed: int = 0,
                    workers: int | None = None, progress: Callable[[int, int], None] | None = None,
-                   coupled_fingers: bool = False) -> dict:
+                   physics: Mapping[str, bool] | None = None) -> dict:
     """Write ``configs * per_config`` demos into ``out``; returns a summary.
 
-    ``coupled_fingers`` selects the world's finger model (:class:`sim.world.TeaWorld`).
+    ``physics`` are the world's settings (:mod:`sim.physics`; the defaults if None).
 
     Demo ``k`` of configuration ``c`` is seeded by (seed, c, k) alone, so the files do not depend on
     the number of workers or the order they finish in.
@@ -36,7 +37,7 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     for c, placement in enumerate(placements):
         for k in range(per_config):
             jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), int(seed * 1_000_003 + c * 1000 + k), str(out),
-                         bool(coupled_fingers)))
+                         physics_settings(physics)))
     results = {}
     workers = workers or os.cpu_count() or 1
     if workers == 1:

@@ -6,7 +6,7 @@ from typing import Any, Mapping
 
 from modelio import Fields
 
-PHYSICS_DEFAULTS = {"coupled_fingers": False}
+PHYSICS_DEFAULTS = {"coupled_fingers": False, "box_finger_pads": False}
 
 
 def physics_settings(data: Mapping[str, Any] | None) -> dict:

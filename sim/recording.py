@@ -1,6 +1,8 @@
 """Recording demonstrations: the teacher's run in the world, as a :class:`Demo` and its truth."""
 from __future__ import annotations
 
+from typing import Mapping
+
 import numpy as np
 
 from sim.demo_format import ROBOT_COLUMNS, Demo
@@ -42,15 +44,16 @@ def truth_from(labels: list[str], world: TeaWorld) -> dict:
 
 
 def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3,
-                coupled_fingers: bool = False) -> tuple[Demo, dict]:
+                physics: Mapping[str, bool] | None = None) -> tuple[Demo, dict]:
     """Demonstrate the tea service in ``placement``; a failed attempt is redone, as a person would.
 
     Returns the demo and its ground truth (which says how many attempts it took). The world's
     physics settings are part of the demo's metadata (``world``), so learning and evaluation can
     use the same physics.
     """
+    settings = physics_settings(physics)
     for attempt in range(attempts):
-        world = TeaWorld(placement, coupled_fingers=coupled_fingers)
+        world = TeaWorld(placement, **settings)
         commands: list[float] = []
         original = world.command
 
@@ -68,7 +71,7 @@ def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3
             break
     data = np.array([reading_row(r, c) for r, c in zip(demo.readings, commands)])
     meta = {"rate_hz": SAMPLE_HZ, "placement": placement.as_dict(), "seed": int(seed), "attempts": attempt + 1,
-            "world": {"coupled_fingers": bool(coupled_fingers)}}
+            "world": settings}
     truth["attempts"] = attempt + 1
     return Demo(demo_id, data, columns(), meta), truth
 

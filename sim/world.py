@@ -13,6 +13,7 @@ import pybullet as p
 import pybullet_data
 
 from sim import bodies
+from sim.robot_model import panda_urdf
 from sim.sensors import SensorAccumulator
 from sim.water import WaterModel
 
@@ -76,17 +77,22 @@ class TeaWorld:
         Couple the two finger joints by a gear constraint, mirror images as in the real Panda
         hand (bullet3's panda_sim_grasp.py). Off by default: the committed demonstrations and
         models were made with independent finger motors (docs/results.md measures both).
+    box_finger_pads : bool
+        Fingers that collide as boxes over their pads instead of the convex hull of the finger
+        mesh (:mod:`sim.robot_model`): a released kettle no longer rests on a finger's tip. Off by
+        default for the same reason (docs/results.md, "the kettle hook").
     """
 
     def __init__(self, placement: Placement, gui: bool = False, water_ml: float = 250.0,
-                 coupled_fingers: bool = False):
+                 coupled_fingers: bool = False, box_finger_pads: bool = False):
         self.cid = p.connect(p.GUI if gui else p.DIRECT)
         cid = self.cid
         p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=cid)
         p.setTimeStep(1.0 / PHYSICS_HZ, physicsClientId=cid)
         p.setGravity(0, 0, -9.81, physicsClientId=cid)
         self.table = p.loadURDF("plane.urdf", physicsClientId=cid)
-        self.robot = p.loadURDF("franka_panda/panda.urdf", [0, 0, 0], useFixedBase=True, physicsClientId=cid)
+        self.box_finger_pads = bool(box_finger_pads)
+        self.robot = p.loadURDF(panda_urdf(self.box_finger_pads), [0, 0, 0], useFixedBase=True, physicsClientId=cid)
         for link in FINGER_JOINTS:
             p.changeDynamics(self.robot, link, lateralFriction=1.2, spinningFriction=0.002, physicsClientId=cid)
         for j, q in zip(ARM_JOINTS, HOME_Q):

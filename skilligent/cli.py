@@ -21,6 +21,8 @@ def main(argv: list[str] | None = None) -> int:
     demos.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
     demos.add_argument("--coupled-fingers", action="store_true",
                        help="couple the fingers by a gear, as the real Panda hand (sim.world.TeaWorld)")
+    demos.add_argument("--box-finger-pads", action="store_true",
+                       help="fingers that collide as boxes over their pads (sim.robot_model)")
     learn = sub.add_parser("learn", help="learn primitives, affordances and the motivation graph from demos")
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")
@@ -80,7 +82,8 @@ def _demos(args) -> int:
 
     start = time.perf_counter()
     summary = generate_demos(args.out, args.configs, args.per_config, args.seed, args.workers, _progress,
-                             coupled_fingers=args.coupled_fingers)
+                             physics={"coupled_fingers": args.coupled_fingers,
+                                      "box_finger_pads": args.box_finger_pads})
     print(f"{summary['complete']}/{summary['demos']} demonstrations complete the task, "
           f"written to {summary['out']} in {time.perf_counter() - start:.1f} s")
     return 0 if summary["complete"] == summary["demos"] else 1

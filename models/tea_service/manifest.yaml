@@ -10,7 +10,7 @@ demos:
     demo_c06_02, demo_c06_03, demo_c06_04, demo_c07_00, demo_c07_01, demo_c07_02, demo_c07_03, demo_c07_04,
     demo_c08_00, demo_c08_01, demo_c08_02, demo_c08_03, demo_c08_04, demo_c09_00, demo_c09_01, demo_c09_02,
     demo_c09_03, demo_c09_04]
-world: {coupled_fingers: false}
+world: {coupled_fingers: false, box_finger_pads: false}
 versions: {skilligent: 0.1.0, python: 3.11.7, numpy: 2.4.6, scipy: 1.17.1, scikit-learn: 1.9.1, networkx: 3.6.1,
   pgmpy: 1.1.2, pybullet: unknown}
 variables:

@@ -71,8 +71,8 @@ def test_checksum_catches_edits(tmp_path, recorded):
 
 def test_the_physics_settings_are_recorded_and_read_back(tmp_path, recorded):
     _, demo, _ = recorded
-    assert demo.meta["world"] == {"coupled_fingers": False}
-    assert load_demo(save_demo(tmp_path, demo)).meta["world"] == {"coupled_fingers": False}
+    assert demo.meta["world"] == {"coupled_fingers": False, "box_finger_pads": False}
+    assert load_demo(save_demo(tmp_path, demo)).meta["world"] == {"coupled_fingers": False, "box_finger_pads": False}
 
 
 @pytest.mark.parametrize("world, words", [

@@ -46,8 +46,8 @@ def test_an_episode_runs_in_the_physics_the_models_were_learned_in():
     models = load_model_folder(ROOT / "models" / "tea_service")
     scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
     scenario.time_limit = 0.2
-    for coupled in (False, True):
-        models.manifest["world"] = {"coupled_fingers": coupled}
+    for coupled, pads in ((False, False), (True, False), (False, True)):
+        models.manifest["world"] = {"coupled_fingers": coupled, "box_finger_pads": pads}
         seen = []
-        run_scenario(models, scenario, recorder=lambda w: seen.append(w.coupled_fingers))
-        assert seen and set(seen) == {coupled}
+        run_scenario(models, scenario, recorder=lambda w: seen.append((w.coupled_fingers, w.box_finger_pads)))
+        assert seen and set(seen) == {(coupled, pads)}

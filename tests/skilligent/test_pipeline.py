@@ -100,12 +100,12 @@ def test_the_models_carry_the_physics_of_their_demos(tmp_path, two_demos):
     from skilligent.model_folder import load_model_folder, write_model_folder
     from skilligent.pipeline import demos_physics
 
-    assert demos_physics(two_demos) == {"coupled_fingers": False}
+    assert demos_physics(two_demos) == {"coupled_fingers": False, "box_finger_pads": False}
     coupled = dataclasses.replace(two_demos[1], meta={**two_demos[1].meta, "world": {"coupled_fingers": True}})
     with pytest.raises(ValueError, match="different physics settings"):
         demos_physics([two_demos[0], coupled])
     write_model_folder(tmp_path, learn_models(two_demos), two_demos, seed=0)
-    assert load_model_folder(tmp_path).physics == {"coupled_fingers": False}
+    assert load_model_folder(tmp_path).physics == {"coupled_fingers": False, "box_finger_pads": False}
     manifest = tmp_path / "manifest.yaml"
     data = yaml.safe_load(manifest.read_text())
     data["world"] = {"coupled_fingers": "sometimes"}
