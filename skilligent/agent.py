@@ -33,9 +33,12 @@ Choices (docs/design.md, "Skill inference"):
   fewer new placements than it covers of its own tuples), and robust to one reading outside an
   option's learned range (``OUTLIER``; an unseen placement often puts the successor a millimetre
   outside). The demonstrated order is left only when the situation clearly says so (a person did
-  the next step). MVP's forward flow alone lets an option two steps ahead win whenever it is a
-  little more probable, and skipping a clearance move (lift after letting go) drags the open hand
-  through the kettle.
+  the next step). When no option is motivated at all (every m exactly zero: an effect interval
+  that misses a postcondition gives exactly 0, which is routine once a person has intervened),
+  the successor is weighed against the task's first step (the start of the graph's most frequent
+  path): continue the demonstrated order or start over. MVP's forward flow alone lets an option
+  two steps ahead win whenever it is a little more probable, and skipping a clearance move (lift
+  after letting go) drags the open hand through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive, or
   the one before it, are not candidates (in the aligned demonstrations every primitive occurs
   once per service; A, B, A, B is a loop, not a task). A DMP run again from its own goal does
@@ -67,6 +70,7 @@ from affordance.inference import AffordanceEvaluator
 from affordance.tolerance import with_tolerance_intervals
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
+from graphs import nominal_sequence
 from skilligent.decision import Decider, option_id
 from skilligent.relations import pair_distances, pair_name
 from skilligent.skills import Skill
@@ -198,6 +202,9 @@ class Agent:
         row = {o: r for r, o in enumerate(self.names)}
         self._successors = {option_of[u]: [row[option_of[v]] for v in G.successors(u) if option_of[v] in row]
                             for u in G.nodes}
+        # The task's first step: the start of the graph's most frequent path.
+        first = nominal_sequence(G)[:1]
+        self._start_row = row.get(option_of[first[0]], 0) if first else 0
         # Which options presuppose a closed hand (see "Hand state"), in the motion layer's units.
         grip = np.array([[p.dmp.start_[-1], p.dmp.goal_[-1]] for p in models.library.primitives_])
         self._half_open = 0.5 * (grip.max() + grip.min())
@@ -343,7 +350,8 @@ class Agent:
         """The most motivated option, unless a successor of ``active`` in the graph is within
         ``margin`` of its robust action probability: then the most probable such successor
         (see "Order")."""
-        best = int(np.argmax(m))
+        # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
+        best = int(np.argmax(m)) if np.max(m) > 0 else self._start_row
         rows = self._successors.get(active, [])
         if rows:
             nxt = max(rows, key=lambda r: robust[r])

@@ -199,3 +199,23 @@ def test_without_contact_sensors_the_open_hand_grasps_the_cup_before_handing_it_
         world.close()
     started = [p for _, _, p in trace.skills()]
     assert started[-2:] == ["m22", "m23"], started
+
+
+def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    n = len(agent.names)
+    assert agent.names[agent._start_row] == models.graph.graph.get("nominal", [None])[0] == "aff00/m00"
+    robust = np.full(n, 1e-12)
+    active = "aff16/m22"  # the approach to the cup; its successor is the cup grasp
+    succ = agent._successors[active]
+    robust[succ] = 1e-18  # the successor far less probable than the first step
+    # Every motivation zero (effect intervals that miss their postconditions give exactly 0):
+    # the first step of the task, not whatever option is row 0 or the robust view's best.
+    robust[5] = 1e-3
+    assert agent._next(np.zeros(n), robust, active) == agent._start_row
+    robust[succ] = 1e-13  # within the margin of the first step: continue the demonstrated order
+    assert agent._next(np.zeros(n), robust, active) in succ
+    m = np.zeros(n)
+    m[3] = 0.2
+    assert agent._next(m, np.full(n, 1e-12), None) == 3  # a motivated option wins by motivation
