@@ -21,18 +21,34 @@ def evidence_for(tuples: TupleSet, i: int, missing: Sequence[str] = (), post: bo
 
 def _score(tuples: TupleSet, indices, learner: AffordanceLearner, pick) -> dict:
     """How often ``pick(i)`` -> (affordance index, action) is tuple ``i``'s own cluster (among the
-    tuples whose effect pattern training saw) and its primitive."""
+    tuples whose effect pattern training saw) and its primitive.
+
+    ``own_cluster_sibling`` and ``own_cluster_alone`` split the first figure by whether the own
+    affordance has *siblings*, other affordances of the same (most common) primitive, which differ
+    from it only in the sign of some variable's change (``with_sibling``: their share of the
+    tuples whose cluster has an affordance).
+    """
     patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
+    actions = [a.action for a in learner.affordances_]
     own = prim = seen = 0
+    split = {True: [0, 0], False: [0, 0]}  # has siblings -> [hits, count]
     for i in indices:
         aff, action = pick(i)
         prim += action == tuples.labels[i]
         p = pattern_string(effect_signs(tuples.Z[i:i + 1], tuples.Y[i:i + 1], learner.clustering_.bands_)[0])
         if p in patterns:
             seen += 1
-            own += aff == learner.affordance_of_cluster(patterns[p])
+            k = learner.affordance_of_cluster(patterns[p])
+            own += aff == k
+            if k is not None:  # a cluster too small for an affordance is a miss in neither split
+                cell = split[actions.count(actions[k]) > 1]
+                cell[0] += aff == k
+                cell[1] += 1
     return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
-            "unseen_patterns": len(indices) - seen}
+            "unseen_patterns": len(indices) - seen,
+            "own_cluster_sibling": split[True][0] / max(split[True][1], 1),
+            "own_cluster_alone": split[False][0] / max(split[False][1], 1),
+            "with_sibling": split[True][1] / max(split[True][1] + split[False][1], 1)}
 
 
 def held_out_top1(tuples: TupleSet, indices, learner: AffordanceLearner, missing: Sequence[str] = (),

@@ -69,6 +69,11 @@ def test_held_out_tuples_pick_their_own_primitive(tea):
     assert prim_full >= 0.95 and prim_missing >= 0.90
     # siblings of one primitive are hard to tell apart (measured 0.82 / 0.81 with the effect query)
     assert own_full >= 0.78 and own_missing >= 0.78
+    # ... and they are what caps the figure: an affordance with no sibling is its tuples' top-1
+    # at the issue's floors (measured 0.99 / 1.00), one with siblings is not (0.66 / 0.64).
+    for r in (full, missing):
+        assert 0.3 < r["with_sibling"] < 0.7
+        assert r["own_cluster_alone"] >= 0.95 > r["own_cluster_sibling"]
 
 
 def test_interval_probability_tails():
