@@ -68,9 +68,9 @@ import numpy as np
 from affordance.effects import pattern_signs
 from affordance.inference import AffordanceEvaluator
 from affordance.tolerance import with_tolerance_intervals
+from graphs import nominal_sequence
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
-from graphs import nominal_sequence
 from skilligent.decision import Decider, option_id
 from skilligent.relations import pair_distances, pair_name
 from skilligent.skills import Skill
