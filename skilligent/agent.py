@@ -68,7 +68,6 @@ import numpy as np
 from affordance.effects import pattern_signs
 from affordance.inference import AffordanceEvaluator
 from affordance.tolerance import with_tolerance_intervals
-from graphs import nominal_sequence
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
 from skilligent.decision import Decider, option_id
@@ -202,9 +201,6 @@ class Agent:
         row = {o: r for r, o in enumerate(self.names)}
         self._successors = {option_of[u]: [row[option_of[v]] for v in G.successors(u) if option_of[v] in row]
                             for u in G.nodes}
-        # The task's first step: the start of the graph's most frequent path.
-        first = nominal_sequence(G)[:1]
-        self._start_row = row.get(option_of[first[0]], 0) if first else 0
         # Which options presuppose a closed hand (see "Hand state"), in the motion layer's units.
         grip = np.array([[p.dmp.start_[-1], p.dmp.goal_[-1]] for p in models.library.primitives_])
         self._half_open = 0.5 * (grip.max() + grip.min())
@@ -351,7 +347,7 @@ class Agent:
         ``margin`` of its robust action probability: then the most probable such successor
         (see "Order")."""
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
-        best = int(np.argmax(m)) if np.max(m) > 0 else self._start_row
+        best = int(np.argmax(m)) if np.max(m) > 0 else self.decider.start
         rows = self._successors.get(active, [])
         if rows:
             nxt = max(rows, key=lambda r: robust[r])

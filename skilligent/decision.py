@@ -15,7 +15,7 @@ from typing import Iterable, Mapping
 import numpy as np
 
 from affordance.inference import AffordanceEvaluator
-from graphs import MotivationOperator
+from graphs import MotivationOperator, nominal_sequence
 
 
 def option_id(affordance: str, primitive: str) -> str:
@@ -61,6 +61,9 @@ class Decider:
         Option ids in the evaluator's row order.
     option_of_node : dict
         Graph node -> the option id it stands for.
+    start : int
+        Row of the task's first step (the start of the graph's most frequent path), chosen when
+        no option is motivated at all.
     """
 
     def __init__(self, affordances, graph, weight_levels: Mapping[str, list[float]], decay: float = 0.5,
@@ -78,6 +81,11 @@ class Decider:
         self._in_graph = np.array([self._node_of.get(o, -1) for o in self.options])
         self.levels = {k: np.asarray(v, dtype=float) for k, v in weight_levels.items()}
         self.unavailable = set(unavailable)
+        # The task's first step, the start of the graph's most frequent path: the choice when no
+        # option is motivated at all (every m exactly zero), rather than whatever row 0 is.
+        first = nominal_sequence(graph)[:1]
+        start = self.option_of_node.get(first[0]) if first else None
+        self.start = self.options.index(start) if start in self.options else 0
 
     def evidence(self, readings: Mapping[str, float]) -> dict:
         out = {}
@@ -104,6 +112,6 @@ class Decider:
     def decide(self, readings: Mapping[str, float]) -> Decision:
         options = self.evaluator.evaluate(self.evidence(readings))
         m = self.motivation(options)
-        k = int(np.argmax(m))
+        k = int(np.argmax(m)) if np.max(m) > 0 else self.start
         return Decision(self.affordance_of[k], self.primitives[k], dict(zip(self.options, options.tolist())),
                         dict(zip(self.options, m.tolist())))

@@ -205,7 +205,7 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     world, agent, _ = _episode(models, 1.0)
     world.close()
     n = len(agent.names)
-    assert agent.names[agent._start_row] == models.graph.graph.get("nominal", [None])[0] == "aff00/m00"
+    assert agent.names[agent.decider.start] == models.graph.graph.get("nominal", [None])[0] == "aff00/m00"
     robust = np.full(n, 1e-12)
     active = "aff16/m22"  # the approach to the cup; its successor is the cup grasp
     succ = agent._successors[active]
@@ -213,7 +213,7 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     # Every motivation zero (effect intervals that miss their postconditions give exactly 0):
     # the first step of the task, not whatever option is row 0 or the robust view's best.
     robust[5] = 1e-3
-    assert agent._next(np.zeros(n), robust, active) == agent._start_row
+    assert agent._next(np.zeros(n), robust, active) == agent.decider.start
     robust[succ] = 1e-13  # within the margin of the first step: continue the demonstrated order
     assert agent._next(np.zeros(n), robust, active) in succ
     m = np.zeros(n)

@@ -48,3 +48,15 @@ def test_unavailable_sensors_become_missing_and_weights_levels(setup):
     ev = decider.evidence({"cup_contact": 1, "kettle_weight": 0.6, "teabag_distance": float("nan")})
     assert ev == {"cup_contact": None, "kettle_weight": 2, "teabag_distance": None}
     assert np.isfinite(list(decider.decide({}).motivation.values())).all()
+
+
+def test_with_nothing_motivated_the_choice_is_the_task_s_first_step(setup, monkeypatch):
+    tuples, learner, graph = setup
+    decider = Decider(learner.affordances_, graph, {})
+    first = graph.graph["nominal"][0]
+    assert decider.options[decider.start] == decider.option_of_node[first]
+    # Move the first step off row 0, so that argmax over zeros would pick something else.
+    reordered = Decider(learner.affordances_[::-1], graph, {})
+    assert reordered.start != 0
+    monkeypatch.setattr(reordered, "motivation", lambda mhat, active=None: np.zeros(len(mhat)))
+    assert reordered.decide(readings(tuples, 5)).option == reordered.options[reordered.start]
