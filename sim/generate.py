@@ -33,11 +33,12 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     placements = make_placements(configs, seed)
+    settings = physics_settings(physics)
     jobs = []
     for c, placement in enumerate(placements):
         for k in range(per_config):
             jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), int(seed * 1_000_003 + c * 1000 + k), str(out),
-                         physics_settings(physics)))
+                         settings))
     results = {}
     workers = workers or os.cpu_count() or 1
     if workers == 1:

@@ -79,11 +79,12 @@ def _demos(args) -> int:
     import time
 
     from sim.generate import generate_demos
+    from sim.physics import PHYSICS_DEFAULTS
 
     start = time.perf_counter()
+    # One flag per physics setting, named after it.
     summary = generate_demos(args.out, args.configs, args.per_config, args.seed, args.workers, _progress,
-                             physics={"coupled_fingers": args.coupled_fingers,
-                                      "box_finger_pads": args.box_finger_pads})
+                             physics={name: getattr(args, name) for name in PHYSICS_DEFAULTS})
     print(f"{summary['complete']}/{summary['demos']} demonstrations complete the task, "
           f"written to {summary['out']} in {time.perf_counter() - start:.1f} s")
     return 0 if summary["complete"] == summary["demos"] else 1
