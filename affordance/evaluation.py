@@ -30,6 +30,7 @@ def _score(tuples: TupleSet, indices, learner: AffordanceLearner, pick) -> dict:
     """
     patterns = {p: k for k, p in enumerate(learner.clustering_.patterns_)}
     actions = [a.action for a in learner.affordances_]
+    has_sibling = [actions.count(a) > 1 for a in actions]
     own = prim = seen = 0
     split = {True: [0, 0], False: [0, 0]}  # has siblings -> [hits, count]
     for i in indices:
@@ -41,7 +42,7 @@ def _score(tuples: TupleSet, indices, learner: AffordanceLearner, pick) -> dict:
             k = learner.affordance_of_cluster(patterns[p])
             own += aff == k
             if k is not None:  # a cluster too small for an affordance is a miss in neither split
-                cell = split[actions.count(actions[k]) > 1]
+                cell = split[has_sibling[k]]
                 cell[0] += aff == k
                 cell[1] += 1
     return {"own_cluster": own / max(seen, 1), "primitive": prim / max(len(indices), 1),
