@@ -81,3 +81,30 @@ def held_out_recognition(tuples: TupleSet, indices, learner: AffordanceLearner, 
         return likelihood.options[int(np.argmax(ll))]
 
     return _score(tuples, indices, learner, pick)
+
+
+def precondition_ceiling(tuples: TupleSet, train, test, learner: AffordanceLearner, missing: Sequence[str] = (),
+                         seed: int = 0) -> dict:
+    """How well *any* rule that sees only a held-out tuple's pre-configuration can name its own
+    cluster: a random forest trained on the training tuples' readings (the ``missing`` variables
+    left out) to predict their affordance, scored like :func:`held_out_top1`.
+
+    An estimate of the ceiling of every query on Z alone, the action probability included: where
+    two clusters start from the same situations (siblings of one primitive, or steps whose
+    preconditions overlap), no function of Z separates them, and the forest is a strong learner of
+    whatever does separate them. ``learner`` must be fitted on ``tuples.subset(train)``.
+    """
+    from sklearn.ensemble import RandomForestClassifier
+
+    cols = [j for j, v in enumerate(tuples.variables) if v.name not in missing]
+    target = np.array([learner.affordance_of_cluster(k) for k in learner.clustering_.labels_], dtype=object)
+    fit = np.flatnonzero(target != None)  # noqa: E711  (tuples of clusters with an affordance)
+    forest = RandomForestClassifier(n_estimators=300, random_state=seed, n_jobs=1)
+    forest.fit(tuples.Z[np.asarray(train)[fit]][:, cols], target[fit].astype(int))
+    predicted = dict(zip(test, forest.predict(tuples.Z[np.asarray(test)][:, cols])))
+
+    def pick(i):
+        k = int(predicted[i])
+        return k, learner.affordances_[k].action
+
+    return _score(tuples, test, learner, pick)

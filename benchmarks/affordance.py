@@ -1,6 +1,7 @@
 """Affordance benchmark: latency of one batched evaluation of every affordance of the task with 4 of
 12 variables missing, beside pgmpy VariableElimination and pyAgrum LazyPropagation on one
-affordance's discretised network (bench extra), and the held-out top-1 accuracies.
+affordance's discretised network (bench extra), and the held-out top-1 accuracies beside the
+ceiling of any rule that sees only the pre-configuration (a random forest on the same tuples).
 
 Tuples: the synthetic tea service of affordance/synthetic.py (10 placements x 5 demos, trained on
 7 placements, tested on 3), or with ``--demos DIR`` the simulator's demonstrations through the
@@ -21,7 +22,8 @@ import _path  # noqa: F401,E402  (keeps this folder off the import path)
 
 import numpy as np  # noqa: E402
 
-from affordance.evaluation import evidence_for, held_out_recognition, held_out_top1  # noqa: E402
+from affordance.evaluation import (evidence_for, held_out_recognition, held_out_top1,  # noqa: E402
+                                   precondition_ceiling)
 from affordance.inference import AffordanceEvaluator  # noqa: E402
 from affordance.learning import AffordanceLearner  # noqa: E402
 from affordance.structure import ACTION, node_name  # noqa: E402
@@ -183,6 +185,11 @@ def main() -> None:
         "top1_full": held_out_top1(tuples, test, learner, evaluator=evaluator),
         "top1_contact_weight_missing": held_out_top1(
             tuples, test, learner, [v.name for v in tuples.variables if v.discrete], evaluator=evaluator),
+        # What any rule that sees only the pre-configuration reaches (a random forest on the same
+        # tuples): the ceiling of the two figures above.
+        "ceiling_full": precondition_ceiling(tuples, train, test, learner),
+        "ceiling_contact_weight_missing": precondition_ceiling(
+            tuples, train, test, learner, [v.name for v in tuples.variables if v.discrete]),
         # Labelling recorded segments: Z and Y both observed, likelihood p(Y | Z, a).
         "recognition_full": held_out_recognition(tuples, test, learner),
         "recognition_contact_weight_missing": held_out_recognition(

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from affordance.evaluation import evidence_for, held_out_top1
+from affordance.evaluation import evidence_for, held_out_top1, precondition_ceiling
 from affordance.inference import AffordanceEvaluator, action_probability, interval_probability
 from affordance.interop import to_pgmpy_discrete, to_pgmpy_linear_gaussian
 from affordance.structure import node_name
@@ -74,6 +74,20 @@ def test_held_out_tuples_pick_their_own_primitive(tea):
     for r in (full, missing):
         assert 0.3 < r["with_sibling"] < 0.7
         assert r["own_cluster_alone"] >= 0.95 > r["own_cluster_sibling"]
+
+
+
+def test_no_rule_of_the_pre_configuration_separates_siblings(tea):
+    # The ceiling of any query on Z alone: a random forest trained on the same tuples names the
+    # own cluster of sibling-free tuples (measured 1.00 / 0.99) but not of siblings (0.60 / 0.62),
+    # where the action probability is as good or better (0.66 / 0.64, test above).
+    tuples, train, test, learner = tea
+    cw = [v.name for v in tuples.variables if v.discrete]
+    for miss in ((), cw):
+        ceiling, query = precondition_ceiling(tuples, train, test, learner, miss), held_out_top1(tuples, test, learner, miss)
+        assert ceiling["own_cluster_alone"] >= 0.95
+        assert ceiling["own_cluster_sibling"] < 0.75
+        assert query["own_cluster_sibling"] >= ceiling["own_cluster_sibling"] - 0.05
 
 
 def test_interval_probability_tails():
