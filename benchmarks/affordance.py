@@ -9,7 +9,7 @@ learning pipeline (placements 0-6 learn, 7-9 are held out). The discretised netw
 distance 5 bins, so pgmpy/pyAgrum answer P(a | Z observed, Y = postcondition) by general exact
 inference on 37 discrete nodes. Prints one JSON object as its last line.
 
-    python benchmarks/affordance.py [--calls 2000] [--demos DIR]
+    python benchmarks/affordance.py [--calls 2000] [--demos DIR] [--dead-band-factor 3]
 """
 from __future__ import annotations
 
@@ -152,6 +152,8 @@ def main() -> None:
     parser.add_argument("--calls", type=int, default=2000)
     parser.add_argument("--demos", default=None,
                         help="a folder of simulator demos: tuples from the learning pipeline instead of the synthetic ones")
+    parser.add_argument("--dead-band-factor", type=float, default=3.0,
+                        help="effect dead band in sensor sigmas (how finely tuples cluster)")
     args = parser.parse_args()
     if args.demos:
         tuples, config = pipeline_tuples(args.demos)
@@ -160,7 +162,7 @@ def main() -> None:
         tuples, config = tea_service_tuples(10, 5, seed=0)
         source = "synthetic tea service (affordance/synthetic.py)"
     train, test = np.flatnonzero(config < 7), np.flatnonzero(config >= 7)
-    learner = AffordanceLearner().fit(tuples.subset(train))
+    learner = AffordanceLearner(dead_band_factor=args.dead_band_factor).fit(tuples.subset(train))
     evaluator = AffordanceEvaluator(learner.affordances_, effects=True)  # the query the agent asks
     missing = ("teabag_contact", "cup_contact", "kettle_contact", "hand_contact")
     evidences = [evidence_for(tuples, i, missing) for i in test]
@@ -177,6 +179,7 @@ def main() -> None:
         "benchmark": "affordance",
         "tuples": source,
         "n_tuples": len(tuples),
+        "dead_band_factor": args.dead_band_factor,
         "affordances": n_aff,
         "options": len(evaluator.options),
         "batch_us_median": batch_us,
