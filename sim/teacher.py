@@ -26,6 +26,9 @@ MOTIONS = (
 )
 OPEN, CLOSED = 0.04, 0.0
 POUR_ANGLE = np.radians(75.0)
+# The grasp point above the kettle bar's centre: the fingertips, 11 mm below it, close on the
+# bar's middle. (Deeper grasps were measured, docs/results.md: they halve the kettle hook, not end it.)
+KETTLE_GRIP_ABOVE = 0.011
 # The spout tip relative to the handle's grasp point, in the kettle's frame.
 SPOUT_FROM_HANDLE = bodies.SPOUT_OFFSET - np.array([0.0, 0.0, bodies.KETTLE_HANDLE_HEIGHT])
 
@@ -139,17 +142,17 @@ class Teacher:
              hold=hold_time())
         move("release_teabag", [here(), here() + up * 0.03], 0.8, grip=OPEN, hold=0.1, arm=(0.5, 1.0), fingers=(0.0, 0.45))
         # --- kettle
-        kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * 0.011
+        kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * KETTLE_GRIP_ABOVE
         move("approach_kettle", [here(), kh + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.006), kh + up * 0.02],
              1.8, hold=hold_time())
         move("grasp_kettle", [here(), kh], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
         spout_target = cup + up * (rim + 0.035) + self._jitter(0.003) * [1, 1, 0]
-        pour_start = spout_target - SPOUT_FROM_HANDLE + up * 0.011
+        pour_start = spout_target - SPOUT_FROM_HANDLE + up * KETTLE_GRIP_ABOVE
         move("deliver_kettle", [here(), here() + up * self.rng.uniform(0.1, 0.15), pour_start + up * 0.04, pour_start], 2.2,
              hold=hold_time())
         move("tilt_kettle", [here()], 2.4, orn_from=0.0, orn_to=POUR_ANGLE * self.rng.uniform(0.95, 1.05),
-             spout_fixed=spout_target + up * 0.011, hold=self.rng.uniform(0.6, 0.9))
-        set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + 0.011 + 0.008)
+             spout_fixed=spout_target + up * KETTLE_GRIP_ABOVE, hold=self.rng.uniform(0.6, 0.9))
+        set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + KETTLE_GRIP_ABOVE + 0.008)
         end = move("place_kettle", [here(), here() + up * 0.1, set_down + up * 0.08, set_down], 2.2, upright=True)
         move("release_kettle", [end, end + up * 0.05], 0.8, grip=OPEN, hold=0.1, arm=(0.5, 1.0), fingers=(0.0, 0.45))
         # --- cup
