@@ -38,7 +38,8 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--models", default="models/tea_service", help="a model folder")
     ev.add_argument("--scenarios", default="sim/scenarios", help="a folder of scenario files, or one file")
     ev.add_argument("--trials", type=int, default=50, help="randomised trials per scenario")
-    ev.add_argument("--seed", type=int, default=0, help="seed of the trials' placements")
+    ev.add_argument("--seed", type=int, nargs="+", default=[0],
+                    help="seed of the trials' placements; several pool independent sets (N trials each)")
     ev.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
@@ -142,7 +143,7 @@ def _scenario_paths(where: str) -> list:
     return sorted(p.glob("*.yaml")) if p.is_dir() else [p]
 
 
-def _evaluate(models: str, paths, trials: int, seed: int, workers, json_path, decay: float = 0.5) -> dict:
+def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5) -> dict:
     import json
     import time
 
@@ -165,7 +166,8 @@ def _evaluate(models: str, paths, trials: int, seed: int, workers, json_path, de
 
 
 def _eval(args) -> int:
-    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, args.seed, args.workers, args.json, args.decay)
+    seed = args.seed[0] if len(args.seed) == 1 else args.seed
+    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json, args.decay)
     return 0
 
 

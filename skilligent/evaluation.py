@@ -13,6 +13,7 @@ from concurrent.futures import ProcessPoolExecutor
 from copy import deepcopy
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 
 import numpy as np
 
@@ -110,13 +111,15 @@ def _job(job: tuple[str, str, int, int, float]) -> dict:
     base = load_scenario(scenario_path)
     result, _ = run_scenario(_MODELS[models_dir], trial_scenario(base, trial, seed), Path(scenario_path).stem, trial,
                              decay=decay)
-    return result.as_dict()
+    return {**result.as_dict(), "seed": seed}
 
 
-def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int = 0,
+def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5) -> list[dict]:
-    """``trials`` episodes of every scenario, on ``workers`` processes (every core by default)."""
-    jobs = [(str(models_dir), str(p), k, seed, decay) for p in scenario_paths for k in range(trials)]
+    """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
+    independent sets of placements), on ``workers`` processes (every core by default)."""
+    seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
+    jobs = [(str(models_dir), str(p), k, int(s), decay) for s in seeds for p in scenario_paths for k in range(trials)]
     workers = workers or os.cpu_count() or 1
     results = []
     if workers == 1:
@@ -134,7 +137,7 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
 
 
 def summarise(results: list[dict]) -> dict:
-    """Per scenario: trials, successes, rate, failures by cause, mean episode times."""
+    """Per scenario: trials, successes, rate, its 95 % interval, failures by cause, mean episode times."""
     out = {}
     for r in results:
         s = out.setdefault(r["scenario"], {"trials": 0, "successes": 0, "failures": {}, "sim_time": 0.0,
@@ -147,14 +150,33 @@ def summarise(results: list[dict]) -> dict:
         s["wall_time"] += r["wall_time"]
     for s in out.values():
         s["rate"] = s["successes"] / s["trials"]
+        s["interval_95"] = [round(v, 4) for v in wilson_interval(s["successes"], s["trials"])]
         s["sim_time"] = round(s["sim_time"] / s["trials"], 2)
         s["wall_time"] = round(s["wall_time"] / s["trials"], 2)
     return out
 
 
+def wilson_interval(successes: int, trials: int, z: float = 1.959964) -> tuple[float, float]:
+    """Wilson score interval of a success rate (95 % for the default z). Unlike the normal
+    approximation it stays inside [0, 1] and is not empty at 0 or n successes, where a closed loop
+    that serves every trial lives."""
+    if trials <= 0:
+        return 0.0, 1.0
+    p = successes / trials
+    d = 1.0 + z * z / trials
+    centre = (p + z * z / (2 * trials)) / d
+    half = z * np.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / d
+    # The ends are exact at 0 and n successes (rounding would leave 1 - 1e-16).
+    lo = 0.0 if successes == 0 else max(0.0, float(centre - half))
+    hi = 1.0 if successes == trials else min(1.0, float(centre + half))
+    return lo, hi
+
+
 def table(summary: dict) -> str:
-    lines = [f"{'scenario':<20} {'trials':>6} {'success':>8} {'rate':>6}  failures by cause"]
+    lines = [f"{'scenario':<20} {'trials':>6} {'success':>8} {'rate':>6} {'95% interval':>13}  failures by cause"]
     for name, s in summary.items():
         causes = ", ".join(f"{c} x{n}" for c, n in sorted(s["failures"].items(), key=lambda cn: -cn[1])) or "-"
-        lines.append(f"{name:<20} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%}  {causes}")
+        lo, hi = wilson_interval(s["successes"], s["trials"])
+        interval = f"{lo:.0%}-{hi:.0%}"
+        lines.append(f"{name:<20} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%} {interval:>13}  {causes}")
     return "\n".join(lines)

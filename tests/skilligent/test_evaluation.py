@@ -3,7 +3,10 @@ from pathlib import Path
 import numpy as np
 
 from sim.scenario import load_scenario
-from skilligent.evaluation import judge, summarise, table, trial_scenario
+import pytest
+
+from skilligent import evaluation
+from skilligent.evaluation import judge, summarise, table, trial_scenario, wilson_interval
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -37,6 +40,25 @@ def test_summary_and_table():
     s = summarise(rows)
     assert s["nominal"]["trials"] == 2 and s["nominal"]["rate"] == 0.5 and s["nominal"]["failures"] == {"spilled": 1}
     assert "spilled x1" in table(s)
+    assert s["nominal"]["interval_95"] == [round(v, 4) for v in wilson_interval(1, 2)]
+
+
+def test_wilson_interval():
+    lo, hi = wilson_interval(181, 200)  # limited perception over four seeds (docs/results.md)
+    assert lo == pytest.approx(0.8564, abs=1e-4) and hi == pytest.approx(0.9383, abs=1e-4)
+    lo, hi = wilson_interval(200, 200)
+    assert hi == 1.0 and lo == pytest.approx(0.9812, abs=1e-4)  # not empty at n of n
+    assert wilson_interval(0, 50)[0] == 0.0 and wilson_interval(0, 0) == (0.0, 1.0)
+    assert "86%-94%" in table({"limited": {"trials": 200, "successes": 181, "rate": 0.905, "failures": {}}})
+
+
+def test_several_seeds_pool_independent_sets_of_placements(monkeypatch):
+    monkeypatch.setattr(evaluation, "_job", lambda job: {"scenario": Path(job[1]).stem, "trial": job[2],
+                                                         "seed": job[3], "success": True})
+    rows = evaluation.evaluate("models", ["a.yaml", "b.yaml"], 3, seed=[0, 2], workers=1)
+    assert len(rows) == 12 and sorted({r["seed"] for r in rows}) == [0, 2]
+    assert {(r["scenario"], r["trial"]) for r in rows if r["seed"] == 2} == {(s, k) for s in "ab" for k in range(3)}
+    assert len(evaluation.evaluate("models", ["a.yaml"], 2, seed=1, workers=1)) == 2
 
 
 def test_an_episode_runs_in_the_physics_the_models_were_learned_in():
