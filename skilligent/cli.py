@@ -34,6 +34,7 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("--trace", help="write the trace (mhat, m, skills, events per tick) to this CSV")
     run.add_argument("--plot", help="plot motivation over time to this PNG")
     run.add_argument("--trial", type=int, default=-1, help="use trial N's randomised placement (default: the file's)")
+    run.add_argument("--seed", type=int, default=0, help="the placement seed of --trial (as in eval --seed)")
     ev = sub.add_parser("eval", help="many episodes of scenarios, in parallel, with a success table")
     ev.add_argument("--models", default="models/tea_service", help="a model folder")
     ev.add_argument("--scenarios", default="sim/scenarios", help="a folder of scenario files, or one file")
@@ -117,7 +118,7 @@ def _run(args) -> int:
     models = load_model_folder(args.models)
     scenario = load_scenario(args.scenario)
     if args.trial >= 0:
-        scenario = trial_scenario(scenario, args.trial)
+        scenario = trial_scenario(scenario, args.trial, args.seed)
     recorder = Recorder(every=2) if args.record else None
     result, trace = run_scenario(models, scenario, trace_path=args.trace, recorder=recorder)
     for t, aff, prim in trace.skills():

@@ -52,3 +52,30 @@ def test_run_writes_a_trace_and_a_plot(tmp_path):
     assert len((tmp_path / "t.csv").read_text().splitlines()) == 51
     assert (tmp_path / "m.png").stat().st_size > 1000
     assert (tmp_path / "e.gif").read_bytes()[:6] == b"GIF89a"
+
+
+def test_run_replays_a_trial_of_any_placement_seed(monkeypatch):
+    from pathlib import Path
+
+    import pytest
+
+    from sim.scenario import load_scenario
+    from skilligent import evaluation
+    from skilligent.cli import main
+
+    class Stop(Exception):
+        pass
+
+    seen = []
+
+    def capture(models, scenario, **kw):
+        seen.append(scenario.placement)
+        raise Stop
+
+    monkeypatch.setattr(evaluation, "run_scenario", capture)
+    path = Path(__file__).resolve().parents[2] / "sim" / "scenarios" / "limited_perception.yaml"
+    for seed in (0, 1):
+        with pytest.raises(Stop):
+            main(["run", "--scenario", str(path), "--trial", "16", "--seed", str(seed)])
+    base = load_scenario(path)
+    assert seen == [evaluation.trial_scenario(base, 16, s).placement for s in (0, 1)] and seen[0] != seen[1]
