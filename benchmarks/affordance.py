@@ -165,6 +165,7 @@ def main() -> None:
     learner = AffordanceLearner(dead_band_factor=args.dead_band_factor).fit(tuples.subset(train))
     evaluator = AffordanceEvaluator(learner.affordances_, effects=True)  # the query the agent asks
     missing = ("teabag_contact", "cup_contact", "kettle_contact", "hand_contact")
+    contact_weight = [v.name for v in tuples.variables if v.discrete]
     evidences = [evidence_for(tuples, i, missing) for i in test]
     for e in evidences[:50]:
         evaluator.evaluate(e)
@@ -187,16 +188,16 @@ def main() -> None:
         "per_affordance_us": batch_us / n_aff,
         "top1_full": held_out_top1(tuples, test, learner, evaluator=evaluator),
         "top1_contact_weight_missing": held_out_top1(
-            tuples, test, learner, [v.name for v in tuples.variables if v.discrete], evaluator=evaluator),
+            tuples, test, learner, contact_weight, evaluator=evaluator),
         # What any rule that sees only the pre-configuration reaches (a random forest on the same
         # tuples): the ceiling of the two figures above.
         "ceiling_full": precondition_ceiling(tuples, train, test, learner),
         "ceiling_contact_weight_missing": precondition_ceiling(
-            tuples, train, test, learner, [v.name for v in tuples.variables if v.discrete]),
+            tuples, train, test, learner, contact_weight),
         # Labelling recorded segments: Z and Y both observed, likelihood p(Y | Z, a).
         "recognition_full": held_out_recognition(tuples, test, learner),
         "recognition_contact_weight_missing": held_out_recognition(
-            tuples, test, learner, [v.name for v in tuples.variables if v.discrete]),
+            tuples, test, learner, contact_weight),
     }
     aff = max(learner.affordances_, key=lambda a: a.cluster["count"])
     rows = list(test[:20])

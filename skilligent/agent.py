@@ -347,7 +347,7 @@ class Agent:
         ``margin`` of its robust action probability: then the most probable such successor
         (see "Order")."""
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
-        best = int(np.argmax(m)) if np.max(m) > 0 else self.decider.start
+        best = self.decider.most_motivated(m)
         rows = self._successors.get(active, [])
         if rows:
             nxt = max(rows, key=lambda r: robust[r])

@@ -109,9 +109,14 @@ class Decider:
         # An option the graph does not know is motivated by its own probability alone (w = mhat).
         return np.where(inside, m_graph[np.maximum(self._in_graph, 0)], mhat * mhat)
 
+    def most_motivated(self, m: np.ndarray) -> int:
+        """Row of the highest motivation; with nothing motivated at all (every m exactly zero),
+        the task's first step (``start``)."""
+        return int(np.argmax(m)) if np.max(m) > 0 else self.start
+
     def decide(self, readings: Mapping[str, float]) -> Decision:
         options = self.evaluator.evaluate(self.evidence(readings))
         m = self.motivation(options)
-        k = int(np.argmax(m)) if np.max(m) > 0 else self.start
+        k = self.most_motivated(m)
         return Decision(self.affordance_of[k], self.primitives[k], dict(zip(self.options, options.tolist())),
                         dict(zip(self.options, m.tolist())))

@@ -49,7 +49,9 @@ def test_wilson_interval():
     lo, hi = wilson_interval(200, 200)
     assert hi == 1.0 and lo == pytest.approx(0.9812, abs=1e-4)  # not empty at n of n
     assert wilson_interval(0, 50)[0] == 0.0 and wilson_interval(0, 0) == (0.0, 1.0)
-    assert "86%-94%" in table({"limited": {"trials": 200, "successes": 181, "rate": 0.905, "failures": {}}})
+    rows = [{"scenario": "limited", "success": k < 181, "cause": "cup not delivered", "sim_time": 1.0, "wall_time": 1.0}
+            for k in range(200)]
+    assert "86%-94%" in table(summarise(rows))
 
 
 def test_several_seeds_pool_independent_sets_of_placements(monkeypatch):
