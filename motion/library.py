@@ -24,6 +24,7 @@ import numpy as np
 
 from motion.dmp import DMP
 from motion.dtw import dtw_distance, dtw_path
+from motion.ramps import keep_ramps_whole
 from motion.segmentation import Segmenter
 
 
@@ -61,6 +62,9 @@ class MotionLibrary:
         Names for the primitives in order; ``m00``, ``m01``, ... by default.
     labelling : {"align", "task", "free"}
         How the other demos are segmented and labelled (module docstring).
+    whole_ramps : sequence of int
+        Channels whose ramps no boundary may split (a gripper command: closing the hand is one
+        act); boundaries inside one move to its nearer end (:func:`motion.ramps.keep_ramps_whole`).
 
     Attributes
     ----------
@@ -76,11 +80,12 @@ class MotionLibrary:
     """
 
     def __init__(self, segmenter: Segmenter | None = None, dmp: DMP | None = None,
-                 names: Sequence[str] | None = None, labelling: str = "align"):
+                 names: Sequence[str] | None = None, labelling: str = "align", whole_ramps: Sequence[int] = ()):
         self.segmenter = segmenter
         self.dmp = dmp
         self.names = names
         self.labelling = labelling
+        self.whole_ramps = whole_ramps
 
     def fit(self, demos: Sequence[tuple[np.ndarray, np.ndarray]]) -> "MotionLibrary":
         """Learn the library.
@@ -96,7 +101,7 @@ class MotionLibrary:
         """
         if len(demos) == 0:
             raise ValueError("a motion library needs at least one demonstration")
-        self.segments_ = [_unfitted(self.segmenter, Segmenter).fit(t, X).segments_ for t, X in demos]
+        self.segments_ = [self._own_segments(t, X) for t, X in demos]
         counts = np.array([len(s) for s in self.segments_])
         values, freq = np.unique(counts, return_counts=True)
         modal = values[np.argmax(freq)]
@@ -115,7 +120,7 @@ class MotionLibrary:
         for k, ((t, X), segs) in enumerate(zip(demos, self.segments_)):
             if self.labelling == "align":
                 if k != self.representative_:
-                    self.segments_[k] = self._transfer(t, X, segs)
+                    self.segments_[k] = self._whole(self._transfer(t, X, segs), X)
                 labels, dists = self._aligned_labels(t, X, self.segments_[k])
             else:
                 labels, dists = self.assign(t, X, segs)
@@ -131,11 +136,17 @@ class MotionLibrary:
         segments : array, shape (n_segments, 2)
         labels : array of int, shape (n_segments,)
         """
-        own = _unfitted(self.segmenter, Segmenter).fit(t, X).segments_
+        own = self._own_segments(t, X)
         if self.labelling == "align":
-            segs = self._transfer(t, X, own)
+            segs = self._whole(self._transfer(t, X, own), X)
             return segs, self._aligned_labels(t, X, segs)[0]
         return own, self.assign(t, X, own)[0]
+
+    def _own_segments(self, t: np.ndarray, X: np.ndarray) -> np.ndarray:
+        return self._whole(_unfitted(self.segmenter, Segmenter).fit(t, X).segments_, X)
+
+    def _whole(self, segments: np.ndarray, X: np.ndarray) -> np.ndarray:
+        return keep_ramps_whole(segments, X, self.whole_ramps)
 
     def _aligned_labels(self, t, X, segments) -> tuple[np.ndarray, np.ndarray]:
         dt = float(np.median(np.diff(t)))

@@ -5,6 +5,7 @@
     format: skilligent.motion-library/1
     dimensions: [j1, ..., j7]            # optional
     representative: 0                    # demo the primitives were learned from
+    whole_ramps: [7]                     # optional: channels whose ramps no boundary splits
     primitives:
       - {name: m00, file: primitives/m00.yaml}
     demos:                               # optional: how every demo was segmented and labelled
@@ -38,6 +39,8 @@ def save_library(folder: str | os.PathLike, library: MotionLibrary, dimensions: 
     if dimensions is not None:
         data["dimensions"] = list(dimensions)
     data["representative"] = int(library.representative_)
+    if len(library.whole_ramps):
+        data["whole_ramps"] = [int(c) for c in library.whole_ramps]
     data["primitives"] = entries
     if hasattr(library, "labels_"):
         ids = list(demo_ids) if demo_ids is not None else [f"demo_{k:03d}" for k in range(len(library.labels_))]
@@ -59,6 +62,11 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
     if not isinstance(entries, list) or not entries:
         raise top.error("expected a non-empty list", "primitives")
     lib = MotionLibrary()
+    if top.has("whole_ramps"):
+        ramps = top.raw("whole_ramps")
+        if not isinstance(ramps, list) or any(not isinstance(c, int) or isinstance(c, bool) or c < 0 for c in ramps):
+            raise top.error("expected a list of channel indices (non-negative integers)", "whole_ramps")
+        lib.whole_ramps = ramps
     lib.primitives_ = []
     seen = set()
     for k, entry in enumerate(entries):

@@ -154,7 +154,9 @@ class Teacher:
              spout_fixed=spout_target + up * KETTLE_GRIP_ABOVE, hold=self.rng.uniform(0.6, 0.9))
         set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + KETTLE_GRIP_ABOVE + 0.008)
         end = move("place_kettle", [here(), here() + up * 0.1, set_down + up * 0.08, set_down], 2.2, upright=True)
-        move("release_kettle", [end, end + up * 0.05], 0.8, grip=OPEN, hold=0.1, arm=(0.5, 1.0), fingers=(0.0, 0.45))
+        # Lower the hand a little while the fingers open, as a person does: lifting straight away
+        # lets the opening finger drag the handle bar and tip the released kettle.
+        move("release_kettle", [end, end - up * 0.01, end + up * 0.05], 0.8, grip=OPEN, hold=0.1, fingers=(0.0, 0.45))
         # --- cup
         cg = w.grasp_point("cup")
         move("approach_cup", [here(), cg + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.004), cg + up * 0.03, cg],

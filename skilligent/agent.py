@@ -199,8 +199,10 @@ class Agent:
         self._terminal = {option_of[n] for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
             d.get("count", 0) for _, _, d in G.out_edges(n, data=True)))}
         row = {o: r for r, o in enumerate(self.names)}
-        self._successors = {option_of[u]: [row[option_of[v]] for v in G.successors(u) if option_of[v] in row]
-                            for u in G.nodes}
+        # Successor rows of every option, with how often the demonstrations took that edge (a
+        # graph written by hand may leave counts out: every edge then counts once).
+        self._successors = {option_of[u]: [(row[option_of[v]], float(G[u][v].get("count", 1)))
+                                           for v in G.successors(u) if option_of[v] in row] for u in G.nodes}
         # Which options presuppose a closed hand (see "Hand state"), in the motion layer's units.
         grip = np.array([[p.dmp.start_[-1], p.dmp.goal_[-1]] for p in models.library.primitives_])
         self._half_open = 0.5 * (grip.max() + grip.min())
@@ -348,9 +350,12 @@ class Agent:
         (see "Order")."""
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
         best = self.decider.most_motivated(m)
-        rows = self._successors.get(active, [])
-        if rows:
-            nxt = max(rows, key=lambda r: robust[r])
+        successors = self._successors.get(active, [])
+        if successors:
+            # The transition prior times the situation's evidence: with a sensor missing, two
+            # successors can look alike (poured or not, with the weight unseen), and the step the
+            # demonstrations took next decides; a reading that rules one out still does.
+            nxt = max(successors, key=lambda rc: robust[rc[0]] * rc[1])[0]
             if robust[nxt] * self.margin >= robust[best]:
                 return nxt
         return best

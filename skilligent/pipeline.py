@@ -208,7 +208,8 @@ class LearnedModels:
 
 def learn_models(demos, seed: int = 0) -> LearnedModels:
     """Run stages 2-5 on loaded demos (no files written)."""
-    library = MotionLibrary().fit([(d.t, motion_channels(d)) for d in demos])
+    # The gripper command is the last motion channel; a grasp closes the hand in one primitive.
+    library = MotionLibrary(whole_ramps=[len(JOINTS)]).fit([(d.t, motion_channels(d)) for d in demos])
     variables, _, levels = entity_variables(demos, seed, library.segments_)
     sets = []
     for k, d in enumerate(demos):

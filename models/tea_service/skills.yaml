@@ -3,1276 +3,1045 @@ skills:
   m00:
     primitive: m00
     frame: teabag
-    offset: [0.000883, 0.000156, 0.027907]
-    orientation: [1.0, -9.1e-05, -0.000327, 8.0e-05]
+    offset: [0.001016, 0.0003, 0.027482]
+    orientation: [1.0, -9.5e-05, -0.000322, 7.9e-05]
     gripper_command: 0.08
-    rest: [-0.421044, 0.489026, -0.11589, -2.244384, 0.133099, 2.726669, 0.138426]
-    duration: 1.6
-    spread: 0.002769
+    rest: [-0.436952, 0.490051, -0.0969, -2.245058, 0.112882, 2.730482, 0.149513]
+    duration: 1.78
+    spread: 0.002626
     instances: 50
-    spreads: {world: 0.02611, start: 0.025961, teabag: 0.002769, cup: 0.048411, kettle: 0.070662, hand: 0.056498}
+    spreads: {world: 0.025761, start: 0.025763, teabag: 0.002626, cup: 0.048879, kettle: 0.0707, hand: 0.056339}
   m01:
     primitive: m01
     frame: start
-    offset: [-5.0e-06, 0.000156, -0.017964]
-    orientation: [1.0, -9.4e-05, -0.000335, 9.4e-05]
+    offset: [-8.9e-05, -9.9e-05, -0.017869]
+    orientation: [1.0, -9.5e-05, -0.000339, 9.5e-05]
     gripper_command: 0.08
-    rest: [-0.468329, 0.527698, -0.069796, -2.235356, 0.094579, 2.75808, 0.166154]
-    duration: 0.48
-    spread: 0.000951
+    rest: [-0.471227, 0.537472, -0.06509, -2.232541, 0.087529, 2.767064, 0.170198]
+    duration: 0.4
+    spread: 0.000755
     instances: 50
-    spreads: {world: 0.026431, start: 0.000951, teabag: 0.002789, cup: 0.049078, kettle: 0.070807, hand: 0.058345}
+    spreads: {world: 0.025763, start: 0.000755, teabag: 0.002608, cup: 0.048947, kettle: 0.070766, hand: 0.056354}
   m02:
     primitive: m02
     frame: start
-    offset: [-6.2e-05, -0.000142, -0.002149]
-    orientation: [1.0, -9.8e-05, -0.000319, 9.6e-05]
+    offset: [-4.6e-05, -8.3e-05, -0.001956]
+    orientation: [1.0, -9.8e-05, -0.00032, 9.6e-05]
     gripper_command: 0.0
-    rest: [-0.497715, 0.540051, -0.041152, -2.231985, 0.056459, 2.770907, 0.191452]
+    rest: [-0.500129, 0.540051, -0.039294, -2.231985, 0.053154, 2.769559, 0.193947]
     duration: 0.56
-    spread: 0.00079
+    spread: 0.00082
     instances: 50
-    spreads: {world: 0.026158, start: 0.00079, cup: 0.048817, kettle: 0.070124, hand: 0.056958}
+    spreads: {world: 0.025844, start: 0.00082, cup: 0.048827, kettle: 0.070535, hand: 0.057289}
   m03:
     primitive: m03
     frame: start
-    offset: [0.001136, 0.005946, 0.132188]
-    orientation: [1.0, -0.000138, -0.000217, 0.000113]
+    offset: [0.001161, 0.006528, 0.133062]
+    orientation: [1.0, -0.000126, -0.000216, 0.000103]
     gripper_command: 0.0
-    rest: [-0.451234, 0.229757, -0.087362, -2.274302, 0.033443, 2.496079, 0.219417]
+    rest: [-0.428925, 0.227394, -0.08263, -2.27732, 0.031519, 2.497637, 0.239897]
     duration: 0.8
-    spread: 0.008293
+    spread: 0.009377
     instances: 50
-    spreads: {world: 0.027029, start: 0.008293, cup: 0.050923, kettle: 0.072027, hand: 0.059883}
+    spreads: {world: 0.037942, start: 0.009377, cup: 0.070124, kettle: 0.05481, hand: 0.068425}
   m04:
     primitive: m04
     frame: cup
-    offset: [0.000207, 1.8e-05, 0.09052]
-    orientation: [1.0, -0.000131, -0.000161, 2.0e-05]
+    offset: [0.000451, -0.000131, 0.085108]
+    orientation: [1.0, -0.000118, -0.000165, 2.5e-05]
     gripper_command: 0.0
-    rest: [-0.035727, 0.163654, 0.019012, -2.360375, -0.006977, 2.528712, 0.769558]
-    duration: 1.0
-    spread: 0.006293
+    rest: [-0.031636, 0.17596, 0.017514, -2.360576, -0.005709, 2.54154, 0.769275]
+    duration: 1.08
+    spread: 0.006439
     instances: 50
-    spreads: {world: 0.042694, start: 0.050681, cup: 0.006293, kettle: 0.052962, hand: 0.061128}
+    spreads: {world: 0.042471, start: 0.072086, cup: 0.006439, kettle: 0.050578, hand: 0.060583}
   m05:
     primitive: m05
     frame: start
-    offset: [-6.9e-05, -5.0e-06, -0.000754]
-    orientation: [1.0, -9.1e-05, -0.000164, 1.7e-05]
-    gripper_command: 0.010458
-    rest: [-0.029251, 0.172888, 0.014931, -2.362755, -0.004483, 2.538654, 0.768031]
-    duration: 0.24
-    spread: 0.001218
+    offset: [3.3e-05, 1.9e-05, 0.000942]
+    orientation: [1.0, -5.0e-06, -0.000164, 5.0e-06]
+    gripper_command: 0.08
+    rest: [-0.023124, 0.174105, 0.004885, -2.360198, -0.002038, 2.539353, 0.766569]
+    duration: 0.48
+    spread: 0.000282
     instances: 50
-    spreads: {world: 0.042151, start: 0.001218, cup: 0.006085, kettle: 0.052867, hand: 0.060818}
+    spreads: {world: 0.042606, start: 0.000282, cup: 0.006234, kettle: 0.050987, hand: 0.0609}
   m06:
     primitive: m06
     frame: start
-    offset: [-1.0e-06, 3.3e-05, 0.000498]
-    orientation: [1.0, -3.0e-06, -0.000164, 5.0e-06]
+    offset: [-0.000285, 0.000237, 0.030195]
+    orientation: [1.0, -1.2e-05, -0.000145, 3.0e-06]
     gripper_command: 0.08
-    rest: [-0.023124, 0.172252, 0.004915, -2.362174, -0.002064, 2.538443, 0.766569]
-    duration: 0.34
-    spread: 0.000385
+    rest: [-0.015278, 0.107896, -0.000103, -2.350676, -6.0e-05, 2.461988, 0.770052]
+    duration: 0.52
+    spread: 0.000717
     instances: 50
-    spreads: {world: 0.042129, start: 0.000385, cup: 0.0058, kettle: 0.052859, hand: 0.061131}
+    spreads: {world: 0.040449, start: 0.000717, teabag: 0.009631, cup: 0.006847, kettle: 0.049504, hand: 0.060193}
   m07:
     primitive: m07
-    frame: start
-    offset: [-0.000396, 0.000301, 0.030498]
-    orientation: [1.0, -1.2e-05, -0.000142, 3.0e-06]
+    frame: kettle
+    offset: [0.000708, -0.001384, 0.134581]
+    orientation: [1.0, 0.000166, -0.000113, -4.6e-05]
     gripper_command: 0.08
-    rest: [-0.015278, 0.102114, 0.000424, -2.351215, -0.000106, 2.461988, 0.770052]
-    duration: 0.6
-    spread: 0.000992
+    rest: [0.228505, -0.083501, 0.246359, -2.354414, 0.030218, 2.252522, 1.248106]
+    duration: 1.04
+    spread: 0.015926
     instances: 50
-    spreads: {world: 0.040191, start: 0.000992, teabag: 0.009589, cup: 0.00663, kettle: 0.051415, hand: 0.059127}
+    spreads: {world: 0.034848, start: 0.046355, teabag: 0.069433, cup: 0.047993, kettle: 0.015926, hand: 0.050171}
   m08:
     primitive: m08
     frame: kettle
-    offset: [-3.7e-05, -0.001996, 0.134581]
-    orientation: [1.0, 0.00017, -0.000113, -4.5e-05]
+    offset: [0.000157, -0.000593, 0.014206]
+    orientation: [1.0, 6.9e-05, -0.000247, -7.3e-05]
     gripper_command: 0.08
-    rest: [0.226114, -0.092432, 0.247091, -2.356577, 0.031679, 2.258527, 1.245844]
-    duration: 1.0
-    spread: 0.015895
+    rest: [0.284038, 0.144416, 0.20447, -2.443728, -0.060133, 2.584134, 1.297212]
+    duration: 1.2
+    spread: 0.002722
     instances: 50
-    spreads: {world: 0.034253, start: 0.048029, teabag: 0.073113, cup: 0.050876, kettle: 0.015895, hand: 0.050395}
+    spreads: {world: 0.032505, start: 0.016684, teabag: 0.076815, cup: 0.051968, kettle: 0.002722, hand: 0.04226}
   m09:
     primitive: m09
-    frame: kettle
-    offset: [0.000143, -0.000475, 0.014249]
-    orientation: [1.0, 6.8e-05, -0.000247, -7.2e-05]
-    gripper_command: 0.08
-    rest: [0.282729, 0.144739, 0.205621, -2.443728, -0.059441, 2.583072, 1.297212]
-    duration: 1.2
-    spread: 0.003135
+    frame: start
+    offset: [-4.5e-05, 6.5e-05, -0.00192]
+    orientation: [1.0, 0.000161, -0.000256, -6.7e-05]
+    gripper_command: 0.0
+    rest: [0.300057, 0.149925, 0.189291, -2.444361, -0.058337, 2.59046, 1.294282]
+    duration: 0.52
+    spread: 0.000512
     instances: 50
-    spreads: {world: 0.033051, start: 0.017568, teabag: 0.076461, cup: 0.052349, kettle: 0.003135, hand: 0.04266}
+    spreads: {world: 0.032243, start: 0.000512, teabag: 0.076825, cup: 0.051858, hand: 0.042337}
   m10:
     primitive: m10
     frame: start
-    offset: [-5.6e-05, 5.6e-05, -0.001974]
-    orientation: [1.0, 0.000161, -0.000246, -6.8e-05]
+    offset: [0.001122, -0.002137, 0.126782]
+    orientation: [1.0, 0.000222, -0.000125, -3.6e-05]
     gripper_command: 0.0
-    rest: [0.299225, 0.149228, 0.189654, -2.443915, -0.058013, 2.589868, 1.293976]
-    duration: 0.6
-    spread: 0.000656
+    rest: [0.269864, -0.086934, 0.219555, -2.355935, 0.027454, 2.251956, 1.241477]
+    duration: 1.08
+    spread: 0.011242
     instances: 50
-    spreads: {world: 0.032575, start: 0.000656, teabag: 0.075858, cup: 0.052096, hand: 0.042338}
+    spreads: {world: 0.036266, start: 0.011242, teabag: 0.073103, cup: 0.05274, hand: 0.046924}
   m11:
     primitive: m11
-    frame: start
-    offset: [0.001069, -0.002153, 0.127785]
-    orientation: [1.0, 0.000222, -0.000127, -3.6e-05]
+    frame: cup
+    offset: [-8.3e-05, 0.109639, 0.128301]
+    orientation: [1.0, 0.000141, -0.000123, -4.8e-05]
     gripper_command: 0.0
-    rest: [0.267701, -0.093433, 0.219612, -2.353181, 0.030276, 2.24933, 1.243705]
-    duration: 1.0
-    spread: 0.010413
+    rest: [0.105106, 0.105085, 0.086088, -2.321223, -0.012994, 2.422366, 0.986379]
+    duration: 1.02
+    spread: 0.005655
     instances: 50
-    spreads: {world: 0.036626, start: 0.010413, teabag: 0.072992, cup: 0.054281, hand: 0.047357}
+    spreads: {world: 0.040337, start: 0.051559, teabag: 0.010975, cup: 0.005655, hand: 0.06469}
   m12:
     primitive: m12
-    frame: cup
-    offset: [-1.5e-05, 0.109502, 0.126255]
-    orientation: [1.0, 8.3e-05, -2.6e-05, -0.000783]
+    frame: start
+    offset: [6.0e-06, 4.7e-05, -0.001972]
+    orientation: [0.999999, 8.7e-05, -2.6e-05, -0.001019]
     gripper_command: 0.0
-    rest: [0.108999, 0.113605, 0.085106, -2.325308, -0.014167, 2.438218, 0.985652]
-    duration: 1.36
-    spread: 0.003716
+    rest: [0.107726, 0.112822, 0.085211, -2.325707, -0.010342, 2.438218, 0.984611]
+    duration: 0.48
+    spread: 0.003005
     instances: 50
-    spreads: {world: 0.040853, start: 0.053025, teabag: 0.007547, cup: 0.003716, hand: 0.058518}
+    spreads: {world: 0.040156, start: 0.003005, teabag: 0.0076, cup: 0.004092, hand: 0.058632}
   m13:
     primitive: m13
     frame: start
-    offset: [-4.2e-05, -0.123929, 0.072421]
-    orientation: [-0.795971, 5.0e-06, 3.0e-06, 0.605335]
+    offset: [-1.3e-05, -0.124643, 0.072388]
+    orientation: [-0.7936, 8.0e-06, 1.6e-05, 0.608439]
     gripper_command: 0.0
-    rest: [-0.350025, 0.33383, -0.103164, -2.058882, 1.091409, 1.495693, -0.125266]
-    duration: 2.32
-    spread: 0.003465
+    rest: [-0.354119, 0.332967, -0.101634, -2.059321, 1.090159, 1.488798, -0.128271]
+    duration: 2.28
+    spread: 0.002812
     instances: 50
-    spreads: {world: 0.039813, start: 0.003465, teabag: 0.007489, cup: 0.005565, hand: 0.059498}
+    spreads: {world: 0.039813, start: 0.002812, teabag: 0.007826, cup: 0.005206, hand: 0.058293}
   m14:
     primitive: m14
     frame: start
-    offset: [-0.000698, 7.0e-06, 0.002228]
-    orientation: [-0.795606, 9.8e-05, 0.000135, 0.605814]
+    offset: [-0.00062, 6.2e-05, 0.002228]
+    orientation: [-0.795617, 0.0001, 0.000135, 0.6058]
     gripper_command: 0.0
-    rest: [-0.398619, 0.31921, -0.033295, -2.062927, 1.076257, 1.49671, -0.116702]
-    duration: 1.0
-    spread: 0.001164
+    rest: [-0.403551, 0.331731, -0.029991, -2.061678, 1.076257, 1.497652, -0.120351]
+    duration: 0.92
+    spread: 0.001241
     instances: 50
-    spreads: {world: 0.03939, start: 0.001164, teabag: 0.010003, cup: 0.006256, hand: 0.059447}
+    spreads: {world: 0.03948, start: 0.001241, teabag: 0.010436, cup: 0.006265, hand: 0.061453}
   m15:
     primitive: m15
     frame: start
-    offset: [-7.3e-05, 0.001626, 0.097402]
-    orientation: [0.876639, -0.000159, -0.000367, -0.481149]
+    offset: [-9.1e-05, 0.00207, 0.097342]
+    orientation: [0.878827, -0.000188, -0.000371, -0.47714]
     gripper_command: 0.0
-    rest: [-0.306438, 0.059145, -0.062106, -2.039379, 0.907443, 1.605159, 0.15795]
-    duration: 0.68
-    spread: 0.001541
+    rest: [-0.308906, 0.059038, -0.060813, -2.041714, 0.905609, 1.61356, 0.160113]
+    duration: 0.7
+    spread: 0.001611
     instances: 50
-    spreads: {world: 0.038825, start: 0.001541, teabag: 0.009136, cup: 0.005656, hand: 0.061565}
+    spreads: {world: 0.034807, start: 0.001611, teabag: 0.008836, cup: 0.005872, hand: 0.064569}
   m16:
     primitive: m16
     frame: cup
-    offset: [0.000132, 0.159629, 0.226855]
-    orientation: [0.970695, -0.00039, -0.001323, -0.24031]
+    offset: [-0.000111, 0.219522, 0.098641]
+    orientation: [0.999835, 7.7e-05, -0.000204, -0.018153]
     gripper_command: 0.0
-    rest: [0.015828, -0.022305, 0.157955, -2.253321, 0.607716, 2.198175, 0.579581]
-    duration: 0.48
-    spread: 0.011173
+    rest: [0.232023, 0.249397, 0.143141, -2.235284, -0.001215, 2.488207, 1.180232]
+    duration: 1.08
+    spread: 0.007324
     instances: 50
-    spreads: {world: 0.031113, start: 0.012358, teabag: 0.0189, cup: 0.011173, hand: 0.059791}
+    spreads: {world: 0.041592, start: 0.010043, teabag: 0.013716, cup: 0.007324, hand: 0.062668}
   m17:
     primitive: m17
     frame: cup
-    offset: [-0.000104, 0.219505, 0.088612]
-    orientation: [0.999988, 0.00011, -0.000185, -0.004962]
+    offset: [-6.2e-05, 0.219464, 0.085565]
+    orientation: [1.0, 0.000111, -0.000173, -0.00089]
     gripper_command: 0.0
-    rest: [0.260207, 0.2656, 0.137124, -2.229727, -0.042453, 2.49566, 1.215796]
-    duration: 0.8
-    spread: 0.000883
+    rest: [0.264976, 0.270791, 0.127991, -2.228358, -0.053297, 2.4967, 1.216]
+    duration: 0.2
+    spread: 0.000627
     instances: 50
-    spreads: {world: 0.041085, start: 0.011017, teabag: 0.004341, cup: 0.000883, hand: 0.060157}
+    spreads: {world: 0.041205, start: 0.006417, teabag: 0.004067, cup: 0.000627, hand: 0.06037}
   m18:
     primitive: m18
     frame: cup
-    offset: [-0.00011, 0.219474, 0.084885]
-    orientation: [1.0, 5.8e-05, -0.000169, -7.3e-05]
-    gripper_command: 0.046784
-    rest: [0.270627, 0.274736, 0.11997, -2.227329, -0.053794, 2.497858, 1.22086]
-    duration: 0.36
-    spread: 0.000523
+    offset: [-5.0e-05, 0.219483, 0.080062]
+    orientation: [1.0, 5.1e-05, -0.000171, -6.5e-05]
+    gripper_command: 0.08
+    rest: [0.274386, 0.282229, 0.114629, -2.227253, -0.054103, 2.502733, 1.219965]
+    duration: 0.52
+    spread: 0.00238
     instances: 50
-    spreads: {world: 0.041088, start: 0.00099, teabag: 0.003909, cup: 0.000523, hand: 0.059989}
+    spreads: {world: 0.041654, start: 0.002695, teabag: 0.005184, cup: 0.00238, hand: 0.060217}
   m19:
     primitive: m19
-    frame: start
-    offset: [3.9e-05, -4.5e-05, 0.003818]
-    orientation: [1.0, 4.7e-05, -0.00016, -6.6e-05]
+    frame: cup
+    offset: [-0.000162, 0.219388, 0.133868]
+    orientation: [1.0, 5.4e-05, -0.000126, -7.0e-05]
     gripper_command: 0.08
-    rest: [0.272576, 0.263759, 0.116188, -2.224558, -0.050935, 2.461402, 1.216104]
-    duration: 0.28
-    spread: 0.003531
+    rest: [0.265137, 0.181563, 0.125563, -2.209941, -0.035542, 2.385411, 1.201185]
+    duration: 0.4
+    spread: 0.000903
     instances: 50
-    spreads: {world: 0.043438, start: 0.003531, teabag: 0.009165, cup: 0.00403, hand: 0.059254}
+    spreads: {world: 0.04003, start: 0.002548, teabag: 0.004424, cup: 0.000903, kettle: 0.003, hand: 0.059623}
   m20:
     primitive: m20
     frame: cup
-    offset: [-0.000167, 0.219429, 0.134358]
-    orientation: [1.0, 5.5e-05, -0.000126, -6.9e-05]
+    offset: [-7.6e-05, 0.002716, 0.128398]
+    orientation: [1.0, -9.7e-05, -0.000129, 4.0e-06]
     gripper_command: 0.08
-    rest: [0.264495, 0.178862, 0.127013, -2.209557, -0.035579, 2.385297, 1.201113]
-    duration: 0.32
-    spread: 0.000989
+    rest: [0.00532, 0.091936, -0.016644, -2.348951, 0.001479, 2.430072, 0.770271]
+    duration: 1.12
+    spread: 0.011282
     instances: 50
-    spreads: {world: 0.039901, start: 0.005911, teabag: 0.004554, cup: 0.000989, kettle: 0.004731, hand: 0.059518}
+    spreads: {world: 0.038921, start: 0.01205, teabag: 0.017163, cup: 0.011282, kettle: 0.012935, hand: 0.059954}
   m21:
     primitive: m21
     frame: cup
-    offset: [-7.6e-05, 0.002341, 0.127013]
-    orientation: [1.0, -9.0e-05, -0.00013, 4.0e-06]
+    offset: [0.000159, -1.2e-05, 0.001476]
+    orientation: [1.0, -1.0e-06, -0.000226, 4.0e-06]
     gripper_command: 0.08
-    rest: [0.005302, 0.108044, -0.017035, -2.344519, 0.001477, 2.433793, 0.770274]
-    duration: 1.08
-    spread: 0.012979
+    rest: [-0.010366, 0.386306, -0.006888, -2.351385, 0.006783, 2.738104, 0.762472]
+    duration: 0.76
+    spread: 0.000457
     instances: 50
-    spreads: {world: 0.040187, start: 0.013079, teabag: 0.017435, cup: 0.012979, kettle: 0.016264, hand: 0.062149}
+    spreads: {world: 0.041338, start: 0.011857, teabag: 0.003235, cup: 0.000457, kettle: 0.002819, hand: 0.060396}
   m22:
     primitive: m22
     frame: cup
-    offset: [0.000207, -1.3e-05, 0.00154]
-    orientation: [1.0, -1.0e-06, -0.000198, 6.0e-06]
+    offset: [0.000203, 2.6e-05, 0.001339]
+    orientation: [1.0, -2.0e-06, -0.000229, 5.0e-06]
     gripper_command: 0.08
-    rest: [-0.010373, 0.385844, -0.007498, -2.35367, 0.007206, 2.739589, 0.761215]
-    duration: 0.76
-    spread: 0.000473
+    rest: [-0.01301, 0.387341, -0.004272, -2.351834, 0.004105, 2.738648, 0.764426]
+    duration: 0.52
+    spread: 0.000288
     instances: 50
-    spreads: {world: 0.045895, start: 0.012452, teabag: 0.003628, cup: 0.000473, kettle: 0.00419, hand: 0.059258}
+    spreads: {world: 0.041313, start: 0.000417, teabag: 0.00323, cup: 0.000288, kettle: 0.002592, hand: 0.060134}
   m23:
     primitive: m23
-    frame: cup
-    offset: [0.000282, -1.7e-05, 0.001375]
-    orientation: [1.0, -3.0e-06, -0.000229, 7.0e-06]
-    gripper_command: 0.076522
-    rest: [-0.013074, 0.386686, -0.004804, -2.351815, 0.004481, 2.740503, 0.761675]
-    duration: 0.56
-    spread: 0.000377
+    frame: start
+    offset: [5.2e-05, -2.7e-05, -9.0e-05]
+    orientation: [1.0, 2.0e-06, -0.000197, 8.0e-06]
+    gripper_command: 0.0
+    rest: [-0.013825, 0.387792, -0.003375, -2.351523, 0.003192, 2.738838, 0.765484]
+    duration: 0.48
+    spread: 0.000255
     instances: 50
-    spreads: {world: 0.046065, start: 0.000414, teabag: 0.003561, cup: 0.000377, kettle: 0.004214, hand: 0.059268}
+    spreads: {world: 0.041129, start: 0.000255, kettle: 0.002699, hand: 0.060328}
   m24:
     primitive: m24
     frame: start
-    offset: [-3.2e-05, 7.0e-06, 0.000276]
-    orientation: [1.0, 5.0e-06, -0.000202, 8.0e-06]
+    offset: [0.000103, -9.0e-06, 0.002586]
+    orientation: [1.0, 3.0e-06, -0.000224, 5.0e-06]
     gripper_command: 0.0
-    rest: [-0.01396, 0.380951, -0.003766, -2.351661, 0.003458, 2.732606, 0.762747]
-    duration: 0.6
-    spread: 0.000821
+    rest: [-0.014008, 0.371354, -0.003061, -2.353098, 0.002812, 2.726212, 0.765853]
+    duration: 0.24
+    spread: 0.000867
     instances: 50
-    spreads: {world: 0.046227, start: 0.000821, kettle: 0.004754, hand: 0.059405}
+    spreads: {world: 0.041248, start: 0.000867, kettle: 0.003249, hand: 0.060195}
   m25:
     primitive: m25
     frame: hand
-    offset: [-0.005068, -0.000331, 0.12596]
-    orientation: [1.0, -9.0e-06, 0.000411, -1.3e-05]
+    offset: [-0.005053, -0.000335, 0.125952]
+    orientation: [1.0, -1.1e-05, 0.0004, -8.0e-06]
     gripper_command: 0.0
-    rest: [0.026342, 0.536163, 0.010308, -1.284882, -0.00526, 1.823326, 0.821429]
-    duration: 1.52
-    spread: 0.001232
+    rest: [0.026347, 0.536167, 0.010208, -1.284589, -0.005229, 1.833369, 0.821309]
+    duration: 1.38
+    spread: 0.001377
     instances: 50
-    spreads: {world: 0.048089, start: 0.057446, kettle: 0.061571, hand: 0.001232}
+    spreads: {world: 0.048045, start: 0.058488, kettle: 0.05685, hand: 0.001377}
   m26:
     primitive: m26
-    frame: start
-    offset: [0.001058, 0.000137, -0.058142]
-    orientation: [1.0, -1.6e-05, 0.000269, 0.0]
-    gripper_command: 0.008081
-    rest: [0.02808, 0.578998, 0.006749, -1.382012, -0.003835, 1.953606, 0.821092]
-    duration: 0.78
-    spread: 0.001109
+    frame: hand
+    offset: [-0.002962, -0.000264, 0.067957]
+    orientation: [1.0, -1.9e-05, 0.000279, -1.0e-06]
+    gripper_command: 0.0
+    rest: [0.027937, 0.582088, 0.007148, -1.377378, -0.004065, 1.948001, 0.820902]
+    duration: 0.6
+    spread: 0.000832
     instances: 50
-    spreads: {world: 0.048249, start: 0.001109, kettle: 0.062444, hand: 0.001185}
+    spreads: {world: 0.048323, start: 0.001123, kettle: 0.059485, hand: 0.000832}
   m27:
     primitive: m27
     frame: start
-    offset: [-0.001706, -8.3e-05, -6.6e-05]
-    orientation: [1.0, -1.2e-05, 0.000296, -4.0e-06]
+    offset: [-0.002971, -0.000162, -0.000397]
+    orientation: [1.0, -1.4e-05, 0.000284, -4.0e-06]
     gripper_command: 0.08
-    rest: [0.028397, 0.573355, 0.006517, -1.393747, -0.003643, 1.956753, 0.820621]
-    duration: 0.4
-    spread: 0.000625
+    rest: [0.028374, 0.573077, 0.006433, -1.39702, -0.003598, 1.956723, 0.820511]
+    duration: 0.56
+    spread: 0.000671
     instances: 50
-    spreads: {world: 0.048199, start: 0.000625, kettle: 0.062139, hand: 0.001086}
+    spreads: {world: 0.048173, start: 0.000671, kettle: 0.059303, hand: 0.001239}
   m28:
     primitive: m28
     frame: start
-    offset: [-0.00035, 3.7e-05, 0.039525]
+    offset: [-0.000337, 4.0e-05, 0.039521]
     orientation: [1.0, -1.8e-05, 0.000352, -5.0e-06]
     gripper_command: 0.08
-    rest: [0.028762, 0.5443, 0.006317, -1.325112, -0.00334, 1.870021, 0.820228]
+    rest: [0.028762, 0.544332, 0.006278, -1.329112, -0.003314, 1.869989, 0.820135]
     duration: 0.68
-    spread: 0.000497
+    spread: 0.000526
     instances: 50
-    spreads: {world: 0.048045, start: 0.000497, teabag: 0.00415, cup: 0.001113, kettle: 0.062158, hand: 0.001372}
+    spreads: {world: 0.04793, start: 0.000526, teabag: 0.003376, cup: 0.000907, kettle: 0.059339, hand: 0.001459}
   aff00/m00:
     primitive: m00
     frame: teabag
-    offset: [0.00091, -2.6e-05, 0.028141]
-    orientation: [1.0, -8.9e-05, -0.000326, 8.1e-05]
+    offset: [0.001049, 7.1e-05, 0.027483]
+    orientation: [1.0, -9.5e-05, -0.000317, 8.0e-05]
     gripper_command: 0.08
-    rest: [-0.416624, 0.492705, -0.113029, -2.230278, 0.132131, 2.72064, 0.146069]
-    duration: 1.6
-    spread: 0.002662
+    rest: [-0.430342, 0.496679, -0.096396, -2.232121, 0.111063, 2.725985, 0.157569]
+    duration: 1.8
+    spread: 0.002558
     instances: 45
-    spreads: {world: 0.025443, start: 0.025435, teabag: 0.002662, cup: 0.03264, kettle: 0.072401, hand: 0.059428}
+    spreads: {world: 0.025337, start: 0.025326, teabag: 0.002558, cup: 0.032489, kettle: 0.072563, hand: 0.059829}
+  aff00/m20:
+    primitive: m20
+    frame: start
+    offset: [-0.003234, -0.216095, 0.002876]
+    orientation: [1.0, -0.000122, -0.000129, 1.1e-05]
+    gripper_command: 0.08
+    rest: [-0.019258, 0.07904, -0.038373, -2.348165, 0.004925, 2.426869, 0.729332]
+    duration: 1.08
+    spread: 0.010621
+    instances: 5
+    spreads: {world: 0.014003, start: 0.010621, teabag: 0.018052, cup: 0.01409, kettle: 0.015221, hand: 0.014003}
   aff00/m21:
     primitive: m21
-    frame: kettle
-    offset: [0.004161, -0.217023, 0.051501]
-    orientation: [1.0, -8.6e-05, -0.000136, 1.1e-05]
-    gripper_command: 0.08
-    rest: [-0.021736, 0.132263, -0.028213, -2.333764, 0.006206, 2.461781, 0.731024]
-    duration: 1.2
-    spread: 0.009084
-    instances: 3
-    spreads: {world: 0.010561, start: 0.01035, teabag: 0.013093, cup: 0.010466, kettle: 0.009084, hand: 0.010561}
-  aff00/m22:
-    primitive: m22
     frame: cup
-    offset: [0.000182, 4.9e-05, 0.001536]
-    orientation: [1.0, 0.0, -0.000198, 8.0e-06]
+    offset: [0.000101, -1.2e-05, 0.001612]
+    orientation: [1.0, -7.0e-06, -0.000213, 1.1e-05]
     gripper_command: 0.08
-    rest: [-0.023952, 0.384019, -0.011206, -2.356955, 0.010509, 2.739128, 0.73612]
-    duration: 0.8
-    spread: 0.000495
-    instances: 27
-    spreads: {world: 0.044474, start: 0.009076, teabag: 0.004113, cup: 0.000495, kettle: 0.003331, hand: 0.063521}
+    rest: [-0.02836, 0.388684, -0.011766, -2.345652, 0.011392, 2.73379, 0.735213]
+    duration: 0.72
+    spread: 0.000289
+    instances: 10
+    spreads: {world: 0.022249, start: 0.005243, teabag: 0.00364, cup: 0.000289, kettle: 0.003162, hand: 0.067098}
   aff01/m01:
     primitive: m01
     frame: start
-    offset: [-4.7e-05, 0.000189, -0.019064]
-    orientation: [1.0, -7.1e-05, -0.000302, 8.5e-05]
+    offset: [-0.000183, -0.000165, -0.018325]
+    orientation: [1.0, -6.8e-05, -0.000299, 8.4e-05]
     gripper_command: 0.08
-    rest: [-0.359474, 0.540477, -0.050074, -2.224025, 0.069409, 2.762452, 0.319572]
-    duration: 0.58
-    spread: 0.00115
-    instances: 14
-    spreads: {world: 0.019376, start: 0.00115, teabag: 0.002141, cup: 0.016018, kettle: 0.029836, hand: 0.045629}
+    rest: [-0.349672, 0.53153, -0.047204, -2.243273, 0.065723, 2.772953, 0.338162]
+    duration: 0.44
+    spread: 0.000612
+    instances: 10
+    spreads: {world: 0.00958, start: 0.000612, teabag: 0.001957, cup: 0.007848, kettle: 0.014741, hand: 0.023155}
   aff02/m02:
     primitive: m02
     frame: start
-    offset: [-5.9e-05, -0.000107, -0.002075]
-    orientation: [1.0, -9.9e-05, -0.000328, 9.9e-05]
+    offset: [-8.6e-05, -0.000109, -0.002126]
+    orientation: [1.0, -9.8e-05, -0.000327, 9.9e-05]
     gripper_command: 0.0
-    rest: [-0.493867, 0.53691, -0.04404, -2.239012, 0.0601, 2.773924, 0.198023]
-    duration: 0.52
-    spread: 0.00061
-    instances: 29
-    spreads: {world: 0.02793, start: 0.00061, cup: 0.065264, kettle: 0.062126, hand: 0.049881}
+    rest: [-0.49393, 0.53691, -0.038943, -2.239012, 0.054117, 2.774052, 0.20045]
+    duration: 0.56
+    spread: 0.000621
+    instances: 27
+    spreads: {world: 0.025569, start: 0.000621, cup: 0.066301, kettle: 0.06254, hand: 0.059309}
   aff03/m03:
     primitive: m03
     frame: start
-    offset: [0.000931, 0.005571, 0.136962]
-    orientation: [1.0, -0.000139, -0.000188, 0.00011]
+    offset: [0.001156, 0.006226, 0.125707]
+    orientation: [1.0, -0.000146, -0.000235, 0.000119]
     gripper_command: 0.0
-    rest: [-0.446436, 0.226456, -0.086725, -2.258999, 0.032533, 2.483429, 0.22814]
-    duration: 0.88
-    spread: 0.005047
-    instances: 23
-    spreads: {world: 0.044076, start: 0.005047, cup: 0.063091, kettle: 0.083189, hand: 0.06726}
+    rest: [-0.455381, 0.228183, -0.090678, -2.293719, 0.033472, 2.520512, 0.211574]
+    duration: 0.74
+    spread: 0.006941
+    instances: 16
+    spreads: {world: 0.015601, start: 0.006941, cup: 0.035526, kettle: 0.030427, hand: 0.049634}
+  aff04/m03:
+    primitive: m03
+    frame: world
+    offset: [0.525645, -0.198913, 0.169029]
+    orientation: [1.0, 1.0e-05, -0.000126, -1.1e-05]
+    gripper_command: 0.0
+    rest: [-0.315554, 0.253298, -0.054285, -2.177871, 0.018929, 2.430612, 0.402145]
+    duration: 0.92
+    spread: 0.019449
+    instances: 9
+    spreads: {world: 0.019449, start: 0.022111, cup: 0.023195, kettle: 0.02595, hand: 0.043955}
   aff04/m04:
     primitive: m04
     frame: cup
-    offset: [0.000207, 1.8e-05, 0.09052]
-    orientation: [1.0, -0.000131, -0.000161, 2.0e-05]
+    offset: [0.000451, -0.000131, 0.085108]
+    orientation: [1.0, -0.000118, -0.000165, 2.5e-05]
     gripper_command: 0.0
-    rest: [-0.035727, 0.163654, 0.019012, -2.360375, -0.006977, 2.528712, 0.769558]
-    duration: 1.0
-    spread: 0.006293
+    rest: [-0.031636, 0.17596, 0.017514, -2.360576, -0.005709, 2.54154, 0.769275]
+    duration: 1.08
+    spread: 0.006439
     instances: 50
-    spreads: {world: 0.042694, start: 0.050681, cup: 0.006293, kettle: 0.052962, hand: 0.061128}
-  aff04/m26:
-    primitive: m26
-    frame: start
-    offset: [0.000264, 0.000444, -0.05861]
-    orientation: [1.0, -4.0e-06, 0.000208, -3.2e-05]
-    gripper_command: 0.006584
-    rest: [0.094942, 0.567299, 0.024121, -1.474602, -0.01444, 2.042064, 0.907414]
-    duration: 0.88
-    spread: 0.000647
-    instances: 5
-    spreads: {world: 0.001247, start: 0.000647, kettle: 0.002797, hand: 0.001}
-  aff05/m01:
-    primitive: m01
-    frame: start
-    offset: [-0.000246, 0.000817, -0.004403]
-    orientation: [1.0, -9.8e-05, -0.000335, 9.4e-05]
-    gripper_command: 0.08
-    rest: [-0.466331, 0.506336, -0.081974, -2.227982, 0.097923, 2.72972, 0.159378]
-    duration: 0.48
-    spread: 0.000754
-    instances: 5
-    spreads: {world: 0.007669, start: 0.000754, teabag: 0.002529, cup: 0.032503, kettle: 0.069096, hand: 0.029103}
+    spreads: {world: 0.042471, start: 0.072086, cup: 0.006439, kettle: 0.050578, hand: 0.060583}
   aff05/m05:
     primitive: m05
     frame: start
-    offset: [5.0e-06, -5.0e-06, -0.000754]
-    orientation: [1.0, -0.000108, -0.000175, 1.9e-05]
-    gripper_command: 0.008889
-    rest: [-0.028613, 0.148419, 0.016627, -2.422689, -0.004483, 2.548809, 0.770381]
-    duration: 0.24
-    spread: 0.00102
-    instances: 34
-    spreads: {world: 0.026874, start: 0.00102, cup: 0.005629, kettle: 0.045191, hand: 0.060125}
-  aff05/m18:
-    primitive: m18
-    frame: cup
-    offset: [-0.00028, 0.219788, 0.084968]
-    orientation: [1.0, 6.1e-05, -0.000145, -7.5e-05]
-    gripper_command: 0.046784
-    rest: [0.268551, 0.334695, 0.110349, -2.131045, -0.051852, 2.462508, 1.187506]
-    duration: 0.38
-    spread: 0.000403
-    instances: 8
-    spreads: {world: 0.034352, start: 0.001068, teabag: 0.002755, cup: 0.000403, hand: 0.073143}
-  aff05/m19:
-    primitive: m19
-    frame: start
-    offset: [3.4e-05, -2.3e-05, 0.000347]
-    orientation: [1.0, 5.0e-05, -0.000168, -6.6e-05]
+    offset: [4.3e-05, 2.7e-05, 0.000937]
+    orientation: [1.0, -5.0e-06, -0.000166, 5.0e-06]
     gripper_command: 0.08
-    rest: [0.253124, 0.263917, 0.117745, -2.2402, -0.05109, 2.503075, 1.193992]
-    duration: 0.2
-    spread: 0.00031
-    instances: 11
-    spreads: {world: 0.017516, start: 0.00031, teabag: 0.006514, cup: 0.000633, hand: 0.068932}
-  aff05/m23:
-    primitive: m23
-    frame: cup
-    offset: [0.000264, -5.0e-06, 0.001353]
-    orientation: [1.0, -5.0e-06, -0.000229, 6.0e-06]
-    gripper_command: 0.076522
-    rest: [-0.014655, 0.383979, -0.004691, -2.358031, 0.004358, 2.741413, 0.761799]
-    duration: 0.56
-    spread: 0.000364
-    instances: 47
-    spreads: {world: 0.036302, start: 0.000392, teabag: 0.003528, cup: 0.000364, kettle: 0.003536, hand: 0.0538}
-  aff06/m05:
-    primitive: m05
-    frame: start
-    offset: [-0.000246, 2.6e-05, 0.000828]
-    orientation: [1.0, -1.2e-05, -0.000112, 1.0e-05]
-    gripper_command: 0.039526
-    rest: [-0.03992, 0.322891, 0.006564, -2.158742, -0.003066, 2.479341, 0.754187]
-    duration: 0.24
-    spread: 0.000165
-    instances: 6
-    spreads: {world: 0.016327, start: 0.000165, cup: 0.004875, kettle: 0.033846, hand: 0.030564}
+    rest: [-0.023124, 0.170814, 0.004885, -2.364971, -0.002038, 2.54076, 0.766569]
+    duration: 0.48
+    spread: 0.000252
+    instances: 46
+    spreads: {world: 0.041348, start: 0.000252, cup: 0.006503, kettle: 0.053131, hand: 0.054018}
   aff06/m06:
     primitive: m06
     frame: start
-    offset: [3.3e-05, 3.3e-05, 0.000513]
-    orientation: [1.0, -1.0e-06, -0.000172, 3.0e-06]
+    offset: [-0.00027, 0.00023, 0.030144]
+    orientation: [1.0, -1.0e-05, -0.000146, 2.0e-06]
     gripper_command: 0.08
-    rest: [-0.020302, 0.160861, 0.009419, -2.378777, -0.002246, 2.545505, 0.773727]
-    duration: 0.36
-    spread: 0.000373
-    instances: 42
-    spreads: {world: 0.030865, start: 0.000373, cup: 0.00576, kettle: 0.044549, hand: 0.061727}
+    rest: [-0.009351, 0.106158, 0.002106, -2.350659, -0.000447, 2.461774, 0.777959]
+    duration: 0.52
+    spread: 0.000677
+    instances: 45
+    spreads: {world: 0.03943, start: 0.000677, teabag: 0.010131, cup: 0.006727, kettle: 0.055666, hand: 0.078025}
+  aff06/m10:
+    primitive: m10
+    frame: start
+    offset: [0.001246, -0.001705, 0.125234]
+    orientation: [1.0, 0.000231, -0.000128, -3.9e-05]
+    gripper_command: 0.0
+    rest: [0.277737, -0.085785, 0.221155, -2.355911, 0.024868, 2.260354, 1.279518]
+    duration: 1.08
+    spread: 0.013055
+    instances: 15
+    spreads: {world: 0.027095, start: 0.013055, teabag: 0.07584, cup: 0.065742, hand: 0.040619}
   aff07/m07:
     primitive: m07
-    frame: start
-    offset: [-0.000266, 0.000218, 0.030417]
-    orientation: [1.0, -2.0e-06, -0.000148, 6.0e-06]
+    frame: kettle
+    offset: [0.000708, -0.001384, 0.134581]
+    orientation: [1.0, 0.000166, -0.000113, -4.6e-05]
     gripper_command: 0.08
-    rest: [-0.027087, 0.078991, -0.006598, -2.390873, 0.000811, 2.463913, 0.752275]
-    duration: 0.56
-    spread: 0.000832
-    instances: 10
-    spreads: {world: 0.013442, start: 0.000832, teabag: 0.00634, cup: 0.005002, kettle: 0.013014, hand: 0.028525}
-  aff07/m11:
-    primitive: m11
-    frame: start
-    offset: [0.000682, -0.002202, 0.114274]
-    orientation: [1.0, 0.000239, -0.000135, -5.5e-05]
-    gripper_command: 0.0
-    rest: [0.266817, 0.020978, 0.181186, -2.229202, -0.004598, 2.265126, 1.235872]
-    duration: 0.96
-    spread: 0.007683
-    instances: 4
-    spreads: {world: 0.014901, start: 0.007683, teabag: 0.029135, cup: 0.014891, hand: 0.01333}
-  aff07/m20:
-    primitive: m20
-    frame: cup
-    offset: [3.1e-05, 0.219775, 0.134625]
-    orientation: [1.0, 5.1e-05, -0.000126, -6.2e-05]
-    gripper_command: 0.08
-    rest: [0.244734, 0.168563, 0.129008, -2.222945, -0.030919, 2.390046, 1.18037]
-    duration: 0.36
-    spread: 0.0006
-    instances: 10
-    spreads: {world: 0.010312, start: 0.000915, teabag: 0.003742, cup: 0.0006, kettle: 0.001706, hand: 0.036993}
+    rest: [0.228505, -0.083501, 0.246359, -2.354414, 0.030218, 2.252522, 1.248106]
+    duration: 1.04
+    spread: 0.015926
+    instances: 50
+    spreads: {world: 0.034848, start: 0.046355, teabag: 0.069433, cup: 0.047993, kettle: 0.015926, hand: 0.050171}
   aff08/m08:
     primitive: m08
     frame: kettle
-    offset: [-3.7e-05, -0.001996, 0.134581]
-    orientation: [1.0, 0.00017, -0.000113, -4.5e-05]
+    offset: [1.8e-05, 0.000148, 0.014235]
+    orientation: [1.0, 6.4e-05, -0.000248, -6.8e-05]
     gripper_command: 0.08
-    rest: [0.226114, -0.092432, 0.247091, -2.356577, 0.031679, 2.258527, 1.245844]
-    duration: 1.0
-    spread: 0.015895
-    instances: 50
-    spreads: {world: 0.034253, start: 0.048029, teabag: 0.073113, cup: 0.050876, kettle: 0.015895, hand: 0.050395}
+    rest: [0.248928, 0.131538, 0.204195, -2.46512, -0.050075, 2.593079, 1.283114]
+    duration: 1.2
+    spread: 0.002732
+    instances: 11
+    spreads: {world: 0.020084, start: 0.016623, teabag: 0.041495, cup: 0.021033, kettle: 0.002732, hand: 0.028957}
   aff09/m09:
     primitive: m09
-    frame: kettle
-    offset: [-0.000223, -0.000143, 0.014309]
-    orientation: [1.0, 6.6e-05, -0.000248, -7.0e-05]
+    frame: start
+    offset: [-7.8e-05, 6.1e-05, -0.001744]
+    orientation: [1.0, 0.000139, -0.000265, -6.8e-05]
+    gripper_command: 0.0
+    rest: [0.294791, 0.147693, 0.191239, -2.448279, -0.053739, 2.59141, 1.298112]
+    duration: 0.52
+    spread: 0.000357
+    instances: 30
+    spreads: {world: 0.029604, start: 0.000357, teabag: 0.07578, cup: 0.051594, hand: 0.039861}
+  aff10/m06:
+    primitive: m06
+    frame: start
+    offset: [-0.000903, 0.002263, 0.032084]
+    orientation: [1.0, -3.5e-05, -0.000144, 8.0e-06]
     gripper_command: 0.08
-    rest: [0.27396, 0.142782, 0.203144, -2.446704, -0.058118, 2.584549, 1.283701]
-    duration: 1.2
-    spread: 0.003421
-    instances: 18
-    spreads: {world: 0.030359, start: 0.017877, teabag: 0.05005, cup: 0.047589, kettle: 0.003421, hand: 0.040641}
-  aff09/m22:
-    primitive: m22
-    frame: cup
-    offset: [0.000134, -8.5e-05, 0.001456]
-    orientation: [1.0, 6.0e-06, -0.000233, -1.0e-05]
-    gripper_command: 0.08
-    rest: [0.032179, 0.383081, 0.00429, -2.359615, -0.003971, 2.74216, 0.826861]
-    duration: 0.8
-    spread: 0.000422
-    instances: 13
-    spreads: {world: 0.039287, start: 0.008573, teabag: 0.002885, cup: 0.000422, kettle: 0.003594, hand: 0.055297}
+    rest: [-0.030867, 0.114016, -0.008436, -2.353265, 0.001484, 2.473479, 0.744378]
+    duration: 0.56
+    spread: 0.003492
+    instances: 4
+    spreads: {world: 0.004527, start: 0.003492, teabag: 0.00493, cup: 0.006855, kettle: 0.00693, hand: 0.00693}
   aff10/m10:
     primitive: m10
     frame: start
-    offset: [-6.8e-05, 0.000119, -0.001974]
-    orientation: [1.0, 0.000133, -0.000241, -7.0e-05]
+    offset: [0.001274, -0.002411, 0.120872]
+    orientation: [1.0, 0.000196, -0.000132, -3.2e-05]
     gripper_command: 0.0
-    rest: [0.299115, 0.149228, 0.187652, -2.443915, -0.058884, 2.588836, 1.293976]
-    duration: 0.6
-    spread: 0.000665
-    instances: 32
-    spreads: {world: 0.032619, start: 0.000665, teabag: 0.075964, cup: 0.050667, hand: 0.042083}
-  aff11/m07:
-    primitive: m07
-    frame: start
-    offset: [-0.00141, 0.004941, 0.033589]
-    orientation: [1.0, -5.7e-05, -0.000141, 6.0e-06]
-    gripper_command: 0.08
-    rest: [-0.026922, 0.103221, -0.006826, -2.355348, 0.001095, 2.465382, 0.75159]
-    duration: 0.64
-    spread: 0.000967
-    instances: 4
-    spreads: {world: 0.006458, start: 0.000967, teabag: 0.009194, cup: 0.002825, kettle: 0.005463, hand: 0.005687}
+    rest: [0.229309, -0.14613, 0.217521, -2.393534, 0.039982, 2.264333, 1.20541]
+    duration: 1.02
+    spread: 0.009437
+    instances: 8
+    spreads: {world: 0.01878, start: 0.009437, teabag: 0.022906, cup: 0.020553, hand: 0.026994}
   aff11/m11:
     primitive: m11
-    frame: start
-    offset: [0.001274, -0.002081, 0.127672]
-    orientation: [1.0, 0.000193, -0.000127, -2.9e-05]
-    gripper_command: 0.0
-    rest: [0.226248, -0.14613, 0.217521, -2.393534, 0.039982, 2.25227, 1.200815]
-    duration: 1.08
-    spread: 0.009781
-    instances: 8
-    spreads: {world: 0.016908, start: 0.009781, teabag: 0.018418, cup: 0.017274, hand: 0.025648}
-  aff11/m20:
-    primitive: m20
     frame: cup
-    offset: [-0.000178, 0.219574, 0.133731]
-    orientation: [1.0, 4.2e-05, -0.000126, -5.6e-05]
-    gripper_command: 0.08
-    rest: [0.232954, 0.169461, 0.12425, -2.224175, -0.030403, 2.396499, 1.160435]
-    duration: 0.28
-    spread: 0.000558
-    instances: 3
-    spreads: {world: 0.002277, start: 0.002746, teabag: 0.003435, cup: 0.000558, hand: 0.002277}
+    offset: [-8.3e-05, 0.109639, 0.128301]
+    orientation: [1.0, 0.000141, -0.000123, -4.8e-05]
+    gripper_command: 0.0
+    rest: [0.105106, 0.105085, 0.086088, -2.321223, -0.012994, 2.422366, 0.986379]
+    duration: 1.02
+    spread: 0.005655
+    instances: 50
+    spreads: {world: 0.040337, start: 0.051559, teabag: 0.010975, cup: 0.005655, hand: 0.06469}
+  aff11/m16:
+    primitive: m16
+    frame: cup
+    offset: [-0.000104, 0.219547, 0.094998]
+    orientation: [0.999909, 7.8e-05, -0.000189, -0.013461]
+    gripper_command: 0.0
+    rest: [0.221519, 0.238265, 0.142729, -2.247632, -0.01458, 2.493509, 1.140465]
+    duration: 1.12
+    spread: 0.003545
+    instances: 15
+    spreads: {world: 0.020555, start: 0.007315, teabag: 0.007162, cup: 0.003545, hand: 0.056065}
   aff12/m12:
     primitive: m12
-    frame: cup
-    offset: [0.000139, 0.107773, 0.126287]
-    orientation: [1.0, 0.000105, -2.1e-05, -0.000659]
-    gripper_command: 0.0
-    rest: [0.107875, 0.090314, 0.080753, -2.356879, -0.012261, 2.447089, 0.977002]
-    duration: 1.36
-    spread: 0.003533
-    instances: 15
-    spreads: {world: 0.028625, start: 0.049717, teabag: 0.005831, cup: 0.003533, hand: 0.062073}
-  aff12/m21:
-    primitive: m21
     frame: start
-    offset: [0.000207, -0.217417, -0.006819]
-    orientation: [1.0, -9.0e-05, -0.000127, 3.0e-06]
+    offset: [-2.2e-05, 5.5e-05, -0.0013]
+    orientation: [0.999999, 0.000102, -2.5e-05, -0.001314]
+    gripper_command: 0.0
+    rest: [0.113551, 0.104677, 0.092234, -2.337869, -0.008374, 2.44198, 0.994271]
+    duration: 0.48
+    spread: 0.001337
+    instances: 39
+    spreads: {world: 0.0269, start: 0.001337, teabag: 0.00778, cup: 0.004228, hand: 0.078372}
+  aff12/m17:
+    primitive: m17
+    frame: cup
+    offset: [1.0e-06, 0.219538, 0.085409]
+    orientation: [1.0, 0.000111, -0.000181, -0.000692]
+    gripper_command: 0.0
+    rest: [0.24516, 0.258573, 0.139704, -2.242676, -0.054959, 2.503541, 1.209286]
+    duration: 0.16
+    spread: 0.000454
+    instances: 34
+    spreads: {world: 0.02252, start: 0.003831, teabag: 0.004178, cup: 0.000454, hand: 0.058297}
+  aff12/m22:
+    primitive: m22
+    frame: cup
+    offset: [0.000201, 2.5e-05, 0.001334]
+    orientation: [1.0, -2.0e-06, -0.000229, 5.0e-06]
     gripper_command: 0.08
-    rest: [0.018813, 0.108946, -0.007913, -2.349744, 0.000369, 2.418617, 0.795902]
-    duration: 1.08
-    spread: 0.012909
-    instances: 38
-    spreads: {world: 0.039018, start: 0.012909, teabag: 0.016753, cup: 0.012917, kettle: 0.016785, hand: 0.060253}
+    rest: [-0.011527, 0.384169, -0.004098, -2.358031, 0.004054, 2.741639, 0.767325]
+    duration: 0.52
+    spread: 0.000291
+    instances: 49
+    spreads: {world: 0.044352, start: 0.000412, teabag: 0.003233, cup: 0.000291, kettle: 0.002632, hand: 0.052326}
+  aff12/m24:
+    primitive: m24
+    frame: start
+    offset: [8.0e-05, 4.3e-05, 0.001928]
+    orientation: [1.0, 1.1e-05, -0.0002, -1.9e-05]
+    gripper_command: 0.0
+    rest: [0.056077, 0.423803, 0.009166, -2.237892, -0.008189, 2.680012, 0.857697]
+    duration: 0.16
+    spread: 0.001023
+    instances: 11
+    spreads: {world: 0.049159, start: 0.001023, kettle: 0.003054, hand: 0.061692}
   aff13/m13:
     primitive: m13
     frame: start
-    offset: [-8.2e-05, -0.122947, 0.072762]
-    orientation: [-0.798267, 2.0e-06, 1.4e-05, 0.602304]
+    offset: [-5.9e-05, -0.124637, 0.072155]
+    orientation: [-0.793895, 0.0, 1.8e-05, 0.608054]
     gripper_command: 0.0
-    rest: [-0.265235, 0.260847, -0.13591, -2.174485, 1.115419, 1.499041, -0.133538]
-    duration: 2.28
-    spread: 0.003348
-    instances: 9
-    spreads: {world: 0.017501, start: 0.003348, teabag: 0.007065, cup: 0.005226, hand: 0.020965}
+    rest: [-0.291974, 0.28717, -0.114105, -2.134141, 1.123605, 1.499041, -0.138629]
+    duration: 2.32
+    spread: 0.002331
+    instances: 25
+    spreads: {world: 0.026655, start: 0.002331, teabag: 0.007552, cup: 0.005024, hand: 0.041024}
   aff14/m14:
     primitive: m14
     frame: start
-    offset: [-0.000671, -6.8e-05, 0.001922]
-    orientation: [-0.794752, 9.8e-05, 0.000134, 0.606934]
+    offset: [-0.000644, 1.6e-05, 0.001905]
+    orientation: [-0.792926, 9.8e-05, 0.000136, 0.609318]
     gripper_command: 0.0
-    rest: [-0.392669, 0.31354, -0.042308, -2.06655, 1.076257, 1.484128, -0.120765]
-    duration: 0.96
-    spread: 0.000886
-    instances: 42
-    spreads: {world: 0.033239, start: 0.000886, teabag: 0.008807, cup: 0.005727, hand: 0.058709}
+    rest: [-0.396926, 0.305228, -0.046833, -2.070016, 1.075982, 1.478441, -0.129852]
+    duration: 0.92
+    spread: 0.000932
+    instances: 41
+    spreads: {world: 0.030423, start: 0.000932, teabag: 0.009045, cup: 0.005785, hand: 0.06478}
   aff15/m15:
     primitive: m15
     frame: start
-    offset: [-7.3e-05, 0.001626, 0.097402]
-    orientation: [0.876639, -0.000159, -0.000367, -0.481149]
+    offset: [-9.1e-05, 0.00207, 0.097342]
+    orientation: [0.878827, -0.000188, -0.000371, -0.47714]
     gripper_command: 0.0
-    rest: [-0.306438, 0.059145, -0.062106, -2.039379, 0.907443, 1.605159, 0.15795]
-    duration: 0.68
-    spread: 0.001541
+    rest: [-0.308906, 0.059038, -0.060813, -2.041714, 0.905609, 1.61356, 0.160113]
+    duration: 0.7
+    spread: 0.001611
     instances: 50
-    spreads: {world: 0.038825, start: 0.001541, teabag: 0.009136, cup: 0.005656, hand: 0.061565}
+    spreads: {world: 0.034807, start: 0.001611, teabag: 0.008836, cup: 0.005872, hand: 0.064569}
   aff16/m16:
     primitive: m16
     frame: cup
-    offset: [2.0e-05, 0.156604, 0.227695]
-    orientation: [0.968599, -0.000449, -0.001375, -0.248625]
+    offset: [-7.9e-05, 0.21951, 0.099137]
+    orientation: [0.999829, 7.8e-05, -0.000213, -0.018498]
     gripper_command: 0.0
-    rest: [0.022331, -0.067566, 0.160112, -2.291617, 0.656397, 2.208781, 0.586223]
-    duration: 0.44
-    spread: 0.010236
-    instances: 24
-    spreads: {world: 0.01658, start: 0.011557, teabag: 0.013619, cup: 0.010236, hand: 0.038354}
-  aff16/m17:
-    primitive: m17
+    rest: [0.248077, 0.249035, 0.158964, -2.235284, -0.005798, 2.488207, 1.216431]
+    duration: 1.08
+    spread: 0.007658
+    instances: 30
+    spreads: {world: 0.029049, start: 0.009773, teabag: 0.009574, cup: 0.007658, hand: 0.04368}
+  aff16/m21:
+    primitive: m21
     frame: cup
-    offset: [-0.000115, 0.219464, 0.088713]
-    orientation: [0.999987, 0.00011, -0.000185, -0.005091]
-    gripper_command: 0.0
-    rest: [0.271917, 0.272893, 0.134579, -2.217408, -0.042072, 2.49253, 1.218764]
-    duration: 0.8
-    spread: 0.000763
-    instances: 42
-    spreads: {world: 0.045556, start: 0.009907, teabag: 0.004258, cup: 0.000763, hand: 0.051154}
-  aff16/m22:
-    primitive: m22
-    frame: cup
-    offset: [7.8e-05, 7.1e-05, 0.001773]
-    orientation: [1.0, -4.0e-06, -0.00017, 8.0e-06]
+    offset: [0.000159, 7.0e-06, 0.001441]
+    orientation: [1.0, 2.0e-06, -0.000211, 0.0]
     gripper_command: 0.08
-    rest: [-0.016444, 0.477169, -0.009745, -2.180784, 0.009655, 2.65768, 0.749808]
-    duration: 0.7
-    spread: 0.00053
-    instances: 4
-    spreads: {world: 0.012511, start: 0.004452, teabag: 0.004082, cup: 0.00053, kettle: 0.006199, hand: 0.029125}
+    rest: [-0.007787, 0.387477, -0.005784, -2.351209, 0.005723, 2.738104, 0.766553]
+    duration: 0.76
+    spread: 0.000461
+    instances: 38
+    spreads: {world: 0.044753, start: 0.008536, teabag: 0.003293, cup: 0.000461, kettle: 0.002573, hand: 0.05936}
   aff17/m18:
     primitive: m18
-    frame: cup
-    offset: [2.1e-05, 0.219391, 0.084846]
-    orientation: [1.0, 6.7e-05, -0.000187, -7.8e-05]
-    gripper_command: 0.032323
-    rest: [0.282606, 0.266366, 0.135374, -2.240431, -0.058449, 2.503729, 1.230486]
-    duration: 0.36
-    spread: 0.000411
-    instances: 9
-    spreads: {world: 0.02709, start: 0.00096, teabag: 0.003298, cup: 0.000411, hand: 0.048306}
-  aff18/m18:
-    primitive: m18
-    frame: cup
-    offset: [-7.6e-05, 0.219528, 0.084899]
-    orientation: [1.0, 5.6e-05, -0.000169, -7.0e-05]
-    gripper_command: 0.050794
-    rest: [0.25399, 0.266576, 0.122047, -2.239987, -0.053182, 2.503569, 1.213062]
-    duration: 0.4
-    spread: 0.000528
-    instances: 27
-    spreads: {world: 0.035905, start: 0.001138, teabag: 0.004334, cup: 0.000528, hand: 0.063409}
+    frame: start
+    offset: [4.4e-05, -5.5e-05, -0.006548]
+    orientation: [1.0, 5.1e-05, -0.000172, -6.5e-05]
+    gripper_command: 0.08
+    rest: [0.261949, 0.280923, 0.115095, -2.239429, -0.054048, 2.505818, 1.209414]
+    duration: 0.48
+    spread: 0.001988
+    instances: 45
+    spreads: {world: 0.036461, start: 0.001988, teabag: 0.005041, cup: 0.002094, hand: 0.063253}
   aff18/m19:
     primitive: m19
-    frame: start
-    offset: [2.4e-05, -0.000101, 0.004339]
-    orientation: [1.0, 4.6e-05, -0.00017, -6.3e-05]
-    gripper_command: 0.08
-    rest: [0.291819, 0.256866, 0.123639, -2.246035, -0.052523, 2.477732, 1.251871]
-    duration: 0.3
-    spread: 0.004195
-    instances: 10
-    spreads: {world: 0.027222, start: 0.004195, teabag: 0.005426, cup: 0.004736, hand: 0.051621}
-  aff19/m07:
-    primitive: m07
-    frame: start
-    offset: [-0.000219, 0.000138, 0.030307]
-    orientation: [1.0, 0.0, -0.000152, -5.0e-06]
-    gripper_command: 0.08
-    rest: [0.014155, 0.079952, 0.02342, -2.402779, -0.002618, 2.469432, 0.827737]
-    duration: 0.54
-    spread: 0.000595
-    instances: 26
-    spreads: {world: 0.040196, start: 0.000595, teabag: 0.008908, cup: 0.006235, kettle: 0.072292, hand: 0.066697}
-  aff19/m11:
-    primitive: m11
-    frame: start
-    offset: [0.001132, -0.000991, 0.117599]
-    orientation: [1.0, 0.000171, -0.000137, -3.1e-05]
-    gripper_command: 0.0
-    rest: [0.246401, -0.103259, 0.22532, -2.380129, 0.030547, 2.284757, 1.236506]
-    duration: 1.12
-    spread: 0.008742
-    instances: 7
-    spreads: {world: 0.014109, start: 0.008742, teabag: 0.049084, cup: 0.039814, hand: 0.039687}
-  aff19/m19:
-    primitive: m19
     frame: cup
-    offset: [8.0e-06, 0.219378, 0.110783]
-    orientation: [1.0, 5.0e-05, -0.000125, -7.7e-05]
+    offset: [-6.7e-05, 0.219667, 0.133811]
+    orientation: [1.0, 5.2e-05, -0.000128, -6.1e-05]
     gripper_command: 0.08
-    rest: [0.326035, 0.302156, 0.127823, -2.102694, -0.053531, 2.399809, 1.293268]
-    duration: 0.46
-    spread: 0.002828
-    instances: 4
-    spreads: {world: 0.028791, start: 0.003053, teabag: 0.006276, cup: 0.002828, kettle: 0.004958, hand: 0.05434}
+    rest: [0.245153, 0.169382, 0.129164, -2.223607, -0.030765, 2.391656, 1.180514]
+    duration: 0.38
+    spread: 0.000592
+    instances: 16
+    spreads: {world: 0.01071, start: 0.002002, teabag: 0.003163, cup: 0.000592, kettle: 0.002868, hand: 0.037258}
   aff19/m20:
     primitive: m20
-    frame: cup
-    offset: [-0.000118, 0.219368, 0.134261]
-    orientation: [1.0, 5.8e-05, -0.000138, -7.3e-05]
+    frame: start
+    offset: [0.001056, -0.217623, -0.006294]
+    orientation: [1.0, -9.1e-05, -0.000125, 3.0e-06]
     gripper_command: 0.08
-    rest: [0.29218, 0.189675, 0.141674, -2.194284, -0.037438, 2.380042, 1.224976]
-    duration: 0.32
-    spread: 0.001135
-    instances: 28
-    spreads: {world: 0.038365, start: 0.006991, teabag: 0.004417, cup: 0.001135, kettle: 0.004457, hand: 0.065387}
-  aff20/m24:
+    rest: [0.009102, 0.122528, -0.009047, -2.344018, 0.000724, 2.424226, 0.78331]
+    duration: 1.12
+    spread: 0.012274
+    instances: 41
+    spreads: {world: 0.044896, start: 0.012274, teabag: 0.017835, cup: 0.012284, kettle: 0.013183, hand: 0.055098}
+  aff20/m23:
+    primitive: m23
+    frame: start
+    offset: [4.6e-05, -5.0e-05, -0.000111]
+    orientation: [1.0, 1.0e-06, -0.000187, 1.0e-05]
+    gripper_command: 0.0
+    rest: [-0.016527, 0.384216, -0.00396, -2.358151, 0.00368, 2.74177, 0.761726]
+    duration: 0.48
+    spread: 0.000208
+    instances: 40
+    spreads: {world: 0.036024, start: 0.000208, kettle: 0.002717, hand: 0.064462}
+  aff21/m24:
     primitive: m24
     frame: start
-    offset: [-3.1e-05, -9.0e-06, -0.000168]
-    orientation: [1.0, 2.6e-05, -0.000176, 1.1e-05]
+    offset: [0.000137, -4.1e-05, 0.00261]
+    orientation: [1.0, -2.0e-06, -0.000225, 6.0e-06]
     gripper_command: 0.0
-    rest: [-0.011597, 0.35289, -0.002899, -2.416376, 0.002776, 2.769019, 0.768857]
-    duration: 0.44
-    spread: 0.000273
-    instances: 17
-    spreads: {world: 0.027137, start: 0.000273, kettle: 0.002934, hand: 0.050925}
-  aff21/m25:
+    rest: [-0.016925, 0.369861, -0.003882, -2.357225, 0.003532, 2.726963, 0.761633]
+    duration: 0.28
+    spread: 0.000841
+    instances: 39
+    spreads: {world: 0.035983, start: 0.000841, kettle: 0.003205, hand: 0.065214}
+  aff22/m25:
     primitive: m25
     frame: hand
-    offset: [-0.004664, -0.000884, 0.126394]
-    orientation: [1.0, 5.0e-06, 0.000381, -5.7e-05]
+    offset: [-0.005356, -0.000172, 0.125904]
+    orientation: [1.0, -1.1e-05, 0.000428, -6.0e-06]
     gripper_command: 0.0
-    rest: [0.086952, 0.521658, 0.035366, -1.299262, -0.019371, 1.858798, 0.909855]
-    duration: 1.52
-    spread: 0.000872
-    instances: 7
-    spreads: {world: 0.014707, start: 0.056256, kettle: 0.050194, hand: 0.000872}
-  aff22/m03:
+    rest: [0.023692, 0.514552, 0.007827, -1.274128, -0.004606, 1.800371, 0.821225]
+    duration: 1.38
+    spread: 0.001349
+    instances: 30
+    spreads: {world: 0.032846, start: 0.041463, kettle: 0.041605, hand: 0.001349}
+  aff23/m03:
     primitive: m03
     frame: start
-    offset: [0.001442, 0.005922, 0.12332]
-    orientation: [1.0, -0.000119, -0.000232, 0.000119]
+    offset: [0.001515, 0.006341, 0.122961]
+    orientation: [1.0, -0.00011, -0.000237, 0.000105]
     gripper_command: 0.0
-    rest: [-0.456934, 0.239546, -0.085601, -2.291431, 0.033488, 2.507759, 0.217613]
-    duration: 0.76
-    spread: 0.009109
+    rest: [-0.456934, 0.229276, -0.094409, -2.291431, 0.033488, 2.519801, 0.217613]
+    duration: 0.72
+    spread: 0.011029
     instances: 9
-    spreads: {world: 0.016947, start: 0.009109, cup: 0.044971, kettle: 0.028521, hand: 0.049508}
-  aff22/m26:
+    spreads: {world: 0.01479, start: 0.011029, cup: 0.051826, kettle: 0.02777, hand: 0.032498}
+  aff23/m26:
     primitive: m26
-    frame: start
-    offset: [0.000999, 6.5e-05, -0.058084]
-    orientation: [1.0, -1.6e-05, 0.00027, 2.0e-06]
-    gripper_command: 0.008081
-    rest: [0.023294, 0.592293, 0.005146, -1.37414, -0.003087, 1.943697, 0.81528]
-    duration: 0.76
-    spread: 0.00116
-    instances: 38
-    spreads: {world: 0.0444, start: 0.00116, kettle: 0.051037, hand: 0.001254}
-  aff23/m27:
+    frame: hand
+    offset: [-0.002966, -0.000282, 0.067979]
+    orientation: [1.0, -1.9e-05, 0.000279, -2.0e-06]
+    gripper_command: 0.0
+    rest: [0.028949, 0.596428, 0.005877, -1.376244, -0.003708, 1.960297, 0.82048]
+    duration: 0.56
+    spread: 0.000838
+    instances: 45
+    spreads: {world: 0.048362, start: 0.001116, kettle: 0.077173, hand: 0.000838}
+  aff24/m27:
     primitive: m27
     frame: start
-    offset: [-0.00157, -7.6e-05, -3.3e-05]
-    orientation: [1.0, -1.2e-05, 0.000272, -4.0e-06]
+    offset: [-0.002971, -0.000148, -0.000397]
+    orientation: [1.0, -1.5e-05, 0.000296, -3.0e-06]
     gripper_command: 0.08
-    rest: [0.028889, 0.587524, 0.005623, -1.401452, -0.003471, 1.969308, 0.82039]
-    duration: 0.36
-    spread: 0.000357
-    instances: 37
-    spreads: {world: 0.047832, start: 0.000357, kettle: 0.062058, hand: 0.001162}
-  aff24/m28:
+    rest: [0.027771, 0.573077, 0.005416, -1.393756, -0.003352, 1.956723, 0.820181]
+    duration: 0.56
+    spread: 0.00068
+    instances: 44
+    spreads: {world: 0.047999, start: 0.00068, kettle: 0.064411, hand: 0.001268}
+  aff25/m28:
     primitive: m28
     frame: start
-    offset: [-0.000356, 3.5e-05, 0.039535]
-    orientation: [1.0, -1.8e-05, 0.000362, -5.0e-06]
+    offset: [-0.000337, 4.0e-05, 0.039521]
+    orientation: [1.0, -1.8e-05, 0.000352, -5.0e-06]
     gripper_command: 0.08
-    rest: [0.028728, 0.527731, 0.005513, -1.318765, -0.003252, 1.858943, 0.820153]
+    rest: [0.028762, 0.544332, 0.006278, -1.329112, -0.003314, 1.869989, 0.820135]
     duration: 0.68
-    spread: 0.000501
-    instances: 49
-    spreads: {world: 0.048148, start: 0.000501, teabag: 0.004064, cup: 0.00109, kettle: 0.063551, hand: 0.001395}
-  aff25/m10:
-    primitive: m10
-    frame: start
-    offset: [-2.7e-05, 3.5e-05, -0.002265]
-    orientation: [1.0, 0.00024, -0.00026, -6.7e-05]
-    gripper_command: 0.0
-    rest: [0.322971, 0.153602, 0.205078, -2.441208, -0.063482, 2.589397, 1.347348]
-    duration: 0.56
-    spread: 0.00041
-    instances: 9
-    spreads: {world: 0.034161, start: 0.00041, teabag: 0.082004, cup: 0.03973, kettle: 0.002187, hand: 0.031938}
-  aff27/m12:
-    primitive: m12
-    frame: cup
-    offset: [0.000661, 0.110242, 0.126255]
-    orientation: [1.0, 8.5e-05, -2.7e-05, -0.000855]
-    gripper_command: 0.0
-    rest: [0.113674, 0.11606, 0.085989, -2.320901, -0.014594, 2.437369, 0.99102]
-    duration: 1.36
-    spread: 0.003572
-    instances: 30
-    spreads: {world: 0.043484, start: 0.05087, teabag: 0.00707, cup: 0.003572, hand: 0.052949}
-  aff27/m16:
-    primitive: m16
-    frame: cup
-    offset: [4.2e-05, 0.158143, 0.227671]
-    orientation: [0.970537, -0.000344, -0.001196, -0.240951]
-    gripper_command: 0.0
-    rest: [-0.016428, 0.043644, 0.157293, -2.166358, 0.60113, 2.189601, 0.572479]
-    duration: 0.52
-    spread: 0.012507
-    instances: 20
-    spreads: {world: 0.032346, start: 0.014493, teabag: 0.026374, cup: 0.012507, hand: 0.041213}
-  aff28/m13:
-    primitive: m13
-    frame: start
-    offset: [-3.9e-05, -0.124169, 0.072349]
-    orientation: [-0.795442, 5.0e-06, 4.0e-06, 0.60603]
-    gripper_command: 0.0
-    rest: [-0.34315, 0.309731, -0.014731, -2.067335, 1.116705, 1.501173, -0.097885]
-    duration: 2.28
-    spread: 0.003334
-    instances: 18
-    spreads: {world: 0.043767, start: 0.003334, teabag: 0.006397, cup: 0.004402, hand: 0.05364}
-  aff29/m18:
-    primitive: m18
-    frame: cup
-    offset: [-0.000213, 0.219369, 0.0848]
-    orientation: [1.0, 6.5e-05, -0.00015, -8.0e-05]
-    gripper_command: 0.052593
-    rest: [0.314438, 0.338951, 0.108359, -2.124676, -0.055961, 2.460863, 1.257552]
-    duration: 0.42
-    spread: 0.000523
-    instances: 4
-    spreads: {world: 0.038999, start: 0.000554, teabag: 0.036742, cup: 0.000523, hand: 0.083084}
-  aff29/m19:
-    primitive: m19
-    frame: start
-    offset: [4.4e-05, -3.9e-05, 0.004307]
-    orientation: [1.0, 4.4e-05, -0.000162, -6.2e-05]
-    gripper_command: 0.08
-    rest: [0.253334, 0.257495, 0.115794, -2.240239, -0.048888, 2.496073, 1.199571]
-    duration: 0.28
-    spread: 0.001628
-    instances: 16
-    spreads: {world: 0.023689, start: 0.001628, teabag: 0.004916, cup: 0.001701, hand: 0.065786}
-  aff30/m21:
-    primitive: m21
-    frame: cup
-    offset: [0.002608, 0.002573, 0.130165]
-    orientation: [1.0, -8.4e-05, -0.000114, 1.1e-05]
-    gripper_command: 0.08
-    rest: [-0.003885, 0.128401, -0.020393, -2.283201, 0.003504, 2.425011, 0.757689]
-    duration: 1.14
-    spread: 0.009127
-    instances: 4
-    spreads: {world: 0.041975, start: 0.014149, teabag: 0.010937, cup: 0.009127, kettle: 0.017486, hand: 0.04825}
-  aff31/m24:
-    primitive: m24
-    frame: start
-    offset: [6.3e-05, -7.0e-06, 0.001881]
-    orientation: [1.0, -3.0e-06, -0.000225, 7.0e-06]
-    gripper_command: 0.0
-    rest: [-0.033414, 0.383938, -0.005996, -2.34547, 0.005735, 2.727928, 0.740329]
-    duration: 0.68
-    spread: 0.000793
-    instances: 27
-    spreads: {world: 0.056484, start: 0.000793, kettle: 0.003935, hand: 0.063839}
-  aff32/m25:
-    primitive: m25
-    frame: hand
-    offset: [-0.005541, -0.000526, 0.126035]
-    orientation: [1.0, -5.0e-06, 0.000452, -1.5e-05]
-    gripper_command: 0.0
-    rest: [0.02427, 0.516854, 0.012247, -1.264785, -0.005769, 1.80039, 0.821771]
-    duration: 1.48
-    spread: 0.001113
-    instances: 17
-    spreads: {world: 0.056303, start: 0.059468, kettle: 0.068328, hand: 0.001113}
-  aff33/m27:
-    primitive: m27
-    frame: start
-    offset: [-0.002572, -0.000139, -0.000374]
-    orientation: [1.0, -1.7e-05, 0.000302, -3.0e-06]
-    gripper_command: 0.08
-    rest: [0.027614, 0.52462, 0.007831, -1.391515, -0.004041, 1.916599, 0.82136]
-    duration: 0.54
-    spread: 0.00041
-    instances: 8
-    spreads: {world: 0.026238, start: 0.00041, kettle: 0.057479, hand: 0.000903}
-  aff35/m25:
-    primitive: m25
-    frame: hand
-    offset: [-0.004748, -6.4e-05, 0.125553]
-    orientation: [1.0, -2.1e-05, 0.000333, 0.0]
-    gripper_command: 0.0
-    rest: [0.019185, 0.508789, 0.006045, -1.376014, -0.003072, 1.883567, 0.81077]
-    duration: 1.56
-    spread: 0.001374
-    instances: 12
-    spreads: {world: 0.028695, start: 0.024889, kettle: 0.038566, hand: 0.001374}
-  aff36/m02:
-    primitive: m02
-    frame: start
-    offset: [-2.3e-05, -4.7e-05, -0.001706]
-    orientation: [1.0, -0.000102, -0.00033, 9.3e-05]
-    gripper_command: 0.0
-    rest: [-0.495861, 0.531065, -0.042524, -2.250561, 0.057373, 2.779847, 0.191643]
-    duration: 0.52
-    spread: 0.000637
-    instances: 12
-    spreads: {world: 0.026899, start: 0.000637, cup: 0.056822, kettle: 0.068901, hand: 0.066479}
-  aff37/m03:
+    spread: 0.000526
+    instances: 50
+    spreads: {world: 0.04793, start: 0.000526, teabag: 0.003376, cup: 0.000907, kettle: 0.059339, hand: 0.001459}
+  aff26/m03:
     primitive: m03
     frame: start
-    offset: [0.000757, 0.005651, 0.140341]
-    orientation: [1.0, -8.5e-05, -0.000184, 8.2e-05]
+    offset: [0.000722, 0.006714, 0.136962]
+    orientation: [1.0, -0.000158, -0.000184, 0.000112]
     gripper_command: 0.0
-    rest: [-0.391937, 0.223352, -0.07852, -2.280099, 0.028257, 2.480913, 0.293622]
-    duration: 0.8
-    spread: 0.006087
-    instances: 6
-    spreads: {world: 0.052176, start: 0.006087, cup: 0.051333, kettle: 0.074476, hand: 0.068793}
-  aff37/m26:
-    primitive: m26
-    frame: start
-    offset: [0.001267, 0.000351, -0.058132]
-    orientation: [1.0, -3.2e-05, 0.000255, -6.0e-06]
-    gripper_command: 0.009877
-    rest: [0.027341, 0.510171, 0.009441, -1.4249, -0.004928, 1.932528, 0.821657]
-    duration: 0.92
-    spread: 0.000621
-    instances: 5
-    spreads: {world: 0.001715, start: 0.000621, kettle: 0.004438, hand: 0.000847}
-  aff38/m09:
-    primitive: m09
-    frame: kettle
-    offset: [0.000196, -0.000522, 0.014218]
-    orientation: [1.0, 7.3e-05, -0.000247, -7.2e-05]
-    gripper_command: 0.08
-    rest: [0.279156, 0.144007, 0.207572, -2.44379, -0.055955, 2.583454, 1.304567]
-    duration: 1.2
-    spread: 0.003277
-    instances: 23
-    spreads: {world: 0.025412, start: 0.014132, teabag: 0.07854, cup: 0.046726, kettle: 0.003277, hand: 0.041269}
-  aff39/m25:
-    primitive: m25
-    frame: hand
-    offset: [-0.005114, 0.000165, 0.125915]
-    orientation: [1.0, -4.2e-05, 0.000419, 4.2e-05]
-    gripper_command: 0.0
-    rest: [-0.022285, 0.572593, -0.010736, -1.260135, 0.006359, 1.833249, 0.75032]
-    duration: 1.48
-    spread: 0.000896
+    rest: [-0.37383, 0.221157, -0.084485, -2.275821, 0.025317, 2.486757, 0.308689]
+    duration: 0.76
+    spread: 0.0056
     instances: 11
-    spreads: {world: 0.017329, start: 0.070758, kettle: 0.072853, hand: 0.000896}
-  aff40/m10:
+    spreads: {world: 0.034817, start: 0.0056, cup: 0.033003, kettle: 0.071045, hand: 0.072776}
+  aff27/m09:
+    primitive: m09
+    frame: start
+    offset: [2.0e-05, 1.6e-05, -0.001921]
+    orientation: [1.0, 0.000221, -0.000254, -6.4e-05]
+    gripper_command: 0.0
+    rest: [0.296424, 0.14955, 0.193799, -2.44483, -0.054346, 2.590581, 1.291386]
+    duration: 0.48
+    spread: 0.00055
+    instances: 13
+    spreads: {world: 0.024788, start: 0.00055, teabag: 0.07173, cup: 0.04506, kettle: 0.001373, hand: 0.041175}
+  aff28/m10:
     primitive: m10
     frame: start
-    offset: [-3.4e-05, -0.000128, -0.000244]
-    orientation: [1.0, 0.000181, -0.000254, -6.5e-05]
+    offset: [0.000858, -0.002635, 0.123187]
+    orientation: [1.0, 0.000223, -0.000119, -2.9e-05]
     gripper_command: 0.0
-    rest: [0.300129, 0.183519, 0.184375, -2.391955, -0.05583, 2.571681, 1.312835]
-    duration: 0.56
-    spread: 0.000588
+    rest: [0.230069, -0.139066, 0.214786, -2.366669, 0.03754, 2.251811, 1.207377]
+    duration: 1.0
+    spread: 0.003501
+    instances: 7
+    spreads: {world: 0.020309, start: 0.003501, teabag: 0.045925, cup: 0.023489, hand: 0.029883}
+  aff29/m02:
+    primitive: m02
+    frame: start
+    offset: [5.2e-05, 0.000298, -0.001253]
+    orientation: [1.0, -0.000102, -0.000306, 9.3e-05]
+    gripper_command: 0.0
+    rest: [-0.514616, 0.541894, -0.040277, -2.222503, 0.053002, 2.763698, 0.185992]
+    duration: 0.6
+    spread: 0.001318
+    instances: 22
+    spreads: {world: 0.035148, start: 0.001318, cup: 0.044595, kettle: 0.069942, hand: 0.053849}
+  aff30/m03:
+    primitive: m03
+    frame: start
+    offset: [0.00023, 0.004753, 0.129036]
+    orientation: [1.0, -0.000102, -0.000188, 8.2e-05]
+    gripper_command: 0.0
+    rest: [-0.332074, 0.21565, -0.070055, -2.287414, 0.025462, 2.495901, 0.364255]
+    duration: 0.8
+    spread: 0.002686
+    instances: 5
+    spreads: {world: 0.016847, start: 0.002686, cup: 0.014658, kettle: 0.02708, hand: 0.041986}
+  aff30/m26:
+    primitive: m26
+    frame: hand
+    offset: [-0.002784, -0.000203, 0.067993]
+    orientation: [1.0, -2.7e-05, 0.000267, 4.0e-06]
+    gripper_command: 0.0
+    rest: [0.026821, 0.534781, 0.00862, -1.419324, -0.004515, 1.932405, 0.821385]
+    duration: 0.64
+    spread: 0.000765
     instances: 4
-    spreads: {world: 0.040705, start: 0.000588, teabag: 0.059562, cup: 0.04779, hand: 0.052389}
-  aff41/m00:
+    spreads: {world: 0.03678, start: 0.001349, kettle: 0.034712, hand: 0.000765}
+  aff31/m08:
+    primitive: m08
+    frame: kettle
+    offset: [0.000157, -0.000769, 0.014245]
+    orientation: [1.0, 7.1e-05, -0.000247, -7.4e-05]
+    gripper_command: 0.08
+    rest: [0.286412, 0.144416, 0.204876, -2.443728, -0.061627, 2.584134, 1.303305]
+    duration: 1.2
+    spread: 0.003092
+    instances: 32
+    spreads: {world: 0.024581, start: 0.015792, teabag: 0.078446, cup: 0.054505, kettle: 0.003092, hand: 0.042076}
+  aff32/m23:
+    primitive: m23
+    frame: start
+    offset: [9.5e-05, 4.7e-05, 0.000216]
+    orientation: [1.0, 1.9e-05, -0.000206, -1.9e-05]
+    gripper_command: 0.0
+    rest: [0.056584, 0.449724, 0.009261, -2.233131, -0.008593, 2.683236, 0.858202]
+    duration: 0.52
+    spread: 0.000547
+    instances: 10
+    spreads: {world: 0.049454, start: 0.000547, kettle: 0.003184, hand: 0.062438}
+  aff33/m00:
     primitive: m00
     frame: world
-    offset: [0.439112, -0.295361, 0.041603]
-    orientation: [1.0, -0.0001, -0.000363, 7.6e-05]
+    offset: [0.439781, -0.295687, 0.041527]
+    orientation: [1.0, -0.000101, -0.000362, 7.7e-05]
     gripper_command: 0.08
-    rest: [-0.45315, 0.476677, -0.123278, -2.275154, 0.144349, 2.743373, 0.090604]
-    duration: 1.6
-    spread: 0.002176
-    instances: 5
-    spreads: {world: 0.002176, start: 0.002346, teabag: 0.00218, cup: 0.002176, kettle: 0.002176, hand: 0.002176}
-  aff42/m01:
+    rest: [-0.454376, 0.478936, -0.122488, -2.270376, 0.143777, 2.741813, 0.090854]
+    duration: 1.66
+    spread: 0.002664
+    instances: 4
+    spreads: {world: 0.002664, start: 0.00271, teabag: 0.002665, cup: 0.002664, kettle: 0.002664, hand: 0.002664}
+  aff34/m01:
     primitive: m01
     frame: start
-    offset: [1.1e-05, 7.8e-05, -0.017924]
-    orientation: [1.0, -9.6e-05, -0.000354, 9.6e-05]
+    offset: [-8.0e-05, -9.0e-05, -0.017665]
+    orientation: [1.0, -9.7e-05, -0.000346, 9.6e-05]
     gripper_command: 0.08
-    rest: [-0.483481, 0.52392, -0.070843, -2.249464, 0.096631, 2.773866, 0.152563]
+    rest: [-0.48487, 0.536587, -0.068487, -2.234975, 0.090584, 2.767493, 0.158767]
     duration: 0.4
-    spread: 0.000605
-    instances: 27
-    spreads: {world: 0.01915, start: 0.000605, teabag: 0.002379, cup: 0.034822, kettle: 0.027691, hand: 0.043431}
-  aff44/m09:
-    primitive: m09
-    frame: kettle
-    offset: [0.000438, -0.000867, 0.014166]
-    orientation: [1.0, 7.0e-05, -0.000243, -7.7e-05]
-    gripper_command: 0.08
-    rest: [0.296213, 0.154192, 0.209867, -2.432873, -0.069168, 2.559863, 1.347005]
-    duration: 1.16
-    spread: 0.002723
-    instances: 9
-    spreads: {world: 0.047613, start: 0.014605, teabag: 0.072482, cup: 0.071587, kettle: 0.002723, hand: 0.042571}
-  aff44/m12:
+    spread: 0.000764
+    instances: 39
+    spreads: {world: 0.018141, start: 0.000764, teabag: 0.002711, cup: 0.029936, kettle: 0.030719, hand: 0.047689}
+  aff34/m17:
+    primitive: m17
+    frame: start
+    offset: [-5.8e-05, -0.000123, -0.018291]
+    orientation: [0.999994, 0.000131, -0.000182, -0.00339]
+    gripper_command: 0.0
+    rest: [0.316723, 0.278146, 0.155538, -2.215941, -0.060642, 2.492353, 1.29717]
+    duration: 0.24
+    spread: 0.000518
+    instances: 3
+    spreads: {world: 0.000621, start: 0.000518, teabag: 0.002775, cup: 0.000641, hand: 0.000639}
+  aff35/m12:
     primitive: m12
     frame: cup
-    offset: [-0.002018, 0.109126, 0.126163]
-    orientation: [1.0, 2.0e-05, -1.0e-06, -0.000771]
+    offset: [-7.8e-05, 0.110182, 0.126359]
+    orientation: [1.0, 7.0e-05, -5.1e-05, -0.000309]
     gripper_command: 0.0
-    rest: [0.099697, 0.123594, 0.065062, -2.310997, -0.012002, 2.434241, 0.958745]
-    duration: 1.44
-    spread: 0.001745
-    instances: 5
-    spreads: {world: 0.00987, start: 0.021899, teabag: 0.010948, cup: 0.001745, hand: 0.009877}
-  aff50/m05:
-    primitive: m05
-    frame: start
-    offset: [-8.9e-05, -8.0e-06, -0.009]
-    orientation: [1.0, -0.000103, -0.000165, 2.5e-05]
-    gripper_command: 0.010458
-    rest: [-0.020866, 0.181258, 0.021164, -2.364369, -0.008925, 2.542753, 0.792966]
-    duration: 0.26
-    spread: 0.001167
-    instances: 6
-    spreads: {world: 0.032665, start: 0.001167, cup: 0.004625, kettle: 0.042423, hand: 0.069758}
-  aff51/m10:
-    primitive: m10
-    frame: start
-    offset: [3.7e-05, -7.4e-05, -0.000557]
-    orientation: [1.0, 0.000217, -0.000174, -8.1e-05]
-    gripper_command: 0.0
-    rest: [0.267004, 0.138393, 0.191072, -2.460716, -0.049841, 2.595647, 1.285997]
-    duration: 0.36
-    spread: 0.000193
-    instances: 3
-    spreads: {world: 0.003047, start: 0.000193, teabag: 0.003551, cup: 0.003163, kettle: 0.001226, hand: 0.003149}
-  aff52/m11:
-    primitive: m11
-    frame: start
-    offset: [0.001028, -0.00212, 0.135007]
-    orientation: [1.0, 0.000229, -0.00012, -6.1e-05]
-    gripper_command: 0.0
-    rest: [0.29715, 0.000142, 0.218589, -2.307137, 0.0003, 2.225225, 1.275093]
-    duration: 0.96
-    spread: 0.009156
+    rest: [0.104303, 0.253576, 0.067084, -2.121866, -0.019164, 2.374943, 0.969519]
+    duration: 0.54
+    spread: 0.003704
     instances: 10
-    spreads: {world: 0.042455, start: 0.009156, teabag: 0.078658, cup: 0.071643, hand: 0.062183}
-  aff53/m14:
-    primitive: m14
-    frame: start
-    offset: [-0.001168, 0.000338, 0.009441]
-    orientation: [-0.796398, 9.4e-05, 0.00014, 0.604773]
-    gripper_command: 0.0
-    rest: [-0.427257, 0.344979, 0.068207, -2.002209, 1.09646, 1.5246, -0.030377]
-    duration: 1.08
-    spread: 0.000878
-    instances: 4
-    spreads: {world: 0.03775, start: 0.000878, teabag: 0.008691, cup: 0.004471, hand: 0.046179}
-  aff54/m03:
-    primitive: m03
-    frame: start
-    offset: [0.001156, 0.006287, 0.121902]
-    orientation: [1.0, -0.000154, -0.00025, 0.000123]
-    gripper_command: 0.0
-    rest: [-0.46316, 0.231022, -0.090678, -2.294469, 0.036111, 2.520512, 0.206257]
-    duration: 0.74
-    spread: 0.00603
-    instances: 12
-    spreads: {world: 0.013494, start: 0.00603, cup: 0.029497, kettle: 0.027328, hand: 0.03473}
-  aff56/m13:
-    primitive: m13
-    frame: start
-    offset: [-3.9e-05, -0.123764, 0.072512]
-    orientation: [-0.796786, 8.0e-06, -3.0e-06, 0.604262]
-    gripper_command: 0.0
-    rest: [-0.413455, 0.384514, 0.058733, -1.962641, 1.079977, 1.458884, -0.055269]
-    duration: 2.32
-    spread: 0.002936
-    instances: 9
-    spreads: {world: 0.053841, start: 0.002936, teabag: 0.01382, cup: 0.005957, hand: 0.054594}
-  aff56/m14:
-    primitive: m14
-    frame: start
-    offset: [-0.0014, -0.000478, 0.020539]
-    orientation: [-0.813674, 9.0e-05, 0.000144, 0.581321]
-    gripper_command: 0.0
-    rest: [-0.384708, 0.34696, 0.08541, -1.968121, 1.096461, 1.590157, 0.002788]
-    duration: 1.24
-    spread: 0.001114
-    instances: 3
-    spreads: {world: 0.028815, start: 0.001114, teabag: 0.0088, cup: 0.006169, hand: 0.05294}
-  aff57/m07:
-    primitive: m07
-    frame: start
-    offset: [-0.001947, 0.003979, 0.032686]
-    orientation: [1.0, -4.2e-05, -9.2e-05, 2.0e-06]
-    gripper_command: 0.08
-    rest: [-0.009192, 0.227722, 0.001341, -2.162725, -0.000447, 2.395778, 0.777959]
-    duration: 0.64
-    spread: 0.00162
-    instances: 5
-    spreads: {world: 0.032926, start: 0.00162, teabag: 0.012384, cup: 0.007493, kettle: 0.036843, hand: 0.05357}
-  aff57/m11:
-    primitive: m11
-    frame: start
-    offset: [0.001501, -0.002573, 0.13032]
-    orientation: [1.0, 0.000252, -0.000108, -6.6e-05]
-    gripper_command: 0.0
-    rest: [0.304166, -0.005157, 0.21418, -2.22711, 0.002313, 2.225626, 1.30408]
-    duration: 0.96
-    spread: 0.008123
-    instances: 12
-    spreads: {world: 0.046689, start: 0.008123, teabag: 0.081778, cup: 0.061396, hand: 0.061804}
-  aff58/m16:
+    spreads: {world: 0.013346, start: 0.006461, teabag: 0.005337, cup: 0.003704, hand: 0.051894}
+  aff35/m16:
     primitive: m16
     frame: world
-    offset: [0.507638, 0.151944, 0.281813]
-    orientation: [0.972537, -0.000415, -0.001611, -0.232744]
+    offset: [0.562593, 0.244623, 0.177712]
+    orientation: [0.999055, 5.3e-05, -0.000188, -0.043472]
     gripper_command: 0.0
-    rest: [0.009684, -0.026454, 0.151356, -2.261149, 0.598771, 2.216582, 0.570018]
-    duration: 0.48
-    spread: 0.007313
-    instances: 6
-    spreads: {world: 0.007313, start: 0.015319, teabag: 0.009594, cup: 0.007826, hand: 0.007313}
-  aff58/m17:
+    rest: [0.276417, 0.363071, 0.12337, -1.9959, 0.054612, 2.388345, 1.137298]
+    duration: 1.08
+    spread: 0.006023
+    instances: 5
+    spreads: {world: 0.006023, start: 0.008756, teabag: 0.025251, cup: 0.006024, hand: 0.006023}
+  aff35/m17:
     primitive: m17
     frame: cup
-    offset: [-3.3e-05, 0.219538, 0.087597]
-    orientation: [0.999994, 0.000106, -0.000185, -0.003504]
+    offset: [-0.000396, 0.219319, 0.087459]
+    orientation: [0.999994, 0.000118, -0.000118, -0.003447]
     gripper_command: 0.0
-    rest: [0.234875, 0.226988, 0.147544, -2.296626, -0.044022, 2.520425, 1.199654]
-    duration: 0.82
-    spread: 0.000391
-    instances: 8
-    spreads: {world: 0.001294, start: 0.011038, teabag: 0.004388, cup: 0.000391, hand: 0.00151}
-  aff60/m21:
-    primitive: m21
-    frame: start
-    offset: [-0.00462, -0.215184, 0.003603]
-    orientation: [1.0, -9.4e-05, -0.000142, 5.0e-06]
+    rest: [0.326679, 0.408081, 0.08673, -2.008826, -0.044734, 2.416126, 1.220991]
+    duration: 0.32
+    spread: 0.000827
+    instances: 10
+    spreads: {world: 0.035409, start: 0.005152, teabag: 0.002247, cup: 0.000827, hand: 0.066047}
+  aff36/m19:
+    primitive: m19
+    frame: cup
+    offset: [-0.000297, 0.219323, 0.133906]
+    orientation: [1.0, 5.5e-05, -8.0e-05, -7.4e-05]
     gripper_command: 0.08
-    rest: [-0.003179, 0.029377, -0.02947, -2.424609, 0.001448, 2.433274, 0.752173]
-    duration: 1.2
-    spread: 0.002228
+    rest: [0.293347, 0.31336, 0.114319, -2.029777, -0.038264, 2.34522, 1.224105]
+    duration: 0.4
+    spread: 0.001044
+    instances: 34
+    spreads: {world: 0.051555, start: 0.002542, teabag: 0.00505, cup: 0.001044, kettle: 0.003311, hand: 0.062913}
+  aff38/m08:
+    primitive: m08
+    frame: kettle
+    offset: [0.000498, -0.000665, 0.013881]
+    orientation: [1.0, 6.1e-05, -0.000232, -7.5e-05]
+    gripper_command: 0.08
+    rest: [0.291191, 0.216747, 0.192457, -2.339027, -0.066362, 2.549177, 1.315412]
+    duration: 1.14
+    spread: 0.002437
+    instances: 6
+    spreads: {world: 0.054996, start: 0.011042, teabag: 0.086646, cup: 0.078229, kettle: 0.002437, hand: 0.075931}
+  aff39/m10:
+    primitive: m10
+    frame: start
+    offset: [0.001256, -0.002601, 0.128363]
+    orientation: [1.0, 0.00023, -0.00012, -5.1e-05]
+    gripper_command: 0.0
+    rest: [0.293934, 0.000909, 0.218342, -2.305476, 6.9e-05, 2.243704, 1.294375]
+    duration: 1.16
+    spread: 0.011367
+    instances: 15
+    spreads: {world: 0.037633, start: 0.011367, teabag: 0.081608, cup: 0.075037, hand: 0.060272}
+  aff40/m13:
+    primitive: m13
+    frame: world
+    offset: [0.508151, -0.030024, 0.258963]
+    orientation: [-0.795516, 9.0e-06, -0.0, 0.605932]
+    gripper_command: 0.0
+    rest: [-0.350157, 0.329667, -0.102126, -2.059007, 1.075001, 1.457813, -0.127808]
+    duration: 2.32
+    spread: 0.003351
+    instances: 5
+    spreads: {world: 0.003351, start: 0.005339, teabag: 0.006601, cup: 0.003356, hand: 0.003351}
+  aff40/m14:
+    primitive: m14
+    frame: start
+    offset: [-0.000461, 0.000263, 0.015099]
+    orientation: [-0.802062, 0.000102, 0.000138, 0.597241]
+    gripper_command: 0.0
+    rest: [-0.430701, 0.382877, 0.083366, -1.943775, 1.119204, 1.540277, -0.02021]
+    duration: 0.92
+    spread: 0.00373
+    instances: 6
+    spreads: {world: 0.032303, start: 0.00373, teabag: 0.008723, cup: 0.004963, hand: 0.059218}
+  aff41/m18:
+    primitive: m18
+    frame: cup
+    offset: [-0.000138, 0.219202, 0.090162]
+    orientation: [1.0, 6.1e-05, -0.000179, -7.7e-05]
+    gripper_command: 0.08
+    rest: [0.335853, 0.297453, 0.136881, -2.213444, -0.060191, 2.49743, 1.292181]
+    duration: 0.6
+    spread: 0.006047
     instances: 3
-    spreads: {world: 0.009101, start: 0.002228, teabag: 0.010659, cup: 0.009074, kettle: 0.009705, hand: 0.009101}
-  aff63/m13:
+    spreads: {world: 0.016207, start: 0.009286, teabag: 0.006053, cup: 0.006047, hand: 0.039209}
+  aff42/m25:
+    primitive: m25
+    frame: hand
+    offset: [-0.004654, -0.00083, 0.125983]
+    orientation: [1.0, -1.2e-05, 0.000393, -4.2e-05]
+    gripper_command: 0.0
+    rest: [0.087295, 0.561117, 0.034985, -1.295189, -0.018655, 1.85682, 0.909644]
+    duration: 1.38
+    spread: 0.001408
+    instances: 16
+    spreads: {world: 0.018765, start: 0.035278, kettle: 0.036424, hand: 0.001408}
+  aff43/m09:
+    primitive: m09
+    frame: start
+    offset: [9.0e-06, 0.000253, -0.007242]
+    orientation: [1.0, 0.000154, -0.000217, -7.4e-05]
+    gripper_command: 0.0
+    rest: [0.322039, 0.277607, 0.161047, -2.251574, -0.063881, 2.524127, 1.275343]
+    duration: 0.68
+    spread: 0.001058
+    instances: 7
+    spreads: {world: 0.042713, start: 0.001058, teabag: 0.091168, cup: 0.085885, kettle: 0.001164, hand: 0.065797}
+  aff44/m05:
+    primitive: m05
+    frame: start
+    offset: [-0.000201, -5.4e-05, 0.015261]
+    orientation: [1.0, -0.0, -0.000111, 4.0e-06]
+    gripper_command: 0.08
+    rest: [-0.005545, 0.288285, 0.010674, -2.166923, -0.004528, 2.456347, 0.793904]
+    duration: 0.76
+    spread: 0.004565
+    instances: 4
+    spreads: {world: 0.028259, start: 0.004565, cup: 0.005697, kettle: 0.022878, hand: 0.036027}
+  aff45/m10:
+    primitive: m10
+    frame: world
+    offset: [0.409442, 0.234832, 0.270252]
+    orientation: [1.0, 0.000231, -0.000138, -2.1e-05]
+    gripper_command: 0.0
+    rest: [0.260412, -0.167121, 0.254277, -2.404, 0.054356, 2.245418, 1.264798]
+    duration: 1.2
+    spread: 0.002611
+    instances: 3
+    spreads: {world: 0.002611, start: 0.002829, teabag: 0.01468, cup: 0.002611, hand: 0.002611}
+  aff46/m13:
     primitive: m13
     frame: start
-    offset: [-1.0e-06, -0.125038, 0.072462]
-    orientation: [-0.792856, 1.6e-05, 2.0e-06, 0.609409]
+    offset: [8.0e-06, -0.12512, 0.072482]
+    orientation: [-0.792698, 1.7e-05, 9.0e-06, 0.609614]
     gripper_command: 0.0
-    rest: [-0.379513, 0.371348, -0.095709, -2.01407, 1.083258, 1.464315, -0.119638]
-    duration: 2.36
-    spread: 0.002579
-    instances: 11
-    spreads: {world: 0.025635, start: 0.002579, teabag: 0.009669, cup: 0.004059, hand: 0.049849}
-  aff65/m06:
-    primitive: m06
+    rest: [-0.393537, 0.376836, -0.016738, -1.988937, 1.082983, 1.459479, -0.083884]
+    duration: 2.24
+    spread: 0.002683
+    instances: 20
+    spreads: {world: 0.037038, start: 0.002683, teabag: 0.008655, cup: 0.004704, hand: 0.046402}
+  aff47/m27:
+    primitive: m27
     frame: start
-    offset: [-3.8e-05, 7.8e-05, 0.000124]
-    orientation: [1.0, -1.3e-05, -0.000112, 1.2e-05]
+    offset: [-0.002966, -0.000327, -0.00036]
+    orientation: [1.0, -6.0e-06, 0.000271, -2.0e-05]
     gripper_command: 0.08
-    rest: [-0.045476, 0.322736, -0.00188, -2.155656, 0.0009, 2.470169, 0.73735]
-    duration: 0.32
-    spread: 0.000314
-    instances: 7
-    spreads: {world: 0.008348, start: 0.000314, cup: 0.004218, kettle: 0.007297, hand: 0.008621}
-  aff67/m01:
-    primitive: m01
-    frame: start
-    offset: [0.000194, 0.001378, -0.013619]
-    orientation: [1.0, -0.000101, -0.000259, 9.2e-05]
-    gripper_command: 0.08
-    rest: [-0.471841, 0.59266, -0.086271, -2.050309, 0.100895, 2.638552, 0.149958]
-    duration: 0.44
-    spread: 0.001501
-    instances: 4
-    spreads: {world: 0.004086, start: 0.001501, teabag: 0.003315, cup: 0.003365, kettle: 0.004086, hand: 0.003815}
-  aff69/m02:
-    primitive: m02
-    frame: start
-    offset: [-0.000279, -0.000644, -0.016828]
-    orientation: [1.0, -9.6e-05, -0.00029, 9.2e-05]
-    gripper_command: 0.0
-    rest: [-0.511144, 0.574032, -0.038122, -2.162251, 0.051407, 2.735183, 0.194966]
-    duration: 0.84
-    spread: 0.001112
-    instances: 4
-    spreads: {world: 0.032843, start: 0.001112, teabag: 0.001731, cup: 0.023609, kettle: 0.078866, hand: 0.043978}
-  aff70/m07:
-    primitive: m07
-    frame: start
-    offset: [-0.004477, 0.007956, 0.033084]
-    orientation: [1.0, -4.7e-05, -9.7e-05, 3.0e-06]
-    gripper_command: 0.08
-    rest: [-0.005326, 0.232663, 0.002595, -2.183094, -0.000883, 2.418698, 0.783362]
-    duration: 0.7
-    spread: 0.002725
-    instances: 4
-    spreads: {world: 0.017821, start: 0.002725, teabag: 0.005448, cup: 0.003306, kettle: 0.034347, hand: 0.031689}
-  aff75/m19:
-    primitive: m19
-    frame: start
-    offset: [5.5e-05, -9.0e-05, 0.018924]
-    orientation: [1.0, 4.2e-05, -0.000154, -6.0e-05]
-    gripper_command: 0.08
-    rest: [0.321446, 0.244781, 0.150636, -2.209831, -0.052327, 2.450847, 1.278537]
-    duration: 0.36
-    spread: 0.001166
-    instances: 3
-    spreads: {world: 0.009386, start: 0.001166, teabag: 0.008085, cup: 0.002058, kettle: 0.010847, hand: 0.029847}
-  aff75/m20:
+    rest: [0.056983, 0.572868, 0.013642, -1.419245, -0.007675, 1.967088, 0.856477]
+    duration: 0.6
+    spread: 0.000656
+    instances: 6
+    spreads: {world: 0.041174, start: 0.000656, kettle: 0.057594, hand: 0.000926}
+  aff48/m20:
     primitive: m20
-    frame: world
-    offset: [0.562213, 0.244683, 0.194392]
-    orientation: [1.0, 5.5e-05, -6.1e-05, -8.7e-05]
-    gripper_command: 0.08
-    rest: [0.318259, 0.346952, 0.097579, -1.958394, -0.044331, 2.303728, 1.225077]
-    duration: 0.28
-    spread: 0.000453
-    instances: 3
-    spreads: {world: 0.000453, start: 0.005463, teabag: 0.000685, cup: 0.000503, kettle: 0.022167, hand: 0.000453}
-  aff76/m02:
-    primitive: m02
     frame: start
-    offset: [-6.2e-05, -0.000587, -0.017049]
-    orientation: [1.0, -9.8e-05, -0.000331, 9.6e-05]
+    offset: [-0.004333, -0.215853, -0.006477]
+    orientation: [1.0, -0.000108, -0.000145, 4.0e-06]
+    gripper_command: 0.08
+    rest: [-0.003347, 0.04106, -0.028959, -2.422431, 0.001922, 2.444995, 0.750866]
+    duration: 1.16
+    spread: 0.003983
+    instances: 4
+    spreads: {world: 0.008643, start: 0.003983, teabag: 0.010898, cup: 0.007831, kettle: 0.009508, hand: 0.008643}
+  aff52/m25:
+    primitive: m25
+    frame: hand
+    offset: [-0.005128, -0.000264, 0.125289]
+    orientation: [1.0, -2.0e-06, 0.000462, 0.0]
     gripper_command: 0.0
-    rest: [-0.516604, 0.548971, -0.036118, -2.213381, 0.049221, 2.761071, 0.187235]
-    duration: 0.96
-    spread: 0.000951
+    rest: [0.028734, 0.612531, 0.007126, -1.185948, -0.004221, 1.807883, 0.820853]
+    duration: 1.36
+    spread: 0.000803
     instances: 3
-    spreads: {world: 0.002153, start: 0.000951, teabag: 0.001208, cup: 0.002946, kettle: 0.002153, hand: 0.00219}
+    spreads: {world: 0.060973, start: 0.07875, kettle: 0.079804, hand: 0.000803}
+  aff53/m17:
+    primitive: m17
+    frame: cup
+    offset: [-0.000446, 0.219463, 0.087205]
+    orientation: [0.999994, 9.7e-05, -0.000118, -0.00339]
+    gripper_command: 0.0
+    rest: [0.277919, 0.382936, 0.085135, -2.047385, -0.039669, 2.429419, 1.172133]
+    duration: 0.32
+    spread: 0.00013
+    instances: 3
+    spreads: {world: 0.001417, start: 0.001253, teabag: 0.001203, cup: 0.00013, hand: 0.001558}

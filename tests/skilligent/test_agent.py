@@ -122,19 +122,27 @@ def test_a_nominal_episode_serves_the_tea_and_stops(models):
     assert started[0] == "m00" and started[-1] == "m28"
 
 
-def test_a_snatched_teabag_pre_empts_the_running_skill(models):
+def test_a_snatched_teabag_is_fetched_again(models):
     from skilligent.evaluation import trial_scenario
 
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "snatch_teabag.yaml"), 0)
-    scenario.time_limit = 6.0
+    scenario.time_limit = 10.0
     world = scenario.world()
     try:
         trace = run_episode(Agent(models, world.ik), world, scenario)
     finally:
         world.close()
     grab = next(k for k, e in enumerate(trace.events) if "hand grabs teabag" in e)
-    assert any("preempt" in e for e in trace.events[grab:])
+    back = next(k for k, e in enumerate(trace.events) if "hand releases teabag" in e)
     assert not any("preempt" in e for e in trace.events[:grab])
+    # The teabag was in the gripper when the person took it; once it is down again the robot
+    # starts the task over: the first step, then the grasp (the first primitive that closes the hand).
+    first = models.graph.graph["nominal"][0]
+    grasp = next(p.name for p in models.library.primitives_ if p.dmp.goal_[-1] < p.dmp.start_[-1])
+    started = [(k, option) for k, option in enumerate(trace.running) if "start" in trace.events[k]]
+    assert any(k <= grab for k, o in started if o.endswith(f"/{grasp}"))
+    again = [o for k, o in started if k > back]
+    assert again[0] == first and any(o.endswith(f"/{grasp}") for o in again), again
 
 
 def test_the_agent_senses_entity_pair_distances_from_tracked_positions(models):
@@ -156,7 +164,7 @@ def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models
     # the efference copy the release was pre-empted, the clearance moves were skipped and the open
     # hand dragged the kettle (docs/results.md).
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 12)
-    scenario.time_limit = 17.5
+    scenario.time_limit = 21.0
     world = scenario.world()
     try:
         agent = Agent(models, world.ik)
@@ -165,8 +173,11 @@ def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models
         world.close()
     assert not any("preempt" in e for e in trace.events)
     started = [p for _, _, p in trace.skills()]
-    k = started.index("m18")
-    assert started[k:k + 3] == ["m18", "m19", "m20"], started
+    names = [p.name for p in models.library.primitives_]
+    # The kettle's release: the second primitive that opens the hand; the clearance moves follow.
+    release = [p.name for p in models.library.primitives_ if p.dmp.goal_[-1] > p.dmp.start_[-1]][1]
+    k, r = started.index(release), names.index(release)
+    assert started[k:k + 3] == names[r:r + 3], started
 
 
 def test_an_open_hand_rules_out_the_skills_that_start_holding_something(models):
@@ -190,7 +201,6 @@ def test_without_contact_sensors_the_open_hand_grasps_the_cup_before_handing_it_
     # without contact and weight, "at the cup, open" reads like "at the cup, holding it" and the
     # open hand went on to the hand-over (m25) without the cup (docs/results.md).
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "limited_perception.yaml"), 11, seed=1)
-    scenario.time_limit = 20.5
     world = scenario.world()
     try:
         agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors)
@@ -198,7 +208,11 @@ def test_without_contact_sensors_the_open_hand_grasps_the_cup_before_handing_it_
     finally:
         world.close()
     started = [p for _, _, p in trace.skills()]
-    assert started[-2:] == ["m22", "m23"], started
+    names = [p.name for p in models.library.primitives_]
+    grasp = [p.name for p in models.library.primitives_ if p.dmp.goal_[-1] < p.dmp.start_[-1]][-1]
+    after = [k for k, p in enumerate(started) if names.index(p) > names.index(grasp)]
+    assert grasp in started and after and started.index(grasp) < after[0], started
+    assert agent.done
 
 
 def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
@@ -207,8 +221,11 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     n = len(agent.names)
     assert agent.names[agent.decider.start] == models.graph.graph.get("nominal", [None])[0] == "aff00/m00"
     robust = np.full(n, 1e-12)
-    active = "aff16/m22"  # the approach to the cup; its successor is the cup grasp
-    succ = agent._successors[active]
+    # The approach to the cup: in the nominal order, the step before the last one that closes the hand.
+    closes = {p.name for p in models.library.primitives_ if p.dmp.goal_[-1] < agent._half_open < p.dmp.start_[-1]}
+    nominal = models.graph.graph["nominal"]
+    active = [a for a, b in zip(nominal, nominal[1:]) if b.split("/")[1] in closes][-1]
+    succ = [r for r, _ in agent._successors[active]]
     robust[succ] = 1e-18  # the successor far less probable than the first step
     # Every motivation zero (effect intervals that miss their postconditions give exactly 0):
     # the first step of the task, not whatever option is row 0 or the robust view's best.
@@ -219,3 +236,18 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     m = np.zeros(n)
     m[3] = 0.2
     assert agent._next(m, np.full(n, 1e-12), None) == 3  # a motivated option wins by motivation
+
+
+def test_successors_that_look_alike_are_told_apart_by_the_demonstrated_order(models):
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    n = len(agent.names)
+    active, succ = next((a, s) for a, s in agent._successors.items() if len({c for _, c in s}) > 1)
+    (often, most), (rare, fewest) = max(succ, key=lambda rc: rc[1]), min(succ, key=lambda rc: rc[1])
+    robust = np.zeros(n)
+    # Alike (a sensor missing): the step the demonstrations took more often next.
+    robust[[often, rare]] = 0.5
+    assert agent._next(robust, robust, active) == often
+    # A reading that rules the frequent one out still does: the evidence outweighs the counts.
+    robust[often] = 0.5 * fewest / most / 2
+    assert agent._next(robust, robust, active) == rare
