@@ -73,7 +73,7 @@ def test_the_library_keeps_every_ramp_inside_one_primitive(tmp_path):
     assert np.array_equal(back.segment_like(t, X)[0], lib.segments_[1])
 
 
-@pytest.mark.parametrize("bad", [[-1], ["7"], 7, [True]])
+@pytest.mark.parametrize("bad", [[-1], ["7"], 7, [True], [99]])
 def test_a_bad_whole_ramps_field_is_named(tmp_path, bad):
     demos, _ = task_demonstrations(n_demos=2, n_motions=3, noise=0.005, seed=0)
     save_library(tmp_path / "lib", MotionLibrary(whole_ramps=[0]).fit(demos))
