@@ -32,7 +32,9 @@ Choices (docs/design.md, "Skill inference"):
   to tolerance intervals (:mod:`affordance.tolerance`; an interval estimated from 35 tuples covers
   fewer new placements than it covers of its own tuples), and robust to one reading outside an
   option's learned range (``OUTLIER``; an unseen placement often puts the successor a millimetre
-  outside). The demonstrated order is left only when the situation clearly says so (a person did
+  outside). Among several successors, the one of highest robust probability times the count of
+  its edge (the transition prior: with the weight unseen, pouring on and tilting back look
+  alike). The demonstrated order is left only when the situation clearly says so (a person did
   the next step). When no option is motivated at all (every m exactly zero: an effect interval
   that misses a postcondition gives exactly 0, which is routine once a person has intervened),
   the successor is weighed against the task's first step (the start of the graph's most frequent
