@@ -80,8 +80,9 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
     dims = {p.dmp.n_dims_ for p in lib.primitives_}
     if len(dims) != 1:
         raise ModelFileError(f"primitives differ in dimension: {sorted(dims)}", str(manifest), "primitives")
-    if any(c >= next(iter(dims)) for c in lib.whole_ramps):
-        raise top.error(f"channel indices must be below the primitives' {next(iter(dims))} dimensions", "whole_ramps")
+    n_dims = next(iter(dims))
+    if any(c >= n_dims for c in lib.whole_ramps):
+        raise top.error(f"channel indices must be below the primitives' {n_dims} dimensions", "whole_ramps")
     lib.representative_ = top.integer("representative", minimum=0)
     if top.has("demos"):
         names = [p.name for p in lib.primitives_]

@@ -17,6 +17,12 @@ def models():
     return load_model_folder(ROOT / "models" / "tea_service")
 
 
+def _gripper_changes(models, closing: bool) -> list[str]:
+    """Primitives, in library order, whose gripper goal is narrower (closing) or wider than their start."""
+    return [p.name for p in models.library.primitives_ if (p.dmp.goal_[-1] < p.dmp.start_[-1]) == closing
+            and p.dmp.goal_[-1] != p.dmp.start_[-1]]
+
+
 def _episode(models, seconds, name="nominal.yaml"):
     scenario = load_scenario(ROOT / "sim" / "scenarios" / name)
     scenario.time_limit = seconds
@@ -138,7 +144,7 @@ def test_a_snatched_teabag_is_fetched_again(models):
     # The teabag was in the gripper when the person took it; once it is down again the robot
     # starts the task over: the first step, then the grasp (the first primitive that closes the hand).
     first = models.graph.graph["nominal"][0]
-    grasp = next(p.name for p in models.library.primitives_ if p.dmp.goal_[-1] < p.dmp.start_[-1])
+    grasp = _gripper_changes(models, closing=True)[0]
     started = [(k, option) for k, option in enumerate(trace.running) if "start" in trace.events[k]]
     assert any(k <= grab for k, o in started if o.endswith(f"/{grasp}"))
     again = [o for k, o in started if k > back]
@@ -175,7 +181,7 @@ def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models
     started = [p for _, _, p in trace.skills()]
     names = [p.name for p in models.library.primitives_]
     # The kettle's release: the second primitive that opens the hand; the clearance moves follow.
-    release = [p.name for p in models.library.primitives_ if p.dmp.goal_[-1] > p.dmp.start_[-1]][1]
+    release = _gripper_changes(models, closing=False)[1]
     k, r = started.index(release), names.index(release)
     assert started[k:k + 3] == names[r:r + 3], started
 
@@ -209,7 +215,7 @@ def test_without_contact_sensors_the_open_hand_grasps_the_cup_before_handing_it_
         world.close()
     started = [p for _, _, p in trace.skills()]
     names = [p.name for p in models.library.primitives_]
-    grasp = [p.name for p in models.library.primitives_ if p.dmp.goal_[-1] < p.dmp.start_[-1]][-1]
+    grasp = _gripper_changes(models, closing=True)[-1]
     after = [k for k, p in enumerate(started) if names.index(p) > names.index(grasp)]
     assert grasp in started and after and started.index(grasp) < after[0], started
     assert agent.done
@@ -222,7 +228,7 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     assert agent.names[agent.decider.start] == models.graph.graph.get("nominal", [None])[0] == "aff00/m00"
     robust = np.full(n, 1e-12)
     # The approach to the cup: in the nominal order, the step before the last one that closes the hand.
-    closes = {p.name for p in models.library.primitives_ if p.dmp.goal_[-1] < agent._half_open < p.dmp.start_[-1]}
+    closes = set(_gripper_changes(models, closing=True))
     nominal = models.graph.graph["nominal"]
     active = [a for a, b in zip(nominal, nominal[1:]) if b.split("/")[1] in closes][-1]
     succ = [r for r, _ in agent._successors[active]]
