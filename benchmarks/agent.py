@@ -36,7 +36,7 @@ def main() -> None:
     scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
     world = scenario.world(**models.physics)
     try:
-        agent = Agent(models, world.ik)
+        agent = Agent(models, world.ik, fk=world.fk)
         reading = world.read()
         times = []
         for _ in range(args.ticks):

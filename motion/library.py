@@ -36,13 +36,17 @@ class Primitive:
     ----------
     name : str
     dmp : DMP
+        Over the motion channels (joints and gripper).
     source : dict
         Provenance: ``demo`` (index or id), ``start`` and ``end`` sample of the segment.
+    path : DMP or None
+        Over the same segment's task-space path (the grasp point), when the library was given one.
     """
 
     name: str
     dmp: DMP
     source: dict[str, Any] = field(default_factory=dict)
+    path: DMP | None = None
 
     def reproduction(self, dt: float) -> np.ndarray:
         """Nominal reproduction sampled every ``dt`` seconds, shape (n_steps + 1, n_dims)."""
@@ -65,6 +69,9 @@ class MotionLibrary:
     whole_ramps : sequence of int
         Channels whose ramps no boundary may split (a gripper command: closing the hand is one
         act); boundaries inside one move to its nearer end (:func:`motion.ramps.keep_ramps_whole`).
+    path_dmp : DMP, optional
+        Prototype for the primitives' task-space paths when ``fit`` is given them (default
+        ``DMP(goal_scaling="horizontal")``: a Cartesian position, z up).
 
     Attributes
     ----------
@@ -80,20 +87,29 @@ class MotionLibrary:
     """
 
     def __init__(self, segmenter: Segmenter | None = None, dmp: DMP | None = None,
-                 names: Sequence[str] | None = None, labelling: str = "align", whole_ramps: Sequence[int] = ()):
+                 names: Sequence[str] | None = None, labelling: str = "align", whole_ramps: Sequence[int] = (),
+                 path_dmp: DMP | None = None):
         self.segmenter = segmenter
         self.dmp = dmp
         self.names = names
         self.labelling = labelling
         self.whole_ramps = whole_ramps
+        self.path_dmp = path_dmp
 
-    def fit(self, demos: Sequence[tuple[np.ndarray, np.ndarray]]) -> "MotionLibrary":
+    def fit(self, demos: Sequence[tuple[np.ndarray, np.ndarray]],
+            paths: Sequence[np.ndarray] | None = None) -> "MotionLibrary":
         """Learn the library.
 
         Parameters
         ----------
         demos : sequence of (t, X)
             ``t`` of shape (n_samples,), ``X`` of shape (n_samples, n_dims); all with the same n_dims.
+        paths : sequence of arrays, shape (n_samples, n_path_dims), optional
+            The task-space path of every demo (the grasp point, x y z), sample by sample with its
+            ``X``. Segmentation never sees it; each primitive also learns its segment's path
+            (``Primitive.path``), which an arm can follow in task space while the joint DMP gives
+            the posture: a joint-space motion to a new goal takes a path of its own between the
+            objects on the table.
 
         Returns
         -------
@@ -101,6 +117,9 @@ class MotionLibrary:
         """
         if len(demos) == 0:
             raise ValueError("a motion library needs at least one demonstration")
+        if paths is not None:
+            if len(paths) != len(demos) or any(np.shape(P)[0] != len(t) for P, (t, _) in zip(paths, demos)):
+                raise ValueError("paths must give one array per demo, one row per sample")
         self.segments_ = [self._own_segments(t, X) for t, X in demos]
         counts = np.array([len(s) for s in self.segments_])
         values, freq = np.unique(counts, return_counts=True)
@@ -115,7 +134,12 @@ class MotionLibrary:
         self.primitives_ = []
         for name, (a, b) in zip(names, self.segments_[self.representative_]):
             dmp = _unfitted(self.dmp, DMP).fit(t[a:b + 1] - t[a], X[a:b + 1])
-            self.primitives_.append(Primitive(name, dmp, {"demo": self.representative_, "start": int(a), "end": int(b)}))
+            path = None
+            if paths is not None:
+                proto = self.path_dmp if self.path_dmp is not None else DMP(goal_scaling="horizontal")
+                path = _unfitted(proto, DMP).fit(t[a:b + 1] - t[a], np.asarray(paths[self.representative_])[a:b + 1])
+            self.primitives_.append(Primitive(name, dmp, {"demo": self.representative_, "start": int(a), "end": int(b)},
+                                              path))
         self.labels_, self.distances_ = [], []
         for k, ((t, X), segs) in enumerate(zip(demos, self.segments_)):
             if self.labelling == "align":

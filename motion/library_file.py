@@ -6,8 +6,9 @@
     dimensions: [j1, ..., j7]            # optional
     representative: 0                    # demo the primitives were learned from
     whole_ramps: [7]                     # optional: channels whose ramps no boundary splits
+    path_dimensions: [ee_x, ee_y, ee_z]  # optional: names of the paths' coordinates
     primitives:
-      - {name: m00, file: primitives/m00.yaml}
+      - {name: m00, file: primitives/m00.yaml, path: primitives/m00.path.yaml}   # path optional
     demos:                               # optional: how every demo was segmented and labelled
       - {id: demo_000, segments: [[0, 31], ...], labels: [m00, ...]}
 """
@@ -25,7 +26,7 @@ FORMAT = "skilligent.motion-library/1"
 
 
 def save_library(folder: str | os.PathLike, library: MotionLibrary, dimensions: Sequence[str] | None = None,
-                 demo_ids: Sequence[str] | None = None) -> Path:
+                 demo_ids: Sequence[str] | None = None, path_dimensions: Sequence[str] | None = None) -> Path:
     """Write a fitted library into ``folder`` (atomically, file by file); returns the manifest path."""
     folder = Path(folder)
     entries = []
@@ -34,10 +35,18 @@ def save_library(folder: str | os.PathLike, library: MotionLibrary, dimensions: 
         write_mapping(folder / rel, dmp_to_dict(prim.dmp, name=prim.name,
                                                 dimensions=list(dimensions) if dimensions else None,
                                                 segment=prim.source))
-        entries.append({"name": prim.name, "file": rel})
+        entry = {"name": prim.name, "file": rel}
+        if prim.path is not None:
+            entry["path"] = f"primitives/{prim.name}.path.yaml"
+            write_mapping(folder / entry["path"], dmp_to_dict(
+                prim.path, name=prim.name, dimensions=list(path_dimensions) if path_dimensions else None,
+                segment=prim.source))
+        entries.append(entry)
     data: dict[str, Any] = {"format": FORMAT}
     if dimensions is not None:
         data["dimensions"] = list(dimensions)
+    if path_dimensions is not None and any(p.path is not None for p in library.primitives_):
+        data["path_dimensions"] = list(path_dimensions)
     data["representative"] = int(library.representative_)
     if len(library.whole_ramps):
         data["whole_ramps"] = [int(c) for c in library.whole_ramps]
@@ -76,10 +85,14 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
             raise f.error(f"duplicate primitive name {name!r}", "name")
         seen.add(name)
         dmp, meta = load_dmp_with_meta(folder / rel)
-        lib.primitives_.append(Primitive(name, dmp, meta.get("segment", {})))
+        path = load_dmp_with_meta(folder / f.string("path"))[0] if f.has("path") else None
+        lib.primitives_.append(Primitive(name, dmp, meta.get("segment", {}), path))
     dims = {p.dmp.n_dims_ for p in lib.primitives_}
     if len(dims) != 1:
         raise ModelFileError(f"primitives differ in dimension: {sorted(dims)}", str(manifest), "primitives")
+    path_dims = {p.path.n_dims_ for p in lib.primitives_ if p.path is not None}
+    if len(path_dims) > 1:
+        raise ModelFileError(f"primitive paths differ in dimension: {sorted(path_dims)}", str(manifest), "primitives")
     n_dims = next(iter(dims))
     if any(c >= n_dims for c in lib.whole_ramps):
         raise top.error(f"channel indices must be below the primitives' {n_dims} dimensions", "whole_ramps")

@@ -13,6 +13,7 @@ import pybullet as p
 import pybullet_data
 
 from sim import bodies
+from sim.kinematics import ArmKinematics
 from sim.robot_model import panda_urdf
 from sim.sensors import SensorAccumulator
 from sim.water import WaterModel
@@ -93,6 +94,7 @@ class TeaWorld:
         self.table = p.loadURDF("plane.urdf", physicsClientId=cid)
         self.box_finger_pads = bool(box_finger_pads)
         self.robot = p.loadURDF(panda_urdf(self.box_finger_pads), [0, 0, 0], useFixedBase=True, physicsClientId=cid)
+        self._kinematics: ArmKinematics | None = None  # made on first use
         for link in FINGER_JOINTS:
             p.changeDynamics(self.robot, link, lateralFriction=1.2, spinningFriction=0.002, physicsClientId=cid)
         for j, q in zip(ARM_JOINTS, HOME_Q):
@@ -136,6 +138,13 @@ class TeaWorld:
                                            upperLimits=UPPER, jointRanges=RANGES, restPoses=rest,
                                            maxNumIterations=100, residualThreshold=1e-5, physicsClientId=self.cid)
         return np.array(sol[:7])
+
+    def fk(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Grasp-point position (3,) and orientation (4,) of the arm at joints ``q`` (7,), wherever
+        the simulated arm is now (a kinematic copy answers)."""
+        if self._kinematics is None:
+            self._kinematics = ArmKinematics(panda_urdf(self.box_finger_pads), ARM_JOINTS, GRASP_LINK)
+        return self._kinematics.pose(q)
 
     def command(self, q: np.ndarray, gripper: float | None = None) -> None:
         """Arm joint targets for the next sample (interpolated over its physics steps) and the
@@ -214,6 +223,9 @@ class TeaWorld:
                          physicsClientId=self.cid)
 
     def close(self) -> None:
+        if self._kinematics is not None:
+            self._kinematics.close()
+            self._kinematics = None
         if self.cid is not None and p.isConnected(self.cid):
             p.disconnect(self.cid)
         self.cid = None

@@ -25,6 +25,14 @@ Choices (docs/design.md, "Skill inference"):
   of what it holds on purpose (an efference copy): the contacts it loses then are its own doing
   and do not pre-empt it (the release of the kettle was pre-empted a tick before it ended, and the
   clearance moves after it were skipped).
+* Motion: a primitive with a task-space path (``Primitive.path``, the grasp point's DMP, learned
+  from the same segment) moves the grasp point along that path, started at the measured grasp
+  point and heading for the skill's goal; its joint DMP gives the posture (the IK's null-space
+  target), the hand's orientation (its forward kinematics) and the gripper. A joint-space DMP
+  heading for a new goal takes a path of its own: carrying the kettle to a cup set down nearer it,
+  it swung the kettle's body into the cup's rim. The path keeps the demonstrated vertical profile
+  (lift, travel, come down from above; ``goal_scaling="horizontal"``). Without a path, or without
+  forward kinematics, the joint DMP drives the arm directly.
 * A skill completes when its DMP has run its duration and settled and the measured arm and fingers
   have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
@@ -128,10 +136,14 @@ class Trace:
 class RunningSkill:
     """A skill being executed: its DMP stepper and how its goal is recomputed."""
 
-    def __init__(self, affordance: str, primitive: str, option: int, skill: Skill, dmp, x0, xd0, goal, start_ee):
+    def __init__(self, affordance: str, primitive: str, option: int, skill: Skill, dmp, x0, xd0, goal, start_ee,
+                 path=None, path_v0=None, path_goal=None):
         self.affordance, self.primitive, self.option, self.skill = affordance, primitive, option, skill
         self.option_id = option_id(affordance, primitive)
         self.stepper = DMPStepper(dmp, x0, goal, skill.duration, xd0)
+        # The grasp point's path in task space (see "Motion"), from where it is now.
+        self.path = None if path is None else DMPStepper(path, np.asarray(start_ee, dtype=float),
+                                                         np.asarray(path_goal, dtype=float), skill.duration, path_v0)
         self.start_ee = start_ee
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
@@ -173,12 +185,15 @@ class Agent:
         Ticks the fall must last.
     unavailable : iterable of str
         Sensors the robot does not have (their readings are missing).
+    fk : callable joints (7,) -> (position (3,), orientation (4,)), optional
+        The arm's forward kinematics. With it, primitives that have a task-space path follow it
+        (see "Motion"); without, every skill moves in joint space.
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
-                 unavailable: Iterable[str] = ()):
+                 unavailable: Iterable[str] = (), fk: Callable | None = None):
         self.models = models
-        self.ik = ik
+        self.ik, self.fk = ik, fk
         self.margin, self.patience = margin, patience
         self.decider = Decider(models.affordances, models.graph, models.weight_levels, decay, unavailable)
         self.names = self.decider.options  # option ids, the rows of every array below
@@ -214,6 +229,7 @@ class Agent:
         self.done = False
         self._x: np.ndarray | None = None
         self._xd: np.ndarray | None = None
+        self._path_v = np.zeros(3)  # the grasp point's commanded velocity (a pre-empting path starts with it)
         self._streak = 0
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
@@ -315,10 +331,12 @@ class Agent:
                         self.running.preempting = True
                         tags.append(f"preempt {old} -> {self.running.option_id}")
                         self._streak = 0
+        q_command = None
         if self.running is not None:
             self._update_goal(positions)
             for _ in range(SUBSTEPS):
                 self._x, self._xd, _ = self.running.stepper.step(DT / SUBSTEPS)
+            q_command = self._follow_path(self.running)
         tr = self.trace
         tr.t.append(t)
         tr.running.append(self.running.option_id if self.running else "")
@@ -326,7 +344,9 @@ class Agent:
         tr.events.append("; ".join(tags))
         tr.mhat.append(mhat)
         tr.m.append(m)
-        return self._x[:7].copy(), float(self._x[7] / self.scale)
+        if q_command is None:
+            q_command = self._x[:7].copy()
+        return q_command, float(self._x[7] / self.scale)
 
     def sense(self, readings: Mapping[str, float], positions: Mapping[str, np.ndarray]) -> dict:
         """Evidence for the affordances: the readings (levels for loads, None where missing) and the
@@ -381,11 +401,24 @@ class Agent:
         name, action = self.decider.affordance_of[row], self.decider.primitives[row]
         skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
-        run = RunningSkill(name, action, row, skill, self.primitives[action].dmp, self._x, self._xd,
-                           self._goal(skill, origin), np.asarray(ee, dtype=float))
+        prim = self.primitives[action]
+        path = prim.path if self.fk is not None else None
+        run = RunningSkill(name, action, row, skill, prim.dmp, self._x, self._xd, self._goal(skill, origin),
+                           np.asarray(ee, dtype=float), path, self._path_v, skill.goal.goal(origin))
         run.origin = origin
         run.lets_go = gripper is not None and skill.gripper_command > gripper
         self.running = run
+
+    def _follow_path(self, run: RunningSkill) -> np.ndarray | None:
+        """Joints that put the grasp point on ``run``'s task-space path, in the posture and hand
+        orientation of its joint DMP (see "Motion"); None for a skill without a path."""
+        if run.path is None:
+            self._path_v = np.zeros(3)
+            return None
+        for _ in range(SUBSTEPS):
+            position, self._path_v, _ = run.path.step(DT / SUBSTEPS)
+        posture = self._x[:7]
+        return np.asarray(self.ik(position, self.fk(posture)[1], posture), dtype=float)
 
     def _update_goal(self, positions) -> None:
         run = self.running
@@ -396,6 +429,8 @@ class Agent:
         if np.linalg.norm(origin - run.origin) > 0.003:
             run.origin = origin
             run.stepper.goal_target = self._goal(run.skill, origin)
+            if run.path is not None:
+                run.path.goal_target = np.asarray(run.skill.goal.goal(origin), dtype=float)
 
 
 def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:

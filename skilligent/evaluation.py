@@ -88,7 +88,7 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
     if any(ev.type == "insert_teabag" for ev in scenario.events):
         world.sample_hooks.append(watch)
     try:
-        agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors)
+        agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors, fk=world.fk)
         trace = run_episode(agent, world, scenario, recorder)
         pred = predicates(world)
     finally:

@@ -25,7 +25,7 @@ from graphs.files import to_dot, write_graphml, write_yaml
 from modelio import atomic_write_text, write_mapping
 from motion.library_file import save_library
 from skilligent.decision import option_id
-from skilligent.skills import load_skills, save_skills
+from skilligent.skills import EE, load_skills, save_skills
 from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, demos_physics, gripper_scale
 
 FORMAT = "skilligent.models/1"
@@ -49,7 +49,7 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
     """Write every learned model as files; returns the manifest's path."""
     out = Path(out)
     save_library(out / "library", models.library, dimensions=JOINTS + ["gripper_command_scaled"],
-                 demo_ids=[d.id for d in demos])
+                 demo_ids=[d.id for d in demos], path_dimensions=EE)
     for aff in models.learner.affordances_:
         save_affordance(out / "affordances" / f"{aff.name}.yaml", aff)
     graph = motivation_graph(models)

@@ -20,7 +20,7 @@ from motion.library import MotionLibrary
 from motion.reduction import noise_std
 from skilligent.decision import option_id
 from skilligent.relations import distance, entity_pairs, pair_name
-from skilligent.skills import Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
+from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
 # A load below this is "not carried": the sensor's resolution, not a tuning knob.
@@ -209,7 +209,9 @@ class LearnedModels:
 def learn_models(demos, seed: int = 0) -> LearnedModels:
     """Run stages 2-5 on loaded demos (no files written)."""
     # The gripper command is the last motion channel; a grasp closes the hand in one primitive.
-    library = MotionLibrary(whole_ramps=[len(JOINTS)]).fit([(d.t, motion_channels(d)) for d in demos])
+    # Each primitive also learns the grasp point's path, which the arm follows (skilligent.agent, "Motion").
+    library = MotionLibrary(whole_ramps=[len(JOINTS)]).fit([(d.t, motion_channels(d)) for d in demos],
+                                                            paths=[d.block(EE) for d in demos])
     variables, _, levels = entity_variables(demos, seed, library.segments_)
     sets = []
     for k, d in enumerate(demos):

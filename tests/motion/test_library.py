@@ -97,3 +97,35 @@ def test_a_loaded_library_segments_new_demos_like_the_training_ones(tmp_path, li
 def test_unknown_labelling_is_refused(library_and_demos):
     with pytest.raises(ValueError, match="labelling"):
         MotionLibrary(labelling="guess").fit(library_and_demos[1])
+
+
+def test_paths_are_learned_per_primitive_and_round_trip(tmp_path):
+    demos, _ = task_demonstrations(n_demos=2, n_motions=4, noise=0.005, seed=3)
+    paths = [np.column_stack([np.cos(X[:, 0]), np.sin(X[:, 0]), X[:, 1]]) for _, X in demos]
+    lib = MotionLibrary().fit(demos, paths=paths)
+    plain = MotionLibrary().fit(demos)
+    # Segmentation never sees the paths.
+    assert [s.tolist() for s in lib.segments_] == [s.tolist() for s in plain.segments_]
+    for prim in lib.primitives_:
+        a, b = prim.source["start"], prim.source["end"]
+        ref = paths[lib.representative_]
+        assert prim.path.goal_scaling == "horizontal"
+        assert np.allclose(prim.path.start_, ref[a]) and np.allclose(prim.path.goal_, ref[b])
+    save_library(tmp_path / "lib", lib, path_dimensions=["ee_x", "ee_y", "ee_z"])
+    back = load_library(tmp_path / "lib")
+    for p, q in zip(back.primitives_, lib.primitives_):
+        assert np.array_equal(p.path.weights_, q.path.weights_)
+    assert yaml.safe_load((tmp_path / "lib" / "library.yaml").read_text())["path_dimensions"] == ["ee_x", "ee_y", "ee_z"]
+    assert all(p.path is None for p in plain.primitives_)
+    with pytest.raises(ValueError, match="one array per demo"):
+        MotionLibrary().fit(demos, paths=paths[:1])
+
+
+def test_a_broken_path_file_names_the_file(tmp_path):
+    demos, _ = task_demonstrations(n_demos=2, n_motions=3, noise=0.005, seed=3)
+    lib = MotionLibrary().fit(demos, paths=[X[:, :3] for _, X in demos])
+    save_library(tmp_path / "lib", lib)
+    bad = tmp_path / "lib" / "primitives" / f"{lib.primitives_[1].name}.path.yaml"
+    bad.write_text(bad.read_text().replace("goal_scaling: horizontal", "goal_scaling: sideways"))
+    with pytest.raises(ModelFileError, match=r"path\.yaml.*goal_scaling"):
+        load_library(tmp_path / "lib")

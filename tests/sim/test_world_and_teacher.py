@@ -67,3 +67,18 @@ def test_same_seed_same_demo(recorded):
     placement, demo, _ = recorded
     again, _ = record_demo("demo_test", placement, seed=11)
     assert np.array_equal(again.data, demo.data)
+
+
+def test_forward_kinematics_inverts_ik_and_leaves_the_world_alone():
+    from sim.placements import make_placements
+    from sim.world import DOWN, TeaWorld
+
+    with TeaWorld(make_placements(1, seed=3)[0]) as w:
+        before = w.joint_positions()
+        target = np.array([0.5, 0.1, 0.25])
+        q = w.ik(target, DOWN)
+        pos, orn = w.fk(q)
+        assert np.abs(pos - target).max() < 2e-3
+        assert abs(abs(float(np.dot(orn, DOWN))) - 1.0) < 1e-4
+        assert np.array_equal(w.joint_positions(), before)  # the simulated arm did not move
+        assert not np.allclose(w.fk(before)[0], pos)

@@ -27,7 +27,7 @@ def _episode(models, seconds, name="nominal.yaml"):
     scenario = load_scenario(ROOT / "sim" / "scenarios" / name)
     scenario.time_limit = seconds
     world = scenario.world()
-    agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors)
+    agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors, fk=world.fk)
     return world, agent, scenario
 
 
@@ -135,7 +135,7 @@ def test_a_snatched_teabag_is_fetched_again(models):
     scenario.time_limit = 10.0
     world = scenario.world()
     try:
-        trace = run_episode(Agent(models, world.ik), world, scenario)
+        trace = run_episode(Agent(models, world.ik, fk=world.fk), world, scenario)
     finally:
         world.close()
     grab = next(k for k, e in enumerate(trace.events) if "hand grabs teabag" in e)
@@ -173,7 +173,7 @@ def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models
     scenario.time_limit = 21.0
     world = scenario.world()
     try:
-        agent = Agent(models, world.ik)
+        agent = Agent(models, world.ik, fk=world.fk)
         trace = run_episode(agent, world, scenario)
     finally:
         world.close()
@@ -209,7 +209,7 @@ def test_without_contact_sensors_the_open_hand_grasps_the_cup_before_handing_it_
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "limited_perception.yaml"), 11, seed=1)
     world = scenario.world()
     try:
-        agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors)
+        agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors, fk=world.fk)
         trace = run_episode(agent, world, scenario)
     finally:
         world.close()
@@ -257,3 +257,51 @@ def test_successors_that_look_alike_are_told_apart_by_the_demonstrated_order(mod
     # A reading that rules the frequent one out still does: the evidence outweighs the counts.
     robust[often] = 0.5 * fewest / most / 2
     assert agent._next(robust, robust, active) == rare
+
+
+def _kettle_near_cup(models, scenario, fk: bool) -> tuple[bool, float]:
+    """Run ``scenario``: whether the kettle touched the cup, and the nearest the kettle's handle
+    came to the cup's axis horizontally, m."""
+    world = scenario.world()
+    touched, nearest = [False], [np.inf]
+
+    def watch(w):
+        touched[0] = touched[0] or bool(p.getContactPoints(w.bodies["kettle"], w.bodies["cup"], physicsClientId=w.cid))
+        nearest[0] = min(nearest[0], float(np.linalg.norm((w.grasp_point("kettle") - w.grasp_point("cup"))[:2])))
+
+    try:
+        world.sample_hooks.append(watch)
+        run_episode(Agent(models, world.ik, fk=world.fk if fk else None), world, scenario)
+    finally:
+        world.close()
+    return touched[0], nearest[0]
+
+
+def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(models):
+    from skilligent.evaluation import trial_scenario
+
+    # Seed 0, trial 7: the person sets the cup down 6 cm nearer the kettle than any demo did.
+    # Carried along its joint DMP the kettle's body lands on the cup's rim; along the grasp
+    # point's path (lift, travel, come down from above) it keeps clear and arrives.
+    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "move_cup.yaml"), 7, 0)
+    scenario.time_limit = 12.5
+    touched, nearest = _kettle_near_cup(models, scenario, fk=True)
+    assert not touched and nearest < 0.12  # at the pouring place beside the cup (demos: 11 cm)
+    touched, _ = _kettle_near_cup(models, scenario, fk=False)
+    assert touched
+
+
+def test_a_skill_with_a_path_puts_the_grasp_point_on_it(models):
+    world, agent, _ = _episode(models, 10.0)
+    try:
+        errors = []
+        r = world.read()
+        for _ in range(60):
+            q, g = agent.act(r.t, r.q, r.ee_pos, r.positions, r.entities)
+            assert agent.running.path is not None
+            errors.append(np.linalg.norm(world.fk(q)[0] - agent.running.path.x))
+            world.command(q, g / 2.0)
+            r = world.step()
+    finally:
+        world.close()
+    assert max(errors) < 2e-3

@@ -1,37 +1,38 @@
 format: skilligent.motion-library/1
 dimensions: [q1, q2, q3, q4, q5, q6, q7, gripper_command_scaled]
+path_dimensions: [ee_x, ee_y, ee_z]
 representative: 4
 whole_ramps: [7]
 primitives:
-- {name: m00, file: primitives/m00.yaml}
-- {name: m01, file: primitives/m01.yaml}
-- {name: m02, file: primitives/m02.yaml}
-- {name: m03, file: primitives/m03.yaml}
-- {name: m04, file: primitives/m04.yaml}
-- {name: m05, file: primitives/m05.yaml}
-- {name: m06, file: primitives/m06.yaml}
-- {name: m07, file: primitives/m07.yaml}
-- {name: m08, file: primitives/m08.yaml}
-- {name: m09, file: primitives/m09.yaml}
-- {name: m10, file: primitives/m10.yaml}
-- {name: m11, file: primitives/m11.yaml}
-- {name: m12, file: primitives/m12.yaml}
-- {name: m13, file: primitives/m13.yaml}
-- {name: m14, file: primitives/m14.yaml}
-- {name: m15, file: primitives/m15.yaml}
-- {name: m16, file: primitives/m16.yaml}
-- {name: m17, file: primitives/m17.yaml}
-- {name: m18, file: primitives/m18.yaml}
-- {name: m19, file: primitives/m19.yaml}
-- {name: m20, file: primitives/m20.yaml}
-- {name: m21, file: primitives/m21.yaml}
-- {name: m22, file: primitives/m22.yaml}
-- {name: m23, file: primitives/m23.yaml}
-- {name: m24, file: primitives/m24.yaml}
-- {name: m25, file: primitives/m25.yaml}
-- {name: m26, file: primitives/m26.yaml}
-- {name: m27, file: primitives/m27.yaml}
-- {name: m28, file: primitives/m28.yaml}
+- {name: m00, file: primitives/m00.yaml, path: primitives/m00.path.yaml}
+- {name: m01, file: primitives/m01.yaml, path: primitives/m01.path.yaml}
+- {name: m02, file: primitives/m02.yaml, path: primitives/m02.path.yaml}
+- {name: m03, file: primitives/m03.yaml, path: primitives/m03.path.yaml}
+- {name: m04, file: primitives/m04.yaml, path: primitives/m04.path.yaml}
+- {name: m05, file: primitives/m05.yaml, path: primitives/m05.path.yaml}
+- {name: m06, file: primitives/m06.yaml, path: primitives/m06.path.yaml}
+- {name: m07, file: primitives/m07.yaml, path: primitives/m07.path.yaml}
+- {name: m08, file: primitives/m08.yaml, path: primitives/m08.path.yaml}
+- {name: m09, file: primitives/m09.yaml, path: primitives/m09.path.yaml}
+- {name: m10, file: primitives/m10.yaml, path: primitives/m10.path.yaml}
+- {name: m11, file: primitives/m11.yaml, path: primitives/m11.path.yaml}
+- {name: m12, file: primitives/m12.yaml, path: primitives/m12.path.yaml}
+- {name: m13, file: primitives/m13.yaml, path: primitives/m13.path.yaml}
+- {name: m14, file: primitives/m14.yaml, path: primitives/m14.path.yaml}
+- {name: m15, file: primitives/m15.yaml, path: primitives/m15.path.yaml}
+- {name: m16, file: primitives/m16.yaml, path: primitives/m16.path.yaml}
+- {name: m17, file: primitives/m17.yaml, path: primitives/m17.path.yaml}
+- {name: m18, file: primitives/m18.yaml, path: primitives/m18.path.yaml}
+- {name: m19, file: primitives/m19.yaml, path: primitives/m19.path.yaml}
+- {name: m20, file: primitives/m20.yaml, path: primitives/m20.path.yaml}
+- {name: m21, file: primitives/m21.yaml, path: primitives/m21.path.yaml}
+- {name: m22, file: primitives/m22.yaml, path: primitives/m22.path.yaml}
+- {name: m23, file: primitives/m23.yaml, path: primitives/m23.path.yaml}
+- {name: m24, file: primitives/m24.yaml, path: primitives/m24.path.yaml}
+- {name: m25, file: primitives/m25.yaml, path: primitives/m25.path.yaml}
+- {name: m26, file: primitives/m26.yaml, path: primitives/m26.path.yaml}
+- {name: m27, file: primitives/m27.yaml, path: primitives/m27.path.yaml}
+- {name: m28, file: primitives/m28.yaml, path: primitives/m28.path.yaml}
 demos:
 - id: demo_c00_00
   segments:
