@@ -22,7 +22,7 @@ from motion.regression import interp_columns, ridge_solve, smoothed_derivatives
 from motion.phase import basis_centers_widths, forcing_features, forcing_values, gaussian_activations, phase
 
 FIT_METHODS = ("trajectory", "ridge", "lwr")
-GOAL_SCALINGS = ("similarity", "horizontal", "none")
+GOAL_SCALINGS = ("similarity", "none")
 
 
 def shape_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.ndarray, goal: np.ndarray,
@@ -63,27 +63,6 @@ def shape_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.nda
     return (norm_new / norm_demo) * rot
 
 
-def horizontal_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.ndarray, goal: np.ndarray,
-                         demo_extent: float) -> np.ndarray:
-    """:func:`shape_transform` in the horizontal plane only, for a position whose first two
-    coordinates are horizontal (x, y) and whose others (z up) keep their demonstrated profile.
-
-    A carry lifts, travels and sets down: how high it clears what stands on the table does not
-    depend on where it goes, and gravity makes "up" no direction to rotate into. The full 3-D
-    similarity would tilt the lift into a sideways swing whenever the new displacement climbs or
-    drops at another slope than the demonstrated one.
-
-    Returns
-    -------
-    S : array, shape (n_dims, n_dims)
-        Identity except its top-left 2 x 2 block, the planar similarity of the horizontal
-        displacements (identity when the demonstration hardly moved horizontally).
-    """
-    S = np.eye(demo_start.shape[0])
-    S[:2, :2] = shape_transform(demo_start[:2], demo_goal[:2], start[:2], goal[:2], demo_extent)
-    return S
-
-
 class DMP:
     """A discrete DMP for any number of dimensions.
 
@@ -106,10 +85,8 @@ class DMP:
     regularization : float or None
         Ridge penalty relative to the mean squared singular value of the design matrix; ``None``
         chooses it by generalised cross-validation.
-    goal_scaling : {"similarity", "horizontal", "none"}
-        How the forcing term adapts to a new start or goal: :func:`shape_transform` over every
-        dimension, :func:`horizontal_transform` (a Cartesian position, z up: the similarity in the
-        horizontal plane, the vertical profile kept), or ``"none"``, the paper verbatim.
+    goal_scaling : {"similarity", "none"}
+        How the forcing term adapts to a new start or goal; ``"none"`` is the paper verbatim.
     alpha_goal : float or None
         Rate of the goal filter used while stepping, ``tau g' = alpha_goal (g_target - g)``;
         ``None`` uses ``alpha``. It keeps the commanded acceleration continuous when the goal moves.
@@ -161,8 +138,6 @@ class DMP:
         """
         t, X = check_trajectory(t, X, 4, "a demonstration")
         self._check_params()
-        if self.goal_scaling == "horizontal" and X.shape[1] < 2:
-            raise ValueError("goal_scaling 'horizontal' needs at least two dimensions (x and y come first)")
         tau = float(t[-1] - t[0])
         K, D = float(self.stiffness), self._damping()
         n_basis = self.n_basis or int(np.clip(np.ceil(20.0 * tau), 5, max(5, len(t) // 2)))
@@ -191,8 +166,6 @@ class DMP:
         """The forcing-term map for a motion from ``start`` to ``goal`` (``None`` means identity)."""
         if self.goal_scaling == "none":
             return None
-        if self.goal_scaling == "horizontal":
-            return horizontal_transform(self.start_, self.goal_, start, goal, self.extent_)
         return shape_transform(self.start_, self.goal_, start, goal, self.extent_)
 
     def _fit_forcing(self, t, X, centers, widths, tau, K, D) -> np.ndarray:

@@ -70,8 +70,7 @@ class MotionLibrary:
         Channels whose ramps no boundary may split (a gripper command: closing the hand is one
         act); boundaries inside one move to its nearer end (:func:`motion.ramps.keep_ramps_whole`).
     path_dmp : DMP, optional
-        Prototype for the primitives' task-space paths when ``fit`` is given them (default
-        ``DMP(goal_scaling="horizontal")``: a Cartesian position, z up).
+        Prototype for the primitives' task-space paths when ``fit`` is given them (default ``DMP()``).
 
     Attributes
     ----------
@@ -136,8 +135,7 @@ class MotionLibrary:
             dmp = _unfitted(self.dmp, DMP).fit(t[a:b + 1] - t[a], X[a:b + 1])
             path = None
             if paths is not None:
-                proto = self.path_dmp if self.path_dmp is not None else DMP(goal_scaling="horizontal")
-                path = _unfitted(proto, DMP).fit(t[a:b + 1] - t[a], np.asarray(paths[self.representative_])[a:b + 1])
+                path = _unfitted(self.path_dmp, DMP).fit(t[a:b + 1] - t[a], np.asarray(paths[self.representative_])[a:b + 1])
             self.primitives_.append(Primitive(name, dmp, {"demo": self.representative_, "start": int(a), "end": int(b)},
                                               path))
         self.labels_, self.distances_ = [], []

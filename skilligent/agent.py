@@ -30,9 +30,8 @@ Choices (docs/design.md, "Skill inference"):
   point and heading for the skill's goal; its joint DMP gives the posture (the IK's null-space
   target), the hand's orientation (its forward kinematics) and the gripper. A joint-space DMP
   heading for a new goal takes a path of its own: carrying the kettle to a cup set down nearer it,
-  it swung the kettle's body into the cup's rim. The path keeps the demonstrated vertical profile
-  (lift, travel, come down from above; ``goal_scaling="horizontal"``). Without a path, or without
-  forward kinematics, the joint DMP drives the arm directly.
+  it swung the kettle's body into the cup's rim. Without a path, or without forward kinematics,
+  the joint DMP drives the arm directly.
 * A skill completes when its DMP has run its duration and settled and the measured arm and fingers
   have come to rest (or after 2 durations).
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within

@@ -76,40 +76,6 @@ def test_paper_verbatim_scaling_is_available():
     assert abs(xx[-1, 0] - 0.1) < 1e-3  # reaches the goal, whatever the path
 
 
-def carry(n=40, T=1.6, to=(0.06, -0.14), drop=-0.07):
-    """A Cartesian carry: lift 10 cm, travel to ``to``, come down from above to ``drop``."""
-    t = np.linspace(0, T, n)
-    r = min_jerk(t)
-    travel = np.clip(r * 1.4, 0, 1)
-    xy = np.outer(3 * travel**2 - 2 * travel**3, to)
-    z = 0.1 * np.sin(np.pi * np.clip(r * 1.4, 0, 1) / 2) ** 2 + (drop - 0.1) * np.clip((r - 0.6) / 0.4, 0, 1) ** 2
-    return t, np.column_stack([xy, z])
-
-
-def test_horizontal_scaling_keeps_the_vertical_profile_of_a_carry():
-    t, X = carry()
-    dmp = DMP(goal_scaling="horizontal").fit(t, X)
-    # A new goal in another horizontal direction, as far down: the full similarity tilts the lift
-    # into the plane, the horizontal one rotates the plane only.
-    goal = np.array([0.08, -0.013, -0.077])
-    _, xx, _ = dmp.rollout(0.001, goal=goal, duration=2.4)
-    _, nominal, _ = dmp.rollout(0.001, duration=2.4)
-    assert np.abs(xx[-1] - goal).max() < 2e-3
-    assert np.abs(xx[:, 2] - nominal[:, 2]).max() < 0.01  # same heights (the goal is 7 mm lower)
-    # Horizontally it goes straight for the goal: it never passes it sideways.
-    d = goal[:2] / np.linalg.norm(goal[:2])
-    side = xx[:, :2] @ np.array([-d[1], d[0]])
-    assert np.abs(side).max() < 2e-3
-    _, full, _ = DMP().fit(t, X).rollout(0.001, goal=goal, duration=2.4)
-    assert np.abs(full[:, 2] - nominal[:, 2]).max() > 0.02  # what the full similarity would do
-
-
-def test_horizontal_scaling_needs_two_dimensions():
-    t = np.linspace(0, 1, 26)
-    with pytest.raises(ValueError, match="two dimensions"):
-        DMP(goal_scaling="horizontal").fit(t, min_jerk(t))
-
-
 def test_dimension_whose_start_equals_goal_stays_bounded():
     t, X = demo()
     dmp = DMP().fit(t, X)

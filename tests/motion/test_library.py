@@ -109,7 +109,6 @@ def test_paths_are_learned_per_primitive_and_round_trip(tmp_path):
     for prim in lib.primitives_:
         a, b = prim.source["start"], prim.source["end"]
         ref = paths[lib.representative_]
-        assert prim.path.goal_scaling == "horizontal"
         assert np.allclose(prim.path.start_, ref[a]) and np.allclose(prim.path.goal_, ref[b])
     save_library(tmp_path / "lib", lib, path_dimensions=["ee_x", "ee_y", "ee_z"])
     back = load_library(tmp_path / "lib")
@@ -126,6 +125,6 @@ def test_a_broken_path_file_names_the_file(tmp_path):
     lib = MotionLibrary().fit(demos, paths=[X[:, :3] for _, X in demos])
     save_library(tmp_path / "lib", lib)
     bad = tmp_path / "lib" / "primitives" / f"{lib.primitives_[1].name}.path.yaml"
-    bad.write_text(bad.read_text().replace("goal_scaling: horizontal", "goal_scaling: sideways"))
+    bad.write_text(bad.read_text().replace("goal_scaling: similarity", "goal_scaling: sideways"))
     with pytest.raises(ModelFileError, match=r"path\.yaml.*goal_scaling"):
         load_library(tmp_path / "lib")
