@@ -317,18 +317,38 @@ class DMPStepper:
         self.dmp = dmp
         self.start = x0.copy()
         self.tau = tau
+        self._S_for: tuple[bytes, np.ndarray | None] | None = None  # (filtered goal, its transform)
         self.goal_target = goal.copy()
         n = dmp.n_dims_
         v0 = np.zeros(n) if xd0 is None else tau * xd0
         self._state = np.concatenate([x0, v0, goal, [1.0]])
         self.t = 0.0
-        self.xdd = self._deriv(self._state)[n:2 * n] / tau
+        self._k1 = self._deriv(self._state)
+        self.xdd = self._k1[n:2 * n] / tau
+
+    @property
+    def goal_target(self) -> np.ndarray:
+        """Where the DMP settles; setting it moves the goal (through the filter)."""
+        return self._goal_target
+
+    @goal_target.setter
+    def goal_target(self, value: np.ndarray) -> None:
+        self._goal_target = value
+        self._k1 = None  # the state's derivative depends on it
+
+    def _transform(self, g: np.ndarray) -> np.ndarray | None:
+        # The filtered goal stays put unless the target moves: the transform is then reused (the
+        # same numbers, a third of a step's cost saved).
+        key = g.tobytes()
+        if self._S_for is None or self._S_for[0] != key:
+            self._S_for = (key, self.dmp.transform_for(self.start, g))
+        return self._S_for[1]
 
     def _deriv(self, z: np.ndarray) -> np.ndarray:
         d = self.dmp
         n, tau, K = d.n_dims_, self.tau, float(d.stiffness)
         x, v, g, s = z[:n], z[n:2 * n], z[2 * n:3 * n], z[3 * n]
-        S = d.transform_for(self.start, g)
+        S = self._transform(g)
         f = d.forcing(np.array([s]), S)[0]
         alpha_g = d.alpha if d.alpha_goal is None else d.alpha_goal
         return np.concatenate([
@@ -347,10 +367,13 @@ class DMPStepper:
         """
         if goal is not None:
             self.goal_target = self.dmp._vector(goal, "goal")
-        self._state = rk4_step(self._deriv, self._state, float(dt))
+        # The derivative at the state, computed for the acceleration after the last step, is this
+        # step's first stage (unless the goal moved since).
+        self._state = rk4_step(self._deriv, self._state, float(dt), self._k1)
         self.t += float(dt)
         n = self.dmp.n_dims_
-        self.xdd = self._deriv(self._state)[n:2 * n] / self.tau
+        self._k1 = self._deriv(self._state)
+        self.xdd = self._k1[n:2 * n] / self.tau
         return self.x, self.xd, self.xdd
 
     @property

@@ -91,9 +91,10 @@ def input_times(n_steps: int, dt: float) -> np.ndarray:
     return (np.arange(n_steps + 3) - 1.0) * dt
 
 
-def rk4_step(deriv, state: np.ndarray, dt: float) -> np.ndarray:
-    """One classical Runge-Kutta step of ``state' = deriv(state)`` (autonomous)."""
-    k1 = deriv(state)
+def rk4_step(deriv, state: np.ndarray, dt: float, k1: np.ndarray | None = None) -> np.ndarray:
+    """One classical Runge-Kutta step of ``state' = deriv(state)`` (autonomous); ``k1``, if given,
+    is ``deriv(state)`` already computed."""
+    k1 = deriv(state) if k1 is None else k1
     k2 = deriv(state + 0.5 * dt * k1)
     k3 = deriv(state + 0.5 * dt * k2)
     k4 = deriv(state + dt * k3)
