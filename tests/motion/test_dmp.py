@@ -223,3 +223,17 @@ def test_banded_forcing_equals_full_basis(n_basis, alpha):
     s = np.exp(-alpha * np.linspace(0, 3, 3001))
     full = forcing_features(s, c, w) @ W.T
     assert np.abs(forcing_values(s, c, w, W, alpha) - full).max() <= 1e-11 * np.abs(full).max()
+
+
+def test_setting_the_goal_target_between_steps_equals_passing_it_to_step():
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+    a, b = dmp.stepper(), dmp.stepper()
+    for k in range(60):
+        new = dmp.goal_ + (0.2 if k >= 20 else 0.0)
+        if k == 20:
+            a.goal_target = new  # the stepper must not reuse a derivative from the old goal
+        xa = a.step(0.01)[0]
+        xb = b.step(0.01, goal=new if k >= 20 else None)[0]
+        assert np.array_equal(xa, xb)
+    assert not np.allclose(xa, dmp.stepper().step(0.6)[0])
