@@ -3,7 +3,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy.integrate import solve_ivp
 
-from motion.dmp import DMP
+from motion.dmp import DMP, DMPStepper
 from motion.phase import phase
 
 
@@ -225,15 +225,28 @@ def test_banded_forcing_equals_full_basis(n_basis, alpha):
     assert np.abs(forcing_values(s, c, w, W, alpha) - full).max() <= 1e-11 * np.abs(full).max()
 
 
-def test_setting_the_goal_target_between_steps_equals_passing_it_to_step():
+def test_the_stepper_caches_change_nothing_when_the_goal_moves():
+    from motion.integrate import rk4_step
+
     t, X = demo()
     dmp = DMP().fit(t, X)
-    a, b = dmp.stepper(), dmp.stepper()
+    st = dmp.stepper()
+    state = st._state.copy()
     for k in range(60):
-        new = dmp.goal_ + (0.2 if k >= 20 else 0.0)
         if k == 20:
-            a.goal_target = new  # the stepper must not reuse a derivative from the old goal
-        xa = a.step(0.01)[0]
-        xb = b.step(0.01, goal=new if k >= 20 else None)[0]
-        assert np.array_equal(xa, xb)
-    assert not np.allclose(xa, dmp.stepper().step(0.6)[0])
+            st.goal_target = dmp.goal_ + 0.2  # set between steps, as the agent does
+        x = st.step(0.01)[0]
+        # The reference recomputes every stage (no reused derivative, no reused transform).
+        ref = DMPStepper(dmp, dmp.start_, dmp.goal_, dmp.tau_)
+        ref.goal_target = st.goal_target
+
+        def fresh(z):
+            ref._S_for = None
+            return ref._deriv(z)
+
+        state = rk4_step(fresh, state, 0.01)
+        assert np.array_equal(x, state[:dmp.n_dims_])
+    unmoved = dmp.stepper()
+    for _ in range(60):
+        y = unmoved.step(0.01)[0]
+    assert np.all(x > y)  # the moved goal did pull
