@@ -228,7 +228,7 @@ class Agent:
         self.done = False
         self._x: np.ndarray | None = None
         self._xd: np.ndarray | None = None
-        self._path_v = np.zeros(3)  # the grasp point's commanded velocity (a pre-empting path starts with it)
+        self._path_v: np.ndarray | None = None  # the grasp point's commanded velocity (a pre-empting path starts with it)
         self._streak = 0
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
@@ -412,7 +412,7 @@ class Agent:
         """Joints that put the grasp point on ``run``'s task-space path, in the posture and hand
         orientation of its joint DMP (see "Motion"); None for a skill without a path."""
         if run.path is None:
-            self._path_v = np.zeros(3)
+            self._path_v = None
             return None
         for _ in range(SUBSTEPS):
             position, self._path_v, _ = run.path.step(DT / SUBSTEPS)
