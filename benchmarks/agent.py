@@ -53,15 +53,15 @@ def main() -> None:
     times, kinematics = [], []
     trial = 0
     while len(times) < args.ticks:
-        world = scenario.world(**models.physics)
+        episode = trial_scenario(scenario, trial)
+        world = episode.world(**models.physics)
         try:
             agent = Agent(models, timed(world.ik), fk=timed(world.fk))
-            world.read()
-            while len(times) < args.ticks and not agent.done and world.t < scenario.time_limit:
+            while len(times) < args.ticks and not agent.done and world.t < episode.time_limit:
                 spent[0] = 0.0
                 start = time.perf_counter()
                 r = world.read()  # sensing is part of the tick
-                q, grip = agent.act(r.t, r.q, r.ee_pos, r.positions, scenario.mask(r.entities))
+                q, grip = agent.act(r.t, r.q, r.ee_pos, r.positions, episode.mask(r.entities))
                 times.append(time.perf_counter() - start)
                 kinematics.append(spent[0])
                 world.command(q, grip / 2.0)

@@ -141,8 +141,8 @@ class RunningSkill:
         self.option_id = option_id(affordance, primitive)
         self.stepper = DMPStepper(dmp, x0, goal, skill.duration, xd0)
         # The grasp point's path in task space (see "Motion"), from where it is now.
-        self.path = None if path is None else DMPStepper(path, np.asarray(start_ee, dtype=float),
-                                                         np.asarray(path_goal, dtype=float), skill.duration, path_v0)
+        self.path = None if path is None else DMPStepper(path, np.asarray(start_ee, dtype=float), path_goal,
+                                                         skill.duration, path_v0)
         self.start_ee = start_ee
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
@@ -390,8 +390,9 @@ class Agent:
             return ee_start
         return np.asarray(positions[frame], dtype=float)
 
-    def _goal(self, skill: Skill, origin: np.ndarray) -> np.ndarray:
-        q = self.ik(skill.goal.goal(origin), skill.orientation, skill.rest)
+    def _goal(self, skill: Skill, point: np.ndarray) -> np.ndarray:
+        """The joint DMP's goal (joints and gripper) for the grasp-point goal ``point`` (3,)."""
+        q = self.ik(point, skill.orientation, skill.rest)
         return np.concatenate([q, [skill.gripper_command * self.scale]])
 
     def _start(self, row: int, ee: np.ndarray, positions, gripper: float | None) -> None:
@@ -400,10 +401,11 @@ class Agent:
         name, action = self.decider.affordance_of[row], self.decider.primitives[row]
         skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
+        point = np.asarray(skill.goal.goal(origin), dtype=float)
         prim = self.primitives[action]
         path = prim.path if self.fk is not None else None
-        run = RunningSkill(name, action, row, skill, prim.dmp, self._x, self._xd, self._goal(skill, origin),
-                           np.asarray(ee, dtype=float), path, self._path_v, skill.goal.goal(origin))
+        run = RunningSkill(name, action, row, skill, prim.dmp, self._x, self._xd, self._goal(skill, point),
+                           np.asarray(ee, dtype=float), path, self._path_v, point)
         run.origin = origin
         run.lets_go = gripper is not None and skill.gripper_command > gripper
         self.running = run
@@ -427,9 +429,10 @@ class Agent:
         # Re-solve the IK only when the entity has really moved (tracking jitter must not shake the goal).
         if np.linalg.norm(origin - run.origin) > 0.003:
             run.origin = origin
-            run.stepper.goal_target = self._goal(run.skill, origin)
+            point = np.asarray(run.skill.goal.goal(origin), dtype=float)
+            run.stepper.goal_target = self._goal(run.skill, point)
             if run.path is not None:
-                run.path.goal_target = np.asarray(run.skill.goal.goal(origin), dtype=float)
+                run.path.goal_target = point
 
 
 def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:
