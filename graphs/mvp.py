@@ -13,6 +13,12 @@ node collects from all its predecessors,
 with W the matrix of edge weights. This one linear solve is the paper's recursion on a chain,
 sums several predecessors, and handles branches and cycles exactly: a cycle is the geometric
 series of its loops, convergent because the weights out of a node sum to at most one and d < 1.
+
+With a running (or last executed) affordance k the recursion starts there, w_k = 1: the same
+system with node k's equation replaced by w_k = 1 (``active_form="recursion"``, the default). On a
+chain started at k this is the paper's recursion exactly. ``active_form="source"`` is a named
+variant: motivation flows from the active node alone, w = mhat + (M e_k - e_k), i.e. a node two
+steps ahead gets mhat + d^2 w w and nothing of the motivation of the node between.
 """
 from __future__ import annotations
 
@@ -20,6 +26,9 @@ from typing import Hashable, Mapping
 
 import networkx as nx
 import numpy as np
+
+
+ACTIVE_FORMS = ("recursion", "source")
 
 
 class MotivationOperator:
@@ -32,7 +41,10 @@ class MotivationOperator:
         Node order of the arrays.
     """
 
-    def __init__(self, G: nx.DiGraph, decay: float = 0.5, weight: str = "weight"):
+    def __init__(self, G: nx.DiGraph, decay: float = 0.5, weight: str = "weight", active_form: str = "recursion"):
+        if active_form not in ACTIVE_FORMS:
+            raise ValueError(f"active_form must be one of {ACTIVE_FORMS}, got {active_form!r}")
+        self.active_form = active_form
         if not 0.0 <= decay < 1.0:
             raise ValueError(f"decay must be in [0, 1), got {decay}")
         self.nodes = list(G.nodes)
@@ -43,23 +55,40 @@ class MotivationOperator:
         out = W.sum(axis=1) if len(self.nodes) else np.zeros(0)
         if len(out) and decay * out.max() >= 1.0:
             raise ValueError("decay times the largest out-weight must stay below 1 for the values to exist")
-        self.M = np.linalg.inv(np.eye(len(self.nodes)) - decay * W.T)
+        self.A = np.eye(len(self.nodes)) - decay * W.T
+        self.M = np.linalg.inv(self.A)
+        self._clamped: dict[int, np.ndarray] = {}  # active node -> inverse of the clamped system
+
+    def _clamped_inverse(self, k: int) -> np.ndarray:
+        """Inverse of the system with node k's equation replaced by w_k = (its right-hand side),
+        compiled on first use (one per node at most)."""
+        if k not in self._clamped:
+            A = self.A.copy()
+            A[k] = 0.0
+            A[k, k] = 1.0
+            self._clamped[k] = np.linalg.inv(A)
+        return self._clamped[k]
 
     def __call__(self, p: np.ndarray, active: int | None = None) -> np.ndarray:
         """Motivation of every node, shape (n_nodes,), from action probabilities in node order.
 
-        ``active``: index of the node whose skill is running or was just executed. Motivation then
-        flows from it alone: it is fully active (w = 1), and w_j = mhat_j + sum over paths from it
-        of d^k times the path's weights, i.e. w = mhat + (M e_active - e_active). This is the paper's
-        recursion started at the running affordance (w_(i-1) = 1): its successor gets
-        mhat + d w_(i-1)i, the one after that d^2 w w, and so on. Without ``active`` every node is a
-        source (w = M mhat), the recursion over the whole graph.
+        ``active``: index of the node whose skill is running or was just executed; it is fully
+        active, w_active = 1. With ``active_form="recursion"`` every other node follows the paper's
+        recursion, w = mhat + d W^T w: on a chain its successor gets mhat + d w_(i-1)i, the one
+        after that mhat + d w (mhat + d w), and so on. With ``"source"`` (a variant) motivation
+        flows from the active node alone, w = mhat + (M e_active - e_active), and the active node
+        keeps w = mhat. Without ``active`` every node is a source (w = M mhat), the recursion over
+        the whole graph.
         """
         p = np.asarray(p, dtype=float)
         if p.shape != (len(self.nodes),) or not np.all(np.isfinite(p)) or np.any((p < 0) | (p > 1)):
             raise ValueError(f"expected {len(self.nodes)} action probabilities, finite and in [0, 1]")
         if active is None:
             return (self.M @ p) * p
+        if self.active_form == "recursion":
+            q = p.copy()
+            q[active] = 1.0
+            return (self._clamped_inverse(active) @ q) * p
         flow = self.M[:, active].copy()
         flow[active] -= 1.0
         return (p + flow) * p

@@ -133,9 +133,28 @@ def snatch_teabag(world, put_xy) -> Intervention:
     ])
 
 
-def move_cup(world, to_xy) -> Intervention:
-    """Pick the cup up by its rim and set it down at ``to_xy``."""
+# The palm beside the cup, on the person's side (+x), its edge 3 mm off the wall, below the rim.
+CUP_SIDE = np.array([bodies.CUP_RADIUS + 0.004 + bodies.HAND_HALF[0] + 0.003, 0.0, 0.6 * bodies.CUP_HEIGHT])
+GRIPS = ("rim", "side")
+
+
+def move_cup(world, to_xy, grip: str = "rim") -> Intervention:
+    """Pick the cup up and set it down at ``to_xy``: by its rim from above, or (``grip="side"``)
+    from the person's side below the rim, which reaches a cup under a pouring spout."""
     rest = np.asarray(world.placement.hand, dtype=float)
+    if grip == "side":
+        dest = np.array([to_xy[0], to_xy[1], 0.002]) + CUP_SIDE
+        return Intervention("move_cup", "cup", [
+            Phase(0.7, _beside_cup(0.05)),
+            Phase(0.3, _beside_cup(0.0), then="grab"),
+            Phase(0.3, _by([0.0, 0.0, 0.02])),
+            Phase(0.7, _fixed(dest + np.array([0, 0, 0.02]))),
+            Phase(0.3, _fixed(dest), then="release"),
+            Phase(0.4, _by([0.06, 0.0, 0.0])),
+            Phase(0.8, _fixed(rest)),
+        ])
+    if grip != "rim":
+        raise ValueError(f"grip must be one of {GRIPS}, got {grip!r}")
     top = bodies.CUP_HEIGHT + bodies.HAND_HALF[2] + 0.01
     dest = np.array([to_xy[0], to_xy[1], top + 0.004])
     return Intervention("move_cup", "cup", [
@@ -144,6 +163,33 @@ def move_cup(world, to_xy) -> Intervention:
         Phase(0.6, _fixed(dest + np.array([0, 0, 0.06]))),
         Phase(0.6, _fixed(dest), then="release"),
         Phase(0.5, _fixed(dest + np.array([0, 0, 0.08]))),
+        Phase(0.8, _fixed(rest)),
+    ])
+
+
+def _beside_cup(away: float) -> Callable:
+    """The palm beside the cup (``CUP_SIDE``), ``away`` further out towards the person."""
+    def target(world, start):
+        return world.pose("cup")[0] + CUP_SIDE + np.array([away, 0.0, 0.0])
+    return target
+
+
+def reach_cup(world, stay: float = 1.0) -> Intervention:
+    """The person's hand goes to the cup, its edge over the rim on the person's side, stays
+    ``stay`` seconds and withdraws (the paper's Fig. 10a: a hand at the cup while the robot pours;
+    water poured meanwhile is counted, :mod:`sim.water`)."""
+    rest = np.asarray(world.placement.hand, dtype=float)
+    over = np.array([bodies.CUP_RADIUS + bodies.HAND_HALF[0] - 0.008, 0.0,
+                     bodies.CUP_HEIGHT + bodies.HAND_HALF[2] + 0.004])
+
+    def at_rim(away):
+        return lambda world, start: world.pose("cup")[0] + over + np.array([away, 0.0, 0.0])
+
+    return Intervention("reach_cup", "cup", [
+        Phase(0.8, at_rim(0.06)),
+        Phase(0.4, at_rim(0.0)),
+        Phase(stay, at_rim(0.0)),
+        Phase(0.4, at_rim(0.08)),
         Phase(0.8, _fixed(rest)),
     ])
 

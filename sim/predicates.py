@@ -32,6 +32,7 @@ def predicates(world) -> dict:
         "teabag_in_cup": teabag_in_cup(world),
         "water_in_cup_ml": float(world.water.cup_ml),
         "spilled_ml": float(world.water.spilled_ml),
+        "poured_at_hand_ml": float(world.water.at_hand_ml),
         "cup_delivered": cup_delivered(world),
         "kettle_upright": _upright(world, "kettle"),
         "teabag_in_cup_at_delivery": teabag_in_cup(world),

@@ -8,52 +8,41 @@
     unavailable_sensors: [teabag_contact]   # these read as missing (NaN)
     events:
       - {type: snatch_teabag, trigger: {while: carrying_teabag}, put: [0.42, -0.18]}
-      - {type: move_cup, trigger: {time: 12.0}, to: [0.52, 0.06]}
-      - {type: insert_teabag, trigger: {while: approaching_teabag}}
+      - {type: move_cup, trigger: {after: carrying_teabag, delay: 0.5}, to: [0.52, 0.06]}
+      - {type: insert_teabag, trigger: {time_between: [0.2, 2.0]}}
+      - {type: move_cup, trigger: {while: pouring}, to: [0.55, 0.05], grip: side}   # reaches under the spout
+      - {type: reach_cup, trigger: {while: pouring, delay: 0.3}, stay: 1.0}        # a hand at the cup
 
-Triggers are a time (seconds since the start) or a condition on the physics: ``carrying_teabag``
-(fingers on the lifted teabag), ``approaching_teabag`` (gripper within 15 cm of it, not touching),
-``carrying_kettle``, ``pouring`` (kettle tilted past 20 degrees). Each event fires once. The
-conditions read simulator state: they belong to the scenario (the person), never to the robot.
+Triggers (:mod:`sim.triggers`) are a time, a moment drawn per trial (``{time_between: [a, b]}``),
+or a condition on the physics, when it first holds (``{while: pouring}``) or first stops holding
+(``{after: carrying_teabag}``), with an optional ``delay``. Each event fires once, in file order
+when several are due; the person has one hand, so an event due while another intervention runs
+waits for it. The conditions read simulator state: they belong to the scenario (the person),
+never to the robot.
 """
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import dataclass, field
 
 import numpy as np
-import pybullet as p
 
 from modelio import Fields, read_mapping
 from sim import perturbations
 from sim.placements import placement_from_dict
+from sim.triggers import Trigger, TriggerWatch, trigger_from_fields
 from sim.world import ENTITIES, TeaWorld
 
 FORMAT = "skilligent.scenario/1"
-EVENT_TYPES = ("snatch_teabag", "move_cup", "insert_teabag")
-CONDITIONS = ("carrying_teabag", "approaching_teabag", "carrying_kettle", "pouring")
+EVENT_TYPES = ("snatch_teabag", "move_cup", "insert_teabag", "reach_cup")
+EVENT_STREAM = 6007  # the random moments' stream, apart from placements and demonstrations
 SENSOR_NAMES = tuple(f"{e}_{k}" for e in ENTITIES for k in ("distance", "contact", "weight"))
-
-
-def condition(world, name: str) -> bool:
-    if name == "carrying_teabag":
-        return world.fingers_touch("teabag") and world.pose("teabag")[0][2] > 0.04
-    if name == "approaching_teabag":
-        ee, _ = world.grasp_pose()
-        return float(np.linalg.norm(ee - world.grasp_point("teabag"))) < 0.15 and not world.fingers_touch("teabag")
-    if name == "carrying_kettle":
-        return world.fingers_touch("kettle") and world.pose("kettle")[0][2] > 0.03
-    if name == "pouring":
-        R = np.array(p.getMatrixFromQuaternion(world.pose("kettle")[1]))
-        return math.degrees(math.acos(float(np.clip(R[8], -1, 1)))) > 20.0
-    raise ValueError(f"unknown condition {name!r}")
 
 
 @dataclass
 class Event:
     type: str
-    trigger: dict
+    trigger: Trigger
     params: dict = field(default_factory=dict)
 
 
@@ -64,6 +53,9 @@ class Scenario:
     time_limit: float
     unavailable_sensors: list[str]
     events: list[Event]
+    # Seeds the random moments of ``time_between`` triggers (a trial sets its own, see
+    # skilligent.evaluation.trial_scenario); the file's own run draws from (EVENT_STREAM,).
+    seed: tuple[int, ...] = ()
 
     def world(self, gui: bool = False, **physics) -> TeaWorld:
         """A world set up for this scenario, its events armed (see :class:`ScenarioDriver`);
@@ -85,23 +77,25 @@ class ScenarioDriver:
 
     def __init__(self, scenario: Scenario, world: TeaWorld):
         self.scenario = scenario
-        self.pending = list(scenario.events)
+        rng = np.random.default_rng([EVENT_STREAM, *scenario.seed])
+        # Every event's moment is drawn up front, in file order: the same trial, the same moments.
+        self.pending = [(event, TriggerWatch(event.trigger.resolve(rng))) for event in scenario.events]
         self.active: list[perturbations.Intervention] = []
         self.finished: list[perturbations.Intervention] = []
 
     def sample(self, world) -> None:
         busy = any(not iv.done for iv in self.active)
-        for event in list(self.pending):
+        # Every trigger watches every sample (an "after" must see its condition end even while the
+        # hand is busy); the due events then fire one at a time.
+        due = [(event, watch) for event, watch in self.pending if watch.due(world)]
+        for event, watch in due:
             if busy:
                 break  # one hand: one intervention at a time
-            trig = event.trigger
-            due = world.t >= trig["time"] if "time" in trig else condition(world, trig["while"])
-            if due:
-                self.pending.remove(event)
-                iv = self._make(world, event)
-                iv.start(world)
-                self.active.append(iv)
-                busy = True
+            self.pending.remove((event, watch))
+            iv = self._make(world, event)
+            iv.start(world)
+            self.active.append(iv)
+            busy = True
         for iv in list(self.active):
             if iv.done:
                 self.active.remove(iv)
@@ -115,7 +109,9 @@ class ScenarioDriver:
         if event.type == "snatch_teabag":
             return perturbations.snatch_teabag(world, event.params["put"])
         if event.type == "move_cup":
-            return perturbations.move_cup(world, event.params["to"])
+            return perturbations.move_cup(world, event.params["to"], event.params["grip"])
+        if event.type == "reach_cup":
+            return perturbations.reach_cup(world, event.params["stay"])
         return perturbations.insert_teabag(world)
 
     @property
@@ -136,16 +132,15 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
     for k, raw in enumerate(top.raw("events", []) or []):
         f = Fields(raw, path, f"events[{k}]")
         kind = f.string("type", choices=EVENT_TYPES)
-        trig = f.sub("trigger")
-        if trig.has("time"):
-            trigger = {"time": trig.number("time", nonnegative=True)}
-        else:
-            trigger = {"while": trig.string("while", choices=CONDITIONS)}
+        trigger = trigger_from_fields(f.sub("trigger"))
         params = {}
         if kind == "snatch_teabag":
             params["put"] = f.array("put", (2,)).tolist()
         if kind == "move_cup":
             params["to"] = f.array("to", (2,)).tolist()
+            params["grip"] = f.string("grip", "rim", choices=perturbations.GRIPS)
+        if kind == "reach_cup":
+            params["stay"] = f.number("stay", 1.0, positive=True)
         events.append(Event(kind, trigger, params))
     return Scenario(top.string("name"), placement, top.number("time_limit", positive=True), list(unavailable), events)
 

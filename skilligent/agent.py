@@ -84,6 +84,9 @@ from skilligent.relations import pair_distances, pair_name
 from skilligent.skills import Skill
 
 DT = 1.0 / 25.0
+# The rules on top of the paper's choice (the afforded option of highest motivation m), each
+# switchable; docs/results.md has the ablation that decides which are on by default.
+RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning")
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
@@ -187,14 +190,27 @@ class Agent:
     fk : callable joints (7,) -> (position (3,), orientation (4,)), optional
         The arm's forward kinematics. With it, primitives that have a task-space path follow it
         (see "Motion"); without, every skill moves in joint space.
+    rules : iterable of str
+        The rules on top of the paper's choice that are on, among ``RULES``: ``order`` (the
+        demonstrated successor unless something is ``margin`` times more probable), ``no_repeat``,
+        ``hand_state``, ``preemption`` (a running skill that lost what it must keep gives way) and
+        ``replanning`` (after a pre-emption, a clearly better option takes over). With none, the
+        option of highest m starts whenever the robot is idle and every skill runs to completion.
+    mvp : {"recursion", "source"}
+        How motivation flows from the active option (:class:`graphs.MotivationOperator`).
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
-                 unavailable: Iterable[str] = (), fk: Callable | None = None):
+                 unavailable: Iterable[str] = (), fk: Callable | None = None, rules: Iterable[str] = RULES,
+                 mvp: str = "source"):
+        self.rules = frozenset(rules)
+        unknown = sorted(self.rules - set(RULES))
+        if unknown:
+            raise ValueError(f"unknown rules {unknown}; known: {list(RULES)}")
         self.models = models
         self.ik, self.fk = ik, fk
         self.margin, self.patience = margin, patience
-        self.decider = Decider(models.affordances, models.graph, models.weight_levels, decay, unavailable)
+        self.decider = Decider(models.affordances, models.graph, models.weight_levels, decay, unavailable, mvp)
         self.names = self.decider.options  # option ids, the rows of every array below
         self.primitives = {p.name: p for p in models.library.primitives_}
         self.scale = models.gripper_scale
@@ -288,7 +304,7 @@ class Agent:
             keep = float(np.prod(P[r, self._invariant[r]]))
             if self.running.keep_at_start is None:
                 self.running.keep_at_start = keep
-            if not self.running.preempting:
+            if not self.running.preempting and "preemption" in self.rules:
                 # Re-planning after a surprise judges the running option by the whole situation.
                 p_sel[r] = keep
         active = self._active if self.running is None else self.running.option_id
@@ -308,11 +324,11 @@ class Agent:
                     robust = np.where(excluded, 0.0, robust)
                 self._start(self._next(m, robust, active), ee, positions, gripper)
                 tags.append(f"start {self.running.option_id}")
-            else:
+            elif "preemption" in self.rules:
                 r = self.running.option
                 # A skill that opens the hand loses its contacts by its own command, not by surprise.
                 lost = keep < self.running.keep_at_start / self.margin and not self.running.lets_go
-                if self.running.preempting:
+                if self.running.preempting and "replanning" in self.rules:
                     # Re-planning after a surprise: the situation may still be settling (the
                     # person is still holding the teabag), so a clearly better option takes over.
                     others = np.where(np.arange(len(m)) == r, -np.inf, m)
@@ -321,7 +337,7 @@ class Agent:
                 if self._streak >= self.patience:
                     # Where the robot is in the task is now unknown: every node is a source again
                     # (w = M mhat), the situation alone decides, until a skill completes.
-                    m = ev.motivation(np.where(self._hand_rules_out(), 0.0, p_sel))
+                    m = ev.motivation(np.where(self._hand_rules_out() & ("hand_state" in self.rules), 0.0, p_sel))
                     alt = int(np.argmax(np.where(np.arange(len(m)) == r, -np.inf, m)))
                     if m[alt] > m[r]:
                         old = self.running.option_id
@@ -362,8 +378,14 @@ class Agent:
 
     def _unavailable_now(self) -> np.ndarray:
         """Options that may not start after a skill completes, shape (n_options,): those of the
-        primitives that just ended (see "No immediate repeat") and those the hand rules out."""
-        return self._hand_rules_out() | np.isin(self._uses, self._recent)
+        primitives that just ended (see "No immediate repeat") and those the hand rules out, as
+        far as those rules are on."""
+        out = np.zeros(len(self.names), dtype=bool)
+        if "hand_state" in self.rules:
+            out |= self._hand_rules_out()
+        if "no_repeat" in self.rules:
+            out |= np.isin(self._uses, self._recent)
+        return out
 
     def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
         """The most motivated option, unless a successor of ``active`` in the graph is within
@@ -371,6 +393,8 @@ class Agent:
         (see "Order")."""
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
         best = self.decider.most_motivated(m)
+        if "order" not in self.rules:
+            return best
         successors = self._successors.get(active, [])
         if successors:
             # The transition prior times the situation's evidence: with a sensor missing, two

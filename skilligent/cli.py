@@ -44,6 +44,10 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
+    ev.add_argument("--without", nargs="+", default=[], metavar="RULE",
+                    help="decision rules to switch off (ablation): order no_repeat hand_state preemption replanning")
+    ev.add_argument("--mvp", choices=["recursion", "source"], default="source",
+                    help="motivation from the active option: the paper's recursion or the source variant")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
     tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")
     tea.add_argument("--models", default="data/models", help="model folder to learn into")
@@ -144,19 +148,23 @@ def _scenario_paths(where: str) -> list:
     return sorted(p.glob("*.yaml")) if p.is_dir() else [p]
 
 
-def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5) -> dict:
+def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5,
+              without=(), mvp: str = "source") -> dict:
     import json
     import time
 
     from modelio import atomic_write_text
+    from skilligent.agent import RULES
     from skilligent.evaluation import evaluate, summarise, table
 
+    rules = [r for r in RULES if r not in without]
     start = time.perf_counter()
-    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay)
+    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules, mvp)
     wall = time.perf_counter() - start
     summary = summarise(results)
     print(table(summary))
-    report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "wall_s": round(wall, 1),
+    report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
+              "mvp": mvp, "wall_s": round(wall, 1),
               "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
     print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
     if json_path:
@@ -167,8 +175,15 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
 
 
 def _eval(args) -> int:
+    from skilligent.agent import RULES
+
+    unknown = sorted(set(args.without) - set(RULES))
+    if unknown:
+        print(f"skilligent eval: unknown rules {unknown}; known: {' '.join(RULES)}", file=sys.stderr)
+        return 2
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
-    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json, args.decay)
+    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json, args.decay,
+              args.without, args.mvp)
     return 0
 
 

@@ -54,6 +54,9 @@ class Decider:
         MVP decay d.
     unavailable : iterable of str
         Sensors that are missing (limited perception).
+    mvp : {"recursion", "source"}
+        How motivation flows from the active option (:class:`graphs.MotivationOperator`): the
+        paper's recursion started there, or the source variant.
 
     Attributes
     ----------
@@ -67,10 +70,10 @@ class Decider:
     """
 
     def __init__(self, affordances, graph, weight_levels: Mapping[str, list[float]], decay: float = 0.5,
-                 unavailable: Iterable[str] = ()):
+                 unavailable: Iterable[str] = (), mvp: str = "recursion"):
         # The agent asks for the effect too: an affordance whose effect already happened is not afforded.
         self.evaluator = AffordanceEvaluator(affordances, effects=True)
-        self.operator = MotivationOperator(graph, decay)
+        self.operator = MotivationOperator(graph, decay, active_form=mvp)
         names = self.evaluator.names
         self.options = [option_id(names[i], act) for i, act in self.evaluator.options]
         self.primitives = [act for _, act in self.evaluator.options]

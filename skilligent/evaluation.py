@@ -20,7 +20,7 @@ import numpy as np
 from sim.placements import make_placements
 from sim.predicates import predicates
 from sim.scenario import Scenario, load_scenario
-from skilligent.agent import Agent, Trace, run_episode
+from skilligent.agent import RULES, Agent, Trace, run_episode
 from skilligent.model_folder import ModelFolder, load_model_folder
 
 # Trials draw placements from (EVAL_STREAM, seed): a stream the demonstrations (seed, 7919) never use.
@@ -50,6 +50,7 @@ def trial_scenario(scenario: Scenario, trial: int, seed: int = 0) -> Scenario:
     out = deepcopy(scenario)
     old = scenario.placement
     out.placement = placement
+    out.seed = (int(seed), int(trial))  # the trial's random moments (``time_between`` triggers)
     for ev in out.events:
         for key, entity in (("put", "teabag"), ("to", "cup")):  # targets relative to their entity
             if key in ev.params:
@@ -70,14 +71,18 @@ def judge(pred: dict, scenario: Scenario, touched_teabag: bool, done: bool) -> t
         return False, "less than 100 mL poured"
     if pred["spilled_ml"] >= 10.0:
         return False, "spilled"
+    if pred.get("poured_at_hand_ml", 0.0) >= 10.0:
+        return False, "poured while the person's hand was at the cup"
     if not done:
         return False, "served, but did not stop"
     return True, ""
 
 
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
-                 trace_path: str | Path | None = None, decay: float = 0.5) -> tuple[EpisodeResult, Trace]:
-    """One episode; returns its result and trace (written to ``trace_path`` as CSV if given)."""
+                 trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = RULES,
+                 mvp: str = "source") -> tuple[EpisodeResult, Trace]:
+    """One episode; returns its result and trace (written to ``trace_path`` as CSV if given).
+    ``decay``, ``rules`` and ``mvp`` are the agent's (:class:`skilligent.agent.Agent`)."""
     start = time.perf_counter()
     world = scenario.world(**models.physics)
     touched = {"teabag": False}
@@ -88,7 +93,8 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
     if any(ev.type == "insert_teabag" for ev in scenario.events):
         world.sample_hooks.append(watch)
     try:
-        agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors, fk=world.fk)
+        agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors, fk=world.fk, rules=rules,
+                      mvp=mvp)
         trace = run_episode(agent, world, scenario, recorder)
         pred = predicates(world)
     finally:
@@ -104,22 +110,26 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
 _MODELS: dict[str, ModelFolder] = {}
 
 
-def _job(job: tuple[str, str, int, int, float]) -> dict:
-    models_dir, scenario_path, trial, seed, decay = job
+def _job(job: tuple[str, str, int, int, float, tuple[str, ...], str]) -> dict:
+    models_dir, scenario_path, trial, seed, decay, rules, mvp = job
     if models_dir not in _MODELS:
         _MODELS[models_dir] = load_model_folder(models_dir)
     base = load_scenario(scenario_path)
     result, _ = run_scenario(_MODELS[models_dir], trial_scenario(base, trial, seed), Path(scenario_path).stem, trial,
-                             decay=decay)
+                             decay=decay, rules=rules, mvp=mvp)
     return {**result.as_dict(), "seed": seed}
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
-             workers: int | None = None, progress=None, decay: float = 0.5) -> list[dict]:
+             workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = RULES,
+             mvp: str = "source") -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
-    independent sets of placements), on ``workers`` processes (every core by default)."""
+    independent sets of placements), on ``workers`` processes (every core by default); ``decay``,
+    ``rules`` and ``mvp`` are the agent's."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
-    jobs = [(str(models_dir), str(p), k, int(s), decay) for s in seeds for p in scenario_paths for k in range(trials)]
+    rules = tuple(r for r in RULES if r in set(rules))
+    jobs = [(str(models_dir), str(p), k, int(s), decay, rules, mvp) for s in seeds for p in scenario_paths
+            for k in range(trials)]
     workers = workers or os.cpu_count() or 1
     results = []
     if workers == 1:

@@ -124,16 +124,58 @@ def test_compiled_operator_equals_the_function():
         op([0.5])
 
 
-def test_the_active_node_feeds_its_successors():
+def test_the_source_variant_feeds_the_active_nodes_successors_alone():
     from graphs import MotivationOperator
     import numpy as np
 
     G = nx.DiGraph()
     nx.add_path(G, "abc", weight=1.0)
-    op = MotivationOperator(G, decay=0.5)
+    op = MotivationOperator(G, decay=0.5, active_form="source")
     p = np.array([0.01, 0.4, 0.4])
     plain, active = op(p), op(p, active=op.index["a"])
     assert active[0] == pytest.approx(p[0] ** 2)  # the active node gets nothing from itself
     assert active[1] == pytest.approx((0.4 + 0.5 * 1.0) * 0.4)  # w_b = mhat_b + d w_ab * 1
     assert active[2] == pytest.approx((0.4 + 0.25 * 1.0) * 0.4)  # w_c = mhat_c + d^2 w_ab w_bc
     assert active[1] > plain[1]
+
+
+def test_the_active_recursion_is_the_papers_recursion_started_at_the_active_node():
+    """On a chain a -> b -> c -> d -> e started at b (w_b = 1): w_i = mhat_i + w_(i-1)i d w_(i-1),
+    m_i = w_i mhat_i, written out; the nodes before b follow the recursion from a."""
+    import numpy as np
+
+    from graphs import MotivationOperator
+
+    rng = np.random.default_rng(3)
+    G = nx.DiGraph()
+    nodes = list("abcde")
+    weights = rng.uniform(0.3, 1.0, 4)
+    for (u, v), wt in zip(zip(nodes, nodes[1:]), weights):
+        G.add_edge(u, v, weight=float(wt))
+    d = 0.5
+    op = MotivationOperator(G, decay=d)
+    for _ in range(20):
+        p = rng.uniform(0, 1, 5)
+        w = [p[0], 1.0]
+        for i in range(2, 5):
+            w.append(p[i] + weights[i - 1] * d * w[i - 1])
+        m = op(p, active=op.index["b"])
+        assert m == pytest.approx(np.array(w) * p, abs=1e-12)
+
+
+def test_two_steps_ahead_the_recursion_and_the_source_variant_differ():
+    """The recursion carries the motivation of the step between; the source variant does not."""
+    import numpy as np
+
+    from graphs import MotivationOperator
+
+    G = nx.DiGraph()
+    nx.add_path(G, "abc", weight=1.0)
+    p = np.array([0.5, 0.8, 0.4])
+    rec = MotivationOperator(G, 0.5)(p, active=0)
+    src = MotivationOperator(G, 0.5, active_form="source")(p, active=0)
+    assert rec[2] == pytest.approx((0.4 + 0.5 * (0.8 + 0.5)) * 0.4)
+    assert src[2] == pytest.approx((0.4 + 0.25) * 0.4)
+    assert rec[1] == pytest.approx(src[1]) and rec[0] == pytest.approx(0.5) and src[0] == pytest.approx(0.25)
+    with pytest.raises(ValueError, match="active_form"):
+        MotivationOperator(G, 0.5, active_form="paper")

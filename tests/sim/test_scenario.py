@@ -82,3 +82,32 @@ def test_bad_scenario_names_file_and_field(tmp_path, edit, field):
     with pytest.raises(ModelFileError) as info:
         load_scenario(path)
     assert info.value.field == field and "bad.yaml" in str(info.value)
+
+
+@pytest.mark.parametrize("name", ["move_cup_while_pouring", "hand_at_cup_while_pouring"])
+def test_a_hand_at_the_cup_during_the_pour_is_counted(name):
+    """The teacher does not react: it pours on while the person's hand is at the cup, and the
+    water model counts what was poured meanwhile (the judge's check for these scenarios)."""
+    world = load_scenario(SCENARIOS / f"{name}.yaml").world()
+    try:
+        cup = {}
+        world.sample_hooks.append(lambda w: cup.__setitem__(round(w.t, 2), w.pose("cup")[0][:2].copy()))
+        Teacher(np.random.default_rng(0)).demonstrate(world)
+        log = {e["event"]: e["t"] for e in world.scenario_driver.log}
+        started = next(t for e, t in log.items() if e.endswith("started"))
+        assert started > 5.0  # when the kettle tilted, not at the start
+        assert world.water.at_hand_ml > 20.0
+        if name == "move_cup_while_pouring":
+            # Grabbed from under the spout and set down elsewhere.
+            assert np.linalg.norm(cup[log["hand releases cup"]] - cup[started]) > 0.02
+    finally:
+        world.close()
+
+
+def test_no_water_counts_at_the_hand_in_a_nominal_demo():
+    world = load_scenario(SCENARIOS / "nominal.yaml").world()
+    try:
+        Teacher(np.random.default_rng(1)).demonstrate(world)
+        assert world.water.cup_ml > 200.0 and world.water.at_hand_ml == 0.0
+    finally:
+        world.close()

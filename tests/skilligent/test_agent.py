@@ -305,3 +305,46 @@ def test_a_skill_with_a_path_puts_the_grasp_point_on_it(models):
     finally:
         world.close()
     assert max(errors) < 2e-3
+
+
+def test_each_rule_switches_off_alone(models):
+    """With a rule off, its part of the decision is gone and nothing else changes."""
+    from skilligent.agent import RULES
+
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    n = len(agent.names)
+    starts = {p.name: p.dmp.start_[-1] for p in models.library.primitives_}
+    agent._x = np.concatenate([np.zeros(7), [max(starts.values())]])  # commanded open
+    agent._recent = [agent.decider.primitives[0]]
+    assert agent._unavailable_now().any()
+    off = {r: Agent(models, world.ik, rules=[x for x in RULES if x != r]) for r in ("hand_state", "no_repeat")}
+    for a in off.values():
+        a._x, a._recent = agent._x.copy(), list(agent._recent)
+    assert np.array_equal(off["hand_state"]._unavailable_now(), np.isin(agent._uses, agent._recent))
+    assert np.array_equal(off["no_repeat"]._unavailable_now(), agent._hand_rules_out())
+    # Without the order rule the most motivated option starts, even with a successor within the margin.
+    active, succ = next(iter((a, s) for a, s in agent._successors.items() if s))
+    m = np.zeros(n)
+    m[succ[0][0]], best = 0.5, next(k for k in range(n) if k not in {r for r, _ in succ})
+    m[best] = 0.6
+    assert agent._next(m, m, active) == succ[0][0]
+    assert Agent(models, world.ik, rules=[r for r in RULES if r != "order"])._next(m, m, active) == best
+    with pytest.raises(ValueError, match="unknown rules"):
+        Agent(models, world.ik, rules=["order", "hysteresis"])
+
+
+def test_without_pre_emption_a_skill_whose_teabag_is_snatched_runs_to_its_end(models):
+    """The rule is what reacts mid-skill: with it off the carry runs on with an empty hand."""
+    from skilligent.agent import RULES
+
+    scenario = load_scenario(ROOT / "sim" / "scenarios" / "snatch_teabag.yaml")
+    scenario.time_limit = 9.0
+    world = scenario.world()
+    try:
+        agent = Agent(models, world.ik, fk=world.fk, rules=[r for r in RULES if r != "preemption"])
+        trace = run_episode(agent, world, scenario)
+    finally:
+        world.close()
+    assert any("hand grabs teabag" in e for e in trace.events)
+    assert not any(e.startswith("preempt") or "; preempt" in e for e in trace.events)

@@ -1,0 +1,8 @@
+format: skilligent.scenario/1
+name: the person snatches the teabag, then moves the cup
+placement: {teabag: [0.44, -0.26], cup: [0.53, 0.0], kettle: [0.46, 0.25], hand: [0.72, 0.0, 0.2]}
+time_limit: 60.0
+unavailable_sensors: []
+events:
+  - {type: snatch_teabag, trigger: {while: carrying_teabag}, put: [0.42, -0.16]}
+  - {type: move_cup, trigger: {time_between: [9.0, 14.0]}, to: [0.56, 0.05]}
