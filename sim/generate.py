@@ -4,32 +4,51 @@ from __future__ import annotations
 import os
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Callable, Mapping
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
 
 from modelio import write_mapping
 from sim.demo_format import save_demo
 from sim.physics import physics_settings
 from sim.placements import make_placements, placement_from_dict
 from sim.recording import record_demo
+from sim.teacher import ORDERS, STYLES
 
 
-def _one(job: tuple[str, dict, int, str, dict]) -> tuple[str, dict]:
-    demo_id, placement, seed, out, physics = job
-    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, physics=physics)
+ORDER_STREAM = 2  # a demo's order is drawn from (its seed, ORDER_STREAM), apart from the teacher's own draws
+
+
+def demo_order(seed: int, orders: Sequence[str]) -> str:
+    """The order demo ``seed`` is served in: uniform over ``orders``, from the demo's seed alone."""
+    if len(orders) == 1:
+        return orders[0]
+    return orders[int(np.random.default_rng([seed, ORDER_STREAM]).integers(len(orders)))]
+
+
+def _one(job: tuple[str, dict, int, str, dict, str, str]) -> tuple[str, dict]:
+    demo_id, placement, seed, out, physics, order, style = job
+    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, physics=physics, order=order, style=style)
     save_demo(out, demo, truth)
     return demo_id, truth["predicates"]
 
 
 def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 5, seed: int = 0,
                    workers: int | None = None, progress: Callable[[int, int], None] | None = None,
-                   physics: Mapping[str, bool] | None = None) -> dict:
+                   physics: Mapping[str, bool] | None = None, orders: Sequence[str] = ("teabag_first",),
+                   style: str = "classic") -> dict:
     """Write ``configs * per_config`` demos into ``out``; returns a summary.
 
-    ``physics`` are the world's settings (:mod:`sim.physics`; the defaults if None).
+    ``physics`` are the world's settings (:mod:`sim.physics`; the defaults if None). Each demo is
+    served in one of ``orders``, drawn from its seed (:func:`demo_order`), by a teacher of
+    ``style`` (:class:`sim.teacher.Teacher`); the index states the mix.
 
     Demo ``k`` of configuration ``c`` is seeded by (seed, c, k) alone, so the files do not depend on
     the number of workers or the order they finish in.
     """
+    orders = list(orders)
+    if not orders or any(o not in ORDERS for o in orders) or style not in STYLES:
+        raise ValueError(f"orders must be among {ORDERS} and style one of {STYLES}, got {orders}, {style!r}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     placements = make_placements(configs, seed)
@@ -37,8 +56,9 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     jobs = []
     for c, placement in enumerate(placements):
         for k in range(per_config):
-            jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), int(seed * 1_000_003 + c * 1000 + k), str(out),
-                         settings))
+            demo_seed = int(seed * 1_000_003 + c * 1000 + k)
+            jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), demo_seed, str(out), settings,
+                         demo_order(demo_seed, orders), style))
     results = {}
     workers = workers or os.cpu_count() or 1
     if workers == 1:
@@ -56,6 +76,7 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     index = {
         "format": "skilligent.demo-index/1",
         "seed": seed,
+        "teacher": {"orders": orders, "style": style},
         "configs": [{"id": f"c{c:02d}", "placement": p.as_dict()} for c, p in enumerate(placements)],
         "demos": [{"id": j[0], "config": f"c{int(j[0][6:8]):02d}"} for j in jobs],
     }

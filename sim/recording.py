@@ -44,12 +44,14 @@ def truth_from(labels: list[str], world: TeaWorld) -> dict:
 
 
 def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3,
-                physics: Mapping[str, bool] | None = None) -> tuple[Demo, dict]:
+                physics: Mapping[str, bool] | None = None, order: str = "teabag_first",
+                style: str = "classic") -> tuple[Demo, dict]:
     """Demonstrate the tea service in ``placement``; a failed attempt is redone, as a person would.
 
-    Returns the demo and its ground truth (which says how many attempts it took). The world's
-    physics settings are part of the demo's metadata (``world``), so learning and evaluation can
-    use the same physics.
+    Returns the demo and its ground truth (which says how many attempts it took, and in which
+    order the teacher served: ground truth, the learning never reads it). The world's physics
+    settings are part of the demo's metadata (``world``), so learning and evaluation can use the
+    same physics. ``order`` and ``style`` are the teacher's (:class:`sim.teacher.Teacher`).
     """
     settings = physics_settings(physics)
     for attempt in range(attempts):
@@ -63,7 +65,7 @@ def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3
 
         world.command = command
         try:
-            demo = Teacher(np.random.default_rng([seed, attempt])).demonstrate(world)
+            demo = Teacher(np.random.default_rng([seed, attempt]), order=order, style=style).demonstrate(world)
             truth = truth_from(demo.labels, world)
         finally:
             world.close()
@@ -73,6 +75,7 @@ def record_demo(demo_id: str, placement: Placement, seed: int, attempts: int = 3
     meta = {"rate_hz": SAMPLE_HZ, "placement": placement.as_dict(), "seed": int(seed), "attempts": attempt + 1,
             "world": settings}
     truth["attempts"] = attempt + 1
+    truth["order"] = order
     return Demo(demo_id, data, columns(), meta), truth
 
 

@@ -6,6 +6,13 @@ along a smooth curve with minimum-jerk timing; via points, speeds and holds vary
 and a millimetre of tremor rides on top. The arm follows by inverse kinematics and position control,
 the fingers by force-limited position control, so contacts, loads and the water are the physics'.
 
+The teacher serves in one of ``ORDERS``: the teabag first (``teabag_first``, the sub-motions
+above) or the water first (``water_first``: the kettle's six, then the teabag's four, then the
+cup's). With ``style="varied"`` it also varies as people do: the hover point of every approach
+lies 2-5 cm to a random side and 6-18 cm high, one sub-motion in seven is followed by a pause of
+0.4-1.2 s, and one approach in ten first aims 2-4 cm off and is corrected. ``style="classic"``
+is the earlier teacher (one direction, short holds), draw for draw.
+
 The labels it writes (which sub-motion each sample belongs to) are ground truth for evaluation.
 """
 from __future__ import annotations
@@ -24,6 +31,8 @@ MOTIONS = (
     "approach_kettle", "grasp_kettle", "deliver_kettle", "tilt_kettle", "place_kettle", "release_kettle",
     "approach_cup", "grasp_cup", "deliver_cup", "release_cup",
 )
+ORDERS = ("teabag_first", "water_first")
+STYLES = ("classic", "varied")
 OPEN, CLOSED = 0.04, 0.0
 POUR_ANGLE = np.radians(75.0)
 # The grasp point above the kettle bar's centre: the fingertips, 11 mm below it, close on the
@@ -61,11 +70,43 @@ class Teacher:
     rng : numpy Generator
     speed : float
         Mean speed factor (1 = nominal durations).
+    order : str
+        One of ``ORDERS``.
+    style : str
+        One of ``STYLES``.
     """
 
-    def __init__(self, rng: np.random.Generator, speed: float = 1.0):
+    def __init__(self, rng: np.random.Generator, speed: float = 1.0, order: str = "teabag_first",
+                 style: str = "classic"):
+        if order not in ORDERS or style not in STYLES:
+            raise ValueError(f"order must be one of {ORDERS} and style one of {STYLES}, got {order!r}, {style!r}")
         self.rng = rng
         self.speed = speed
+        self.order = order
+        self.style = style
+
+    def _hover(self, target: np.ndarray, low: float, high: float, jitter: float) -> np.ndarray:
+        """The via point an approach passes above its ``target``: straight above in the classic
+        style, off to a random side and at a varied height in the varied one."""
+        up = np.array([0.0, 0.0, 1.0])
+        if self.style == "classic":
+            return target + up * self.rng.uniform(low, high) + self._jitter(jitter)
+        angle, r = self.rng.uniform(0, 2 * np.pi), self.rng.uniform(0.02, 0.05)
+        return target + np.array([r * np.cos(angle), r * np.sin(angle), self.rng.uniform(0.06, 0.18)])
+
+    def _pause(self) -> float:
+        """Extra seconds the varied teacher rests after a sub-motion (mostly none)."""
+        if self.style == "classic" or self.rng.uniform() >= 1 / 7:
+            return 0.0
+        return float(self.rng.uniform(0.4, 1.2))
+
+    def _miss(self) -> np.ndarray | None:
+        """Where a corrected approach aims first, relative to its target (varied style, one in ten)."""
+        if self.style == "classic" or self.rng.uniform() >= 0.1:
+            return None
+        angle = self.rng.uniform(0, 2 * np.pi)
+        r = self.rng.uniform(0.02, 0.04)
+        return np.array([r * np.cos(angle), r * np.sin(angle), 0.03])
 
     def _duration(self, nominal: float) -> float:
         return nominal * self.rng.uniform(0.8, 1.25) / self.speed
@@ -128,23 +169,49 @@ class Teacher:
             return w.grasp_pose()[0]
 
         def hold_time():
-            return float(self.rng.uniform(0.0, 0.25))
+            return float(self.rng.uniform(0.0, 0.25)) + self._pause()
+
+        def approach(label, target, low, high, jitter, final, nominal):
+            """An approach through a hover point to ``final`` (points above ``target``), first to a
+            point off the mark when the varied teacher misses and corrects."""
+            hover = self._hover(target, low, high, jitter)
+            miss = self._miss()
+            if miss is None:
+                return move(label, [here(), hover, *final], nominal, hold=hold_time())
+            move(label, [here(), hover, target + miss], nominal, hold=0.2)
+            return move(label, [here(), *final], 0.6 * nominal, hold=hold_time())
 
         up = np.array([0.0, 0.0, 1.0])
         # Grasp heights: the fingertips reach 11 mm below the grasp point.
-        # --- teabag
-        tb = w.grasp_point("teabag") + self._jitter(0.002) * [1, 1, 0] + up * 0.006
-        move("approach_teabag", [here(), tb + up * self.rng.uniform(0.08, 0.14) + self._jitter(0.006), tb + up * 0.02],
-             1.6, hold=hold_time())
-        move("grasp_teabag", [here(), tb], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
-        over_cup = cup + up * (rim + self.rng.uniform(0.04, 0.06)) + self._jitter(0.003) * [1, 1, 0]
-        move("deliver_teabag", [here(), here() + up * self.rng.uniform(0.1, 0.15), over_cup + up * 0.03, over_cup], 1.8,
-             hold=hold_time())
-        move("release_teabag", [here(), here() + up * 0.03], 0.8, grip=OPEN, hold=0.1, arm=(0.5, 1.0), fingers=(0.0, 0.45))
-        # --- kettle
+        def teabag():
+            tb = w.grasp_point("teabag") + self._jitter(0.002) * [1, 1, 0] + up * 0.006
+            approach("approach_teabag", tb, 0.08, 0.14, 0.006, [tb + up * 0.02], 1.6)
+            move("grasp_teabag", [here(), tb], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
+            over_cup = cup + up * (rim + self.rng.uniform(0.04, 0.06)) + self._jitter(0.003) * [1, 1, 0]
+            move("deliver_teabag", [here(), here() + up * self.rng.uniform(0.1, 0.15), over_cup + up * 0.03, over_cup],
+                 1.8, hold=hold_time())
+            move("release_teabag", [here(), here() + up * 0.03], 0.8, grip=OPEN, hold=0.1 + self._pause(), arm=(0.5, 1.0),
+                 fingers=(0.0, 0.45))
+
+        if self.order == "teabag_first":
+            teabag()
+        self._kettle(w, move, approach, here, hold_time, cup, rim, place_spot)
+        if self.order == "water_first":
+            teabag()
+        # --- cup
+        cg = w.grasp_point("cup")
+        approach("approach_cup", cg, 0.1, 0.15, 0.004, [cg + up * 0.03, cg], 1.8)
+        move("grasp_cup", [here(), cg], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
+        hand_target = w.grasp_point("hand") + up * (0.06 + 0.008)
+        move("deliver_cup", [here(), here() + up * 0.1, hand_target + up * 0.06, hand_target], 2.2, hold=hold_time())
+        move("release_cup", [here(), here() + up * 0.04], 0.9, grip=OPEN, hold=0.2, arm=(0.5, 1.0), fingers=(0.0, 0.45))
+        return demo
+
+    def _kettle(self, w, move, approach, here, hold_time, cup, rim, place_spot) -> None:
+        """The kettle's six sub-motions: approach, grasp, deliver to the cup, pour, place, release."""
+        up = np.array([0.0, 0.0, 1.0])
         kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * KETTLE_GRIP_ABOVE
-        move("approach_kettle", [here(), kh + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.006), kh + up * 0.02],
-             1.8, hold=hold_time())
+        approach("approach_kettle", kh, 0.1, 0.15, 0.006, [kh + up * 0.02], 1.8)
         move("grasp_kettle", [here(), kh], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
         spout_target = cup + up * (rim + 0.035) + self._jitter(0.003) * [1, 1, 0]
         pour_start = spout_target - SPOUT_FROM_HANDLE + up * KETTLE_GRIP_ABOVE
@@ -156,13 +223,5 @@ class Teacher:
         end = move("place_kettle", [here(), here() + up * 0.1, set_down + up * 0.08, set_down], 2.2, upright=True)
         # Lower the hand a little while the fingers open, as a person does: lifting straight away
         # lets the opening finger drag the handle bar and tip the released kettle.
-        move("release_kettle", [end, end - up * 0.01, end + up * 0.05], 0.8, grip=OPEN, hold=0.1, fingers=(0.0, 0.45))
-        # --- cup
-        cg = w.grasp_point("cup")
-        move("approach_cup", [here(), cg + up * self.rng.uniform(0.1, 0.15) + self._jitter(0.004), cg + up * 0.03, cg],
-             1.8, hold=hold_time())
-        move("grasp_cup", [here(), cg], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
-        hand_target = w.grasp_point("hand") + up * (0.06 + 0.008)
-        move("deliver_cup", [here(), here() + up * 0.1, hand_target + up * 0.06, hand_target], 2.2, hold=hold_time())
-        move("release_cup", [here(), here() + up * 0.04], 0.9, grip=OPEN, hold=0.2, arm=(0.5, 1.0), fingers=(0.0, 0.45))
-        return demo
+        move("release_kettle", [end, end - up * 0.01, end + up * 0.05], 0.8, grip=OPEN, hold=0.1 + self._pause(),
+             fingers=(0.0, 0.45))

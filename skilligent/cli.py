@@ -23,6 +23,10 @@ def main(argv: list[str] | None = None) -> int:
                        help="couple the fingers by a gear, as the real Panda hand (sim.world.TeaWorld)")
     demos.add_argument("--box-finger-pads", action="store_true",
                        help="fingers that collide as boxes over their pads (sim.robot_model)")
+    demos.add_argument("--orders", nargs="+", choices=["teabag_first", "water_first"], default=["teabag_first"],
+                       help="the orders the teacher serves in, one drawn per demo (sim.teacher)")
+    demos.add_argument("--style", choices=["classic", "varied"], default="classic",
+                       help="varied: approaches from varied sides and heights, pauses, corrected attempts")
     learn = sub.add_parser("learn", help="learn primitives, affordances and the motivation graph from demos")
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")
@@ -90,7 +94,8 @@ def _demos(args) -> int:
     start = time.perf_counter()
     # One flag per physics setting, named after it.
     summary = generate_demos(args.out, args.configs, args.per_config, args.seed, args.workers, _progress,
-                             physics={name: getattr(args, name) for name in PHYSICS_DEFAULTS})
+                             physics={name: getattr(args, name) for name in PHYSICS_DEFAULTS}, orders=args.orders,
+                             style=args.style)
     print(f"{summary['complete']}/{summary['demos']} demonstrations complete the task, "
           f"written to {summary['out']} in {time.perf_counter() - start:.1f} s")
     return 0 if summary["complete"] == summary["demos"] else 1

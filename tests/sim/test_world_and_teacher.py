@@ -82,3 +82,27 @@ def test_forward_kinematics_inverts_ik_and_leaves_the_world_alone():
         assert abs(abs(float(np.dot(orn, DOWN))) - 1.0) < 1e-4
         assert np.array_equal(w.joint_positions(), before)  # the simulated arm did not move
         assert not np.allclose(w.fk(before)[0], pos)
+
+
+def test_a_water_first_demo_by_the_varied_teacher_serves_in_its_order():
+    from sim.placements import make_placements
+    from sim.recording import record_demo
+    from sim.teacher import MOTIONS
+
+    demo, truth = record_demo("w", make_placements(2, 0)[1], 11, order="water_first", style="varied")
+    labels = [s["label"] for s in truth["segments"]]
+    water_first = MOTIONS[4:10] + MOTIONS[:4] + MOTIONS[10:]
+    # A corrected approach is two runs of one label; the order of the sub-motions is the water-first one.
+    assert [lab for k, lab in enumerate(labels) if k == 0 or lab != labels[k - 1]] == list(water_first)
+    assert truth["predicates"]["complete"] and truth["order"] == "water_first"
+    assert "order" not in demo.meta  # ground truth: the learning never reads it
+
+
+def test_a_demo_set_mixes_its_orders_by_each_demo_s_seed():
+    from sim.generate import demo_order
+
+    orders = ("teabag_first", "water_first")
+    drawn = [demo_order(s, orders) for s in range(200)]
+    assert 70 < drawn.count("water_first") < 130
+    assert drawn == [demo_order(s, orders) for s in range(200)]  # the seed alone decides
+    assert {demo_order(s, ("water_first",)) for s in range(20)} == {"water_first"}
