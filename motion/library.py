@@ -2,9 +2,18 @@
 
 Primitives are learned from one representative demonstration: the one whose number of segments is
 the most common (the first such demo, so the choice is deterministic). The other demonstrations
-are then segmented and labelled in one of three ways (``labelling``):
+are then segmented and labelled in one of four ways (``labelling``):
 
-* ``"align"`` (default): the representative's boundaries are carried to each demo along the DTW
+* ``"kinds"`` (default): as ``"align"`` below, for every *kind* of demonstration the data holds.
+  Demos that do the steps in another order align badly to the representative's template; when
+  their DTW costs stand apart (:func:`motion.kinds.misfits`, BIC on a two-component mixture, no
+  threshold), the modal demo among them becomes the representative of a new kind, with primitives
+  of its own, and every demo is aligned to the kind whose template it fits best. A primitive of a
+  later kind that is the same motion as one of an earlier kind (:func:`motion.kinds.same_motion`:
+  each one's segments lie within the other's own spread by DTW) is merged into it, so the same
+  primitive occurs at different places in demos of different kinds. On demos of one order this is
+  ``"align"`` exactly.
+* ``"align"``: the representative's boundaries are carried to each demo along the DTW
   path between the demo and the task template (the primitives reproduced back to back), and each
   lands on the demo's own nearest boundary if one is close. Every demo then has the same segments
   in the same order, labelled by construction. Segmenting each demo on its own cuts at slow-downs
@@ -24,6 +33,7 @@ import numpy as np
 
 from motion.dmp import DMP
 from motion.dtw import dtw_distance, dtw_path
+from motion.kinds import misfits, nearest_reference, same_motion, same_order
 from motion.ramps import keep_ramps_whole
 from motion.segmentation import Segmenter
 
@@ -64,7 +74,7 @@ class MotionLibrary:
         Prototype whose parameters every primitive is fitted with (default ``DMP()``).
     names : sequence of str, optional
         Names for the primitives in order; ``m00``, ``m01``, ... by default.
-    labelling : {"align", "task", "free"}
+    labelling : {"kinds", "align", "task", "free"}
         How the other demos are segmented and labelled (module docstring).
     whole_ramps : sequence of int
         Channels whose ramps no boundary may split (a gripper command: closing the hand is one
@@ -83,10 +93,14 @@ class MotionLibrary:
         Primitive index of every segment of every demo.
     distances_ : list of arrays of float
         DTW distance of every segment to its primitive.
+    kinds_ : list of lists of int
+        With ``labelling="kinds"``: every kind's primitive sequence (indices into ``primitives_``).
+    kind_of_demo_ : array of int
+        With ``labelling="kinds"``: the kind of every demo.
     """
 
     def __init__(self, segmenter: Segmenter | None = None, dmp: DMP | None = None,
-                 names: Sequence[str] | None = None, labelling: str = "align", whole_ramps: Sequence[int] = (),
+                 names: Sequence[str] | None = None, labelling: str = "kinds", whole_ramps: Sequence[int] = (),
                  path_dmp: DMP | None = None):
         self.segmenter = segmenter
         self.dmp = dmp
@@ -120,6 +134,8 @@ class MotionLibrary:
             if len(paths) != len(demos) or any(np.shape(P)[0] != len(t) for P, (t, _) in zip(paths, demos)):
                 raise ValueError("paths must give one array per demo, one row per sample")
         self.segments_ = [self._own_segments(t, X) for t, X in demos]
+        if self.labelling == "kinds":
+            return self._fit_kinds(demos, paths)
         counts = np.array([len(s) for s in self.segments_])
         values, freq = np.unique(counts, return_counts=True)
         modal = values[np.argmax(freq)]
@@ -159,10 +175,160 @@ class MotionLibrary:
         labels : array of int, shape (n_segments,)
         """
         own = self._own_segments(t, X)
+        if self.labelling == "kinds":
+            seq = self.kinds_[int(np.argmin(self._kind_costs(t, X)))]
+            return self._whole(self._transfer(t, X, own, seq), X), np.asarray(seq)
         if self.labelling == "align":
             segs = self._whole(self._transfer(t, X, own), X)
             return segs, self._aligned_labels(t, X, segs)[0]
         return own, self.assign(t, X, own)[0]
+
+    # ------------------------------------------------------------------ kinds
+    def _fit_kinds(self, demos, paths) -> "MotionLibrary":
+        """``labelling="kinds"`` (module docstring): find the kinds and their primitives, merge
+        the primitives that are one motion, then align every demo to its kind's template."""
+        n = len(demos)
+        own = list(self.segments_)
+        counts = np.array([len(s) for s in own])
+        self.primitives_, self.kinds_, reps = [], [], []
+        costs = np.zeros((n, 0))
+        pool = np.arange(n)
+        # A representative's every segment must be long enough for a primitive (a DMP needs 4 samples).
+        fittable = np.array([np.all(s[:, 1] - s[:, 0] >= 3) for s in own])
+        while True:
+            pool = pool[fittable[pool]] if fittable[pool].any() else pool
+            values, freq = np.unique(counts[pool], return_counts=True)
+            rep = int(pool[np.flatnonzero(counts[pool] == values[np.argmax(freq)])[0]])
+            if rep in reps:
+                break
+            reps.append(rep)
+            self.kinds_.append(self._learn_primitives(demos, paths, rep, own[rep]))
+            costs = np.column_stack([costs, [self._kind_cost(t, X, self.kinds_[-1]) for t, X in demos]])
+            if len(self.kinds_) > 1:
+                # The candidate kind holds the misfits, the others keep their demos; a candidate
+                # whose primitives mostly merge into an earlier kind's, in that kind's order, is
+                # that kind (a few costs that BIC split off), not another order of the steps.
+                kind_of_demo = np.argmin(costs[:, :-1], axis=1)
+                kind_of_demo[pool] = len(self.kinds_) - 1
+                self._align_to_kinds(demos, own, reps, kind_of_demo)
+                self._merge_kinds(demos)
+                if any(same_order(self.kinds_[-1], seq) for seq in self.kinds_[:-1]):
+                    reps.pop()
+                    self.kinds_.pop()
+                    costs = costs[:, :-1]
+                    del self.labels_  # realigned below
+                    self._drop_unused_primitives()
+                    break
+            # Demos that fit no kind's template: a kind of their own if enough of them (three, as
+            # an affordance needs) and BIC says they stand apart. The representatives fit their
+            # own templates by construction and are left out of the comparison.
+            others = np.setdiff1d(np.arange(n), reps)
+            mis = misfits(costs[others].min(axis=1))
+            if mis.sum() < 3 or mis.all() or len(self.kinds_) >= n // 3:
+                break
+            pool = others[mis]
+        self.representative_ = reps[0]
+        # The final alignment is the one a loaded library repeats (``segment_like``): every demo to
+        # the kind it fits best with the merged primitives, each representative to its own.
+        final = np.argmin(np.array([self._kind_costs(t, X) for t, X in demos]), axis=1)
+        final[reps] = np.arange(len(reps))
+        self._align_to_kinds(demos, own, reps, final)
+        dt = float(np.median(np.diff(demos[0][0])))
+        refs = self.reproductions(dt)
+        self.distances_ = [np.array([dtw_distance(X[a:b + 1], refs[lab]) for (a, b), lab in zip(segs, labels)])
+                           for (t, X), segs, labels in zip(demos, self.segments_, self.labels_)]
+        if self.names is not None:
+            if len(self.names) != len(self.primitives_):
+                raise ValueError(f"{len(self.names)} names given for {len(self.primitives_)} primitives")
+            for prim, name in zip(self.primitives_, self.names):
+                prim.name = name
+        return self
+
+    def _drop_unused_primitives(self) -> None:
+        """Keep only primitives some kind uses, renumbered in order of first use."""
+        used = sorted({p for seq in self.kinds_ for p in seq})
+        new = {p: k for k, p in enumerate(used)}
+        self.primitives_ = [self.primitives_[p] for p in used]
+        for k, prim in enumerate(self.primitives_):
+            prim.name = f"m{k:02d}"
+        self.kinds_ = [[new[p] for p in seq] for seq in self.kinds_]
+        if hasattr(self, "labels_"):
+            self.labels_ = [np.array([new[p] for p in labs]) for labs in self.labels_]
+
+    def _align_to_kinds(self, demos, own, reps, kind_of_demo) -> None:
+        """Segments and labels of every demo from its kind's template (a representative keeps its own)."""
+        self.kind_of_demo_ = np.asarray(kind_of_demo, dtype=int)
+        self.segments_ = []
+        for k, (t, X) in enumerate(demos):
+            seq = self.kinds_[self.kind_of_demo_[k]]
+            self.segments_.append(own[k] if k in reps else self._whole(self._transfer(t, X, own[k], seq), X))
+        self.labels_ = [np.asarray(self.kinds_[j]) for j in self.kind_of_demo_]
+
+    def _learn_primitives(self, demos, paths, rep: int, segments: np.ndarray) -> list[int]:
+        """Fit one primitive per segment of demo ``rep``; returns their indices in ``primitives_``."""
+        t, X = demos[rep]
+        first = len(self.primitives_)
+        for a, b in segments:
+            dmp = _unfitted(self.dmp, DMP).fit(t[a:b + 1] - t[a], X[a:b + 1])
+            path = None
+            if paths is not None:
+                path = _unfitted(self.path_dmp, DMP).fit(t[a:b + 1] - t[a], np.asarray(paths[rep])[a:b + 1])
+            self.primitives_.append(Primitive(f"m{len(self.primitives_):02d}", dmp,
+                                              {"demo": rep, "start": int(a), "end": int(b)}, path))
+        return list(range(first, len(self.primitives_)))
+
+    def _scale(self, dt: float) -> np.ndarray:
+        """Channel scales that make the channels' sample-to-sample changes commensurate: their
+        spread in the primitives' reproductions (the library's own, so a loaded library scales as
+        the trained one did)."""
+        return np.maximum(np.std(np.vstack([np.diff(r, axis=0) for r in self.reproductions(dt)]), axis=0), 1e-12)
+
+    def _kind_cost(self, t, X, seq, scale=None) -> float:
+        """Mean DTW cost per sample of aligning a demo's velocity profile to the template's of
+        primitive sequence ``seq``. Velocities, not positions: where the objects stand shifts
+        every joint angle (positions put demos of one placement together, whatever their order:
+        costs 0.0-0.76 for one order against 0.79-1.5 for the other on the simulator's demos),
+        while the order of the motions is in the profile (0.23-0.41 against 0.65-0.94)."""
+        dt = float(np.median(np.diff(t)))
+        scale = self._scale(dt) if scale is None else scale
+        R, _ = self.template(dt, seq)
+        return dtw_distance(np.diff(R, axis=0) / scale, np.diff(np.asarray(X), axis=0) / scale)
+
+    def _kind_costs(self, t, X) -> np.ndarray:
+        """Alignment cost of a demo to every kind's template, shape (n_kinds,)."""
+        if len(self.kinds_) == 1:
+            return np.zeros(1)  # one kind: nothing to compare
+        scale = self._scale(float(np.median(np.diff(t))))
+        return np.array([self._kind_cost(t, X, seq, scale) for seq in self.kinds_])
+
+    def _merge_kinds(self, demos) -> None:
+        """Merge each later kind's primitive into an earlier kind's when they are one motion, then
+        renumber the primitives (the first kind's keep m00, m01, ...)."""
+        dt = float(np.median(np.diff(demos[0][0])))
+        scale = self._scale(dt)
+        refs = [r / scale for r in self.reproductions(dt)]
+
+        def instances(p):
+            return [np.asarray(X)[a:b + 1] / scale for (t, X), segs, labs in zip(demos, self.segments_, self.labels_)
+                    for (a, b), lab in zip(segs, labs) if lab == p]
+
+        into = {}
+        for j in range(1, len(self.kinds_)):
+            earlier = sorted({into.get(p, p) for seq in self.kinds_[:j] for p in seq})
+            taken = {b for b in self.kinds_[j] if b in earlier}  # merged already
+            for b in self.kinds_[j]:
+                if b in earlier:
+                    continue
+                free = [a for a in earlier if a not in taken]
+                if not free:
+                    break
+                a = free[nearest_reference(refs[b], [refs[a] for a in free])]
+                if same_motion(instances(a), refs[a], instances(b), refs[b]):
+                    into[b] = a
+                    taken.add(a)
+        self.kinds_ = [[into.get(p, p) for p in seq] for seq in self.kinds_]
+        self.labels_ = [np.array([into.get(p, p) for p in labs]) for labs in self.labels_]
+        self._drop_unused_primitives()
 
     def _own_segments(self, t: np.ndarray, X: np.ndarray) -> np.ndarray:
         return self._whole(_unfitted(self.segmenter, Segmenter).fit(t, X).segments_, X)
@@ -180,24 +346,26 @@ class MotionLibrary:
         """Every primitive's nominal reproduction sampled every ``dt`` seconds."""
         return [p.reproduction(dt) for p in self.primitives_]
 
-    def template(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    def template(self, dt: float, sequence: Sequence[int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """The task as the primitives reproduce it back to back: samples, shape (n, n_dims), and
         the first sample of each primitive, shape (n_primitives,). Needs no stored demo, so a
-        library loaded from files segments new demos too."""
+        library loaded from files segments new demos too. ``sequence``: the primitives (indices)
+        in a kind's order; all of them in library order by default."""
+        reps = self.reproductions(dt)
         parts, starts, n = [], [], 0
-        for k, x in enumerate(self.reproductions(dt)):
+        for k, x in enumerate(reps if sequence is None else [reps[p] for p in sequence]):
             x = x if k == 0 else x[1:]  # consecutive primitives share their boundary sample
             starts.append(max(n - 1, 0))
             parts.append(x)
             n += len(x)
         return np.vstack(parts), np.array(starts)
 
-    def _transfer(self, t: np.ndarray, X: np.ndarray, own: np.ndarray) -> np.ndarray:
+    def _transfer(self, t: np.ndarray, X: np.ndarray, own: np.ndarray, sequence: Sequence[int] | None = None) -> np.ndarray:
         """The representative's segments carried onto ``X`` along the DTW path between ``X`` and the
-        task template (see the module docstring); a carried boundary moves to the demo's own nearest
-        boundary when that is within a quarter of the shorter neighbouring segment (at least two
-        samples)."""
-        R, starts = self.template(float(np.median(np.diff(t))))
+        task template (of the kind whose primitive ``sequence`` it is; see the module docstring); a
+        carried boundary moves to the demo's own nearest boundary when that is within a quarter of
+        the shorter neighbouring segment (at least two samples)."""
+        R, starts = self.template(float(np.median(np.diff(t))), sequence)
         scale = np.maximum(np.std(R, axis=0), 1e-12)  # channels commensurate, as for the segmenter
         path = dtw_path(R / scale, np.asarray(X) / scale)
         lengths = np.diff(np.r_[starts, len(R) - 1])
@@ -234,7 +402,7 @@ class MotionLibrary:
         return [self.primitives_[k].name for k in self.labels_[demo]]
 
 
-LABELLINGS = ("align", "task", "free")
+LABELLINGS = ("kinds", "align", "task", "free")
 
 
 def monotone_assignment(C: np.ndarray) -> np.ndarray:

@@ -9,6 +9,8 @@
     path_dimensions: [ee_x, ee_y, ee_z]  # optional: names of the paths' coordinates
     primitives:
       - {name: m00, file: primitives/m00.yaml, path: primitives/m00.path.yaml}   # path optional
+    kinds:                               # optional: the kinds of demonstration (labelling "kinds"),
+      - [m00, m01, ...]                  #   each its primitives in order; absent: labelling "align"
     demos:                               # optional: how every demo was segmented and labelled
       - {id: demo_000, segments: [[0, 31], ...], labels: [m00, ...]}
 """
@@ -51,6 +53,8 @@ def save_library(folder: str | os.PathLike, library: MotionLibrary, dimensions: 
     if len(library.whole_ramps):
         data["whole_ramps"] = [int(c) for c in library.whole_ramps]
     data["primitives"] = entries
+    if library.labelling == "kinds":
+        data["kinds"] = [[library.primitives_[p].name for p in seq] for seq in library.kinds_]
     if hasattr(library, "labels_"):
         ids = list(demo_ids) if demo_ids is not None else [f"demo_{k:03d}" for k in range(len(library.labels_))]
         data["demos"] = [
@@ -70,7 +74,8 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
     entries = top.raw("primitives")
     if not isinstance(entries, list) or not entries:
         raise top.error("expected a non-empty list", "primitives")
-    lib = MotionLibrary()
+    # A file without kinds was written with the aligned labelling (one template of every primitive).
+    lib = MotionLibrary(labelling="kinds" if top.has("kinds") else "align")
     if top.has("whole_ramps"):
         ramps = top.raw("whole_ramps")
         if not isinstance(ramps, list) or any(not isinstance(c, int) or isinstance(c, bool) or c < 0 for c in ramps):
@@ -97,8 +102,14 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
     if any(c >= n_dims for c in lib.whole_ramps):
         raise top.error(f"channel indices must be below the primitives' {n_dims} dimensions", "whole_ramps")
     lib.representative_ = top.integer("representative", minimum=0)
+    names = [p.name for p in lib.primitives_]
+    if top.has("kinds"):
+        kinds = top.raw("kinds")
+        if (not isinstance(kinds, list) or not kinds
+                or any(not isinstance(seq, list) or not seq or any(n not in names for n in seq) for seq in kinds)):
+            raise top.error(f"expected a non-empty list of non-empty lists of primitive names ({names})", "kinds")
+        lib.kinds_ = [[names.index(n) for n in seq] for seq in kinds]
     if top.has("demos"):
-        names = [p.name for p in lib.primitives_]
         lib.segments_, lib.labels_ = [], []
         for k, demo in enumerate(top.raw("demos") or []):
             f = Fields(demo, str(manifest), f"demos[{k}]")
