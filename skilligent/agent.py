@@ -87,6 +87,8 @@ DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning")
+# On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
+DEFAULT_RULES = ("order", "no_repeat", "hand_state")
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
@@ -191,7 +193,8 @@ class Agent:
         The arm's forward kinematics. With it, primitives that have a task-space path follow it
         (see "Motion"); without, every skill moves in joint space.
     rules : iterable of str
-        The rules on top of the paper's choice that are on, among ``RULES``: ``order`` (the
+        The rules on top of the paper's choice that are on, among ``RULES`` (default
+        ``DEFAULT_RULES``): ``order`` (the
         demonstrated successor unless something is ``margin`` times more probable), ``no_repeat``,
         ``hand_state``, ``preemption`` (a running skill that lost what it must keep gives way) and
         ``replanning`` (after a pre-emption, a clearly better option takes over). With none, the
@@ -201,8 +204,8 @@ class Agent:
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
-                 unavailable: Iterable[str] = (), fk: Callable | None = None, rules: Iterable[str] = RULES,
-                 mvp: str = "source"):
+                 unavailable: Iterable[str] = (), fk: Callable | None = None,
+                 rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion"):
         self.rules = frozenset(rules)
         unknown = sorted(self.rules - set(RULES))
         if unknown:

@@ -23,10 +23,12 @@ def main(argv: list[str] | None = None) -> int:
                        help="couple the fingers by a gear, as the real Panda hand (sim.world.TeaWorld)")
     demos.add_argument("--box-finger-pads", action="store_true",
                        help="fingers that collide as boxes over their pads (sim.robot_model)")
-    demos.add_argument("--orders", nargs="+", choices=["teabag_first", "water_first"], default=["teabag_first"],
-                       help="the orders the teacher serves in, one drawn per demo (sim.teacher)")
-    demos.add_argument("--style", choices=["classic", "varied"], default="classic",
-                       help="varied: approaches from varied sides and heights, pauses, corrected attempts")
+    demos.add_argument("--orders", nargs="+", choices=["teabag_first", "water_first"],
+                       default=["teabag_first", "water_first"],
+                       help="the orders the teacher serves in, one drawn per demo (default: both; sim.teacher)")
+    demos.add_argument("--style", choices=["classic", "varied"], default="varied",
+                       help="varied (default): approaches from varied sides and heights, pauses, corrected attempts; "
+                            "classic: the single-direction teacher")
     learn = sub.add_parser("learn", help="learn primitives, affordances and the motivation graph from demos")
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")
@@ -48,10 +50,12 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
-    ev.add_argument("--without", nargs="+", default=[], metavar="RULE",
-                    help="decision rules to switch off (ablation): order no_repeat hand_state preemption replanning")
-    ev.add_argument("--mvp", choices=["recursion", "source"], default="source",
-                    help="motivation from the active option: the paper's recursion or the source variant")
+    ev.add_argument("--rules", nargs="*", default=None, metavar="RULE",
+                    help="the decision rules on top of the highest-m choice (default: order no_repeat hand_state; "
+                         "known: order no_repeat hand_state preemption replanning)")
+    ev.add_argument("--without", nargs="+", default=[], metavar="RULE", help="rules to switch off (ablation)")
+    ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
+                    help="motivation from the active option: the paper's recursion (default) or the source variant")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
     tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")
     tea.add_argument("--models", default="data/models", help="model folder to learn into")
@@ -154,15 +158,15 @@ def _scenario_paths(where: str) -> list:
 
 
 def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5,
-              without=(), mvp: str = "source") -> dict:
+              rules=None, mvp: str = "recursion") -> dict:
     import json
     import time
 
     from modelio import atomic_write_text
-    from skilligent.agent import RULES
+    from skilligent.agent import DEFAULT_RULES, RULES
     from skilligent.evaluation import evaluate, summarise, table
 
-    rules = [r for r in RULES if r not in without]
+    rules = [r for r in RULES if r in set(DEFAULT_RULES if rules is None else rules)]
     start = time.perf_counter()
     results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules, mvp)
     wall = time.perf_counter() - start
@@ -180,15 +184,16 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
 
 
 def _eval(args) -> int:
-    from skilligent.agent import RULES
+    from skilligent.agent import DEFAULT_RULES, RULES
 
-    unknown = sorted(set(args.without) - set(RULES))
+    unknown = sorted(set(args.without) | set(args.rules or ()) - set(RULES))
     if unknown:
         print(f"skilligent eval: unknown rules {unknown}; known: {' '.join(RULES)}", file=sys.stderr)
         return 2
+    rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
     _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json, args.decay,
-              args.without, args.mvp)
+              rules, args.mvp)
     return 0
 
 

@@ -20,7 +20,7 @@ import numpy as np
 from sim.placements import make_placements
 from sim.predicates import predicates
 from sim.scenario import Scenario, load_scenario
-from skilligent.agent import RULES, Agent, Trace, run_episode
+from skilligent.agent import DEFAULT_RULES, RULES, Agent, Trace, run_episode
 from skilligent.model_folder import ModelFolder, load_model_folder
 
 # Trials draw placements from (EVAL_STREAM, seed): a stream the demonstrations (seed, 7919) never use.
@@ -79,8 +79,8 @@ def judge(pred: dict, scenario: Scenario, touched_teabag: bool, done: bool) -> t
 
 
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
-                 trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = RULES,
-                 mvp: str = "source") -> tuple[EpisodeResult, Trace]:
+                 trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
+                 mvp: str = "recursion") -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given).
     ``decay``, ``rules`` and ``mvp`` are the agent's (:class:`skilligent.agent.Agent`)."""
     start = time.perf_counter()
@@ -121,8 +121,8 @@ def _job(job: tuple[str, str, int, int, float, tuple[str, ...], str]) -> dict:
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
-             workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = RULES,
-             mvp: str = "source") -> list[dict]:
+             workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
+             mvp: str = "recursion") -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
     independent sets of placements), on ``workers`` processes (every core by default); ``decay``,
     ``rules`` and ``mvp`` are the agent's."""

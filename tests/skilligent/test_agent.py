@@ -173,7 +173,9 @@ def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models
     scenario.time_limit = 21.0
     world = scenario.world()
     try:
-        agent = Agent(models, world.ik, fk=world.fk)
+        from skilligent.agent import RULES
+
+        agent = Agent(models, world.ik, fk=world.fk, rules=RULES)  # with pre-emption (off by default)
         trace = run_episode(agent, world, scenario)
     finally:
         world.close()
