@@ -1,4 +1,8 @@
-"""The skill-inference loop on the committed models (models/tea_service)."""
+"""The skill-inference loop on the committed models.
+
+Most tests here hold a mechanism of the loop on ``models/tea_service_classic`` (learned from the
+single-order classic teacher; their trials were chosen on those models); the tests at the end run
+the default models, ``models/tea_service``, learned from demonstrations in both orders."""
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +18,11 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.fixture(scope="module")
 def models():
+    return load_model_folder(ROOT / "models" / "tea_service_classic")
+
+
+@pytest.fixture(scope="module")
+def mixed():
     return load_model_folder(ROOT / "models" / "tea_service")
 
 
@@ -350,3 +359,29 @@ def test_without_pre_emption_a_skill_whose_teabag_is_snatched_runs_to_its_end(mo
         world.close()
     assert any("hand grabs teabag" in e for e in trace.events)
     assert not any(e.startswith("preempt") or "; preempt" in e for e in trace.events)
+
+
+def test_the_default_models_learned_both_orders_into_one_graph(mixed):
+    """Demonstrations in both orders: two kinds of demonstration, primitives shared between them,
+    and the graph holds every kind's sequence of primitives as a path, with both first steps."""
+    kinds = mixed.library.kinds_
+    assert len(kinds) == 2
+    assert len(set(kinds[0]) & set(kinds[1])) >= len(kinds[0]) // 2
+    names = [p.name for p in mixed.library.primitives_]
+    G = mixed.graph
+    prim = {n: n.split("/")[-1] for n in G.nodes}
+    steps = {(prim[u], prim[v]) for u, v in G.edges}
+    starts = {prim[n] for n in G.nodes if G.nodes[n].get("starts", 0) > 0}
+    for seq in kinds:
+        path = [names[p] for p in seq]
+        assert all((a, b) in steps for a, b in zip(path, path[1:])), path
+    first = {names[seq[0]] for seq in kinds}
+    assert len(first) == 2 and first <= starts
+
+
+def test_the_default_models_serve_the_tea(mixed):
+    from skilligent.evaluation import run_scenario, trial_scenario
+
+    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 0, seed=5)
+    result, trace = run_scenario(mixed, scenario)
+    assert result.success and result.done, result.cause
