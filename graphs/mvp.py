@@ -55,19 +55,17 @@ class MotivationOperator:
         out = W.sum(axis=1) if len(self.nodes) else np.zeros(0)
         if len(out) and decay * out.max() >= 1.0:
             raise ValueError("decay times the largest out-weight must stay below 1 for the values to exist")
-        self.A = np.eye(len(self.nodes)) - decay * W.T
-        self.M = np.linalg.inv(self.A)
-        self._clamped: dict[int, np.ndarray] = {}  # active node -> inverse of the clamped system
+        self.M = np.linalg.inv(np.eye(len(self.nodes)) - decay * W.T)
 
-    def _clamped_inverse(self, k: int) -> np.ndarray:
-        """Inverse of the system with node k's equation replaced by w_k = (its right-hand side),
-        compiled on first use (one per node at most)."""
-        if k not in self._clamped:
-            A = self.A.copy()
-            A[k] = 0.0
-            A[k, k] = 1.0
-            self._clamped[k] = np.linalg.inv(A)
-        return self._clamped[k]
+    def _clamped(self, q: np.ndarray, k: int) -> np.ndarray:
+        """Solution of A w = q with row k of A = I - d W^T replaced by e_k (so w_k = q_k).
+
+        The replacement is a rank-one change of A, so by Sherman-Morrison, with v = M q and
+        A M = I: w = v - M e_k (v_k - q_k) / M_kk. Two matrix-vector products, no solve per tick
+        (M_kk >= 1: the diagonal of (I - d W^T)^-1 is one plus the node's cycles).
+        """
+        v = self.M @ q
+        return v - self.M[:, k] * ((v[k] - q[k]) / self.M[k, k])
 
     def __call__(self, p: np.ndarray, active: int | None = None) -> np.ndarray:
         """Motivation of every node, shape (n_nodes,), from action probabilities in node order.
@@ -88,7 +86,7 @@ class MotivationOperator:
         if self.active_form == "recursion":
             q = p.copy()
             q[active] = 1.0
-            return (self._clamped_inverse(active) @ q) * p
+            return self._clamped(q, active) * p
         flow = self.M[:, active].copy()
         flow[active] -= 1.0
         return (p + flow) * p
