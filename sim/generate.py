@@ -35,8 +35,8 @@ def _one(job: tuple[str, dict, int, str, dict, str, str]) -> tuple[str, dict]:
 
 def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 5, seed: int = 0,
                    workers: int | None = None, progress: Callable[[int, int], None] | None = None,
-                   physics: Mapping[str, bool] | None = None, orders: Sequence[str] = ORDERS,
-                   style: str = "varied") -> dict:
+                   physics: Mapping[str, bool] | None = None, orders: Sequence[str] = ("teabag_first",),
+                   style: str = "classic") -> dict:
     """Write ``configs * per_config`` demos into ``out``; returns a summary.
 
     ``physics`` are the world's settings (:mod:`sim.physics`; the defaults if None). Each demo is

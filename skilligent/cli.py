@@ -23,12 +23,11 @@ def main(argv: list[str] | None = None) -> int:
                        help="couple the fingers by a gear, as the real Panda hand (sim.world.TeaWorld)")
     demos.add_argument("--box-finger-pads", action="store_true",
                        help="fingers that collide as boxes over their pads (sim.robot_model)")
-    demos.add_argument("--orders", nargs="+", choices=["teabag_first", "water_first"],
-                       default=["teabag_first", "water_first"],
-                       help="the orders the teacher serves in, one drawn per demo (default: both; sim.teacher)")
-    demos.add_argument("--style", choices=["classic", "varied"], default="varied",
-                       help="varied (default): approaches from varied sides and heights, pauses, corrected attempts; "
-                            "classic: the single-direction teacher")
+    demos.add_argument("--orders", nargs="+", choices=["teabag_first", "water_first"], default=["teabag_first"],
+                       help="the orders the teacher serves in, one drawn per demo (default: teabag first; sim.teacher)")
+    demos.add_argument("--style", choices=["classic", "varied"], default="classic",
+                       help="varied: approaches from varied sides and heights, pauses, corrected attempts; "
+                            "classic (default): the single-direction teacher")
     learn = sub.add_parser("learn", help="learn primitives, affordances and the motivation graph from demos")
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")

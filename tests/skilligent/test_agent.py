@@ -1,8 +1,8 @@
 """The skill-inference loop on the committed models.
 
-Most tests here hold a mechanism of the loop on ``models/tea_service_classic`` (learned from the
-single-order classic teacher; their trials were chosen on those models); the tests at the end run
-the default models, ``models/tea_service``, learned from demonstrations in both orders."""
+Most tests here hold a mechanism of the loop on the default models, ``models/tea_service``
+(learned from the single-order classic teacher); the tests at the end run
+``models/tea_service_mixed``, learned from demonstrations in both orders by the varied teacher."""
 from pathlib import Path
 
 import numpy as np
@@ -18,12 +18,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.fixture(scope="module")
 def models():
-    return load_model_folder(ROOT / "models" / "tea_service_classic")
+    return load_model_folder(ROOT / "models" / "tea_service")
 
 
 @pytest.fixture(scope="module")
 def mixed():
-    return load_model_folder(ROOT / "models" / "tea_service")
+    return load_model_folder(ROOT / "models" / "tea_service_mixed")
 
 
 def _gripper_changes(models, closing: bool) -> list[str]:
@@ -361,7 +361,7 @@ def test_without_pre_emption_a_skill_whose_teabag_is_snatched_runs_to_its_end(mo
     assert not any(e.startswith("preempt") or "; preempt" in e for e in trace.events)
 
 
-def test_the_default_models_learned_both_orders_into_one_graph(mixed):
+def test_models_from_both_orders_hold_both_in_one_graph(mixed):
     """Demonstrations in both orders: two kinds of demonstration, primitives shared between them,
     and the graph holds every kind's sequence of primitives as a path, with both first steps."""
     kinds = mixed.library.kinds_
@@ -379,7 +379,7 @@ def test_the_default_models_learned_both_orders_into_one_graph(mixed):
     assert len(first) == 2 and first <= starts
 
 
-def test_the_default_models_serve_the_tea(mixed):
+def test_models_from_both_orders_serve_the_tea(mixed):
     from skilligent.evaluation import run_scenario, trial_scenario
 
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 0, seed=5)

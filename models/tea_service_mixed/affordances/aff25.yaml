@@ -1,0 +1,268 @@
+format: skilligent.affordance/1
+name: aff25
+action: m00
+actions: [m00]
+action_prior: [1.0]
+cluster:
+  pattern: +00000-00+00000000
+  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
+    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 7
+  primitives: {m00: 4, m01: 2, m21: 1}
+variables:
+- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- name: teabag_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: teabag_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- name: cup_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: cup_weight
+  kind: discrete
+  states: [0, 1, 2, 3]
+  noise: 0.01
+- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- name: kettle_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: kettle_weight
+  kind: discrete
+  states: [0, 1, 2, 3]
+  noise: 0.01
+- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- name: hand_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: hand_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+structure:
+- [a, Y_teabag_distance]
+- [a, Y_teabag_contact]
+- [a, Y_teabag_weight]
+- [a, Y_cup_distance]
+- [a, Y_cup_contact]
+- [a, Y_cup_weight]
+- [a, Y_kettle_distance]
+- [a, Y_kettle_contact]
+- [a, Y_kettle_weight]
+- [a, Y_hand_distance]
+- [a, Y_hand_contact]
+- [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
+- [Z_teabag_distance, S_teabag_distance]
+- [S_teabag_distance, Y_teabag_distance]
+- [Z_teabag_contact, S_teabag_contact]
+- [S_teabag_contact, Y_teabag_contact]
+- [Z_teabag_weight, S_teabag_weight]
+- [S_teabag_weight, Y_teabag_weight]
+- [Z_cup_distance, S_cup_distance]
+- [S_cup_distance, Y_cup_distance]
+- [Z_cup_contact, S_cup_contact]
+- [S_cup_contact, Y_cup_contact]
+- [Z_cup_weight, S_cup_weight]
+- [S_cup_weight, Y_cup_weight]
+- [Z_kettle_distance, S_kettle_distance]
+- [S_kettle_distance, Y_kettle_distance]
+- [Z_kettle_contact, S_kettle_contact]
+- [S_kettle_contact, Y_kettle_contact]
+- [Z_kettle_weight, S_kettle_weight]
+- [S_kettle_weight, Y_kettle_weight]
+- [Z_hand_distance, S_hand_distance]
+- [S_hand_distance, Y_hand_distance]
+- [Z_hand_contact, S_hand_contact]
+- [S_hand_contact, Y_hand_contact]
+- [Z_hand_weight, S_hand_weight]
+- [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
+cpds:
+  teabag_distance:
+    pre: {mean: 0.46144719429640885, std: 0.028315310125287017}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    post:
+      m00: {weight: 1.0, bias: 0.09923619174315229, std: 0.021581946778145254}
+    postcondition:
+      m00: [0.42027281168538644, 0.7010939603937361]
+  teabag_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  teabag_weight:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  cup_distance:
+    pre: {mean: 0.3488289137581863, std: 0.007558471679047351}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    post:
+      m00: {weight: 0.97021324983151, bias: 0.013873606865717203, std: 0.0017112388178434773}
+    postcondition:
+      m00: [0.3290233004470882, 0.37560078138939706]
+  cup_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  cup_weight:
+    pre: [0.625, 0.125, 0.125, 0.125]
+    sensor:
+    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    post:
+      m00:
+      - [0.9940357852882705, 0.001988071570576541, 0.001988071570576541, 0.001988071570576541]
+      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+    postcondition: {m00: 0}
+  kettle_distance:
+    pre: {mean: 0.3659995662220072, std: 0.02512772262058292}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    post:
+      m00: {weight: 0.0, bias: 0.17539920945155466, std: 0.015067560116802376}
+    postcondition:
+      m00: [0.13018678541685036, 0.22061163348625895]
+  kettle_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  kettle_weight:
+    pre: [0.625, 0.125, 0.125, 0.125]
+    sensor:
+    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    post:
+      m00:
+      - [0.9940357852882705, 0.001988071570576541, 0.001988071570576541, 0.001988071570576541]
+      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+    postcondition: {m00: 0}
+  hand_distance:
+    pre: {mean: 0.3188583017195451, std: 0.02171250415465127}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    post:
+      m00: {weight: 0.0, bias: 0.3639962789574855, std: 0.013353533380036439}
+    postcondition:
+      m00: [0.3234895911347908, 0.40450296678018016]
+  hand_contact:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  hand_weight:
+    pre: [0.8333333333333334, 0.16666666666666666]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.2571466915576033, std: 0.07231031122514076}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999978924835853, bias: -1.0954412962359272e-05, std: 0.0001}
+    postcondition:
+      m00: [0.04136538949055535, 0.4729050009169795]
+  teabag_kettle_distance:
+    pre: {mean: 0.4987301605209845, std: 0.08748081634145}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999889645293394, bias: -6.7657568311729754e-06, std: 0.0001}
+    postcondition:
+      m00: [0.2376825810472099, 0.759753201036989]
+  teabag_hand_distance:
+    pre: {mean: 0.4245670857774583, std: 0.06366465395232956}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999691468937757, bias: 4.928736429737901e-06, std: 0.0001}
+    postcondition:
+      m00: [0.2345926613112758, 0.6145251692897066]
+  cup_kettle_distance:
+    pre: {mean: 0.2667945298852722, std: 0.04597217570768436}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999998442653896, bias: 1.3792393889489052e-07, std: 0.0001}
+    postcondition:
+      m00: [0.12961583951527478, 0.403973413004863]
+  cup_hand_distance:
+    pre: {mean: 0.24801490284234973, std: 0.04267521743642924}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -2.0864268271275632e-06, std: 0.0001}
+    postcondition:
+      m00: [0.12067187407877591, 0.3753537587522693]
+  kettle_hand_distance:
+    pre: {mean: 0.36315463961788796, std: 0.02326223513363518}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999937334937075, bias: 1.4506910721856503e-06, std: 0.0001}
+    postcondition:
+      m00: [0.29374035788372965, 0.43256727131252215]

@@ -1,0 +1,268 @@
+format: skilligent.affordance/1
+name: aff39
+action: m00
+actions: [m00]
+action_prior: [1.0]
+cluster:
+  pattern: +00-00-00+00000000
+  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
+    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 8
+  primitives: {m00: 7, m01: 1}
+variables:
+- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- name: teabag_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: teabag_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- name: cup_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: cup_weight
+  kind: discrete
+  states: [0, 1, 2, 3]
+  noise: 0.01
+- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- name: kettle_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: kettle_weight
+  kind: discrete
+  states: [0, 1, 2, 3]
+  noise: 0.01
+- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- name: hand_contact
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- name: hand_weight
+  kind: discrete
+  states: [0, 1]
+  noise: 0.01
+- {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
+structure:
+- [a, Y_teabag_distance]
+- [a, Y_teabag_contact]
+- [a, Y_teabag_weight]
+- [a, Y_cup_distance]
+- [a, Y_cup_contact]
+- [a, Y_cup_weight]
+- [a, Y_kettle_distance]
+- [a, Y_kettle_contact]
+- [a, Y_kettle_weight]
+- [a, Y_hand_distance]
+- [a, Y_hand_contact]
+- [a, Y_hand_weight]
+- [a, Y_teabag_cup_distance]
+- [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_hand_distance]
+- [a, Y_cup_kettle_distance]
+- [a, Y_cup_hand_distance]
+- [a, Y_kettle_hand_distance]
+- [Z_teabag_distance, S_teabag_distance]
+- [S_teabag_distance, Y_teabag_distance]
+- [Z_teabag_contact, S_teabag_contact]
+- [S_teabag_contact, Y_teabag_contact]
+- [Z_teabag_weight, S_teabag_weight]
+- [S_teabag_weight, Y_teabag_weight]
+- [Z_cup_distance, S_cup_distance]
+- [S_cup_distance, Y_cup_distance]
+- [Z_cup_contact, S_cup_contact]
+- [S_cup_contact, Y_cup_contact]
+- [Z_cup_weight, S_cup_weight]
+- [S_cup_weight, Y_cup_weight]
+- [Z_kettle_distance, S_kettle_distance]
+- [S_kettle_distance, Y_kettle_distance]
+- [Z_kettle_contact, S_kettle_contact]
+- [S_kettle_contact, Y_kettle_contact]
+- [Z_kettle_weight, S_kettle_weight]
+- [S_kettle_weight, Y_kettle_weight]
+- [Z_hand_distance, S_hand_distance]
+- [S_hand_distance, Y_hand_distance]
+- [Z_hand_contact, S_hand_contact]
+- [S_hand_contact, Y_hand_contact]
+- [Z_hand_weight, S_hand_weight]
+- [S_hand_weight, Y_hand_weight]
+- [Z_teabag_cup_distance, S_teabag_cup_distance]
+- [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_kettle_distance, S_teabag_kettle_distance]
+- [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_hand_distance, S_teabag_hand_distance]
+- [S_teabag_hand_distance, Y_teabag_hand_distance]
+- [Z_cup_kettle_distance, S_cup_kettle_distance]
+- [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_hand_distance, S_cup_hand_distance]
+- [S_cup_hand_distance, Y_cup_hand_distance]
+- [Z_kettle_hand_distance, S_kettle_hand_distance]
+- [S_kettle_hand_distance, Y_kettle_hand_distance]
+cpds:
+  teabag_distance:
+    pre: {mean: 0.464590597096521, std: 0.02069348235432478}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    post:
+      m00: {weight: 1.0, bias: 0.08009754820894514, std: 0.04644390045631872}
+    postcondition:
+      m00: [0.35192421895865134, 0.737452071652281]
+  teabag_contact:
+    pre: [0.8888888888888888, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9987515605493134, 0.0012484394506866417]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  teabag_weight:
+    pre: [0.8888888888888888, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9987515605493134, 0.0012484394506866417]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  cup_distance:
+    pre: {mean: 0.34494455507322946, std: 0.0041865607619037005}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    post:
+      m00: {weight: 1.0, bias: -0.03775788297461038, std: 0.025206654190294768}
+    postcondition:
+      m00: [0.23186839119345293, 0.3825049530037853]
+  cup_contact:
+    pre: [0.8888888888888888, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9987515605493134, 0.0012484394506866417]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  cup_weight:
+    pre: [0.7272727272727273, 0.09090909090909091, 0.09090909090909091, 0.09090909090909091]
+    sensor:
+    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    post:
+      m00:
+      - [0.9962640099626402, 0.0012453300124533003, 0.0012453300124533003, 0.0012453300124533003]
+      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+    postcondition: {m00: 0}
+  kettle_distance:
+    pre: {mean: 0.355806311706861, std: 0.010086093447484394}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    post:
+      m00: {weight: 0.7086683381334953, bias: -0.11039519969858448, std: 0.033127859717800856}
+    postcondition:
+      m00: [0.04051486066558581, 0.24299207516666443]
+  kettle_contact:
+    pre: [0.8888888888888888, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9987515605493134, 0.0012484394506866417]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  kettle_weight:
+    pre: [0.7272727272727273, 0.09090909090909091, 0.09090909090909091, 0.09090909090909091]
+    sensor:
+    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
+    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    post:
+      m00:
+      - [0.9962640099626402, 0.0012453300124533003, 0.0012453300124533003, 0.0012453300124533003]
+      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
+      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+    postcondition: {m00: 0}
+  hand_distance:
+    pre: {mean: 0.31456827056384246, std: 0.016244870445525927}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    post:
+      m00: {weight: 1.0, bias: 0.04341512060641025, std: 0.028539857141812938}
+    postcondition:
+      m00: [0.25683445322616005, 0.4591323291143453]
+  hand_contact:
+    pre: [0.8888888888888888, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9987515605493134, 0.0012484394506866417]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  hand_weight:
+    pre: [0.8888888888888888, 0.1111111111111111]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m00:
+      - [0.9987515605493134, 0.0012484394506866417]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m00: 0}
+  teabag_cup_distance:
+    pre: {mean: 0.271019304852682, std: 0.06889806085076991}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.2703648222736222e-05, std: 0.0001}
+    postcondition:
+      m00: [0.06541510739425191, 0.47659809501466666]
+  teabag_kettle_distance:
+    pre: {mean: 0.4906718149668031, std: 0.04857321516515909}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.2962143665465728e-05, std: 0.0001}
+    postcondition:
+      m00: [0.34571672249899565, 0.6356009831472798]
+  teabag_hand_distance:
+    pre: {mean: 0.4134378137163499, std: 0.031231798655316126}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -8.13045370907333e-06, std: 0.0001}
+    postcondition:
+      m00: [0.3202351120360464, 0.5066242544892354]
+  cup_kettle_distance:
+    pre: {mean: 0.23172127193972494, std: 0.018300095132580265}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999995277117196, bias: 2.0705768993426306e-07, std: 0.0001}
+    postcondition:
+      m00: [0.17711408688737543, 0.2863286522289722]
+  cup_hand_distance:
+    pre: {mean: 0.2659363106912811, std: 0.01574757343358978}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999981593816063, bias: -1.4755775051397295e-06, std: 0.0001}
+    postcondition:
+      m00: [0.21894357807255382, 0.3129251131804681]
+  kettle_hand_distance:
+    pre: {mean: 0.350240147440105, std: 0.03230224186813764}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 0.9999995657274886, bias: -7.300858740978886e-07, std: 0.0001}
+    postcondition:
+      m00: [0.2538507042076112, 0.4466278263015138]
