@@ -184,10 +184,11 @@ def wilson_interval(successes: int, trials: int, z: float = 1.959964) -> tuple[f
 
 def table(summary: dict) -> str:
     """The success table of a :func:`summarise` summary, one row per scenario."""
-    lines = [f"{'scenario':<20} {'trials':>6} {'success':>8} {'rate':>6} {'95% interval':>13}  failures by cause"]
+    w = max([20] + [len(name) for name in summary])
+    lines = [f"{'scenario':<{w}} {'trials':>6} {'success':>8} {'rate':>6} {'95% interval':>13}  failures by cause"]
     for name, s in summary.items():
         causes = ", ".join(f"{c} x{n}" for c, n in sorted(s["failures"].items(), key=lambda cn: -cn[1])) or "-"
         lo, hi = s["interval_95"]
         interval = f"{lo:.0%}-{hi:.0%}"
-        lines.append(f"{name:<20} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%} {interval:>13}  {causes}")
+        lines.append(f"{name:<{w}} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%} {interval:>13}  {causes}")
     return "\n".join(lines)
