@@ -21,10 +21,11 @@ def misfits(costs: np.ndarray, seed: int = 0) -> np.ndarray:
     """Demos whose alignment cost stands apart, shape (n,) bool.
 
     A two-component Gaussian mixture on log costs; if BIC prefers it to one component, the
-    component of the higher mean holds the misfits. With fewer than six demos, none. A split
-    this finds among demos of one order (BIC splits ten costs of 0.24-0.34 in two) is undone
-    later: its kind's primitives merge into the first kind's in the same order (:func:`same_order`),
-    and such a kind is no kind (:meth:`motion.library.MotionLibrary.fit`).
+    component of the higher mean holds the misfits, if they stand apart: the gap between the two
+    groups (in log cost) is wider than the fitting group's own spread. With fewer than six demos,
+    none. A split this still finds among demos of one order (ten synthetic costs of 0.24-0.34 split
+    in two) is undone later: its kind's primitives merge into the first kind's in the same order
+    (:func:`same_order`), and such a kind is no kind (:meth:`motion.library.MotionLibrary.fit`).
     """
     costs = np.asarray(costs, dtype=float)
     out = np.zeros(len(costs), dtype=bool)
@@ -36,7 +37,14 @@ def misfits(costs: np.ndarray, seed: int = 0) -> np.ndarray:
     if two.bic(x) >= one.bic(x):
         return out
     high = int(np.argmax(two.means_.ravel()))
-    return two.predict(x) == high
+    mis = two.predict(x) == high
+    if mis.all() or not mis.any():
+        return out
+    # BIC alone splits a continuum: the costs of one order spread with the placement (0.16-0.39
+    # on the default demos, split 12 / 38). Misfits must stand apart: the gap to them (in log
+    # cost) wider than the fitting demos' own spread (another order: 0.60 against 0.47).
+    fit = x[~mis, 0]
+    return mis if x[mis, 0].min() - fit.max() > np.ptp(fit) else out
 
 
 def same_motion(instances_a: Sequence[np.ndarray], ref_a: np.ndarray, instances_b: Sequence[np.ndarray],

@@ -87,3 +87,9 @@ def test_misfits_need_a_real_split():
     two = np.concatenate([one, rng.lognormal(1.5, 0.1, 10)])
     assert np.array_equal(misfits(two), np.r_[np.zeros(40, bool), np.ones(10, bool)])
     assert not misfits(two[:5]).any()  # too few to tell
+
+
+def test_a_continuum_of_costs_is_one_kind():
+    """The costs of one order spread with the placement; BIC alone would split them."""
+    costs = np.exp(np.linspace(np.log(0.16), np.log(0.39), 49))
+    assert not misfits(costs).any()
