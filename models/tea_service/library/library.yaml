@@ -33,6 +33,9 @@ primitives:
 - {name: m26, file: primitives/m26.yaml, path: primitives/m26.path.yaml}
 - {name: m27, file: primitives/m27.yaml, path: primitives/m27.path.yaml}
 - {name: m28, file: primitives/m28.yaml, path: primitives/m28.path.yaml}
+kinds:
+- [m00, m01, m02, m03, m04, m05, m06, m07, m08, m09, m10, m11, m12, m13, m14, m15, m16, m17, m18, m19,
+  m20, m21, m22, m23, m24, m25, m26, m27, m28]
 demos:
 - id: demo_c00_00
   segments:
