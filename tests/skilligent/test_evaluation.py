@@ -75,3 +75,18 @@ def test_an_episode_runs_in_the_physics_the_models_were_learned_in():
         seen = []
         run_scenario(models, scenario, recorder=lambda w: seen.append((w.coupled_fingers, w.box_finger_pads)))
         assert seen and set(seen) == {(coupled, pads)}
+
+
+def test_a_trial_draws_its_own_random_moments():
+    from sim.scenario import ScenarioDriver
+    from skilligent.evaluation import trial_scenario
+
+    base = load_scenario(ROOT / "sim" / "scenarios" / "snatch_then_move_cup.yaml")
+
+    def moment(trial, seed=1000):
+        sc = trial_scenario(base, trial, seed)
+        return ScenarioDriver(sc, None).pending[1][1].trigger.time
+
+    times = [moment(k) for k in range(8)]
+    assert all(9.0 <= t <= 14.0 for t in times) and len(set(times)) == 8
+    assert moment(3) == moment(3) != moment(3, seed=1001)
