@@ -32,6 +32,9 @@ def test_judge_names_the_first_failure():
     assert judge({**ok, "water_in_cup_ml": 50.0}, nominal, False, True)[1] == "less than 100 mL poured"
     assert judge(ok, insert, True, True)[1] == "handled the teabag the person had put in"
     assert judge(ok, nominal, False, False)[1] == "served, but did not stop"
+    at_hand = {**ok, "poured_at_hand_ml": 12.0}
+    assert judge(at_hand, nominal, False, True)[1] == "poured while the person's hand was at the cup"
+    assert judge({**ok, "poured_at_hand_ml": 3.0}, nominal, False, True) == (True, "")
 
 
 def test_summary_and_table():
