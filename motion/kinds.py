@@ -3,9 +3,10 @@
 Carrying one representative's segments onto every demo by DTW (``labelling="align"``) assumes one
 order of the steps. A demo that serves the water before the teabag aligns badly to a teabag-first
 template: its mean DTW cost per sample stands apart from the others'. :func:`misfits` finds such a
-group without a threshold (a two-component mixture on the log costs, kept only if BIC prefers it),
-and :func:`merge_candidate` decides whether a primitive of one kind is the same motion as one of
-another (so that the same primitive can occur at different places in different demos).
+group without a threshold (a two-component mixture on the log costs, kept only if BIC prefers it
+and the group stands apart), :func:`same_motion` decides whether a primitive of one kind is the
+same motion as one of another (so that the same primitive can occur at different places in
+different demos), and :func:`same_order` whether a candidate kind is only an existing one again.
 """
 from __future__ import annotations
 

@@ -6,13 +6,14 @@ are then segmented and labelled in one of four ways (``labelling``):
 
 * ``"kinds"`` (default): as ``"align"`` below, for every *kind* of demonstration the data holds.
   Demos that do the steps in another order align badly to the representative's template; when
-  their DTW costs stand apart (:func:`motion.kinds.misfits`, BIC on a two-component mixture, no
-  threshold), the modal demo among them becomes the representative of a new kind, with primitives
-  of its own, and every demo is aligned to the kind whose template it fits best. A primitive of a
+  their DTW costs stand apart (:func:`motion.kinds.misfits`: BIC on a two-component mixture and a
+  gap wider than the fitting group's spread, no threshold), the modal demo among them becomes
+  the representative of a new kind, with primitives of its own, and every demo is aligned to the
+  kind whose template it fits best. A primitive of a
   later kind that is the same motion as one of an earlier kind (:func:`motion.kinds.same_motion`:
-  each one's segments lie within the other's own spread by DTW) is merged into it, so the same
-  primitive occurs at different places in demos of different kinds. On demos of one order this is
-  ``"align"`` exactly.
+  one's segments lie within the other's own spread by DTW) is merged into it, so the same
+  primitive occurs at different places in demos of different kinds. When demos of one order give
+  one kind, this is ``"align"`` exactly (they may still split: docs/design.md).
 * ``"align"``: the representative's boundaries are carried to each demo along the DTW
   path between the demo and the task template (the primitives reproduced back to back), and each
   lands on the demo's own nearest boundary if one is close. Every demo then has the same segments
@@ -140,20 +141,12 @@ class MotionLibrary:
         values, freq = np.unique(counts, return_counts=True)
         modal = values[np.argmax(freq)]
         self.representative_ = int(np.flatnonzero(counts == modal)[0])
-        t, X = demos[self.representative_]
-        names = list(self.names) if self.names is not None else [f"m{k:02d}" for k in range(modal)]
         if self.labelling not in LABELLINGS:
             raise ValueError(f"labelling must be one of {LABELLINGS}, got {self.labelling!r}")
-        if len(names) != modal:
-            raise ValueError(f"{len(names)} names given for {modal} primitives")
+        self._check_names(modal)
         self.primitives_ = []
-        for name, (a, b) in zip(names, self.segments_[self.representative_]):
-            dmp = _unfitted(self.dmp, DMP).fit(t[a:b + 1] - t[a], X[a:b + 1])
-            path = None
-            if paths is not None:
-                path = _unfitted(self.path_dmp, DMP).fit(t[a:b + 1] - t[a], np.asarray(paths[self.representative_])[a:b + 1])
-            self.primitives_.append(Primitive(name, dmp, {"demo": self.representative_, "start": int(a), "end": int(b)},
-                                              path))
+        self._learn_primitives(demos, paths, self.representative_, self.segments_[self.representative_])
+        self._apply_names()
         self.labels_, self.distances_ = [], []
         for k, ((t, X), segs) in enumerate(zip(demos, self.segments_)):
             if self.labelling == "align":
@@ -215,8 +208,7 @@ class MotionLibrary:
                 if any(same_order(self.kinds_[-1], seq) for seq in self.kinds_[:-1]):
                     reps.pop()
                     self.kinds_.pop()
-                    costs = costs[:, :-1]
-                    del self.labels_  # realigned below
+                    self.labels_ = []  # realigned below
                     self._drop_unused_primitives()
                     break
             # Demos that fit no kind's template: a kind of their own if enough of them (three, as
@@ -233,16 +225,22 @@ class MotionLibrary:
         final = np.argmin(np.array([self._kind_costs(t, X) for t, X in demos]), axis=1)
         final[reps] = np.arange(len(reps))
         self._align_to_kinds(demos, own, reps, final)
-        dt = float(np.median(np.diff(demos[0][0])))
-        refs = self.reproductions(dt)
-        self.distances_ = [np.array([dtw_distance(X[a:b + 1], refs[lab]) for (a, b), lab in zip(segs, labels)])
+        refs = self.reproductions(float(np.median(np.diff(demos[0][0]))))
+        self.distances_ = [_segment_distances(X, segs, labels, refs)
                            for (t, X), segs, labels in zip(demos, self.segments_, self.labels_)]
+        self._check_names(len(self.primitives_))
+        self._apply_names()
+        return self
+
+    def _check_names(self, n: int) -> None:
+        if self.names is not None and len(self.names) != n:
+            raise ValueError(f"{len(self.names)} names given for {n} primitives")
+
+    def _apply_names(self) -> None:
+        """The given ``names`` on the primitives (they are ``m00``, ``m01``, ... otherwise)."""
         if self.names is not None:
-            if len(self.names) != len(self.primitives_):
-                raise ValueError(f"{len(self.names)} names given for {len(self.primitives_)} primitives")
             for prim, name in zip(self.primitives_, self.names):
                 prim.name = name
-        return self
 
     def _drop_unused_primitives(self) -> None:
         """Keep only primitives some kind uses, renumbered in order of first use."""
@@ -252,8 +250,7 @@ class MotionLibrary:
         for k, prim in enumerate(self.primitives_):
             prim.name = f"m{k:02d}"
         self.kinds_ = [[new[p] for p in seq] for seq in self.kinds_]
-        if hasattr(self, "labels_"):
-            self.labels_ = [np.array([new[p] for p in labs]) for labs in self.labels_]
+        self.labels_ = [np.array([new[p] for p in labs]) for labs in self.labels_]
 
     def _align_to_kinds(self, demos, own, reps, kind_of_demo) -> None:
         """Segments and labels of every demo from its kind's template (a representative keeps its own)."""
@@ -337,10 +334,8 @@ class MotionLibrary:
         return keep_ramps_whole(segments, X, self.whole_ramps)
 
     def _aligned_labels(self, t, X, segments) -> tuple[np.ndarray, np.ndarray]:
-        dt = float(np.median(np.diff(t)))
-        refs = self.reproductions(dt)
-        dists = [dtw_distance(X[a:b + 1], refs[k]) for k, (a, b) in enumerate(segments)]
-        return np.arange(len(segments)), np.array(dists)
+        labels = np.arange(len(segments))
+        return labels, _segment_distances(X, segments, labels, self.reproductions(float(np.median(np.diff(t)))))
 
     def reproductions(self, dt: float) -> list[np.ndarray]:
         """Every primitive's nominal reproduction sampled every ``dt`` seconds."""
@@ -428,6 +423,11 @@ def monotone_assignment(C: np.ndarray) -> np.ndarray:
     for k in range(n - 1, 0, -1):
         labels[k - 1] = int(np.argmin(D[k - 1, : labels[k] + 1]))
     return labels
+
+
+def _segment_distances(X: np.ndarray, segments, labels, refs: list[np.ndarray]) -> np.ndarray:
+    """DTW distance of every segment of ``X`` to the reproduction of its label, shape (n_segments,)."""
+    return np.array([dtw_distance(X[a:b + 1], refs[lab]) for (a, b), lab in zip(segments, labels)])
 
 
 def _unfitted(proto, default):

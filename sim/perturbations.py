@@ -145,8 +145,8 @@ def move_cup(world, to_xy, grip: str = "rim") -> Intervention:
     if grip == "side":
         dest = np.array([to_xy[0], to_xy[1], 0.002]) + CUP_SIDE
         return Intervention("move_cup", "cup", [
-            Phase(0.7, _beside_cup(0.05)),
-            Phase(0.3, _beside_cup(0.0), then="grab"),
+            Phase(0.7, _at_cup(CUP_SIDE, 0.05)),
+            Phase(0.3, _at_cup(CUP_SIDE, 0.0), then="grab"),
             Phase(0.3, _by([0.0, 0.0, 0.02])),
             Phase(0.7, _fixed(dest + np.array([0, 0, 0.02]))),
             Phase(0.3, _fixed(dest), then="release"),
@@ -167,11 +167,11 @@ def move_cup(world, to_xy, grip: str = "rim") -> Intervention:
     ])
 
 
-def _beside_cup(away: float) -> Callable:
-    """The palm beside the cup (``CUP_SIDE``), ``away`` further out towards the person."""
-    def target(world, start):
-        return world.pose("cup")[0] + CUP_SIDE + np.array([away, 0.0, 0.0])
-    return target
+def _at_cup(offset, away: float) -> Callable:
+    """The palm at ``offset`` from the cup (which may be moving), ``away`` further out towards the
+    person (+x)."""
+    offset, shift = np.asarray(offset, dtype=float), np.array([away, 0.0, 0.0])
+    return lambda world, start: world.pose("cup")[0] + offset + shift
 
 
 def reach_cup(world, stay: float = 1.0) -> Intervention:
@@ -181,15 +181,11 @@ def reach_cup(world, stay: float = 1.0) -> Intervention:
     rest = np.asarray(world.placement.hand, dtype=float)
     over = np.array([bodies.CUP_RADIUS + bodies.HAND_HALF[0] - 0.008, 0.0,
                      bodies.CUP_HEIGHT + bodies.HAND_HALF[2] + 0.004])
-
-    def at_rim(away):
-        return lambda world, start: world.pose("cup")[0] + over + np.array([away, 0.0, 0.0])
-
     return Intervention("reach_cup", "cup", [
-        Phase(0.8, at_rim(0.06)),
-        Phase(0.4, at_rim(0.0)),
-        Phase(stay, at_rim(0.0)),
-        Phase(0.4, at_rim(0.08)),
+        Phase(0.8, _at_cup(over, 0.06)),
+        Phase(0.4, _at_cup(over, 0.0)),
+        Phase(stay, _at_cup(over, 0.0)),
+        Phase(0.4, _at_cup(over, 0.08)),
         Phase(0.8, _fixed(rest)),
     ])
 

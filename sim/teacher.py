@@ -91,8 +91,7 @@ class Teacher:
         up = np.array([0.0, 0.0, 1.0])
         if self.style == "classic":
             return target + up * self.rng.uniform(low, high) + self._jitter(jitter)
-        angle, r = self.rng.uniform(0, 2 * np.pi), self.rng.uniform(0.02, 0.05)
-        return target + np.array([r * np.cos(angle), r * np.sin(angle), self.rng.uniform(0.06, 0.18)])
+        return target + self._to_side(0.02, 0.05) + up * self.rng.uniform(0.06, 0.18)
 
     def _pause(self) -> float:
         """Extra seconds the varied teacher rests after a sub-motion (mostly none)."""
@@ -104,9 +103,12 @@ class Teacher:
         """Where a corrected approach aims first, relative to its target (varied style, one in ten)."""
         if self.style == "classic" or self.rng.uniform() >= 0.1:
             return None
-        angle = self.rng.uniform(0, 2 * np.pi)
-        r = self.rng.uniform(0.02, 0.04)
-        return np.array([r * np.cos(angle), r * np.sin(angle), 0.03])
+        return self._to_side(0.02, 0.04) + np.array([0.0, 0.0, 0.03])
+
+    def _to_side(self, near: float, far: float) -> np.ndarray:
+        """A horizontal offset, shape (3,), in a random direction, ``near`` to ``far`` metres long."""
+        angle, r = self.rng.uniform(0, 2 * np.pi), self.rng.uniform(near, far)
+        return np.array([r * np.cos(angle), r * np.sin(angle), 0.0])
 
     def _duration(self, nominal: float) -> float:
         return nominal * self.rng.uniform(0.8, 1.25) / self.speed
@@ -193,9 +195,27 @@ class Teacher:
             move("release_teabag", [here(), here() + up * 0.03], 0.8, grip=OPEN, hold=0.1 + self._pause(), arm=(0.5, 1.0),
                  fingers=(0.0, 0.45))
 
+        def kettle():
+            """The kettle's six sub-motions: approach, grasp, deliver to the cup, pour, place, release."""
+            kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * KETTLE_GRIP_ABOVE
+            approach("approach_kettle", kh, 0.1, 0.15, 0.006, [kh + up * 0.02], 1.8)
+            move("grasp_kettle", [here(), kh], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
+            spout_target = cup + up * (rim + 0.035) + self._jitter(0.003) * [1, 1, 0]
+            pour_start = spout_target - SPOUT_FROM_HANDLE + up * KETTLE_GRIP_ABOVE
+            move("deliver_kettle", [here(), here() + up * self.rng.uniform(0.1, 0.15), pour_start + up * 0.04,
+                                    pour_start], 2.2, hold=hold_time())
+            move("tilt_kettle", [here()], 2.4, orn_from=0.0, orn_to=POUR_ANGLE * self.rng.uniform(0.95, 1.05),
+                 spout_fixed=spout_target + up * KETTLE_GRIP_ABOVE, hold=self.rng.uniform(0.6, 0.9))
+            set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + KETTLE_GRIP_ABOVE + 0.008)
+            end = move("place_kettle", [here(), here() + up * 0.1, set_down + up * 0.08, set_down], 2.2, upright=True)
+            # Lower the hand a little while the fingers open, as a person does: lifting straight away
+            # lets the opening finger drag the handle bar and tip the released kettle.
+            move("release_kettle", [end, end - up * 0.01, end + up * 0.05], 0.8, grip=OPEN, hold=0.1 + self._pause(),
+                 fingers=(0.0, 0.45))
+
         if self.order == "teabag_first":
             teabag()
-        self._kettle(w, move, approach, here, hold_time, cup, rim, place_spot)
+        kettle()
         if self.order == "water_first":
             teabag()
         # --- cup
@@ -206,22 +226,3 @@ class Teacher:
         move("deliver_cup", [here(), here() + up * 0.1, hand_target + up * 0.06, hand_target], 2.2, hold=hold_time())
         move("release_cup", [here(), here() + up * 0.04], 0.9, grip=OPEN, hold=0.2, arm=(0.5, 1.0), fingers=(0.0, 0.45))
         return demo
-
-    def _kettle(self, w, move, approach, here, hold_time, cup, rim, place_spot) -> None:
-        """The kettle's six sub-motions: approach, grasp, deliver to the cup, pour, place, release."""
-        up = np.array([0.0, 0.0, 1.0])
-        kh = w.grasp_point("kettle") + self._jitter(0.002) * [1, 1, 0] + up * KETTLE_GRIP_ABOVE
-        approach("approach_kettle", kh, 0.1, 0.15, 0.006, [kh + up * 0.02], 1.8)
-        move("grasp_kettle", [here(), kh], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
-        spout_target = cup + up * (rim + 0.035) + self._jitter(0.003) * [1, 1, 0]
-        pour_start = spout_target - SPOUT_FROM_HANDLE + up * KETTLE_GRIP_ABOVE
-        move("deliver_kettle", [here(), here() + up * self.rng.uniform(0.1, 0.15), pour_start + up * 0.04, pour_start], 2.2,
-             hold=hold_time())
-        move("tilt_kettle", [here()], 2.4, orn_from=0.0, orn_to=POUR_ANGLE * self.rng.uniform(0.95, 1.05),
-             spout_fixed=spout_target + up * KETTLE_GRIP_ABOVE, hold=self.rng.uniform(0.6, 0.9))
-        set_down = place_spot + up * (bodies.KETTLE_HANDLE_HEIGHT + KETTLE_GRIP_ABOVE + 0.008)
-        end = move("place_kettle", [here(), here() + up * 0.1, set_down + up * 0.08, set_down], 2.2, upright=True)
-        # Lower the hand a little while the fingers open, as a person does: lifting straight away
-        # lets the opening finger drag the handle bar and tip the released kettle.
-        move("release_kettle", [end, end - up * 0.01, end + up * 0.05], 0.8, grip=OPEN, hold=0.1 + self._pause(),
-             fingers=(0.0, 0.45))

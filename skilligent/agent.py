@@ -89,6 +89,14 @@ DT = 1.0 / 25.0
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state")
+
+
+def rule_set(rules: Iterable[str]) -> tuple[str, ...]:
+    """``rules`` checked against ``RULES`` and in ``RULES``' order (so results name them alike)."""
+    unknown = sorted(set(rules) - set(RULES))
+    if unknown:
+        raise ValueError(f"unknown rules {unknown}; known: {' '.join(RULES)}")
+    return tuple(r for r in RULES if r in set(rules))
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
@@ -206,10 +214,7 @@ class Agent:
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
                  unavailable: Iterable[str] = (), fk: Callable | None = None,
                  rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion"):
-        self.rules = frozenset(rules)
-        unknown = sorted(self.rules - set(RULES))
-        if unknown:
-            raise ValueError(f"unknown rules {unknown}; known: {list(RULES)}")
+        self.rules = frozenset(rule_set(rules))
         self.models = models
         self.ik, self.fk = ik, fk
         self.margin, self.patience = margin, patience
@@ -302,12 +307,12 @@ class Agent:
             self.running = None
         p_sel = mhat.copy()
         keep = 1.0
-        if self.running is not None:
+        if self.running is not None and "preemption" in self.rules:  # what it must keep matters to pre-emption alone
             r = self.running.option
             keep = float(np.prod(P[r, self._invariant[r]]))
             if self.running.keep_at_start is None:
                 self.running.keep_at_start = keep
-            if not self.running.preempting and "preemption" in self.rules:
+            if not self.running.preempting:
                 # Re-planning after a surprise judges the running option by the whole situation.
                 p_sel[r] = keep
         active = self._active if self.running is None else self.running.option_id

@@ -162,10 +162,10 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
     import time
 
     from modelio import atomic_write_text
-    from skilligent.agent import DEFAULT_RULES, RULES
+    from skilligent.agent import DEFAULT_RULES, rule_set
     from skilligent.evaluation import evaluate, summarise, table
 
-    rules = [r for r in RULES if r in set(DEFAULT_RULES if rules is None else rules)]
+    rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
     start = time.perf_counter()
     results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules, mvp)
     wall = time.perf_counter() - start
@@ -183,11 +183,12 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
 
 
 def _eval(args) -> int:
-    from skilligent.agent import DEFAULT_RULES, RULES
+    from skilligent.agent import DEFAULT_RULES, rule_set
 
-    unknown = sorted(set(args.without) | set(args.rules or ()) - set(RULES))
-    if unknown:
-        print(f"skilligent eval: unknown rules {unknown}; known: {' '.join(RULES)}", file=sys.stderr)
+    try:
+        rule_set([*args.without, *(args.rules or ())])
+    except ValueError as err:
+        print(f"skilligent eval: {err}", file=sys.stderr)
         return 2
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed

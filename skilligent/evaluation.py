@@ -20,7 +20,7 @@ import numpy as np
 from sim.placements import make_placements
 from sim.predicates import predicates
 from sim.scenario import Scenario, load_scenario
-from skilligent.agent import DEFAULT_RULES, RULES, Agent, Trace, run_episode
+from skilligent.agent import DEFAULT_RULES, Agent, Trace, rule_set, run_episode
 from skilligent.model_folder import ModelFolder, load_model_folder
 
 # Trials draw placements from (EVAL_STREAM, seed): a stream the demonstrations (seed, 7919) never use.
@@ -127,7 +127,7 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
     independent sets of placements), on ``workers`` processes (every core by default); ``decay``,
     ``rules`` and ``mvp`` are the agent's."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
-    rules = tuple(r for r in RULES if r in set(rules))
+    rules = rule_set(rules)
     jobs = [(str(models_dir), str(p), k, int(s), decay, rules, mvp) for s in seeds for p in scenario_paths
             for k in range(trials)]
     workers = workers or os.cpu_count() or 1
