@@ -58,6 +58,17 @@ Choices (docs/design.md, "Skill inference"):
   and without them "at the cup, open" and "at the cup, holding it" differ in no entity variable.
   Open and closed are the two halves of the commanded range the primitives span. The converse is
   not a rule: a skill demonstrated from an open hand may start closed (it opens on the way).
+* Yield: a running skill watches the entity-pair distances its demonstrations kept
+  (``Skill.keeps``, :mod:`skilligent.clearance`; a pour keeps the cup where it is relative to the
+  person's hand). When one changes by more than the demonstrations' jitter for ``YIELD_TICKS``
+  ticks, and the change is someone else's doing (an entity moved that the robot does not hold),
+  the skill yields: a spring (the primitive's DMP without its forcing term) takes the arm back to
+  where the skill started, i.e. to where the skill before it ended, recomputed from the entities
+  now, so that the kettle tilts back and follows a cup carried away. Once the intruder is back
+  where it was, or withdrawn, and nothing has moved for ``STILL_TICKS``, the robot decides again
+  from the graph as if the skill before had just completed (the yielded skill is usually chosen
+  again, from its start). A skill that was started by a pre-emption, or first, goes back to its
+  recorded start.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -66,6 +77,7 @@ Choices (docs/design.md, "Skill inference"):
 """
 from __future__ import annotations
 
+import copy
 import csv
 import io
 from dataclasses import dataclass, field
@@ -79,6 +91,7 @@ from affordance.inference import AffordanceEvaluator
 from affordance.tolerance import with_tolerance_intervals
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
+from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
 from skilligent.relations import pair_distances, pair_name
 from skilligent.skills import Skill
@@ -86,7 +99,7 @@ from skilligent.skills import Skill
 DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
-RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning")
+RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state")
 
@@ -98,6 +111,7 @@ def rule_set(rules: Iterable[str]) -> tuple[str, ...]:
         raise ValueError(f"unknown rules {unknown}; known: {' '.join(RULES)}")
     return tuple(r for r in RULES if r in set(rules))
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
+YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yields (one bad reading is not enough)
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
 
@@ -131,7 +145,7 @@ class Trace:
     def skills(self) -> list[tuple[float, str, str]]:
         """(time, option, primitive) of every skill started, in order."""
         return [(t, a, p) for t, a, p, e in zip(self.t, self.running, self.primitive, self.events)
-                if "start" in e or "preempt" in e]
+                if any(tag.startswith(("start ", "preempt ")) for tag in e.split("; "))]
 
     def to_csv(self, path: str | Path) -> None:
         """One row per tick: t, running option, primitive, events, then mhat and m per option."""
@@ -149,13 +163,14 @@ class RunningSkill:
     """A skill being executed: its DMP stepper and how its goal is recomputed."""
 
     def __init__(self, affordance: str, primitive: str, option: int, skill: Skill, dmp, x0, xd0, goal, start_ee,
-                 path=None, path_v0=None, path_goal=None):
+                 path=None, path_v0=None, path_goal=None, duration: float | None = None):
         self.affordance, self.primitive, self.option, self.skill = affordance, primitive, option, skill
         self.option_id = option_id(affordance, primitive)
-        self.stepper = DMPStepper(dmp, x0, goal, skill.duration, xd0)
+        self.duration = skill.duration if duration is None else duration
+        self.stepper = DMPStepper(dmp, x0, goal, self.duration, xd0)
         # The grasp point's path in task space (see "Motion"), from where it is now.
         self.path = None if path is None else DMPStepper(path, np.asarray(start_ee, dtype=float), path_goal,
-                                                         skill.duration, path_v0)
+                                                         self.duration, path_v0)
         self.start_ee = start_ee
         self.origin: np.ndarray | None = None
         self.keep_at_start: float | None = None
@@ -163,12 +178,16 @@ class RunningSkill:
         self.lets_go = False  # commands the fingers wider than they were when it started
         self.robot_still = False
         self._last: np.ndarray | None = None
+        self.watch: Watch | None = None  # its kept relations (see "Yield")
+        self.previous: RunningSkill | None = None  # the skill that ended where this one started
+        self.retreat = False  # going back to where a yielded skill started
+        self.fixed = False  # its goal does not follow an entity
 
     @property
     def finished(self) -> bool:
         st = self.stepper
         settled = np.max(np.abs(st.x - st.goal_target)) < 0.01 and np.max(np.abs(st.xd)) < 0.05
-        return st.t >= self.skill.duration and ((settled and self.robot_still) or st.t >= 2.0 * self.skill.duration)
+        return st.t >= self.duration and ((settled and self.robot_still) or st.t >= 2.0 * self.duration)
 
     def observe(self, q: np.ndarray, gripper: float | None) -> None:
         """The measured state after a tick: the skill is done only once the arm and fingers have
@@ -257,6 +276,8 @@ class Agent:
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
         self._pairs: list[tuple[str, str]] | None = None  # entity pairs whose distance is a variable
+        self._last_done: RunningSkill | None = None  # the skill completed last
+        self._broken_streak = 0  # ticks the running skill's kept relations have been broken
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -296,18 +317,34 @@ class Agent:
         P = ev.evaluator.variable_probabilities(evidence)
         mhat = np.prod(P, axis=1)
         tags = [events] if events else []
-        if self.running is not None and self.running.finished:
+        if self.running is not None and self.running.retreat:
+            # Back where the yielded skill started: decide again once the intervention is over.
+            if self.running.finished and self.running.watch.clear(positions):
+                tags.append(f"clear {self.running.option_id}")
+                self.running = None
+        elif self.running is not None and self.running.finished:
             run = self.running
             tags.append(f"complete {run.option_id}")
             self._active = run.option_id
             self._recent = (self._recent + [run.primitive])[-RECENT:]
+            self._last_done = run
             if run.option_id in self._terminal:
                 self.done = True
                 tags.append("done")
             self.running = None
+        elif self.running is not None and self.running.watch is not None:
+            broken = self.running.watch.broken(positions, ee)
+            self._broken_streak = self._broken_streak + 1 if broken else 0
+            if self._broken_streak >= YIELD_TICKS:
+                # Only for someone else's doing: a relation the robot's own load changes is no intrusion.
+                self.running.watch.blame(positions, ee, broken)
+                if self.running.watch.intruders:
+                    tags.append(f"yield {self.running.option_id} ({', '.join(self.running.watch.intruders)})")
+                    self._retreat(ee, positions)
         p_sel = mhat.copy()
         keep = 1.0
-        if self.running is not None and "preemption" in self.rules:  # what it must keep matters to pre-emption alone
+        pre_emptible = self.running is not None and not self.running.retreat
+        if pre_emptible and "preemption" in self.rules:  # what it must keep matters to pre-emption alone
             r = self.running.option
             keep = float(np.prod(P[r, self._invariant[r]]))
             if self.running.keep_at_start is None:
@@ -331,8 +368,9 @@ class Agent:
                     m = ev.motivation(np.where(excluded, 0.0, p_sel), active)
                     robust = np.where(excluded, 0.0, robust)
                 self._start(self._next(m, robust, active), ee, positions, gripper)
+                self.running.previous = self._last_done
                 tags.append(f"start {self.running.option_id}")
-            elif "preemption" in self.rules:
+            elif pre_emptible and "preemption" in self.rules:
                 r = self.running.option
                 # A skill that opens the hand loses its contacts by its own command, not by surprise.
                 lost = keep < self.running.keep_at_start / self.margin and not self.running.lets_go
@@ -438,9 +476,46 @@ class Agent:
         path = prim.path if self.fk is not None else None
         run = RunningSkill(name, action, row, skill, prim.dmp, self._x, self._xd, self._goal(skill, point),
                            np.asarray(ee, dtype=float), path, self._path_v, point)
-        run.origin = origin
+        run.origin = point  # the goal point, to tell when the entity has really moved
         run.lets_go = gripper is not None and skill.gripper_command > gripper
+        if "yield" in self.rules and skill.keeps:
+            run.watch = Watch(skill.keeps, {pair_name(a, b): (a, b) for a, b in self._pairs or []}, positions, ee)
+        self._broken_streak = 0
         self.running = run
+
+    def _retreat(self, ee: np.ndarray, positions) -> None:
+        """Yield the running skill (see "Yield"): go back to where it started, as fast as the skill
+        came (half its duration at least). Where it started is where the skill before it ended,
+        recomputed from the entities now when that skill's goal hangs on one (directly or through
+        the skills before it: it follows a cup carried away), else the recorded start."""
+        run = self.running
+        prev = run.previous
+        point = None if prev is None else self._chain_end(prev, positions)
+        if point is not None:
+            skill, goal = prev.skill, self._goal(prev.skill, point)
+        else:
+            skill, point, goal = run.skill, run.start_ee, run.stepper.start
+        prim = self.primitives[run.primitive]
+        path = spring(prim.path) if prim.path is not None and self.fk is not None else None
+        back = RunningSkill(run.affordance, run.primitive, run.option, skill, spring(prim.dmp), self._x, self._xd,
+                            goal, np.asarray(ee, dtype=float), path, self._path_v, point,
+                            duration=max(run.stepper.t, 0.5 * run.duration))
+        back.origin, back.previous, back.retreat, back.watch = point, prev, True, run.watch
+        back.fixed = prev is None or self._chain_end(prev, positions) is None
+        self.running = back
+
+    def _chain_end(self, run: RunningSkill, positions) -> np.ndarray | None:
+        """Where ``run``'s goal is now, shape (3,): on its entity, or, for a goal relative to its
+        start, relative to where the skill before it ends now; None when the chain reaches no
+        entity (a world goal, or a start with no skill before it)."""
+        frame = run.skill.goal.frame
+        if frame == "world":
+            return None
+        if frame == "start":
+            origin = None if run.previous is None else self._chain_end(run.previous, positions)
+        else:
+            origin = positions.get(frame)
+        return None if origin is None else np.asarray(run.skill.goal.goal(np.asarray(origin, dtype=float)), dtype=float)
 
     def _follow_path(self, run: RunningSkill) -> np.ndarray | None:
         """Joints that put the grasp point on ``run``'s task-space path, in the posture and hand
@@ -455,16 +530,28 @@ class Agent:
 
     def _update_goal(self, positions) -> None:
         run = self.running
-        if run.skill.goal.frame in ("world", "start"):
+        if run.fixed:
             return
-        origin = self._frame_origin(run.skill, run.start_ee, positions)
-        # Re-solve the IK only when the entity has really moved (tracking jitter must not shake the goal).
-        if np.linalg.norm(origin - run.origin) > 0.003:
-            run.origin = origin
-            point = np.asarray(run.skill.goal.goal(origin), dtype=float)
+        if run.retreat:
+            point = self._chain_end(run.previous, positions)
+        elif run.skill.goal.frame in ("world", "start"):
+            return
+        else:
+            point = np.asarray(run.skill.goal.goal(self._frame_origin(run.skill, run.start_ee, positions)), dtype=float)
+        # Re-solve the IK only when the goal has really moved (tracking jitter must not shake it).
+        if point is not None and np.linalg.norm(point - run.origin) > 0.003:
+            run.origin = point
             run.stepper.goal_target = self._goal(run.skill, point)
             if run.path is not None:
                 run.path.goal_target = point
+
+
+def spring(dmp):
+    """A copy of ``dmp`` without its forcing term: the transformation system alone, a critically
+    damped approach to a goal that may move, started smoothly (Hoffmann et al.'s -K (g - x0) s term)."""
+    out = copy.copy(dmp)
+    out.weights_ = np.zeros_like(dmp.weights_)
+    return out
 
 
 def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:

@@ -145,7 +145,10 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     if unknown:
         raise ModelFileError(f"nodes that are no affordance or option of one: {unknown[:5]}",
                              str(folder / files.string("graph")))
-    skills = load_skills(folder / files.string("skills"), frames=["world", "start", *entities])
+    # Entity-pair distances (skilligent.relations) are the distance variables of no single entity.
+    single = {n.rsplit("_", 1)[0] for n in names if not n.endswith("_distance")}
+    pairs = [n for n in names if n.endswith("_distance") and n.rsplit("_", 1)[0] not in single]
+    skills = load_skills(folder / files.string("skills"), frames=["world", "start", *entities], pairs=pairs)
     unknown = sorted({s.primitive for s in skills.values()} - {p.name for p in library.primitives_})
     if unknown:
         raise ModelFileError(f"skills of unknown primitives {unknown[:5]}", str(folder / files.string("skills")),

@@ -11,7 +11,8 @@ the demonstrator ended in (the null-space target of inverse kinematics), and the
     skills:                  # keyed by primitive, and by affordance/primitive for an option's own
       m00: {primitive: m00, frame: teabag, offset: [0.0, 0.0, 0.02], orientation: [1, 0, 0, 0],
             gripper_command: 0.08, rest: [7 joint angles], duration: 1.6, spread: 0.004,
-            instances: 50, spreads: {world: 0.05, start: 0.06, teabag: 0.004}}
+            instances: 50, spreads: {world: 0.05, start: 0.06, teabag: 0.004},
+            keeps: {cup_hand_distance: 0.002}}   # relations it leaves alone, with the change allowed (m)
 """
 from __future__ import annotations
 
@@ -23,6 +24,8 @@ import numpy as np
 
 from modelio import ModelFileError, read_fields, write_mapping
 from motion.goal_frames import GoalFrame, choose_goal_frame
+from skilligent.clearance import kept_pairs, largest_changes, still_threshold
+from skilligent.relations import entity_pairs
 
 FORMAT = "skilligent.skills/1"
 EE = ["ee_x", "ee_y", "ee_z"]
@@ -41,6 +44,7 @@ class Skill:
     rest: np.ndarray  # (7,)
     duration: float  # s
     instances: int
+    keeps: dict[str, float] = field(default_factory=dict)  # pair distance -> change allowed, m (skilligent.clearance)
     extra: dict = field(default_factory=dict)
 
 
@@ -94,6 +98,9 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
     An entity is a candidate frame only if it stood still during the segments: it moved less
     than half as far as the grasp point (median over instances). A carried teabag ends exactly
     where the hand ends, and a goal relative to it would follow the hand forever.
+
+    Each skill also lists the entity-pair distances its segments kept (:mod:`skilligent.clearance`),
+    with one threshold for "kept" learned from every segment of every group.
     """
     entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
     cache: dict[int, dict] = {}
@@ -105,6 +112,10 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
                         "grip": d.column("gripper_command"), "t": d.t, **{e: tracked_positions(d, e) for e in entities}}
         return cache[k]
 
+    pairs = entity_pairs(entities)
+    changes = {seg: largest_changes(arrays(seg[0]), pairs, seg[1], seg[2])
+               for members in groups.values() for seg in members}
+    threshold = still_threshold([v for c in changes.values() for v in c.values()])
     skills = {}
     for key, members in groups.items():
         A = [arrays(k) for k, _, _ in members]
@@ -124,7 +135,8 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
             mean_quaternion(np.array([x["orn"][b] for x, b in zip(A, last)])),
             float(np.median([x["grip"][b] for x, b in zip(A, last)])),
             np.median(np.array([x["q"][b] for x, b in zip(A, last)]), axis=0),
-            float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members))
+            float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members),
+            kept_pairs([changes[seg] for seg in members], threshold))
     return skills
 
 
@@ -136,12 +148,15 @@ def save_skills(path: str | os.PathLike, skills: dict[str, Skill]) -> None:
             "orientation": [round(float(v), 6) for v in s.orientation], "gripper_command": round(s.gripper_command, 6),
             "rest": [round(float(v), 6) for v in s.rest], "duration": round(s.duration, 4),
             "spread": round(s.goal.spread, 6), "instances": int(s.instances),
-            "spreads": {k: round(float(v), 6) for k, v in s.goal.spreads.items()}}
+            "spreads": {k: round(float(v), 6) for k, v in s.goal.spreads.items()},
+            "keeps": {k: round(float(v), 6) for k, v in s.keeps.items()}}
     write_mapping(path, data)
 
 
-def load_skills(path: str | os.PathLike, frames: list[str] | None = None) -> dict[str, Skill]:
-    """Read ``skills.yaml``; ``frames`` (if given) lists the frame names that may appear."""
+def load_skills(path: str | os.PathLike, frames: list[str] | None = None, pairs: list[str] | None = None
+                ) -> dict[str, Skill]:
+    """Read ``skills.yaml``; ``frames`` (if given) lists the frame names that may appear, ``pairs``
+    the pair distances a skill may keep."""
     path = Path(path)
     top = read_fields(path, FORMAT)
     entries = top.sub("skills")
@@ -157,7 +172,20 @@ def load_skills(path: str | os.PathLike, frames: list[str] | None = None) -> dic
         out[name] = Skill(f.string("primitive", default=name), goal, orn / np.linalg.norm(orn),
                           f.number("gripper_command", nonnegative=True),
                           f.array("rest", (7,)), f.number("duration", positive=True),
-                          f.integer("instances", default=1, minimum=1))
+                          f.integer("instances", default=1, minimum=1), _keeps(f, pairs))
     if not out:
         raise ModelFileError("no skills", str(path), "skills")
+    return out
+
+
+def _keeps(f, pairs: list[str] | None) -> dict[str, float]:
+    keeps = f.raw("keeps", {})
+    if not isinstance(keeps, dict):
+        raise f.error("must be a mapping of pair distance -> allowed change (m)", "keeps")
+    sub = f.sub("keeps")
+    out = {}
+    for name in keeps:
+        if pairs is not None and name not in pairs:
+            raise sub.error(f"not a pair distance of the models (known: {', '.join(pairs)})", str(name))
+        out[str(name)] = sub.number(name, nonnegative=True)
     return out

@@ -154,7 +154,7 @@ def test_a_snatched_teabag_is_fetched_again(models):
     # starts the task over: the first step, then the grasp (the first primitive that closes the hand).
     first = models.graph.graph["nominal"][0]
     grasp = _gripper_changes(models, closing=True)[0]
-    started = [(k, option) for k, option in enumerate(trace.running) if "start" in trace.events[k]]
+    started = [(k, option) for k, option in enumerate(trace.running) if "start " in trace.events[k]]
     assert any(k <= grab for k, o in started if o.endswith(f"/{grasp}"))
     again = [o for k, o in started if k > back]
     assert again[0] == first and any(o.endswith(f"/{grasp}") for o in again), again
@@ -385,3 +385,52 @@ def test_models_from_both_orders_serve_the_tea(mixed):
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 0, seed=5)
     result, trace = run_scenario(mixed, scenario)
     assert result.success and result.done, result.cause
+
+
+def _pour_episode(models, name: str, rules):
+    """One episode of a scenario that intervenes during the pour, with the kettle's tilt and the
+    cup's position at every sample (the judge's eye)."""
+    import math
+
+    from skilligent.evaluation import run_scenario
+
+    samples = []
+
+    def look(w):
+        pos, orn = w.pose("kettle")
+        up = np.array(p.getMatrixFromQuaternion(orn))[8]
+        samples.append((w.t, math.degrees(math.acos(float(np.clip(up, -1.0, 1.0)))), w.pose("cup")[0][:2].copy()))
+
+    result, trace = run_scenario(models, load_scenario(ROOT / "sim" / "scenarios" / name), recorder=look, rules=rules)
+    return result, trace, samples
+
+
+def test_the_pour_pauses_while_the_persons_hand_is_at_the_cup(models):
+    """The paper's Fig. 10a: the robot yields the pour (tilts back), waits while the hand is at the
+    cup, and finishes after; with the rule off it pours onto the hand."""
+    from skilligent.agent import DEFAULT_RULES
+
+    result, trace, _ = _pour_episode(models, "hand_at_cup_while_pouring.yaml", (*DEFAULT_RULES, "yield"))
+    assert result.success, result.cause
+    assert result.predicates["poured_at_hand_ml"] < 1.0 and result.predicates["water_in_cup_ml"] > 200.0
+    yields = [k for k, e in enumerate(trace.events) if "yield " in e]
+    assert yields and "hand" in trace.events[yields[0]]
+    assert any("clear " in e for e in trace.events[yields[0]:])
+    off, _, _ = _pour_episode(models, "hand_at_cup_while_pouring.yaml", tuple(r for r in DEFAULT_RULES if r != "yield"))
+    assert off.predicates["poured_at_hand_ml"] > 10.0
+
+
+def test_the_kettle_tilts_back_as_the_cup_leaves_and_follows_it(models):
+    """The cup taken from under the spout: by the time it starts to leave, the kettle is already
+    tilting back (the person's hand coming to the cup broke what the pour keeps); the robot
+    follows the cup and pours into it where it was put down."""
+    from skilligent.agent import DEFAULT_RULES
+
+    result, trace, samples = _pour_episode(models, "move_cup_while_pouring.yaml", (*DEFAULT_RULES, "yield"))
+    assert result.success, result.cause
+    cup0 = samples[0][2]
+    leave = next(k for k, (_, _, cup) in enumerate(samples) if np.linalg.norm(cup - cup0) > 0.005)
+    t_leave = samples[leave][0]
+    before = [tilt for t, tilt, _ in samples if t_leave - 0.2 <= t <= t_leave]
+    after = next(tilt for t, tilt, _ in samples if t >= t_leave + 0.12)
+    assert after < max(before) or max(before) < 40.0  # tilting back, or already below the spout's threshold

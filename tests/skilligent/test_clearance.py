@@ -1,0 +1,95 @@
+"""What a running skill keeps clear: the learned threshold, the kept pairs, the live watch."""
+import numpy as np
+import pytest
+
+from skilligent.clearance import STILL_TICKS, Watch, kept_pairs, largest_changes, still_threshold
+
+PAIRS = {"cup_hand_distance": ("cup", "hand"), "cup_kettle_distance": ("cup", "kettle")}
+
+
+def test_the_threshold_falls_between_jitter_and_motion():
+    rng = np.random.default_rng(0)
+    jitter = 10 ** rng.normal(-2.8, 0.3, 300)  # about 1.6 mm
+    motion = 10 ** rng.normal(-1.2, 0.3, 300)  # about 6 cm
+    zeros = np.zeros(500)  # pairs nothing touched: below the resolution, no change at all
+    th = still_threshold(np.concatenate([jitter, motion, zeros]))
+    assert 0.003 < th < 0.04
+    assert np.mean(jitter < th) > 0.95 and np.mean(motion > th) > 0.95
+
+
+def test_one_group_gives_no_threshold_and_nothing_is_kept():
+    rng = np.random.default_rng(1)
+    assert still_threshold(10 ** rng.normal(-2.0, 0.2, 200)) is None
+    assert still_threshold(np.zeros(100)) is None
+    assert kept_pairs([{"cup_hand_distance": 0.0}], None) == {}
+
+
+def test_a_pair_is_kept_when_nine_segments_in_ten_kept_it():
+    changes = [{"cup_hand_distance": 0.001, "cup_kettle_distance": 0.05} for _ in range(9)]
+    changes.append({"cup_hand_distance": 0.03, "cup_kettle_distance": 0.001})
+    assert kept_pairs(changes, 0.01) == {"cup_hand_distance": 0.01}
+    changes.append({"cup_hand_distance": 0.03, "cup_kettle_distance": 0.001})
+    assert kept_pairs(changes, 0.01) == {}
+
+
+def test_largest_changes_are_measured_from_the_segment_start():
+    t = np.linspace(0, 1, 11)[:, None]
+    tracks = {"cup": np.zeros((11, 3)), "hand": np.hstack([0.3 - 0.1 * t, 0 * t, 0 * t])}
+    out = largest_changes(tracks, [("cup", "hand")], 2, 6)
+    assert out["cup_hand_distance"] == pytest.approx(0.04)
+
+
+def _watch():
+    positions = {"cup": np.array([0.5, 0.0, 0.0]), "hand": np.array([0.8, 0.0, 0.2]),
+                 "kettle": np.array([0.5, 0.1, 0.2])}
+    return Watch({"cup_hand_distance": 0.01}, PAIRS, positions, ee=np.array([0.5, 0.1, 0.25])), positions
+
+
+def test_a_hand_coming_to_the_cup_breaks_the_watch_and_is_blamed():
+    watch, pos = _watch()
+    assert watch.broken(pos, np.array([0.5, 0.1, 0.25])) == []
+    near = {**pos, "hand": np.array([0.6, 0.0, 0.1])}
+    assert watch.broken(near, np.array([0.5, 0.1, 0.25])) == ["cup_hand_distance"]
+    watch.blame(near, np.array([0.5, 0.1, 0.25]), ["cup_hand_distance"])
+    assert watch.intruders == ["hand"]
+
+
+def test_a_missing_position_breaks_nothing():
+    watch, pos = _watch()
+    assert watch.broken({**pos, "hand": None}, np.array([0.5, 0.1, 0.25])) == []
+
+
+def test_what_moves_with_the_grasp_point_is_the_robots_own_doing():
+    watch, pos = _watch()
+    shift = np.array([0.0, -0.2, 0.0])
+    carried = {**pos, "cup": pos["cup"] + 0.0, "hand": pos["hand"]}
+    # The robot carries the cup away with its hand: the cup-hand distance changes, by its own doing.
+    ee = np.array([0.5, 0.1, 0.25]) + shift
+    carried["cup"] = pos["cup"] + shift
+    assert watch.carried(carried, ee) == {"cup"}
+    assert watch.broken(carried, ee) == []
+
+
+def test_clear_once_the_intruder_is_back_and_nothing_moves():
+    watch, pos = _watch()
+    ee = np.array([0.5, 0.1, 0.25])
+    near = {**pos, "hand": np.array([0.6, 0.0, 0.1])}
+    watch.blame(near, ee, ["cup_hand_distance"])
+    assert not any(watch.clear(near) for _ in range(STILL_TICKS + 2))  # still, but the hand is at the cup
+    assert not watch.clear({**pos, "hand": np.array([0.7, 0.0, 0.15])})  # moving
+    assert [watch.clear(pos) for _ in range(STILL_TICKS + 1)] == [False] * STILL_TICKS + [True]
+
+
+def test_a_slow_hand_is_not_still():
+    watch, pos = _watch()
+    watch.blame({**pos, "hand": np.array([0.6, 0.0, 0.1])}, np.array([0.5, 0.1, 0.25]), ["cup_hand_distance"])
+    path = [np.array([0.8, 0.0, 0.2]) + np.array([0.004 * k, 0.0, 0.0]) for k in range(20)]
+    assert not any(watch.clear({**pos, "hand": h}) for h in path)
+
+
+def test_clear_when_the_intruder_withdrew_elsewhere():
+    watch, pos = _watch()
+    ee = np.array([0.5, 0.1, 0.25])
+    watch.blame({**pos, "hand": np.array([0.6, 0.0, 0.1])}, ee, ["cup_hand_distance"])
+    away = {**pos, "hand": np.array([0.9, -0.2, 0.3])}
+    assert [watch.clear(away) for _ in range(STILL_TICKS + 1)][-1]
