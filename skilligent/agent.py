@@ -182,6 +182,8 @@ class RunningSkill:
         self.previous: RunningSkill | None = None  # the skill that ended where this one started
         self.retreat = False  # going back to where a yielded skill started
         self.fixed = False  # its goal does not follow an entity
+        self.carried: set[str] = set()  # what the robot held when it yielded (a retreat does not follow it)
+        self.floor = 0.0  # the grasp point's height when it yielded (a retreat does not go lower)
 
     @property
     def finished(self) -> bool:
@@ -319,7 +321,8 @@ class Agent:
         tags = [events] if events else []
         if self.running is not None and self.running.retreat:
             # Back where the yielded skill started: decide again once the intervention is over.
-            if self.running.finished and self.running.watch.clear(positions):
+            clear = self.running.watch.clear(positions)  # every tick: it follows the intruder meanwhile
+            if clear and self.running.finished:
                 tags.append(f"clear {self.running.option_id}")
                 self.running = None
         elif self.running is not None and self.running.finished:
@@ -336,9 +339,8 @@ class Agent:
             broken = self.running.watch.broken(positions, ee)
             self._broken_streak = self._broken_streak + 1 if broken else 0
             if self._broken_streak >= YIELD_TICKS:
-                # Only for someone else's doing: a relation the robot's own load changes is no intrusion.
-                self.running.watch.blame(positions, ee, broken)
-                if self.running.watch.intruders:
+                # Only for someone else's doing: a relation the robot changes itself is no intrusion.
+                if self.running.watch.blame(positions, ee):
                     tags.append(f"yield {self.running.option_id} ({', '.join(self.running.watch.intruders)})")
                     self._retreat(ee, positions)
         p_sel = mhat.copy()
@@ -479,7 +481,8 @@ class Agent:
         run.origin = point  # the goal point, to tell when the entity has really moved
         run.lets_go = gripper is not None and skill.gripper_command > gripper
         if "yield" in self.rules and skill.keeps:
-            run.watch = Watch(skill.keeps, {pair_name(a, b): (a, b) for a, b in self._pairs or []}, positions, ee)
+            run.watch = Watch(skill.keeps, {pair_name(a, b): (a, b) for a, b in self._pairs or []}, positions, ee,
+                              self.models.agents)
         self._broken_streak = 0
         self.running = run
 
@@ -490,7 +493,11 @@ class Agent:
         the skills before it: it follows a cup carried away), else the recorded start."""
         run = self.running
         prev = run.previous
-        point = None if prev is None else self._chain_end(prev, positions)
+        # What the robot holds now cannot be followed: it moves with the hand (a goal on the kettle
+        # the robot carries would run ahead of the arm); its skill's last goal stands instead.
+        carried = run.watch.carried(positions, ee)
+        floor = float(ee[2])
+        point = None if prev is None else self._chain_end(prev, positions, carried, floor)
         if point is not None:
             skill, goal = prev.skill, self._goal(prev.skill, point)
         else:
@@ -501,21 +508,47 @@ class Agent:
                             goal, np.asarray(ee, dtype=float), path, self._path_v, point,
                             duration=max(run.stepper.t, 0.5 * run.duration))
         back.origin, back.previous, back.retreat, back.watch = point, prev, True, run.watch
-        back.fixed = prev is None or self._chain_end(prev, positions) is None
+        back.fixed = prev is None or self._chain_end(prev, positions, carried, floor) is None
+        back.carried, back.floor = carried, floor
         self.running = back
 
-    def _chain_end(self, run: RunningSkill, positions) -> np.ndarray | None:
+    def _chain_end(self, run: RunningSkill, positions, carried: set[str], floor: float = -np.inf
+                   ) -> np.ndarray | None:
         """Where ``run``'s goal is now, shape (3,): on its entity, or, for a goal relative to its
         start, relative to where the skill before it ends now; None when the chain reaches no
-        entity (a world goal, or a start with no skill before it)."""
+        entity (a world goal, or a start with no skill before it).
+
+        A goal on an entity the robot holds (``carried``) is not followed (it moves with the hand,
+        and a retreat after it would run after itself): that skill's last goal stands, and the
+        point is not lower than ``floor``, the hand's height when it yielded. Going back there would
+        set the load down where it was picked up, or press the empty hand onto the table next to
+        what the person has just put there: a retreat backs off, it does not descend.
+        """
         frame = run.skill.goal.frame
         if frame == "world":
             return None
+        if frame in carried:
+            return np.array([run.origin[0], run.origin[1], max(float(run.origin[2]), floor)])
         if frame == "start":
-            origin = None if run.previous is None else self._chain_end(run.previous, positions)
-        else:
-            origin = positions.get(frame)
+            if run.previous is None:
+                return None
+            start = self._chain_end(run.previous, positions, carried, floor)
+            if start is None:
+                return None
+            point = np.asarray(run.skill.goal.goal(start), dtype=float)
+            # A chain through the robot's load keeps to the floor all the way.
+            if self._through_load(run.previous, carried):
+                point[2] = max(float(point[2]), floor)
+            return point
+        origin = positions.get(frame)
         return None if origin is None else np.asarray(run.skill.goal.goal(np.asarray(origin, dtype=float)), dtype=float)
+
+    @staticmethod
+    def _through_load(run: RunningSkill | None, carried: set[str]) -> bool:
+        """Whether the chain of start-relative goals back from ``run`` hangs on a carried entity."""
+        while run is not None and run.skill.goal.frame == "start":
+            run = run.previous
+        return run is not None and run.skill.goal.frame in carried
 
     def _follow_path(self, run: RunningSkill) -> np.ndarray | None:
         """Joints that put the grasp point on ``run``'s task-space path, in the posture and hand
@@ -533,7 +566,7 @@ class Agent:
         if run.fixed:
             return
         if run.retreat:
-            point = self._chain_end(run.previous, positions)
+            point = self._chain_end(run.previous, positions, run.carried, run.floor)
         elif run.skill.goal.frame in ("world", "start"):
             return
         else:

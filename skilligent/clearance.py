@@ -27,10 +27,10 @@ from typing import Mapping, Sequence
 import numpy as np
 from sklearn.mixture import GaussianMixture
 
-from skilligent.relations import distance, pair_name
+from skilligent.relations import distance, entity_pairs, pair_name
 
 RESOLUTION = 1e-4  # m: the noise floor of a tracked distance (skilligent.pipeline), below it no change is read
-STILL_TICKS = 5  # a fifth of a second at 25 Hz without motion: the person has stopped
+STILL_TICKS = 12  # half a second at 25 Hz without motion: the person has stopped (not a pause between two moves)
 KEPT_SHARE = 0.9  # a pair is kept if at least this share of a skill's segments kept it (one in ten may jostle it)
 
 
@@ -83,6 +83,39 @@ def kept_pairs(changes: Sequence[Mapping[str, float]], threshold: float | None) 
     return {n: threshold for n in names if share[n] >= KEPT_SHARE}
 
 
+def learn_clearance(tracks: Sequence[Mapping[str, np.ndarray]], groups: Mapping[str, Sequence[tuple[int, int, int]]],
+                    seed: int = 0) -> tuple[dict[str, dict[str, float]], list[str]]:
+    """What every skill keeps, and who moves of their own accord.
+
+    Parameters
+    ----------
+    tracks : sequence of mapping entity -> array, shape (n, 3)
+        Each demo's tracked positions (the same entities in every demo).
+    groups : mapping key -> list of (demo index, first sample, last sample)
+        The segments of every skill (``skilligent.skills.learn_skills``' groups).
+
+    Returns
+    -------
+    keeps : mapping key -> (pair name -> change allowed, m)
+        :func:`kept_pairs` of each group, with one :func:`still_threshold` over all segments.
+    agents : list of str
+        Entities that no segment of any demonstration moved by more than the threshold: in the
+        demonstrations only the robot acted, so one of these that moves is someone else (the
+        person's hand), and only such a move makes a skill yield.
+    """
+    entities = list(tracks[0]) if tracks else []
+    pairs = entity_pairs(entities)
+    segments = sorted({seg for members in groups.values() for seg in members})
+    changes = {seg: largest_changes(tracks[seg[0]], pairs, seg[1], seg[2]) for seg in segments}
+    threshold = still_threshold([v for c in changes.values() for v in c.values()], seed)
+    keeps = {key: kept_pairs([changes[seg] for seg in members], threshold) for key, members in groups.items()}
+    if threshold is None:
+        return keeps, []
+    moved = {e: max((float(np.max(distance(tracks[k][e][a:b + 1], tracks[k][e][a]))) for k, a, b in segments),
+                    default=0.0) for e in entities}
+    return keeps, [e for e in entities if moved[e] < threshold]
+
+
 @dataclass
 class Watch:
     """The kept relations of one running skill, watched from the positions at its start.
@@ -95,15 +128,20 @@ class Watch:
         Tracked positions when the skill started.
     ee : array, shape (3,)
         The grasp point when the skill started.
+    agents : sequence of str
+        Entities that move of their own accord (:func:`learn_clearance`): only their moves are an
+        intervention.
     """
 
     keeps: Mapping[str, float]
     pairs: Mapping[str, tuple[str, str]]
     positions: Mapping[str, np.ndarray]
     ee: np.ndarray
+    agents: Sequence[str] = ()
     intruders: list[str] = field(default_factory=list)
     _last: dict | None = None  # positions when the world was last seen moving
     _still: int = 0
+    _closest: dict = field(default_factory=dict)  # (intruder, watched entity) -> closest distance seen
 
     def __post_init__(self):
         self.positions = {e: np.asarray(p, dtype=float).copy() for e, p in self.positions.items()}
@@ -146,21 +184,29 @@ class Watch:
                 out.append(n)
         return out
 
-    def blame(self, positions: Mapping[str, np.ndarray], ee: np.ndarray, broken: Sequence[str]) -> None:
-        """Remember who intervened: the entities of the ``broken`` pairs that moved from where they
-        were at the start (not the robot's load)."""
-        carried = self.carried(positions, ee)
+    def blame(self, positions: Mapping[str, np.ndarray], ee: np.ndarray) -> list[str]:
+        """Who intervened: the agents that moved from where they were at the start (remembered
+        for :meth:`clear`). None when the robot broke the relation itself (a teabag pushed by a
+        finger on the way in)."""
         threshold = min(self.keeps.values(), default=0.0)
-        entities = {e for n in broken for e in self.pairs[n]} - carried
-        self.intruders = sorted(e for e in entities if positions.get(e) is not None
+        self.intruders = sorted(e for e in self.agents if positions.get(e) is not None and e in self.positions
                                 and float(distance(positions[e], self.positions[e])) > threshold)
+        return self.intruders
 
     def clear(self, positions: Mapping[str, np.ndarray]) -> bool:
-        """Whether the intervention is over: nothing has moved by more than the allowed change for
-        ``STILL_TICKS`` calls in a row, and every intruder is back where it was at the start or
-        withdrawn (no closer to any watched entity than it was then)."""
+        """Whether the intervention is over (call it every tick while waiting): nothing has moved by
+        more than the allowed change for ``STILL_TICKS`` calls in a row, and every intruder is back
+        where it was at the start, or has withdrawn from what it came for: it is further than the
+        allowed change from its closest approach to the watched entity it came closest to (a hand
+        that stays at the cup has not; one that rests elsewhere may be nearer another entity)."""
         threshold = min(self.keeps.values(), default=0.0)
         now = {e: np.asarray(p, dtype=float).copy() for e, p in positions.items() if p is not None}
+        watched = {e for n in self.keeps for e in self.pairs[n]}
+        for e in self.intruders:
+            for o in watched - {e}:
+                if e in now and o in now:
+                    d = float(distance(now[e], now[o]))
+                    self._closest[(e, o)] = min(self._closest.get((e, o), d), d)
         anchor = self._last
         if anchor is None or any(float(distance(p, anchor[e])) > threshold for e, p in now.items() if e in anchor):
             self._last, self._still = now, 0
@@ -168,14 +214,15 @@ class Watch:
         self._still += 1
         if self._still < STILL_TICKS:
             return False
-        watched = {e for n in self.keeps for e in self.pairs[n]}
         for e in self.intruders:
             p = now.get(e)
             if p is None:
                 return False
             if float(distance(p, self.positions[e])) <= threshold:
                 continue
-            for o in watched - {e}:
-                if o in now and distance(p, now[o]) < distance(self.positions[e], self.positions[o]) - threshold:
-                    return False
+            # What it came for: the watched entity it came closest to.
+            seen = {o: d for (i, o), d in self._closest.items() if i == e and o in now}
+            target = min(seen, key=seen.get, default=None)
+            if target is None or float(distance(p, now[target])) <= seen[target] + threshold:
+                return False
         return True

@@ -72,6 +72,8 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
                      "pybullet": str(getattr(pybullet, "__version__", "unknown"))},
         "variables": [variable_to_dict(v) for v in models.variables],
         "weight_levels_kg": {k: [float(x) for x in lv.thresholds] for k, lv in models.levels.items()},
+        # Entities no demonstration moved: one that moves is someone else (skilligent.clearance).
+        "agents": list(models.agents),
         # The primitives' last dimension is the gripper command times this (the representative demo's).
         "gripper_scale": gripper_scale(demos[models.library.representative_]),
         "files": {"library": "library/library.yaml",
@@ -112,6 +114,11 @@ class ModelFolder:
     def weight_levels(self) -> dict[str, list[float]]:
         return self.manifest.get("weight_levels_kg", {})
 
+    @property
+    def agents(self) -> list[str]:
+        """Entities that move of their own accord (none in a folder written before they were learned)."""
+        return list(self.manifest.get("agents", []))
+
 
 def load_model_folder(folder: str | Path) -> ModelFolder:
     """Read a model folder; every file is validated, and the graph must name only affordances that
@@ -149,6 +156,10 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     single = {n.rsplit("_", 1)[0] for n in names if not n.endswith("_distance")}
     pairs = [n for n in names if n.endswith("_distance") and n.rsplit("_", 1)[0] not in single]
     skills = load_skills(folder / files.string("skills"), frames=["world", "start", *entities], pairs=pairs)
+    agents = top.raw("agents", [])
+    tracked = sorted(single)
+    if not isinstance(agents, list) or any(a not in tracked for a in agents):
+        raise top.error(f"expected a list of entities among {', '.join(tracked)}", "agents")
     unknown = sorted({s.primitive for s in skills.values()} - {p.name for p in library.primitives_})
     if unknown:
         raise ModelFileError(f"skills of unknown primitives {unknown[:5]}", str(folder / files.string("skills")),

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from sklearn.mixture import GaussianMixture
@@ -18,6 +18,7 @@ from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
+from skilligent.clearance import learn_clearance
 from skilligent.decision import option_id
 from skilligent.relations import distance, entity_pairs, pair_name
 from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
@@ -204,6 +205,7 @@ class LearnedModels:
     affordance_of_tuple: np.ndarray
     sequences: list[list[str]]
     skills: dict[str, Skill]
+    agents: list[str] = field(default_factory=list)  # entities that move of their own accord
 
 
 def learn_models(demos, seed: int = 0) -> LearnedModels:
@@ -231,6 +233,11 @@ def learn_models(demos, seed: int = 0) -> LearnedModels:
             groups[key] = [where[i] for i in learner.clustering_.members_[cluster] if tuples.labels[i] == action]
             primitives[key] = action
     skills = learn_skills(demos, groups, primitives)
+    # What each skill keeps clear, and who moves of their own accord (skilligent.clearance).
+    entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
+    keeps, agents = learn_clearance([{e: tracked_positions(d, e) for e in entities} for d in demos], groups, seed)
+    for key, skill in skills.items():
+        skill.keeps = keeps[key]
     # The graph's nodes are options (skilligent/decision.py says why); tuples of clusters too small
     # for an affordance drop out of the sequences (no node to visit).
     ids = [options.get((int(c), lab)) for c, lab in zip(learner.clustering_.labels_, tuples.labels)]
@@ -238,7 +245,8 @@ def learn_models(demos, seed: int = 0) -> LearnedModels:
     for s in sets:
         sequences.append([i for i in ids[start:start + len(s)] if i is not None])
         start += len(s)
-    return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences, skills)
+    return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences, skills,
+                         agents)
 
 
 def summary_json(models: LearnedModels) -> str:

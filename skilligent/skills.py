@@ -24,8 +24,6 @@ import numpy as np
 
 from modelio import ModelFileError, read_fields, write_mapping
 from motion.goal_frames import GoalFrame, choose_goal_frame
-from skilligent.clearance import kept_pairs, largest_changes, still_threshold
-from skilligent.relations import entity_pairs
 
 FORMAT = "skilligent.skills/1"
 EE = ["ee_x", "ee_y", "ee_z"]
@@ -98,9 +96,6 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
     An entity is a candidate frame only if it stood still during the segments: it moved less
     than half as far as the grasp point (median over instances). A carried teabag ends exactly
     where the hand ends, and a goal relative to it would follow the hand forever.
-
-    Each skill also lists the entity-pair distances its segments kept (:mod:`skilligent.clearance`),
-    with one threshold for "kept" learned from every segment of every group.
     """
     entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
     cache: dict[int, dict] = {}
@@ -112,10 +107,6 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
                         "grip": d.column("gripper_command"), "t": d.t, **{e: tracked_positions(d, e) for e in entities}}
         return cache[k]
 
-    pairs = entity_pairs(entities)
-    changes = {seg: largest_changes(arrays(seg[0]), pairs, seg[1], seg[2])
-               for members in groups.values() for seg in members}
-    threshold = still_threshold([v for c in changes.values() for v in c.values()])
     skills = {}
     for key, members in groups.items():
         A = [arrays(k) for k, _, _ in members]
@@ -135,8 +126,7 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
             mean_quaternion(np.array([x["orn"][b] for x, b in zip(A, last)])),
             float(np.median([x["grip"][b] for x, b in zip(A, last)])),
             np.median(np.array([x["q"][b] for x, b in zip(A, last)]), axis=0),
-            float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members),
-            kept_pairs([changes[seg] for seg in members], threshold))
+            float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members))
     return skills
 
 

@@ -61,6 +61,7 @@ weight_levels_kg:
   cup_weight: [0.21511376511881525, 0.5329521343362497]
   kettle_weight: [0.17493288662879652, 0.43369667369412346, 0.5592299558521748]
   hand_weight: [0.005]
+agents: [hand]
 gripper_scale: 14.285785159437387
 files:
   library: library/library.yaml

@@ -11,8 +11,8 @@ skills:
     spread: 0.002626
     instances: 50
     spreads: {world: 0.025761, start: 0.025763, teabag: 0.002626, cup: 0.048879, kettle: 0.0707, hand: 0.056339}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m01:
     primitive: m01
     frame: start
@@ -24,8 +24,8 @@ skills:
     spread: 0.000755
     instances: 50
     spreads: {world: 0.025763, start: 0.000755, teabag: 0.002608, cup: 0.048947, kettle: 0.070766, hand: 0.056354}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m02:
     primitive: m02
     frame: start
@@ -37,8 +37,8 @@ skills:
     spread: 0.00082
     instances: 50
     spreads: {world: 0.025844, start: 0.00082, cup: 0.048827, kettle: 0.070535, hand: 0.057289}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m03:
     primitive: m03
     frame: start
@@ -50,7 +50,7 @@ skills:
     spread: 0.009377
     instances: 50
     spreads: {world: 0.037942, start: 0.009377, cup: 0.070124, kettle: 0.05481, hand: 0.068425}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m04:
     primitive: m04
     frame: cup
@@ -62,7 +62,7 @@ skills:
     spread: 0.006439
     instances: 50
     spreads: {world: 0.042471, start: 0.072086, cup: 0.006439, kettle: 0.050578, hand: 0.060583}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m05:
     primitive: m05
     frame: start
@@ -74,7 +74,7 @@ skills:
     spread: 0.000282
     instances: 50
     spreads: {world: 0.042606, start: 0.000282, cup: 0.006234, kettle: 0.050987, hand: 0.0609}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m06:
     primitive: m06
     frame: start
@@ -86,8 +86,8 @@ skills:
     spread: 0.000717
     instances: 50
     spreads: {world: 0.040449, start: 0.000717, teabag: 0.009631, cup: 0.006847, kettle: 0.049504, hand: 0.060193}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m07:
     primitive: m07
     frame: kettle
@@ -99,8 +99,8 @@ skills:
     spread: 0.015926
     instances: 50
     spreads: {world: 0.034848, start: 0.046355, teabag: 0.069433, cup: 0.047993, kettle: 0.015926, hand: 0.050171}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m08:
     primitive: m08
     frame: kettle
@@ -112,8 +112,8 @@ skills:
     spread: 0.002722
     instances: 50
     spreads: {world: 0.032505, start: 0.016684, teabag: 0.076815, cup: 0.051968, kettle: 0.002722, hand: 0.04226}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m09:
     primitive: m09
     frame: start
@@ -125,8 +125,8 @@ skills:
     spread: 0.000512
     instances: 50
     spreads: {world: 0.032243, start: 0.000512, teabag: 0.076825, cup: 0.051858, hand: 0.042337}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m10:
     primitive: m10
     frame: start
@@ -138,7 +138,7 @@ skills:
     spread: 0.011242
     instances: 50
     spreads: {world: 0.036266, start: 0.011242, teabag: 0.073103, cup: 0.05274, hand: 0.046924}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   m11:
     primitive: m11
     frame: cup
@@ -150,7 +150,7 @@ skills:
     spread: 0.005655
     instances: 50
     spreads: {world: 0.040337, start: 0.051559, teabag: 0.010975, cup: 0.005655, hand: 0.06469}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   m12:
     primitive: m12
     frame: start
@@ -162,8 +162,8 @@ skills:
     spread: 0.003005
     instances: 50
     spreads: {world: 0.040156, start: 0.003005, teabag: 0.0076, cup: 0.004092, hand: 0.058632}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m13:
     primitive: m13
     frame: start
@@ -175,7 +175,7 @@ skills:
     spread: 0.002812
     instances: 50
     spreads: {world: 0.039813, start: 0.002812, teabag: 0.007826, cup: 0.005206, hand: 0.058293}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   m14:
     primitive: m14
     frame: start
@@ -187,8 +187,8 @@ skills:
     spread: 0.001241
     instances: 50
     spreads: {world: 0.03948, start: 0.001241, teabag: 0.010436, cup: 0.006265, hand: 0.061453}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m15:
     primitive: m15
     frame: start
@@ -200,7 +200,7 @@ skills:
     spread: 0.001611
     instances: 50
     spreads: {world: 0.034807, start: 0.001611, teabag: 0.008836, cup: 0.005872, hand: 0.064569}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   m16:
     primitive: m16
     frame: cup
@@ -212,7 +212,7 @@ skills:
     spread: 0.007324
     instances: 50
     spreads: {world: 0.041592, start: 0.010043, teabag: 0.013716, cup: 0.007324, hand: 0.062668}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   m17:
     primitive: m17
     frame: cup
@@ -224,8 +224,8 @@ skills:
     spread: 0.000627
     instances: 50
     spreads: {world: 0.041205, start: 0.006417, teabag: 0.004067, cup: 0.000627, hand: 0.06037}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m18:
     primitive: m18
     frame: cup
@@ -237,8 +237,8 @@ skills:
     spread: 0.00238
     instances: 50
     spreads: {world: 0.041654, start: 0.002695, teabag: 0.005184, cup: 0.00238, hand: 0.060217}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m19:
     primitive: m19
     frame: cup
@@ -250,8 +250,8 @@ skills:
     spread: 0.000903
     instances: 50
     spreads: {world: 0.04003, start: 0.002548, teabag: 0.004424, cup: 0.000903, kettle: 0.003, hand: 0.059623}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m20:
     primitive: m20
     frame: cup
@@ -263,8 +263,8 @@ skills:
     spread: 0.011282
     instances: 50
     spreads: {world: 0.038921, start: 0.01205, teabag: 0.017163, cup: 0.011282, kettle: 0.012935, hand: 0.059954}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m21:
     primitive: m21
     frame: cup
@@ -276,7 +276,7 @@ skills:
     spread: 0.000457
     instances: 50
     spreads: {world: 0.041338, start: 0.011857, teabag: 0.003235, cup: 0.000457, kettle: 0.002819, hand: 0.060396}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m22:
     primitive: m22
     frame: cup
@@ -288,8 +288,8 @@ skills:
     spread: 0.000288
     instances: 50
     spreads: {world: 0.041313, start: 0.000417, teabag: 0.00323, cup: 0.000288, kettle: 0.002592, hand: 0.060134}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m23:
     primitive: m23
     frame: start
@@ -301,8 +301,8 @@ skills:
     spread: 0.000255
     instances: 50
     spreads: {world: 0.041129, start: 0.000255, kettle: 0.002699, hand: 0.060328}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m24:
     primitive: m24
     frame: start
@@ -314,8 +314,8 @@ skills:
     spread: 0.000867
     instances: 50
     spreads: {world: 0.041248, start: 0.000867, kettle: 0.003249, hand: 0.060195}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m25:
     primitive: m25
     frame: hand
@@ -327,7 +327,7 @@ skills:
     spread: 0.001377
     instances: 50
     spreads: {world: 0.048045, start: 0.058488, kettle: 0.05685, hand: 0.001377}
-    keeps: {teabag_cup_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, kettle_hand_distance: 0.017422}
   m26:
     primitive: m26
     frame: hand
@@ -339,7 +339,7 @@ skills:
     spread: 0.000832
     instances: 50
     spreads: {world: 0.048323, start: 0.001123, kettle: 0.059485, hand: 0.000832}
-    keeps: {teabag_cup_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, kettle_hand_distance: 0.017422}
   m27:
     primitive: m27
     frame: start
@@ -351,8 +351,8 @@ skills:
     spread: 0.000671
     instances: 50
     spreads: {world: 0.048173, start: 0.000671, kettle: 0.059303, hand: 0.001239}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   m28:
     primitive: m28
     frame: start
@@ -364,8 +364,8 @@ skills:
     spread: 0.000526
     instances: 50
     spreads: {world: 0.04793, start: 0.000526, teabag: 0.003376, cup: 0.000907, kettle: 0.059339, hand: 0.001459}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff00/m00:
     primitive: m00
     frame: teabag
@@ -377,8 +377,8 @@ skills:
     spread: 0.002558
     instances: 45
     spreads: {world: 0.025337, start: 0.025326, teabag: 0.002558, cup: 0.032489, kettle: 0.072563, hand: 0.059829}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff00/m20:
     primitive: m20
     frame: start
@@ -390,8 +390,8 @@ skills:
     spread: 0.010621
     instances: 5
     spreads: {world: 0.014003, start: 0.010621, teabag: 0.018052, cup: 0.01409, kettle: 0.015221, hand: 0.014003}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff00/m21:
     primitive: m21
     frame: cup
@@ -403,7 +403,7 @@ skills:
     spread: 0.000289
     instances: 10
     spreads: {world: 0.022249, start: 0.005243, teabag: 0.00364, cup: 0.000289, kettle: 0.003162, hand: 0.067098}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff01/m01:
     primitive: m01
     frame: start
@@ -415,8 +415,8 @@ skills:
     spread: 0.000612
     instances: 10
     spreads: {world: 0.00958, start: 0.000612, teabag: 0.001957, cup: 0.007848, kettle: 0.014741, hand: 0.023155}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff02/m02:
     primitive: m02
     frame: start
@@ -428,8 +428,8 @@ skills:
     spread: 0.000621
     instances: 27
     spreads: {world: 0.025569, start: 0.000621, cup: 0.066301, kettle: 0.06254, hand: 0.059309}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff03/m03:
     primitive: m03
     frame: start
@@ -441,8 +441,8 @@ skills:
     spread: 0.006941
     instances: 16
     spreads: {world: 0.015601, start: 0.006941, cup: 0.035526, kettle: 0.030427, hand: 0.049634}
-    keeps: {teabag_cup_distance: 0.017162, cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff04/m03:
     primitive: m03
     frame: world
@@ -454,7 +454,7 @@ skills:
     spread: 0.019449
     instances: 9
     spreads: {world: 0.019449, start: 0.022111, cup: 0.023195, kettle: 0.02595, hand: 0.043955}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff04/m04:
     primitive: m04
     frame: cup
@@ -466,7 +466,7 @@ skills:
     spread: 0.006439
     instances: 50
     spreads: {world: 0.042471, start: 0.072086, cup: 0.006439, kettle: 0.050578, hand: 0.060583}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff05/m05:
     primitive: m05
     frame: start
@@ -478,7 +478,7 @@ skills:
     spread: 0.000252
     instances: 46
     spreads: {world: 0.041348, start: 0.000252, cup: 0.006503, kettle: 0.053131, hand: 0.054018}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff06/m06:
     primitive: m06
     frame: start
@@ -490,8 +490,8 @@ skills:
     spread: 0.000677
     instances: 45
     spreads: {world: 0.03943, start: 0.000677, teabag: 0.010131, cup: 0.006727, kettle: 0.055666, hand: 0.078025}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff06/m10:
     primitive: m10
     frame: start
@@ -503,8 +503,8 @@ skills:
     spread: 0.013055
     instances: 15
     spreads: {world: 0.027095, start: 0.013055, teabag: 0.07584, cup: 0.065742, hand: 0.040619}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff07/m07:
     primitive: m07
     frame: kettle
@@ -516,8 +516,8 @@ skills:
     spread: 0.015926
     instances: 50
     spreads: {world: 0.034848, start: 0.046355, teabag: 0.069433, cup: 0.047993, kettle: 0.015926, hand: 0.050171}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff08/m08:
     primitive: m08
     frame: kettle
@@ -529,8 +529,8 @@ skills:
     spread: 0.002732
     instances: 11
     spreads: {world: 0.020084, start: 0.016623, teabag: 0.041495, cup: 0.021033, kettle: 0.002732, hand: 0.028957}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff09/m09:
     primitive: m09
     frame: start
@@ -542,8 +542,8 @@ skills:
     spread: 0.000357
     instances: 30
     spreads: {world: 0.029604, start: 0.000357, teabag: 0.07578, cup: 0.051594, hand: 0.039861}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff10/m06:
     primitive: m06
     frame: start
@@ -555,8 +555,8 @@ skills:
     spread: 0.003492
     instances: 4
     spreads: {world: 0.004527, start: 0.003492, teabag: 0.00493, cup: 0.006855, kettle: 0.00693, hand: 0.00693}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff10/m10:
     primitive: m10
     frame: start
@@ -568,7 +568,7 @@ skills:
     spread: 0.009437
     instances: 8
     spreads: {world: 0.01878, start: 0.009437, teabag: 0.022906, cup: 0.020553, hand: 0.026994}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff11/m11:
     primitive: m11
     frame: cup
@@ -580,7 +580,7 @@ skills:
     spread: 0.005655
     instances: 50
     spreads: {world: 0.040337, start: 0.051559, teabag: 0.010975, cup: 0.005655, hand: 0.06469}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff11/m16:
     primitive: m16
     frame: cup
@@ -592,7 +592,7 @@ skills:
     spread: 0.003545
     instances: 15
     spreads: {world: 0.020555, start: 0.007315, teabag: 0.007162, cup: 0.003545, hand: 0.056065}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff12/m12:
     primitive: m12
     frame: start
@@ -604,8 +604,8 @@ skills:
     spread: 0.001337
     instances: 39
     spreads: {world: 0.0269, start: 0.001337, teabag: 0.00778, cup: 0.004228, hand: 0.078372}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff12/m17:
     primitive: m17
     frame: cup
@@ -617,8 +617,8 @@ skills:
     spread: 0.000454
     instances: 34
     spreads: {world: 0.02252, start: 0.003831, teabag: 0.004178, cup: 0.000454, hand: 0.058297}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff12/m22:
     primitive: m22
     frame: cup
@@ -630,8 +630,8 @@ skills:
     spread: 0.000291
     instances: 49
     spreads: {world: 0.044352, start: 0.000412, teabag: 0.003233, cup: 0.000291, kettle: 0.002632, hand: 0.052326}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff12/m24:
     primitive: m24
     frame: start
@@ -643,8 +643,8 @@ skills:
     spread: 0.001023
     instances: 11
     spreads: {world: 0.049159, start: 0.001023, kettle: 0.003054, hand: 0.061692}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff13/m13:
     primitive: m13
     frame: start
@@ -656,7 +656,7 @@ skills:
     spread: 0.002331
     instances: 25
     spreads: {world: 0.026655, start: 0.002331, teabag: 0.007552, cup: 0.005024, hand: 0.041024}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff14/m14:
     primitive: m14
     frame: start
@@ -668,8 +668,8 @@ skills:
     spread: 0.000932
     instances: 41
     spreads: {world: 0.030423, start: 0.000932, teabag: 0.009045, cup: 0.005785, hand: 0.06478}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff15/m15:
     primitive: m15
     frame: start
@@ -681,7 +681,7 @@ skills:
     spread: 0.001611
     instances: 50
     spreads: {world: 0.034807, start: 0.001611, teabag: 0.008836, cup: 0.005872, hand: 0.064569}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff16/m16:
     primitive: m16
     frame: cup
@@ -693,7 +693,7 @@ skills:
     spread: 0.007658
     instances: 30
     spreads: {world: 0.029049, start: 0.009773, teabag: 0.009574, cup: 0.007658, hand: 0.04368}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff16/m21:
     primitive: m21
     frame: cup
@@ -705,7 +705,7 @@ skills:
     spread: 0.000461
     instances: 38
     spreads: {world: 0.044753, start: 0.008536, teabag: 0.003293, cup: 0.000461, kettle: 0.002573, hand: 0.05936}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff17/m18:
     primitive: m18
     frame: start
@@ -717,8 +717,8 @@ skills:
     spread: 0.001988
     instances: 45
     spreads: {world: 0.036461, start: 0.001988, teabag: 0.005041, cup: 0.002094, hand: 0.063253}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff18/m19:
     primitive: m19
     frame: cup
@@ -730,8 +730,8 @@ skills:
     spread: 0.000592
     instances: 16
     spreads: {world: 0.01071, start: 0.002002, teabag: 0.003163, cup: 0.000592, kettle: 0.002868, hand: 0.037258}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff19/m20:
     primitive: m20
     frame: start
@@ -743,8 +743,8 @@ skills:
     spread: 0.012274
     instances: 41
     spreads: {world: 0.044896, start: 0.012274, teabag: 0.017835, cup: 0.012284, kettle: 0.013183, hand: 0.055098}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff20/m23:
     primitive: m23
     frame: start
@@ -756,8 +756,8 @@ skills:
     spread: 0.000208
     instances: 40
     spreads: {world: 0.036024, start: 0.000208, kettle: 0.002717, hand: 0.064462}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff21/m24:
     primitive: m24
     frame: start
@@ -769,8 +769,8 @@ skills:
     spread: 0.000841
     instances: 39
     spreads: {world: 0.035983, start: 0.000841, kettle: 0.003205, hand: 0.065214}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff22/m25:
     primitive: m25
     frame: hand
@@ -782,7 +782,7 @@ skills:
     spread: 0.001349
     instances: 30
     spreads: {world: 0.032846, start: 0.041463, kettle: 0.041605, hand: 0.001349}
-    keeps: {teabag_cup_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff23/m03:
     primitive: m03
     frame: start
@@ -794,8 +794,8 @@ skills:
     spread: 0.011029
     instances: 9
     spreads: {world: 0.01479, start: 0.011029, cup: 0.051826, kettle: 0.02777, hand: 0.032498}
-    keeps: {teabag_cup_distance: 0.017162, cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff23/m26:
     primitive: m26
     frame: hand
@@ -807,7 +807,7 @@ skills:
     spread: 0.000838
     instances: 45
     spreads: {world: 0.048362, start: 0.001116, kettle: 0.077173, hand: 0.000838}
-    keeps: {teabag_cup_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff24/m27:
     primitive: m27
     frame: start
@@ -819,8 +819,8 @@ skills:
     spread: 0.00068
     instances: 44
     spreads: {world: 0.047999, start: 0.00068, kettle: 0.064411, hand: 0.001268}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff25/m28:
     primitive: m28
     frame: start
@@ -832,8 +832,8 @@ skills:
     spread: 0.000526
     instances: 50
     spreads: {world: 0.04793, start: 0.000526, teabag: 0.003376, cup: 0.000907, kettle: 0.059339, hand: 0.001459}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff26/m03:
     primitive: m03
     frame: start
@@ -845,7 +845,7 @@ skills:
     spread: 0.0056
     instances: 11
     spreads: {world: 0.034817, start: 0.0056, cup: 0.033003, kettle: 0.071045, hand: 0.072776}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff27/m09:
     primitive: m09
     frame: start
@@ -857,8 +857,8 @@ skills:
     spread: 0.00055
     instances: 13
     spreads: {world: 0.024788, start: 0.00055, teabag: 0.07173, cup: 0.04506, kettle: 0.001373, hand: 0.041175}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff28/m10:
     primitive: m10
     frame: start
@@ -870,7 +870,7 @@ skills:
     spread: 0.003501
     instances: 7
     spreads: {world: 0.020309, start: 0.003501, teabag: 0.045925, cup: 0.023489, hand: 0.029883}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff29/m02:
     primitive: m02
     frame: start
@@ -882,8 +882,8 @@ skills:
     spread: 0.001318
     instances: 22
     spreads: {world: 0.035148, start: 0.001318, cup: 0.044595, kettle: 0.069942, hand: 0.053849}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff30/m03:
     primitive: m03
     frame: start
@@ -895,8 +895,8 @@ skills:
     spread: 0.002686
     instances: 5
     spreads: {world: 0.016847, start: 0.002686, cup: 0.014658, kettle: 0.02708, hand: 0.041986}
-    keeps: {teabag_cup_distance: 0.017162, cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff30/m26:
     primitive: m26
     frame: hand
@@ -908,7 +908,7 @@ skills:
     spread: 0.000765
     instances: 4
     spreads: {world: 0.03678, start: 0.001349, kettle: 0.034712, hand: 0.000765}
-    keeps: {teabag_cup_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff31/m08:
     primitive: m08
     frame: kettle
@@ -920,8 +920,8 @@ skills:
     spread: 0.003092
     instances: 32
     spreads: {world: 0.024581, start: 0.015792, teabag: 0.078446, cup: 0.054505, kettle: 0.003092, hand: 0.042076}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff32/m23:
     primitive: m23
     frame: start
@@ -933,8 +933,8 @@ skills:
     spread: 0.000547
     instances: 10
     spreads: {world: 0.049454, start: 0.000547, kettle: 0.003184, hand: 0.062438}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff33/m00:
     primitive: m00
     frame: world
@@ -946,8 +946,8 @@ skills:
     spread: 0.002664
     instances: 4
     spreads: {world: 0.002664, start: 0.00271, teabag: 0.002665, cup: 0.002664, kettle: 0.002664, hand: 0.002664}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff34/m01:
     primitive: m01
     frame: start
@@ -959,8 +959,8 @@ skills:
     spread: 0.000764
     instances: 39
     spreads: {world: 0.018141, start: 0.000764, teabag: 0.002711, cup: 0.029936, kettle: 0.030719, hand: 0.047689}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff34/m17:
     primitive: m17
     frame: start
@@ -972,8 +972,8 @@ skills:
     spread: 0.000518
     instances: 3
     spreads: {world: 0.000621, start: 0.000518, teabag: 0.002775, cup: 0.000641, hand: 0.000639}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff35/m12:
     primitive: m12
     frame: cup
@@ -985,8 +985,8 @@ skills:
     spread: 0.003704
     instances: 10
     spreads: {world: 0.013346, start: 0.006461, teabag: 0.005337, cup: 0.003704, hand: 0.051894}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff35/m16:
     primitive: m16
     frame: world
@@ -998,7 +998,7 @@ skills:
     spread: 0.006023
     instances: 5
     spreads: {world: 0.006023, start: 0.008756, teabag: 0.025251, cup: 0.006024, hand: 0.006023}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff35/m17:
     primitive: m17
     frame: cup
@@ -1010,8 +1010,8 @@ skills:
     spread: 0.000827
     instances: 10
     spreads: {world: 0.035409, start: 0.005152, teabag: 0.002247, cup: 0.000827, hand: 0.066047}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_kettle_distance: 0.017162,
-      cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_kettle_distance: 0.017422,
+      cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff36/m19:
     primitive: m19
     frame: cup
@@ -1023,8 +1023,8 @@ skills:
     spread: 0.001044
     instances: 34
     spreads: {world: 0.051555, start: 0.002542, teabag: 0.00505, cup: 0.001044, kettle: 0.003311, hand: 0.062913}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff38/m08:
     primitive: m08
     frame: kettle
@@ -1036,8 +1036,8 @@ skills:
     spread: 0.002437
     instances: 6
     spreads: {world: 0.054996, start: 0.011042, teabag: 0.086646, cup: 0.078229, kettle: 0.002437, hand: 0.075931}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff39/m10:
     primitive: m10
     frame: start
@@ -1049,8 +1049,8 @@ skills:
     spread: 0.011367
     instances: 15
     spreads: {world: 0.037633, start: 0.011367, teabag: 0.081608, cup: 0.075037, hand: 0.060272}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff40/m13:
     primitive: m13
     frame: world
@@ -1062,8 +1062,8 @@ skills:
     spread: 0.003351
     instances: 5
     spreads: {world: 0.003351, start: 0.005339, teabag: 0.006601, cup: 0.003356, hand: 0.003351}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff40/m14:
     primitive: m14
     frame: start
@@ -1075,8 +1075,8 @@ skills:
     spread: 0.00373
     instances: 6
     spreads: {world: 0.032303, start: 0.00373, teabag: 0.008723, cup: 0.004963, hand: 0.059218}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff41/m18:
     primitive: m18
     frame: cup
@@ -1088,8 +1088,8 @@ skills:
     spread: 0.006047
     instances: 3
     spreads: {world: 0.016207, start: 0.009286, teabag: 0.006053, cup: 0.006047, hand: 0.039209}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff42/m25:
     primitive: m25
     frame: hand
@@ -1101,7 +1101,7 @@ skills:
     spread: 0.001408
     instances: 16
     spreads: {world: 0.018765, start: 0.035278, kettle: 0.036424, hand: 0.001408}
-    keeps: {teabag_cup_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff43/m09:
     primitive: m09
     frame: start
@@ -1113,8 +1113,8 @@ skills:
     spread: 0.001058
     instances: 7
     spreads: {world: 0.042713, start: 0.001058, teabag: 0.091168, cup: 0.085885, kettle: 0.001164, hand: 0.065797}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff44/m05:
     primitive: m05
     frame: start
@@ -1126,7 +1126,7 @@ skills:
     spread: 0.004565
     instances: 4
     spreads: {world: 0.028259, start: 0.004565, cup: 0.005697, kettle: 0.022878, hand: 0.036027}
-    keeps: {cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff45/m10:
     primitive: m10
     frame: world
@@ -1138,8 +1138,8 @@ skills:
     spread: 0.002611
     instances: 3
     spreads: {world: 0.002611, start: 0.002829, teabag: 0.01468, cup: 0.002611, hand: 0.002611}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162,
-      kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422,
+      kettle_hand_distance: 0.017422}
   aff46/m13:
     primitive: m13
     frame: start
@@ -1151,7 +1151,7 @@ skills:
     spread: 0.002683
     instances: 20
     spreads: {world: 0.037038, start: 0.002683, teabag: 0.008655, cup: 0.004704, hand: 0.046402}
-    keeps: {teabag_cup_distance: 0.017162, teabag_hand_distance: 0.017162, cup_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_hand_distance: 0.017422, cup_hand_distance: 0.017422}
   aff47/m27:
     primitive: m27
     frame: start
@@ -1163,8 +1163,8 @@ skills:
     spread: 0.000656
     instances: 6
     spreads: {world: 0.041174, start: 0.000656, kettle: 0.057594, hand: 0.000926}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff48/m20:
     primitive: m20
     frame: start
@@ -1176,8 +1176,8 @@ skills:
     spread: 0.003983
     instances: 4
     spreads: {world: 0.008643, start: 0.003983, teabag: 0.010898, cup: 0.007831, kettle: 0.009508, hand: 0.008643}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff52/m25:
     primitive: m25
     frame: hand
@@ -1189,7 +1189,7 @@ skills:
     spread: 0.000803
     instances: 3
     spreads: {world: 0.060973, start: 0.07875, kettle: 0.079804, hand: 0.000803}
-    keeps: {teabag_cup_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, kettle_hand_distance: 0.017422}
   aff53/m17:
     primitive: m17
     frame: cup
@@ -1201,5 +1201,5 @@ skills:
     spread: 0.00013
     instances: 3
     spreads: {world: 0.001417, start: 0.001253, teabag: 0.001203, cup: 0.00013, hand: 0.001558}
-    keeps: {teabag_cup_distance: 0.017162, teabag_kettle_distance: 0.017162, teabag_hand_distance: 0.017162,
-      cup_kettle_distance: 0.017162, cup_hand_distance: 0.017162, kettle_hand_distance: 0.017162}
+    keeps: {teabag_cup_distance: 0.017422, teabag_kettle_distance: 0.017422, teabag_hand_distance: 0.017422,
+      cup_kettle_distance: 0.017422, cup_hand_distance: 0.017422, kettle_hand_distance: 0.017422}

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from skilligent.clearance import STILL_TICKS, Watch, kept_pairs, largest_changes, still_threshold
+from skilligent.clearance import STILL_TICKS, Watch, kept_pairs, largest_changes, learn_clearance, still_threshold
 
 PAIRS = {"cup_hand_distance": ("cup", "hand"), "cup_kettle_distance": ("cup", "kettle")}
 
@@ -32,6 +32,23 @@ def test_a_pair_is_kept_when_nine_segments_in_ten_kept_it():
     assert kept_pairs(changes, 0.01) == {}
 
 
+def test_learned_clearance_keeps_what_segments_left_alone_and_names_the_agents():
+    rng = np.random.default_rng(2)
+    n = 40
+    tracks, groups = [], {"carry": [], "wait": []}
+    for k in range(12):
+        t = np.linspace(0, 1, n)[:, None]
+        cup = np.hstack([0.5 + 0.2 * t, 0 * t, 0 * t])
+        cup[n // 2:] = cup[n // 2 - 1] + rng.normal(0, 1e-3, (n - n // 2, 3))  # set down: a millimetre's settling
+        tracks.append({"cup": cup, "hand": np.tile([0.9, 0.0, 0.2], (n, 1)), "kettle": np.tile([0.4, 0.3, 0.0], (n, 1))})
+        groups["carry"].append((k, 0, n // 2 - 1))
+        groups["wait"].append((k, n // 2, n - 1))
+    keeps, agents = learn_clearance(tracks, groups)
+    assert set(keeps["carry"]) == {"hand_kettle_distance"}
+    assert set(keeps["wait"]) == {"cup_hand_distance", "cup_kettle_distance", "hand_kettle_distance"}
+    assert agents == ["hand", "kettle"]
+
+
 def test_largest_changes_are_measured_from_the_segment_start():
     t = np.linspace(0, 1, 11)[:, None]
     tracks = {"cup": np.zeros((11, 3)), "hand": np.hstack([0.3 - 0.1 * t, 0 * t, 0 * t])}
@@ -42,7 +59,7 @@ def test_largest_changes_are_measured_from_the_segment_start():
 def _watch():
     positions = {"cup": np.array([0.5, 0.0, 0.0]), "hand": np.array([0.8, 0.0, 0.2]),
                  "kettle": np.array([0.5, 0.1, 0.2])}
-    return Watch({"cup_hand_distance": 0.01}, PAIRS, positions, ee=np.array([0.5, 0.1, 0.25])), positions
+    return Watch({"cup_hand_distance": 0.01}, PAIRS, positions, ee=np.array([0.5, 0.1, 0.25]), agents=["hand"]), positions
 
 
 def test_a_hand_coming_to_the_cup_breaks_the_watch_and_is_blamed():
@@ -50,8 +67,14 @@ def test_a_hand_coming_to_the_cup_breaks_the_watch_and_is_blamed():
     assert watch.broken(pos, np.array([0.5, 0.1, 0.25])) == []
     near = {**pos, "hand": np.array([0.6, 0.0, 0.1])}
     assert watch.broken(near, np.array([0.5, 0.1, 0.25])) == ["cup_hand_distance"]
-    watch.blame(near, np.array([0.5, 0.1, 0.25]), ["cup_hand_distance"])
-    assert watch.intruders == ["hand"]
+    assert watch.blame(near, np.array([0.5, 0.1, 0.25])) == ["hand"]
+
+
+def test_a_relation_the_robot_breaks_itself_blames_no_one():
+    watch, pos = _watch()
+    pushed = {**pos, "cup": np.array([0.56, 0.0, 0.0])}  # the cup moved, the person's hand did not
+    assert watch.broken(pushed, np.array([0.5, 0.1, 0.25])) == ["cup_hand_distance"]
+    assert watch.blame(pushed, np.array([0.5, 0.1, 0.25])) == []
 
 
 def test_a_missing_position_breaks_nothing():
@@ -74,7 +97,7 @@ def test_clear_once_the_intruder_is_back_and_nothing_moves():
     watch, pos = _watch()
     ee = np.array([0.5, 0.1, 0.25])
     near = {**pos, "hand": np.array([0.6, 0.0, 0.1])}
-    watch.blame(near, ee, ["cup_hand_distance"])
+    watch.blame(near, ee)
     assert not any(watch.clear(near) for _ in range(STILL_TICKS + 2))  # still, but the hand is at the cup
     assert not watch.clear({**pos, "hand": np.array([0.7, 0.0, 0.15])})  # moving
     assert [watch.clear(pos) for _ in range(STILL_TICKS + 1)] == [False] * STILL_TICKS + [True]
@@ -82,7 +105,7 @@ def test_clear_once_the_intruder_is_back_and_nothing_moves():
 
 def test_a_slow_hand_is_not_still():
     watch, pos = _watch()
-    watch.blame({**pos, "hand": np.array([0.6, 0.0, 0.1])}, np.array([0.5, 0.1, 0.25]), ["cup_hand_distance"])
+    watch.blame({**pos, "hand": np.array([0.6, 0.0, 0.1])}, np.array([0.5, 0.1, 0.25]))
     path = [np.array([0.8, 0.0, 0.2]) + np.array([0.004 * k, 0.0, 0.0]) for k in range(20)]
     assert not any(watch.clear({**pos, "hand": h}) for h in path)
 
@@ -90,6 +113,16 @@ def test_a_slow_hand_is_not_still():
 def test_clear_when_the_intruder_withdrew_elsewhere():
     watch, pos = _watch()
     ee = np.array([0.5, 0.1, 0.25])
-    watch.blame({**pos, "hand": np.array([0.6, 0.0, 0.1])}, ee, ["cup_hand_distance"])
+    watch.blame({**pos, "hand": np.array([0.6, 0.0, 0.1])}, ee)
+    watch.clear({**pos, "hand": np.array([0.6, 0.0, 0.1])})  # the closest approach, seen
     away = {**pos, "hand": np.array([0.9, -0.2, 0.3])}
     assert [watch.clear(away) for _ in range(STILL_TICKS + 1)][-1]
+
+
+def test_a_hand_that_stops_near_its_closest_approach_has_not_withdrawn():
+    watch, pos = _watch()
+    ee = np.array([0.5, 0.1, 0.25])
+    watch.blame({**pos, "hand": np.array([0.6, 0.0, 0.1])}, ee)
+    watch.clear({**pos, "hand": np.array([0.6, 0.0, 0.1])})
+    stays = {**pos, "hand": np.array([0.605, 0.0, 0.1])}
+    assert not any(watch.clear(stays) for _ in range(STILL_TICKS + 2))
