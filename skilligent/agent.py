@@ -101,7 +101,7 @@ DT = 1.0 / 25.0
 # switchable; docs/results.md has the ablation that decides which are on by default.
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
-DEFAULT_RULES = ("order", "no_repeat", "hand_state")
+DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield")
 
 
 def rule_set(rules: Iterable[str]) -> tuple[str, ...]:

@@ -61,6 +61,7 @@ weight_levels_kg:
   cup_weight: [0.03197197951978818, 0.24706982554783208, 0.47903380073061913]
   kettle_weight: [0.17497508738061296, 0.4320580151923224, 0.5575136608244137]
   hand_weight: [0.005]
+agents: [hand]
 gripper_scale: 15.044036420136289
 files:
   library: library/library.yaml

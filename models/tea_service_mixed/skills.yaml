@@ -11,6 +11,8 @@ skills:
     spread: 0.045957
     instances: 25
     spreads: {world: 0.059247, start: 0.059411, teabag: 0.082789, cup: 0.068621, kettle: 0.045957, hand: 0.080198}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m01:
     primitive: m01
     frame: kettle
@@ -22,6 +24,8 @@ skills:
     spread: 0.002585
     instances: 50
     spreads: {world: 0.035855, start: 0.049734, teabag: 0.150186, cup: 0.051302, kettle: 0.002585, hand: 0.041832}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m02:
     primitive: m02
     frame: start
@@ -33,6 +37,8 @@ skills:
     spread: 0.000612
     instances: 50
     spreads: {world: 0.034856, start: 0.000612, teabag: 0.149486, cup: 0.050892, kettle: 0.001814, hand: 0.041365}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m03:
     primitive: m03
     frame: start
@@ -44,6 +50,7 @@ skills:
     spread: 0.011463
     instances: 50
     spreads: {world: 0.03595, start: 0.011463, teabag: 0.148758, cup: 0.05206, hand: 0.046463}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m04:
     primitive: m04
     frame: cup
@@ -55,6 +62,7 @@ skills:
     spread: 0.005312
     instances: 50
     spreads: {world: 0.047253, start: 0.051891, teabag: 0.131991, cup: 0.005312, hand: 0.074933}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m05:
     primitive: m05
     frame: start
@@ -66,6 +74,7 @@ skills:
     spread: 0.001517
     instances: 50
     spreads: {world: 0.040532, start: 0.001517, teabag: 0.119823, cup: 0.003569, hand: 0.059804}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m06:
     primitive: m06
     frame: start
@@ -77,6 +86,7 @@ skills:
     spread: 0.00331
     instances: 50
     spreads: {world: 0.041414, start: 0.00331, teabag: 0.120139, cup: 0.005064, hand: 0.062078}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m07:
     primitive: m07
     frame: start
@@ -88,6 +98,8 @@ skills:
     spread: 0.00129
     instances: 50
     spreads: {world: 0.040795, start: 0.00129, teabag: 0.120984, cup: 0.00536, hand: 0.062364}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289,
+      kettle_hand_distance: 0.005289}
   m08:
     primitive: m08
     frame: start
@@ -99,6 +111,7 @@ skills:
     spread: 0.001923
     instances: 50
     spreads: {world: 0.035446, start: 0.001923, teabag: 0.118042, cup: 0.005838, hand: 0.065515}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m09:
     primitive: m09
     frame: cup
@@ -110,6 +123,7 @@ skills:
     spread: 0.001732
     instances: 50
     spreads: {world: 0.041105, start: 0.006059, teabag: 0.118103, cup: 0.001732, hand: 0.06038}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m10:
     primitive: m10
     frame: cup
@@ -121,6 +135,7 @@ skills:
     spread: 0.000362
     instances: 25
     spreads: {world: 0.035866, start: 0.000723, teabag: 0.07872, cup: 0.000362, hand: 0.052627}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m11:
     primitive: m11
     frame: start
@@ -132,6 +147,7 @@ skills:
     spread: 0.002129
     instances: 50
     spreads: {world: 0.041109, start: 0.002129, teabag: 0.117965, cup: 0.002329, hand: 0.060148}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   m12:
     primitive: m12
     frame: cup
@@ -143,6 +159,8 @@ skills:
     spread: 0.000879
     instances: 50
     spreads: {world: 0.040901, start: 0.002915, teabag: 0.118614, cup: 0.000879, kettle: 0.002763, hand: 0.060965}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m13:
     primitive: m13
     frame: teabag
@@ -154,6 +172,8 @@ skills:
     spread: 0.046496
     instances: 50
     spreads: {world: 0.148158, start: 0.117712, teabag: 0.046496, cup: 0.118114, kettle: 0.116887, hand: 0.146471}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m14:
     primitive: m14
     frame: teabag
@@ -165,6 +185,8 @@ skills:
     spread: 0.002642
     instances: 25
     spreads: {world: 0.04505, start: 0.043599, teabag: 0.002642, cup: 0.078744, kettle: 0.077674, hand: 0.053123}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m15:
     primitive: m15
     frame: start
@@ -176,6 +198,8 @@ skills:
     spread: 0.005201
     instances: 50
     spreads: {world: 0.027422, start: 0.005201, teabag: 0.0063, cup: 0.051157, kettle: 0.078507, hand: 0.057749}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m16:
     primitive: m16
     frame: teabag
@@ -187,6 +211,8 @@ skills:
     spread: 0.001966
     instances: 50
     spreads: {world: 0.02463, start: 0.005753, teabag: 0.001966, cup: 0.048827, kettle: 0.078246, hand: 0.055898}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m17:
     primitive: m17
     frame: start
@@ -198,6 +224,7 @@ skills:
     spread: 0.012193
     instances: 50
     spreads: {world: 0.027158, start: 0.012193, cup: 0.051691, kettle: 0.078821, hand: 0.06009}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m18:
     primitive: m18
     frame: cup
@@ -209,6 +236,7 @@ skills:
     spread: 0.008213
     instances: 50
     spreads: {world: 0.038929, start: 0.054896, cup: 0.008213, kettle: 0.042205, hand: 0.067028}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m19:
     primitive: m19
     frame: start
@@ -220,6 +248,7 @@ skills:
     spread: 0.00417
     instances: 50
     spreads: {world: 0.039852, start: 0.00417, cup: 0.006073, kettle: 0.036653, hand: 0.061189}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m20:
     primitive: m20
     frame: start
@@ -231,6 +260,7 @@ skills:
     spread: 0.000228
     instances: 50
     spreads: {world: 0.039714, start: 0.000228, cup: 0.006291, kettle: 0.036872, hand: 0.061246}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m21:
     primitive: m21
     frame: cup
@@ -242,6 +272,8 @@ skills:
     spread: 0.031849
     instances: 50
     spreads: {world: 0.048539, start: 0.031967, teabag: 0.048589, cup: 0.031849, kettle: 0.051586, hand: 0.072653}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m22:
     primitive: m22
     frame: cup
@@ -253,6 +285,7 @@ skills:
     spread: 0.000617
     instances: 50
     spreads: {world: 0.046475, start: 0.045627, teabag: 0.004559, cup: 0.000617, kettle: 0.002839, hand: 0.062596}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m23:
     primitive: m23
     frame: cup
@@ -264,6 +297,8 @@ skills:
     spread: 0.000299
     instances: 50
     spreads: {world: 0.046329, start: 0.000598, teabag: 0.004103, cup: 0.000299, kettle: 0.002332, hand: 0.059407}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, cup_kettle_distance: 0.005289,
+      cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m24:
     primitive: m24
     frame: start
@@ -275,6 +310,8 @@ skills:
     spread: 0.00029
     instances: 50
     spreads: {world: 0.045654, start: 0.00029, kettle: 0.002404, hand: 0.059406}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m25:
     primitive: m25
     frame: start
@@ -286,6 +323,8 @@ skills:
     spread: 0.001746
     instances: 50
     spreads: {world: 0.045555, start: 0.001746, kettle: 0.003287, hand: 0.059506}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m26:
     primitive: m26
     frame: hand
@@ -297,6 +336,7 @@ skills:
     spread: 0.001445
     instances: 50
     spreads: {world: 0.047608, start: 0.058707, kettle: 0.059699, hand: 0.001445}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   m27:
     primitive: m27
     frame: hand
@@ -308,6 +348,7 @@ skills:
     spread: 0.000692
     instances: 50
     spreads: {world: 0.048557, start: 0.001145, kettle: 0.065513, hand: 0.000692}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   m28:
     primitive: m28
     frame: start
@@ -319,6 +360,7 @@ skills:
     spread: 0.000496
     instances: 50
     spreads: {world: 0.048067, start: 0.000496, kettle: 0.064665, hand: 0.00121}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   m29:
     primitive: m29
     frame: start
@@ -330,6 +372,8 @@ skills:
     spread: 0.000556
     instances: 50
     spreads: {world: 0.048249, start: 0.000556, teabag: 0.004262, cup: 0.00102, kettle: 0.064778, hand: 0.001266}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m30:
     primitive: m30
     frame: teabag
@@ -341,6 +385,8 @@ skills:
     spread: 0.00231
     instances: 25
     spreads: {world: 0.026674, start: 0.026718, teabag: 0.00231, cup: 0.043254, kettle: 0.035422, hand: 0.064649}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m31:
     primitive: m31
     frame: kettle
@@ -352,6 +398,8 @@ skills:
     spread: 0.046576
     instances: 25
     spreads: {world: 0.062231, start: 0.051926, teabag: 0.071431, cup: 0.059477, kettle: 0.046576, hand: 0.072761}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m32:
     primitive: m32
     frame: start
@@ -363,6 +411,8 @@ skills:
     spread: 0.000884
     instances: 25
     spreads: {world: 0.047809, start: 0.000884, kettle: 0.002811, hand: 0.065545}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   m33:
     primitive: m33
     frame: start
@@ -374,6 +424,7 @@ skills:
     spread: 0.003497
     instances: 25
     spreads: {world: 0.043419, start: 0.003497, kettle: 0.007025, hand: 0.064371}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   m34:
     primitive: m34
     frame: start
@@ -385,6 +436,8 @@ skills:
     spread: 0.000125
     instances: 25
     spreads: {world: 0.049078, start: 0.000125, kettle: 0.065338, hand: 0.000898}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff00/m01:
     primitive: m01
     frame: kettle
@@ -396,6 +449,8 @@ skills:
     spread: 0.002301
     instances: 11
     spreads: {world: 0.028193, start: 0.044716, teabag: 0.104943, cup: 0.040412, kettle: 0.002301, hand: 0.029532}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff00/m14:
     primitive: m14
     frame: teabag
@@ -407,6 +462,8 @@ skills:
     spread: 0.001753
     instances: 4
     spreads: {world: 0.010594, start: 0.027645, teabag: 0.001753, cup: 0.009629, kettle: 0.010806, hand: 0.024657}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff00/m22:
     primitive: m22
     frame: cup
@@ -418,6 +475,8 @@ skills:
     spread: 0.000542
     instances: 16
     spreads: {world: 0.01627, start: 0.042591, teabag: 0.004528, cup: 0.000542, kettle: 0.002115, hand: 0.050497}
+    keeps: {teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289, cup_kettle_distance: 0.005289,
+      cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff02/m02:
     primitive: m02
     frame: start
@@ -429,6 +488,8 @@ skills:
     spread: 0.000456
     instances: 24
     spreads: {world: 0.036622, start: 0.000456, teabag: 0.149208, cup: 0.067275, hand: 0.038806}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff03/m03:
     primitive: m03
     frame: start
@@ -440,6 +501,7 @@ skills:
     spread: 0.004906
     instances: 7
     spreads: {world: 0.011915, start: 0.004906, teabag: 0.076788, cup: 0.014308, hand: 0.012903}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff04/m04:
     primitive: m04
     frame: cup
@@ -451,6 +513,7 @@ skills:
     spread: 0.004834
     instances: 46
     spreads: {world: 0.044708, start: 0.045166, teabag: 0.084993, cup: 0.004834, hand: 0.069534}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff04/m05:
     primitive: m05
     frame: cup
@@ -462,6 +525,7 @@ skills:
     spread: 0.002197
     instances: 8
     spreads: {world: 0.005017, start: 0.044703, teabag: 0.004722, cup: 0.002197, hand: 0.005381}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff04/m09:
     primitive: m09
     frame: cup
@@ -473,6 +537,7 @@ skills:
     spread: 0.000462
     instances: 8
     spreads: {world: 0.012782, start: 0.009694, teabag: 0.006873, cup: 0.000462, hand: 0.032996}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff05/m04:
     primitive: m04
     frame: start
@@ -484,6 +549,8 @@ skills:
     spread: 0.001264
     instances: 4
     spreads: {world: 0.005993, start: 0.001264, teabag: 0.005994, cup: 0.005993, kettle: 0.001757, hand: 0.005993}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m05:
     primitive: m05
     frame: start
@@ -495,6 +562,8 @@ skills:
     spread: 0.000645
     instances: 32
     spreads: {world: 0.022024, start: 0.000645, teabag: 0.073409, cup: 0.003755, hand: 0.066363}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m10:
     primitive: m10
     frame: cup
@@ -506,6 +575,8 @@ skills:
     spread: 0.000267
     instances: 22
     spreads: {world: 0.036912, start: 0.000518, teabag: 0.06406, cup: 0.000267, hand: 0.064024}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m15:
     primitive: m15
     frame: start
@@ -517,6 +588,8 @@ skills:
     spread: 0.001635
     instances: 13
     spreads: {world: 0.040208, start: 0.001635, teabag: 0.003234, cup: 0.028439, kettle: 0.089954, hand: 0.08795}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m19:
     primitive: m19
     frame: start
@@ -528,6 +601,8 @@ skills:
     spread: 2.2e-05
     instances: 7
     spreads: {world: 0.010111, start: 2.2e-05, cup: 0.007531, kettle: 0.016323, hand: 0.060017}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_kettle_distance: 0.005289,
+      cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m23:
     primitive: m23
     frame: cup
@@ -539,6 +614,8 @@ skills:
     spread: 0.000254
     instances: 42
     spreads: {world: 0.035778, start: 0.000459, teabag: 0.003908, cup: 0.000254, kettle: 0.002437, hand: 0.05358}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m24:
     primitive: m24
     frame: cup
@@ -550,6 +627,8 @@ skills:
     spread: 0.000587
     instances: 6
     spreads: {world: 0.034777, start: 0.000724, teabag: 0.02592, cup: 0.000587, kettle: 0.003518, hand: 0.038235}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m25:
     primitive: m25
     frame: start
@@ -561,6 +640,8 @@ skills:
     spread: 0.000298
     instances: 18
     spreads: {world: 0.052293, start: 0.000298, kettle: 0.003197, hand: 0.067091}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m27:
     primitive: m27
     frame: start
@@ -572,6 +653,8 @@ skills:
     spread: 0.000116
     instances: 3
     spreads: {world: 0.00065, start: 0.000116, kettle: 0.000824, hand: 0.00065}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289,
+      kettle_hand_distance: 0.005289}
   aff05/m32:
     primitive: m32
     frame: start
@@ -583,6 +666,8 @@ skills:
     spread: 0.000385
     instances: 16
     spreads: {world: 0.046361, start: 0.000385, kettle: 0.002818, hand: 0.065363}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m33:
     primitive: m33
     frame: start
@@ -594,6 +679,7 @@ skills:
     spread: 0.002816
     instances: 14
     spreads: {world: 0.053303, start: 0.002816, kettle: 0.00479, hand: 0.060082}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff05/m34:
     primitive: m34
     frame: start
@@ -605,6 +691,8 @@ skills:
     spread: 0.000103
     instances: 24
     spreads: {world: 0.054676, start: 0.000103, kettle: 0.064191, hand: 0.00088}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff06/m06:
     primitive: m06
     frame: start
@@ -616,6 +704,7 @@ skills:
     spread: 0.002678
     instances: 14
     spreads: {world: 0.020576, start: 0.002678, teabag: 0.031633, cup: 0.004847, hand: 0.032784}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff07/m07:
     primitive: m07
     frame: start
@@ -627,6 +716,8 @@ skills:
     spread: 0.001122
     instances: 43
     spreads: {world: 0.037256, start: 0.001122, teabag: 0.170418, cup: 0.004963, hand: 0.051071}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff08/m08:
     primitive: m08
     frame: start
@@ -638,6 +729,7 @@ skills:
     spread: 0.001923
     instances: 50
     spreads: {world: 0.035446, start: 0.001923, teabag: 0.118042, cup: 0.005838, hand: 0.065515}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff09/m09:
     primitive: m09
     frame: cup
@@ -649,6 +741,7 @@ skills:
     spread: 0.000857
     instances: 16
     spreads: {world: 0.014943, start: 0.005508, teabag: 0.043945, cup: 0.000857, hand: 0.030461}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff10/m10:
     primitive: m10
     frame: start
@@ -660,6 +753,7 @@ skills:
     spread: 0.000309
     instances: 3
     spreads: {world: 0.00032, start: 0.000309, teabag: 0.000413, cup: 0.000362, hand: 0.000353}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff10/m11:
     primitive: m11
     frame: start
@@ -671,6 +765,7 @@ skills:
     spread: 0.001409
     instances: 39
     spreads: {world: 0.047058, start: 0.001409, teabag: 0.185042, cup: 0.001717, hand: 0.066862}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff11/m12:
     primitive: m12
     frame: cup
@@ -682,6 +777,8 @@ skills:
     spread: 0.001353
     instances: 17
     spreads: {world: 0.012794, start: 0.003234, teabag: 0.05132, cup: 0.001353, kettle: 0.004353, hand: 0.037068}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff11/m21:
     primitive: m21
     frame: teabag
@@ -693,6 +790,8 @@ skills:
     spread: 0.027497
     instances: 5
     spreads: {world: 0.043096, start: 0.027972, teabag: 0.027497, cup: 0.032524, kettle: 0.031641, hand: 0.058962}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff12/m13:
     primitive: m13
     frame: kettle
@@ -704,6 +803,8 @@ skills:
     spread: 0.045824
     instances: 24
     spreads: {world: 0.077299, start: 0.046451, teabag: 0.054464, cup: 0.045847, kettle: 0.045824, hand: 0.093867}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff13/m13:
     primitive: m13
     frame: teabag
@@ -715,6 +816,8 @@ skills:
     spread: 0.032525
     instances: 14
     spreads: {world: 0.0443, start: 0.041863, teabag: 0.032525, cup: 0.041721, kettle: 0.040219, hand: 0.05464}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff13/m14:
     primitive: m14
     frame: teabag
@@ -726,6 +829,8 @@ skills:
     spread: 0.00283
     instances: 9
     spreads: {world: 0.026044, start: 0.038387, teabag: 0.00283, cup: 0.029463, kettle: 0.03069, hand: 0.040459}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff13/m30:
     primitive: m30
     frame: teabag
@@ -737,6 +842,8 @@ skills:
     spread: 0.003413
     instances: 3
     spreads: {world: 0.003416, start: 0.003636, teabag: 0.003413, cup: 0.003416, kettle: 0.003416, hand: 0.003416}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff15/m17:
     primitive: m17
     frame: start
@@ -748,6 +855,7 @@ skills:
     spread: 0.004689
     instances: 6
     spreads: {world: 0.029082, start: 0.004689, cup: 0.051862, kettle: 0.095864, hand: 0.067464}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff15/m27:
     primitive: m27
     frame: hand
@@ -759,6 +867,7 @@ skills:
     spread: 0.000235
     instances: 3
     spreads: {world: 0.000303, start: 0.000421, kettle: 0.006556, hand: 0.000235}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff16/m18:
     primitive: m18
     frame: cup
@@ -770,6 +879,7 @@ skills:
     spread: 0.008075
     instances: 39
     spreads: {world: 0.043168, start: 0.043684, cup: 0.008075, kettle: 0.04099, hand: 0.062408}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff17/m20:
     primitive: m20
     frame: start
@@ -781,6 +891,7 @@ skills:
     spread: 0.000228
     instances: 50
     spreads: {world: 0.039714, start: 0.000228, cup: 0.006291, kettle: 0.036872, hand: 0.061246}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff18/m13:
     primitive: m13
     frame: teabag
@@ -792,6 +903,8 @@ skills:
     spread: 0.038174
     instances: 8
     spreads: {world: 0.051584, start: 0.050716, teabag: 0.038174, cup: 0.051576, kettle: 0.051835, hand: 0.072077}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff18/m14:
     primitive: m14
     frame: teabag
@@ -803,6 +916,8 @@ skills:
     spread: 0.000419
     instances: 3
     spreads: {world: 0.019232, start: 0.013293, teabag: 0.000419, cup: 0.025092, kettle: 0.023164, hand: 0.030583}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff18/m22:
     primitive: m22
     frame: cup
@@ -814,6 +929,7 @@ skills:
     spread: 0.000489
     instances: 17
     spreads: {world: 0.047006, start: 0.03169, teabag: 0.003382, cup: 0.000489, kettle: 0.002534, hand: 0.063609}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff18/m30:
     primitive: m30
     frame: teabag
@@ -825,6 +941,8 @@ skills:
     spread: 0.002385
     instances: 21
     spreads: {world: 0.025608, start: 0.025508, teabag: 0.002385, cup: 0.035338, kettle: 0.063158, hand: 0.048166}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff19/m24:
     primitive: m24
     frame: start
@@ -836,6 +954,8 @@ skills:
     spread: 0.000242
     instances: 34
     spreads: {world: 0.034517, start: 0.000242, kettle: 0.002513, hand: 0.054205}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff19/m25:
     primitive: m25
     frame: start
@@ -847,6 +967,8 @@ skills:
     spread: 7.2e-05
     instances: 3
     spreads: {world: 0.010363, start: 7.2e-05, kettle: 0.00248, hand: 0.055971}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff20/m25:
     primitive: m25
     frame: start
@@ -858,6 +980,8 @@ skills:
     spread: 0.00096
     instances: 26
     spreads: {world: 0.034286, start: 0.00096, kettle: 0.003239, hand: 0.050821}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff20/m32:
     primitive: m32
     frame: start
@@ -869,6 +993,8 @@ skills:
     spread: 0.000522
     instances: 9
     spreads: {world: 0.015146, start: 0.000522, kettle: 0.002619, hand: 0.061148}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff20/m33:
     primitive: m33
     frame: start
@@ -880,6 +1006,7 @@ skills:
     spread: 0.001573
     instances: 8
     spreads: {world: 0.045137, start: 0.001573, kettle: 0.003469, hand: 0.089444}
+    keeps: {teabag_cup_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff21/m26:
     primitive: m26
     frame: hand
@@ -891,6 +1018,7 @@ skills:
     spread: 0.001364
     instances: 26
     spreads: {world: 0.044676, start: 0.047111, kettle: 0.04728, hand: 0.001364}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff22/m17:
     primitive: m17
     frame: start
@@ -902,6 +1030,7 @@ skills:
     spread: 0.001133
     instances: 3
     spreads: {world: 0.007621, start: 0.001133, cup: 0.046511, kettle: 0.077798, hand: 0.036767}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff22/m27:
     primitive: m27
     frame: hand
@@ -913,6 +1042,7 @@ skills:
     spread: 0.000717
     instances: 40
     spreads: {world: 0.048531, start: 0.00116, kettle: 0.08109, hand: 0.000717}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff23/m28:
     primitive: m28
     frame: start
@@ -924,6 +1054,7 @@ skills:
     spread: 0.00049
     instances: 34
     spreads: {world: 0.046694, start: 0.00049, kettle: 0.054555, hand: 0.001177}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff24/m21:
     primitive: m21
     frame: start
@@ -935,6 +1066,8 @@ skills:
     spread: 0.030151
     instances: 5
     spreads: {world: 0.031391, start: 0.030151, teabag: 0.041489, cup: 0.032343, kettle: 0.034052, hand: 0.05332}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff24/m29:
     primitive: m29
     frame: start
@@ -946,6 +1079,8 @@ skills:
     spread: 0.000582
     instances: 48
     spreads: {world: 0.048161, start: 0.000582, teabag: 0.004179, cup: 0.00098, kettle: 0.063119, hand: 0.001247}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff25/m00:
     primitive: m00
     frame: world
@@ -957,6 +1092,8 @@ skills:
     spread: 0.025879
     instances: 4
     spreads: {world: 0.025879, start: 0.025891, teabag: 0.056756, cup: 0.053712, kettle: 0.04634, hand: 0.043491}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff26/m02:
     primitive: m02
     frame: start
@@ -968,6 +1105,8 @@ skills:
     spread: 0.000435
     instances: 16
     spreads: {world: 0.023766, start: 0.000435, teabag: 0.101205, cup: 0.035323, kettle: 0.001523, hand: 0.039712}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff28/m16:
     primitive: m16
     frame: start
@@ -979,6 +1118,8 @@ skills:
     spread: 0.000724
     instances: 7
     spreads: {world: 0.039286, start: 0.000724, teabag: 0.002297, cup: 0.080106, kettle: 0.087283, hand: 0.05997}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff29/m17:
     primitive: m17
     frame: start
@@ -990,6 +1131,7 @@ skills:
     spread: 0.005404
     instances: 19
     spreads: {world: 0.036999, start: 0.005404, cup: 0.077046, kettle: 0.088091, hand: 0.068526}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff30/m00:
     primitive: m00
     frame: kettle
@@ -1001,6 +1143,8 @@ skills:
     spread: 0.050775
     instances: 6
     spreads: {world: 0.061689, start: 0.061635, teabag: 0.066703, cup: 0.063291, kettle: 0.050775, hand: 0.071339}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff30/m18:
     primitive: m18
     frame: cup
@@ -1012,6 +1156,7 @@ skills:
     spread: 0.007541
     instances: 11
     spreads: {world: 0.025203, start: 0.041284, cup: 0.007541, kettle: 0.018251, hand: 0.042938}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff31/m19:
     primitive: m19
     frame: start
@@ -1023,6 +1168,8 @@ skills:
     spread: 0.0005
     instances: 5
     spreads: {world: 0.017054, start: 0.0005, cup: 0.003846, kettle: 0.040569, hand: 0.033682}
+    keeps: {teabag_kettle_distance: 0.005289, cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289,
+      kettle_hand_distance: 0.005289}
   aff32/m01:
     primitive: m01
     frame: kettle
@@ -1034,6 +1181,8 @@ skills:
     spread: 0.003494
     instances: 8
     spreads: {world: 0.041197, start: 0.035652, teabag: 0.128168, cup: 0.044354, kettle: 0.003494, hand: 0.04151}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff33/m03:
     primitive: m03
     frame: start
@@ -1045,6 +1194,7 @@ skills:
     spread: 0.006763
     instances: 8
     spreads: {world: 0.011285, start: 0.006763, teabag: 0.047405, cup: 0.011285, hand: 0.011921}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff33/m21:
     primitive: m21
     frame: start
@@ -1056,6 +1206,8 @@ skills:
     spread: 0.009312
     instances: 5
     spreads: {world: 0.017647, start: 0.009312, teabag: 0.010902, cup: 0.011973, kettle: 0.021129, hand: 0.037003}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff35/m09:
     primitive: m09
     frame: cup
@@ -1067,6 +1219,7 @@ skills:
     spread: 0.000349
     instances: 14
     spreads: {world: 0.043645, start: 0.005381, teabag: 0.004289, cup: 0.000349, hand: 0.056585}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff35/m14:
     primitive: m14
     frame: teabag
@@ -1078,6 +1231,8 @@ skills:
     spread: 0.004102
     instances: 4
     spreads: {world: 0.04167, start: 0.018493, teabag: 0.004102, cup: 0.038337, kettle: 0.035708, hand: 0.052171}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff35/m22:
     primitive: m22
     frame: cup
@@ -1089,6 +1244,7 @@ skills:
     spread: 0.000509
     instances: 6
     spreads: {world: 0.017099, start: 0.031189, teabag: 0.031088, cup: 0.000509, kettle: 0.002565, hand: 0.054593}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff36/m15:
     primitive: m15
     frame: start
@@ -1100,6 +1256,8 @@ skills:
     spread: 0.000538
     instances: 11
     spreads: {world: 0.043039, start: 0.000538, teabag: 0.002631, cup: 0.051227, kettle: 0.047828, hand: 0.055494}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff37/m16:
     primitive: m16
     frame: start
@@ -1111,6 +1269,8 @@ skills:
     spread: 0.00079
     instances: 21
     spreads: {world: 0.016512, start: 0.00079, cup: 0.064994, kettle: 0.040223, hand: 0.048163}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff38/m26:
     primitive: m26
     frame: hand
@@ -1122,6 +1282,7 @@ skills:
     spread: 0.001415
     instances: 21
     spreads: {world: 0.043722, start: 0.054934, kettle: 0.056612, hand: 0.001415}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff39/m00:
     primitive: m00
     frame: kettle
@@ -1133,6 +1294,8 @@ skills:
     spread: 0.038211
     instances: 7
     spreads: {world: 0.054342, start: 0.054744, teabag: 0.101132, cup: 0.05333, kettle: 0.038211, hand: 0.076666}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff40/m01:
     primitive: m01
     frame: kettle
@@ -1144,6 +1307,8 @@ skills:
     spread: 0.002074
     instances: 23
     spreads: {world: 0.025769, start: 0.038025, teabag: 0.174061, cup: 0.06689, kettle: 0.002074, hand: 0.051913}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff42/m19:
     primitive: m19
     frame: start
@@ -1155,6 +1320,8 @@ skills:
     spread: 0.005423
     instances: 10
     spreads: {world: 0.03902, start: 0.005423, cup: 0.007401, kettle: 0.085876, hand: 0.062991}
+    keeps: {teabag_kettle_distance: 0.005289, cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289,
+      kettle_hand_distance: 0.005289}
   aff43/m17:
     primitive: m17
     frame: start
@@ -1166,6 +1333,7 @@ skills:
     spread: 0.007782
     instances: 19
     spreads: {world: 0.020357, start: 0.007782, cup: 0.037186, kettle: 0.044393, hand: 0.063154}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff44/m00:
     primitive: m00
     frame: kettle
@@ -1177,6 +1345,8 @@ skills:
     spread: 0.033378
     instances: 4
     spreads: {world: 0.037463, start: 0.037435, teabag: 0.040008, cup: 0.040572, kettle: 0.033378, hand: 0.064978}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff44/m31:
     primitive: m31
     frame: kettle
@@ -1188,6 +1358,8 @@ skills:
     spread: 0.046576
     instances: 25
     spreads: {world: 0.062231, start: 0.051926, teabag: 0.071431, cup: 0.059477, kettle: 0.046576, hand: 0.072761}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff45/m06:
     primitive: m06
     frame: start
@@ -1199,6 +1371,7 @@ skills:
     spread: 0.001451
     instances: 11
     spreads: {world: 0.049255, start: 0.001451, teabag: 0.005726, cup: 0.005202, hand: 0.060803}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff46/m06:
     primitive: m06
     frame: start
@@ -1210,6 +1383,7 @@ skills:
     spread: 0.002362
     instances: 3
     spreads: {world: 0.003139, start: 0.002362, teabag: 0.003205, cup: 0.003131, hand: 0.003139}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff46/m07:
     primitive: m07
     frame: start
@@ -1221,6 +1395,7 @@ skills:
     spread: 0.002996
     instances: 4
     spreads: {world: 0.013429, start: 0.002996, teabag: 0.109422, cup: 0.006398, hand: 0.061623}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff47/m03:
     primitive: m03
     frame: start
@@ -1232,6 +1407,7 @@ skills:
     spread: 0.007949
     instances: 18
     spreads: {world: 0.025186, start: 0.007949, teabag: 0.172935, cup: 0.052411, hand: 0.046785}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff48/m12:
     primitive: m12
     frame: cup
@@ -1243,6 +1419,8 @@ skills:
     spread: 0.000717
     instances: 33
     spreads: {world: 0.051412, start: 0.001972, teabag: 0.073833, cup: 0.000717, kettle: 0.00235, hand: 0.063559}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff48/m21:
     primitive: m21
     frame: start
@@ -1254,6 +1432,8 @@ skills:
     spread: 0.000711
     instances: 8
     spreads: {world: 0.038329, start: 0.000711, teabag: 0.008246, cup: 0.007714, kettle: 0.058405, hand: 0.062748}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff49/m16:
     primitive: m16
     frame: start
@@ -1265,6 +1445,8 @@ skills:
     spread: 0.000937
     instances: 4
     spreads: {world: 0.022339, start: 0.000937, teabag: 0.001035, cup: 0.051349, kettle: 0.093615, hand: 0.040149}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff50/m19:
     primitive: m19
     frame: start
@@ -1276,6 +1458,7 @@ skills:
     spread: 0.001515
     instances: 25
     spreads: {world: 0.050321, start: 0.001515, cup: 0.006112, kettle: 0.010314, hand: 0.067502}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff51/m28:
     primitive: m28
     frame: start
@@ -1287,6 +1470,7 @@ skills:
     spread: 0.000802
     instances: 7
     spreads: {world: 0.040479, start: 0.000802, kettle: 0.074153, hand: 0.001139}
+    keeps: {kettle_hand_distance: 0.005289}
   aff54/m16:
     primitive: m16
     frame: start
@@ -1298,6 +1482,8 @@ skills:
     spread: 0.001753
     instances: 3
     spreads: {world: 0.003225, start: 0.001753, teabag: 0.003173, cup: 0.028702, kettle: 0.060237, hand: 0.035705}
+    keeps: {teabag_hand_distance: 0.005289, cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289,
+      kettle_hand_distance: 0.005289}
   aff55/m16:
     primitive: m16
     frame: teabag
@@ -1309,6 +1495,8 @@ skills:
     spread: 0.001028
     instances: 10
     spreads: {world: 0.032328, start: 0.003217, teabag: 0.001028, cup: 0.035361, kettle: 0.065264, hand: 0.058024}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff56/m03:
     primitive: m03
     frame: start
@@ -1320,6 +1508,7 @@ skills:
     spread: 0.007232
     instances: 13
     spreads: {world: 0.036299, start: 0.007232, teabag: 0.147875, cup: 0.044012, hand: 0.040991}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff56/m21:
     primitive: m21
     frame: start
@@ -1331,6 +1520,8 @@ skills:
     spread: 0.003408
     instances: 4
     spreads: {world: 0.024743, start: 0.003408, teabag: 0.004774, cup: 0.005543, kettle: 0.054316, hand: 0.073257}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff57/m05:
     primitive: m05
     frame: start
@@ -1342,6 +1533,7 @@ skills:
     spread: 0.003163
     instances: 8
     spreads: {world: 0.035745, start: 0.003163, teabag: 0.088115, cup: 0.003264, hand: 0.072043}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff57/m09:
     primitive: m09
     frame: cup
@@ -1353,6 +1545,7 @@ skills:
     spread: 2.6e-05
     instances: 3
     spreads: {world: 0.000117, start: 0.006682, teabag: 0.001605, cup: 2.6e-05, hand: 0.000117}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff58/m15:
     primitive: m15
     frame: start
@@ -1364,6 +1557,8 @@ skills:
     spread: 0.001396
     instances: 20
     spreads: {world: 0.011799, start: 0.001396, teabag: 0.003765, cup: 0.032538, kettle: 0.041987, hand: 0.050285}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff63/m21:
     primitive: m21
     frame: start
@@ -1375,6 +1570,8 @@ skills:
     spread: 0.021482
     instances: 10
     spreads: {world: 0.034991, start: 0.021482, teabag: 0.035112, cup: 0.025862, kettle: 0.044546, hand: 0.055905}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff64/m06:
     primitive: m06
     frame: start
@@ -1386,6 +1583,7 @@ skills:
     spread: 0.003714
     instances: 11
     spreads: {world: 0.044942, start: 0.003714, teabag: 0.017414, cup: 0.004562, hand: 0.055032}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff64/m07:
     primitive: m07
     frame: start
@@ -1397,6 +1595,7 @@ skills:
     spread: 0.003972
     instances: 3
     spreads: {world: 0.009083, start: 0.003972, teabag: 0.062104, cup: 0.007393, hand: 0.060466}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff65/m11:
     primitive: m11
     frame: cup
@@ -1408,6 +1607,7 @@ skills:
     spread: 0.000572
     instances: 8
     spreads: {world: 0.031548, start: 0.00081, teabag: 0.069424, cup: 0.000572, hand: 0.05449}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff66/m06:
     primitive: m06
     frame: start
@@ -1419,6 +1619,7 @@ skills:
     spread: 0.00453
     instances: 9
     spreads: {world: 0.025674, start: 0.00453, teabag: 0.05139, cup: 0.006935, hand: 0.050572}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff67/m09:
     primitive: m09
     frame: cup
@@ -1430,6 +1631,7 @@ skills:
     spread: 0.000415
     instances: 7
     spreads: {world: 0.000961, start: 0.005216, teabag: 0.000963, cup: 0.000415, hand: 0.001326}
+    keeps: {teabag_cup_distance: 0.005289, teabag_hand_distance: 0.005289, cup_hand_distance: 0.005289}
   aff68/m21:
     primitive: m21
     frame: start
@@ -1441,6 +1643,8 @@ skills:
     spread: 0.015811
     instances: 6
     spreads: {world: 0.037743, start: 0.015811, teabag: 0.030171, cup: 0.018487, kettle: 0.035422, hand: 0.056195}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff69/m24:
     primitive: m24
     frame: start
@@ -1452,6 +1656,8 @@ skills:
     spread: 0.0002
     instances: 8
     spreads: {world: 0.017901, start: 0.0002, kettle: 0.002234, hand: 0.058397}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff71/m28:
     primitive: m28
     frame: start
@@ -1463,6 +1669,7 @@ skills:
     spread: 0.000408
     instances: 4
     spreads: {world: 0.017891, start: 0.000408, kettle: 0.044261, hand: 0.000947}
+    keeps: {teabag_cup_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff88/m17:
     primitive: m17
     frame: start
@@ -1474,6 +1681,7 @@ skills:
     spread: 0.005851
     instances: 3
     spreads: {world: 0.008498, start: 0.005851, cup: 0.058447, kettle: 0.047474, hand: 0.038086}
+    keeps: {cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}
   aff92/m02:
     primitive: m02
     frame: start
@@ -1485,3 +1693,5 @@ skills:
     spread: 0.000624
     instances: 4
     spreads: {world: 0.017283, start: 0.000624, teabag: 0.03271, cup: 0.040429, kettle: 0.001546, hand: 0.046558}
+    keeps: {teabag_cup_distance: 0.005289, teabag_kettle_distance: 0.005289, teabag_hand_distance: 0.005289,
+      cup_kettle_distance: 0.005289, cup_hand_distance: 0.005289, kettle_hand_distance: 0.005289}

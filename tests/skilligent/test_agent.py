@@ -434,3 +434,4 @@ def test_the_kettle_tilts_back_as_the_cup_leaves_and_follows_it(models):
     before = [tilt for t, tilt, _ in samples if t_leave - 0.2 <= t <= t_leave]
     after = next(tilt for t, tilt, _ in samples if t >= t_leave + 0.12)
     assert after < max(before) or max(before) < 40.0  # tilting back, or already below the spout's threshold
+
