@@ -12,6 +12,7 @@ from modelio import write_mapping
 from sim.demo_format import save_demo
 from sim.physics import physics_settings
 from sim.placements import make_placements, placement_from_dict
+from sim.noise import SensorModel
 from sim.recording import record_demo
 from sim.teacher import ORDERS, STYLES
 
@@ -26,9 +27,10 @@ def demo_order(seed: int, orders: Sequence[str]) -> str:
     return orders[int(np.random.default_rng([seed, ORDER_STREAM]).integers(len(orders)))]
 
 
-def _one(job: tuple[str, dict, int, str, dict, str, str]) -> tuple[str, dict]:
-    demo_id, placement, seed, out, physics, order, style = job
-    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, physics=physics, order=order, style=style)
+def _one(job: tuple[str, dict, int, str, dict, str, str, dict | None]) -> tuple[str, dict]:
+    demo_id, placement, seed, out, physics, order, style, sensors = job
+    demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, physics=physics, order=order, style=style,
+                              sensors=SensorModel.from_dict(sensors))
     save_demo(out, demo, truth)
     return demo_id, truth["predicates"]
 
@@ -36,12 +38,13 @@ def _one(job: tuple[str, dict, int, str, dict, str, str]) -> tuple[str, dict]:
 def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 5, seed: int = 0,
                    workers: int | None = None, progress: Callable[[int, int], None] | None = None,
                    physics: Mapping[str, bool] | None = None, orders: Sequence[str] = ("teabag_first",),
-                   style: str = "classic") -> dict:
+                   style: str = "classic", sensors: SensorModel | None = None) -> dict:
     """Write ``configs * per_config`` demos into ``out``; returns a summary.
 
     ``physics`` are the world's settings (:mod:`sim.physics`; the defaults if None). Each demo is
     served in one of ``orders``, drawn from its seed (:func:`demo_order`), by a teacher of
-    ``style`` (:class:`sim.teacher.Teacher`); the index states the mix.
+    ``style`` (:class:`sim.teacher.Teacher`); the index states the mix. ``sensors`` is what the
+    robot's sensors record (:mod:`sim.noise`; None: perfect).
 
     Demo ``k`` of configuration ``c`` is seeded by (seed, c, k) alone, so the files do not depend on
     the number of workers or the order they finish in.
@@ -53,12 +56,13 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     out.mkdir(parents=True, exist_ok=True)
     placements = make_placements(configs, seed)
     settings = physics_settings(physics)
+    noisy = None if sensors is None or sensors.is_perfect else sensors.as_dict()
     jobs = []
     for c, placement in enumerate(placements):
         for k in range(per_config):
             demo_seed = int(seed * 1_000_003 + c * 1000 + k)
             jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), demo_seed, str(out), settings,
-                         demo_order(demo_seed, orders), style))
+                         demo_order(demo_seed, orders), style, noisy))
     results = {}
     workers = workers or os.cpu_count() or 1
     if workers == 1:
@@ -77,6 +81,7 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
         "format": "skilligent.demo-index/1",
         "seed": seed,
         "teacher": {"orders": orders, "style": style},
+        **({"sensors": noisy} if noisy else {}),
         "configs": [{"id": f"c{c:02d}", "placement": p.as_dict()} for c, p in enumerate(placements)],
         "demos": [{"id": j[0], "config": f"c{int(j[0][6:8]):02d}"} for j in jobs],
     }

@@ -6,6 +6,7 @@
     placement: {teabag: [0.44, -0.26], cup: [0.53, 0.0], kettle: [0.46, 0.25], hand: [0.72, 0.0, 0.2]}
     time_limit: 60.0                        # seconds
     unavailable_sensors: [teabag_contact]   # these read as missing (NaN)
+    sensors: {noise: 2.0, dropout: 0.1, latency: 2}   # optional: the sensors' conditions (below)
     events:
       - {type: snatch_teabag, trigger: {while: carrying_teabag}, put: [0.42, -0.18]}
       - {type: move_cup, trigger: {after: carrying_teabag, delay: 0.5}, to: [0.52, 0.06]}
@@ -19,6 +20,12 @@ or a condition on the physics, when it first holds (``{while: pouring}``) or fir
 when several are due; the person has one hand, so an event due while another intervention runs
 waits for it. The conditions read simulator state: they belong to the scenario (the person),
 never to the robot.
+
+``sensors`` (:mod:`sim.noise`) sets the sensors' conditions relative to those the models were
+learned with (their demos' sensor model; ``skilligent eval --sensors`` may set another):
+``noise`` multiplies every noise spread and bias, ``dropout`` is the share of ticks a motion-capture
+marker is hidden, ``latency`` the ticks every reading arrives late. Without the key the sensors
+are the models' own.
 """
 from __future__ import annotations
 
@@ -29,6 +36,7 @@ import numpy as np
 
 from modelio import Fields, read_mapping
 from sim import perturbations
+from sim.noise import SensorModel
 from sim.placements import placement_from_dict
 from sim.triggers import Trigger, TriggerWatch, trigger_from_fields
 from sim.world import ENTITIES, TeaWorld
@@ -56,11 +64,23 @@ class Scenario:
     # Seeds the random moments of ``time_between`` triggers (a trial sets its own, see
     # skilligent.evaluation.trial_scenario); the file's own run draws from (EVENT_STREAM,).
     seed: tuple[int, ...] = ()
+    sensors: dict = field(default_factory=dict)  # {noise, dropout, latency}, relative to the models' sensors
 
-    def world(self, gui: bool = False, **physics) -> TeaWorld:
+    def sensor_model(self, base: SensorModel | None) -> SensorModel:
+        """The sensors of this scenario: ``base`` (the models' own; None: perfect) under its conditions."""
+        base = SensorModel.perfect() if base is None else base
+        if not self.sensors:
+            return base
+        if base.is_perfect and self.sensors.get("noise", 1.0) != 0:
+            base = SensorModel()  # conditions on perfect sensors scale the default ones
+        return base.scaled(self.sensors.get("noise", 1.0), self.sensors.get("dropout"), self.sensors.get("latency"))
+
+    def world(self, gui: bool = False, sensors: SensorModel | None = None, **physics) -> TeaWorld:
         """A world set up for this scenario, its events armed (see :class:`ScenarioDriver`);
-        ``physics`` are :class:`TeaWorld`'s settings (those the models were learned in)."""
+        ``sensors`` the models' sensor model (this scenario's conditions apply on top), ``physics``
+        :class:`TeaWorld`'s settings (those the models were learned in)."""
         world = TeaWorld(placement_from_dict(self.placement), gui=gui, **physics)
+        world.use_sensors(self.sensor_model(sensors), self.seed)
         driver = ScenarioDriver(self, world)
         world.step_hooks.append(driver.physics_step)
         world.sample_hooks.append(driver.sample)
@@ -142,7 +162,30 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
         if kind == "reach_cup":
             params["stay"] = f.number("stay", 1.0, positive=True)
         events.append(Event(kind, trigger, params))
-    return Scenario(top.string("name"), placement, top.number("time_limit", positive=True), list(unavailable), events)
+    return Scenario(top.string("name"), placement, top.number("time_limit", positive=True), list(unavailable), events,
+                    sensors=_sensor_conditions(top))
+
+
+def _sensor_conditions(top: Fields) -> dict:
+    if not top.has("sensors"):
+        return {}
+    raw = top.raw("sensors")
+    f = top.sub("sensors")
+    if not isinstance(raw, dict):
+        raise top.error("expected a mapping {noise, dropout, latency}", "sensors")
+    unknown = sorted(set(raw) - {"noise", "dropout", "latency"})
+    if unknown:
+        raise f.error(f"unknown key {unknown[0]!r} (known: noise, dropout, latency)", unknown[0])
+    out = {}
+    if "noise" in raw:
+        out["noise"] = f.number("noise", nonnegative=True)
+    if "dropout" in raw:
+        out["dropout"] = f.number("dropout", nonnegative=True)
+        if out["dropout"] >= 1.0:
+            raise f.error("must be a share of ticks below 1", "dropout")
+    if "latency" in raw:
+        out["latency"] = f.integer("latency", minimum=0)
+    return out
 
 
 def load_scenario(path: str | os.PathLike) -> Scenario:

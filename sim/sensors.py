@@ -39,27 +39,37 @@ def _vertical(c) -> float:
 class SensorAccumulator:
     """Accumulates contact forces over the physics steps of one sample."""
 
-    def __init__(self, world, carrying_links=(8, 9, 10), grasp_link: int = 11):
+    def __init__(self, world, carrying_links=(8, 9, 10), grasp_link: int = 11, finger_links=(9, 10)):
         self.world = world
         self.carrying_links = carrying_links
+        self.finger_links = finger_links
         self.grasp_link = grasp_link
         self._force = {e: 0.0 for e in world.bodies}
+        self._grip = {e: 0.0 for e in world.bodies}
         self._support = 0.0
+        self._steps = 0
         self._vz = None
 
     def start_sample(self) -> None:
         self._force = {e: 0.0 for e in self._force}
+        self._grip = {e: 0.0 for e in self._grip}
         self._support = 0.0
+        self._steps = 0
 
     def accumulate(self) -> None:
         w = self.world
         # One query for every contact of the robot, bucketed by body (four queries cost 4x).
         by_body: dict[int, float] = {}
+        grip: dict[int, float] = {}
         for c in p.getContactPoints(bodyA=w.robot, physicsClientId=w.cid):
             if c[3] in self.carrying_links:
                 by_body[c[2]] = by_body.get(c[2], 0.0) + _vertical(c)
+            if c[3] in self.finger_links:
+                grip[c[2]] = grip.get(c[2], 0.0) + c[9]
         for e, uid in w.bodies.items():
             self._force[e] += by_body.get(uid, 0.0)
+            self._grip[e] += grip.get(uid, 0.0)
+        self._steps += 1
         state = p.getLinkState(w.robot, self.grasp_link, computeLinkVelocity=1, physicsClientId=w.cid)
         vz = state[6][2]
         az = 0.0 if self._vz is None else (vz - self._vz) * w.physics_hz
@@ -75,3 +85,13 @@ class SensorAccumulator:
             out[f"{e}_contact"] = int(w.fingers_touch(e))
             out[f"{e}_weight"] = float(self._force[e] / self._support) if self._support > 0 else 0.0
         return out
+
+    def forces(self) -> tuple[dict[str, float], dict[str, float], dict[str, float]]:
+        """Over the sample: the fingers' mean normal force on each entity (N), and its load on the
+        hand divided by g and by g + a_z (kg): what a contact sensor and a load cell would feel
+        (sim.noise)."""
+        n = max(self._steps, 1)
+        grip = {e: f / n for e, f in self._grip.items()}
+        load = {e: f / (G * n) for e, f in self._force.items()}
+        compensated = {e: (f / self._support if self._support > 0 else 0.0) for e, f in self._force.items()}
+        return grip, load, compensated

@@ -14,6 +14,7 @@ import pybullet_data
 
 from sim import bodies
 from sim.kinematics import ArmKinematics
+from sim.noise import NoisySensors, SensorModel
 from sim.robot_model import panda_urdf
 from sim.sensors import SensorAccumulator
 from sim.water import WaterModel
@@ -118,7 +119,8 @@ class TeaWorld:
         self.water = WaterModel(kettle_ml=water_ml)
         self._set_kettle_mass()
         self.physics_hz = PHYSICS_HZ
-        self.sensors = SensorAccumulator(self, CARRYING_LINKS, GRASP_LINK)
+        self.sensors = SensorAccumulator(self, CARRYING_LINKS, GRASP_LINK, FINGER_LINKS)
+        self.noisy: NoisySensors | None = None  # perfect sensors until use_sensors (sim.noise)
         self.t = 0.0
         self._q_prev = HOME_Q.copy()
         self._q_target = HOME_Q.copy()
@@ -209,11 +211,21 @@ class TeaWorld:
         return any(c[3] in FINGER_LINKS for c in p.getContactPoints(bodyA=self.robot, bodyB=self.bodies[entity],
                                                                     physicsClientId=self.cid))
 
+    def use_sensors(self, model: SensorModel | None, seed=()) -> None:
+        """Read the entities through ``model`` from now on (None or perfect: exactly), its noise
+        drawn from a stream of ``seed``."""
+        self.noisy = None if model is None or model.is_perfect else NoisySensors(model, ENTITIES, seed)
+
     def read(self) -> Reading:
+        """What the robot senses now: its joints, fingers and grasp point exactly (its own
+        kinematics), the entities through its sensors (a position is None while its marker is hidden)."""
         ee_pos, ee_orn = self.grasp_pose()
         positions = {e: self.grasp_point(e) for e in ENTITIES}
-        return Reading(self.t, self.joint_positions(), self.gripper_opening(), ee_pos, ee_orn, self.sensors.values(),
-                       positions)
+        if self.noisy is None:
+            entities = self.sensors.values()
+        else:
+            entities, positions = self.noisy.read(ee_pos, positions, *self.sensors.forces())
+        return Reading(self.t, self.joint_positions(), self.gripper_opening(), ee_pos, ee_orn, entities, positions)
 
     # ------------------------------------------------------------------ water
     def _set_kettle_mass(self) -> None:

@@ -280,6 +280,7 @@ class Agent:
         self._pairs: list[tuple[str, str]] | None = None  # entity pairs whose distance is a variable
         self._last_done: RunningSkill | None = None  # the skill completed last
         self._broken_streak = 0  # ticks the running skill's kept relations have been broken
+        self._seen: dict[str, np.ndarray] = {}  # every entity's last seen position
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -293,8 +294,8 @@ class Agent:
             Measured joints.
         ee : array, shape (3,)
             Grasp point position.
-        positions : mapping entity -> array, shape (3,)
-            Tracked entity positions.
+        positions : mapping entity -> array, shape (3,), or None
+            Tracked entity positions (None while an entity's marker is hidden).
         readings : mapping variable -> value
             Entity variables (NaN or None when missing).
         events : str
@@ -316,6 +317,10 @@ class Agent:
             self.running.observe(np.asarray(q, dtype=float), gripper)
         ev = self.decider
         evidence = self.sense(readings, positions)
+        # Goals follow the last seen position of an entity whose marker is hidden (sim.noise);
+        # evidence and the yield's watch take a hidden one as missing.
+        self._seen.update({e: np.asarray(x, dtype=float) for e, x in positions.items() if x is not None})
+        where = dict(self._seen)
         P = ev.evaluator.variable_probabilities(evidence)
         mhat = np.prod(P, axis=1)
         tags = [events] if events else []
@@ -342,7 +347,7 @@ class Agent:
                 # Only for someone else's doing: a relation the robot changes itself is no intrusion.
                 if self.running.watch.blame(positions, ee):
                     tags.append(f"yield {self.running.option_id} ({', '.join(self.running.watch.intruders)})")
-                    self._retreat(ee, positions)
+                    self._retreat(ee, where)
         p_sel = mhat.copy()
         keep = 1.0
         pre_emptible = self.running is not None and not self.running.retreat
@@ -369,7 +374,7 @@ class Agent:
                 if excluded.any():
                     m = ev.motivation(np.where(excluded, 0.0, p_sel), active)
                     robust = np.where(excluded, 0.0, robust)
-                self._start(self._next(m, robust, active), ee, positions, gripper)
+                self._start(self._next(m, robust, active), ee, where, gripper)
                 self.running.previous = self._last_done
                 tags.append(f"start {self.running.option_id}")
             elif pre_emptible and "preemption" in self.rules:
@@ -390,13 +395,13 @@ class Agent:
                     if m[alt] > m[r]:
                         old = self.running.option_id
                         self._active = None
-                        self._start(alt, ee, positions, gripper)
+                        self._start(alt, ee, where, gripper)
                         self.running.preempting = True
                         tags.append(f"preempt {old} -> {self.running.option_id}")
                         self._streak = 0
         q_command = None
         if self.running is not None:
-            self._update_goal(positions)
+            self._update_goal(where)
             for _ in range(SUBSTEPS):
                 self._x, self._xd, _ = self.running.stepper.step(DT / SUBSTEPS)
             q_command = self._follow_path(self.running)

@@ -28,6 +28,9 @@ def main(argv: list[str] | None = None) -> int:
     demos.add_argument("--style", choices=["classic", "varied"], default="classic",
                        help="varied: approaches from varied sides and heights, pauses, corrected attempts; "
                             "classic (default): the single-direction teacher")
+    demos.add_argument("--sensors", choices=["perfect", "default"], default="perfect",
+                       help="what the robot's sensors record: perfect (default) or the default noisy ones "
+                            "(sim.noise: motion-capture noise and occlusions, contact flicker, a load cell)")
     learn = sub.add_parser("learn", help="learn primitives, affordances and the motivation graph from demos")
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")
@@ -53,6 +56,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="the decision rules on top of the highest-m choice (default: order no_repeat hand_state; "
                          "known: order no_repeat hand_state preemption replanning)")
     ev.add_argument("--without", nargs="+", default=[], metavar="RULE", help="rules to switch off (ablation)")
+    ev.add_argument("--sensors", choices=["models", "default", "perfect"], default="models",
+                    help="the sensors the scenarios' conditions apply to: the models' demos' own (default), "
+                         "the default noisy ones, or perfect ones")
     ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
                     help="motivation from the active option: the paper's recursion (default) or the source variant")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
@@ -92,13 +98,14 @@ def _demos(args) -> int:
     import time
 
     from sim.generate import generate_demos
+    from sim.noise import SensorModel
     from sim.physics import PHYSICS_DEFAULTS
 
     start = time.perf_counter()
     # One flag per physics setting, named after it.
     summary = generate_demos(args.out, args.configs, args.per_config, args.seed, args.workers, _progress,
                              physics={name: getattr(args, name) for name in PHYSICS_DEFAULTS}, orders=args.orders,
-                             style=args.style)
+                             style=args.style, sensors=SensorModel() if args.sensors == "default" else None)
     print(f"{summary['complete']}/{summary['demos']} demonstrations complete the task, "
           f"written to {summary['out']} in {time.perf_counter() - start:.1f} s")
     return 0 if summary["complete"] == summary["demos"] else 1
@@ -157,7 +164,7 @@ def _scenario_paths(where: str) -> list:
 
 
 def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5,
-              rules=None, mvp: str = "recursion") -> dict:
+              rules=None, mvp: str = "recursion", sensors: str = "models") -> dict:
     import json
     import time
 
@@ -167,12 +174,13 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
     start = time.perf_counter()
-    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules, mvp)
+    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules, mvp,
+                       sensors)
     wall = time.perf_counter() - start
     summary = summarise(results)
     print(table(summary))
     report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
-              "mvp": mvp, "wall_s": round(wall, 1),
+              "mvp": mvp, "sensors": sensors, "wall_s": round(wall, 1),
               "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
     print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
     if json_path:
@@ -193,7 +201,7 @@ def _eval(args) -> int:
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
     _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json, args.decay,
-              rules, args.mvp)
+              rules, args.mvp, args.sensors)
     return 0
 
 

@@ -17,6 +17,7 @@ from typing import Sequence
 
 import numpy as np
 
+from sim.noise import SensorModel
 from sim.placements import make_placements
 from sim.predicates import predicates
 from sim.scenario import Scenario, load_scenario
@@ -80,11 +81,12 @@ def judge(pred: dict, scenario: Scenario, touched_teabag: bool, done: bool) -> t
 
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
                  trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
-                 mvp: str = "recursion") -> tuple[EpisodeResult, Trace]:
+                 mvp: str = "recursion", sensors: str = "models") -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given).
-    ``decay``, ``rules`` and ``mvp`` are the agent's (:class:`skilligent.agent.Agent`)."""
+    ``decay``, ``rules`` and ``mvp`` are the agent's (:class:`skilligent.agent.Agent`); ``sensors``
+    the base sensors the scenario's conditions apply to (:func:`base_sensors`)."""
     start = time.perf_counter()
-    world = scenario.world(**models.physics)
+    world = scenario.world(sensors=base_sensors(models, sensors), **models.physics)
     touched = {"teabag": False}
 
     def watch(w):  # the judge's eye, not the robot's
@@ -107,28 +109,42 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
     return result, trace
 
 
+SENSOR_BASES = ("models", "default", "perfect")
+
+
+def base_sensors(models: ModelFolder, which: str = "models") -> SensorModel:
+    """The sensors a scenario's conditions apply to: those of the models' demonstrations
+    (``models``), the default noisy ones (``default``) or perfect ones (``perfect``)."""
+    if which not in SENSOR_BASES:
+        raise ValueError(f"sensors must be one of {SENSOR_BASES}, got {which!r}")
+    return {"models": models.sensors, "default": SensorModel(), "perfect": SensorModel.perfect()}[which]
+
+
 _MODELS: dict[str, ModelFolder] = {}
 
 
-def _job(job: tuple[str, str, int, int, float, tuple[str, ...], str]) -> dict:
-    models_dir, scenario_path, trial, seed, decay, rules, mvp = job
+def _job(job: tuple[str, str, int, int, float, tuple[str, ...], str, str]) -> dict:
+    models_dir, scenario_path, trial, seed, decay, rules, mvp, sensors = job
     if models_dir not in _MODELS:
         _MODELS[models_dir] = load_model_folder(models_dir)
     base = load_scenario(scenario_path)
     result, _ = run_scenario(_MODELS[models_dir], trial_scenario(base, trial, seed), Path(scenario_path).stem, trial,
-                             decay=decay, rules=rules, mvp=mvp)
+                             decay=decay, rules=rules, mvp=mvp, sensors=sensors)
     return {**result.as_dict(), "seed": seed}
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
-             mvp: str = "recursion") -> list[dict]:
+             mvp: str = "recursion", sensors: str = "models") -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
     independent sets of placements), on ``workers`` processes (every core by default); ``decay``,
-    ``rules`` and ``mvp`` are the agent's."""
+    ``rules`` and ``mvp`` are the agent's, ``sensors`` the base of the scenarios' sensor conditions
+    (:func:`base_sensors`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
     rules = rule_set(rules)
-    jobs = [(str(models_dir), str(p), k, int(s), decay, rules, mvp) for s in seeds for p in scenario_paths
+    if sensors not in SENSOR_BASES:
+        raise ValueError(f"sensors must be one of {SENSOR_BASES}, got {sensors!r}")
+    jobs = [(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors) for s in seeds for p in scenario_paths
             for k in range(trials)]
     workers = workers or os.cpu_count() or 1
     results = []

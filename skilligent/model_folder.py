@@ -2,12 +2,13 @@
 
 ```
 MODELS/
-  manifest.yaml            # versions, seed, hash of the demos, variables, weight levels, files
+  manifest.yaml            # versions, seed, hash of the demos, variables, weight levels, agents, files
   library/                 # motion library: library.yaml + primitives/*.yaml (DMPs)
   affordances/affNN.yaml   # one hybrid BN per effect cluster
   graph.graphml, graph.yaml, graph.dot   # motivation graph over options "affNN/mKK"
   table.txt                # the clusters, like the paper's Table I
-  skills.yaml              # per primitive: goal frame and offset, orientation, gripper, duration
+  skills.yaml              # per primitive: goal frame and offset, orientation, gripper, duration,
+                           # the entity relations it keeps (skilligent.clearance)
 ```
 """
 from __future__ import annotations
@@ -26,7 +27,7 @@ from modelio import atomic_write_text, write_mapping
 from motion.library_file import save_library
 from skilligent.decision import option_id
 from skilligent.skills import EE, load_skills, save_skills
-from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, demos_physics, gripper_scale
+from skilligent.pipeline import JOINTS, LearnedModels, demos_hash, demos_physics, demos_sensors, gripper_scale
 
 FORMAT = "skilligent.models/1"
 
@@ -74,6 +75,8 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
         "weight_levels_kg": {k: [float(x) for x in lv.thresholds] for k, lv in models.levels.items()},
         # Entities no demonstration moved: one that moves is someone else (skilligent.clearance).
         "agents": list(models.agents),
+        # The sensors the demos were recorded with (sim.noise): evaluation reads through the same.
+        **({"sensors": demos_sensors(demos)} if demos_sensors(demos) else {}),
         # The primitives' last dimension is the gripper command times this (the representative demo's).
         "gripper_scale": gripper_scale(demos[models.library.representative_]),
         "files": {"library": "library/library.yaml",
@@ -113,6 +116,14 @@ class ModelFolder:
     @property
     def weight_levels(self) -> dict[str, list[float]]:
         return self.manifest.get("weight_levels_kg", {})
+
+    @property
+    def sensors(self):
+        """The sensor model the demos were recorded with (sim.noise; perfect for demos recorded
+        before noise existed): evaluation reads the world through the same sensors."""
+        from sim.noise import SensorModel
+
+        return SensorModel.from_dict(self.manifest.get("sensors"))
 
     @property
     def agents(self) -> list[str]:

@@ -187,6 +187,19 @@ def demos_physics(demos) -> dict:
     return next(iter(settings.values()), physics_settings(None))
 
 
+def demos_sensors(demos) -> dict | None:
+    """The sensor model the demos were recorded with (sim.noise; None: perfect); all must agree,
+    since the models will be run with the same sensors."""
+    found = {d.id: d.meta.get("sensors") for d in demos}
+    distinct = {repr(v) for v in found.values()}
+    if len(distinct) > 1:
+        first = next(iter(found.values()))
+        odd = [i for i, v in found.items() if v != first]
+        raise ValueError(f"the demos were recorded with different sensors ({odd[:3]} differ from {next(iter(found))}); "
+                         "learn from one sensor model at a time")
+    return next(iter(found.values()), None)
+
+
 def demos_hash(demos) -> str:
     h = hashlib.sha256()
     for d in demos:

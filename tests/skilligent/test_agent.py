@@ -435,3 +435,28 @@ def test_the_kettle_tilts_back_as_the_cup_leaves_and_follows_it(models):
     after = next(tilt for t, tilt, _ in samples if t >= t_leave + 0.12)
     assert after < max(before) or max(before) < 40.0  # tilting back, or already below the spout's threshold
 
+
+
+def test_noisy_sensors_with_hidden_markers_neither_stop_nor_startle_the_robot(models):
+    """Under the default sensor noise with motion capture hiding markers 30 % of ticks, a nominal
+    episode runs: hidden positions are missing evidence and goals keep the last seen position; no
+    skill yields without anyone intervening (noise alone is below what a skill keeps)."""
+    from sim.noise import SensorModel
+
+    scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
+    scenario.time_limit = 14.0
+    world = scenario.world(sensors=SensorModel().scaled(1.0, dropout=0.3))
+    try:
+        agent, hidden = Agent(models, world.ik, fk=world.fk), []
+        act = agent.act
+
+        def sees(t, q, ee, positions, *rest, **kw):
+            hidden.append(any(v is None for v in positions.values()))
+            return act(t, q, ee, positions, *rest, **kw)
+
+        agent.act = sees
+        trace = run_episode(agent, world, scenario)
+    finally:
+        world.close()
+    assert np.mean(hidden) > 0.5  # some marker hidden on most ticks
+    assert len(trace.skills()) >= 8 and not any("yield" in e for e in trace.events)

@@ -1,0 +1,8 @@
+format: skilligent.scenario/1
+name: the person moves the cup from under the pouring kettle, doubled sensor noise
+placement: {teabag: [0.44, -0.26], cup: [0.53, 0.0], kettle: [0.46, 0.25], hand: [0.72, 0.0, 0.2]}
+time_limit: 60.0
+unavailable_sensors: []
+sensors: {noise: 2.0}
+events:
+  - {type: move_cup, trigger: {while: pouring, delay: 0.3}, to: [0.56, 0.05], grip: side}

@@ -1,0 +1,7 @@
+format: skilligent.scenario/1
+name: nominal tea service, motion capture hides a marker 10 % of ticks
+placement: {teabag: [0.44, -0.26], cup: [0.53, 0.0], kettle: [0.46, 0.25], hand: [0.72, 0.0, 0.2]}
+time_limit: 60.0
+unavailable_sensors: []
+sensors: {dropout: 0.1}
+events: []
