@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from modelio import Fields, ModelFileError, atomic_write_text, read_fields, read_mapping, write_mapping
+from sim.noise import SensorModel
 from sim.physics import read_physics
 
 FORMAT = "skilligent.demo/1"
@@ -158,6 +159,11 @@ def load_demo(manifest_path: str | os.PathLike) -> Demo:
     meta = {k: v for k, v in top.data.items() if k not in ("format", "id", "csv", "sha256", "n_samples", "columns")}
     if "world" in meta:
         meta["world"] = read_physics(top)
+    if "sensors" in meta:
+        try:
+            meta["sensors"] = SensorModel.from_dict(meta["sensors"]).as_dict()
+        except (TypeError, ValueError) as err:
+            raise top.error(str(err), "sensors") from None
     return Demo(top.string("id"), data, columns, meta)
 
 

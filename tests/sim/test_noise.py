@@ -109,3 +109,18 @@ def test_hidden_markers_are_filled_like_a_motion_capture_session():
     assert fill_gaps(data, names) == 2
     assert data[:, col["cup_x"]] == pytest.approx(np.arange(6) * 0.1)
     assert data[:, col["cup_distance"]] == pytest.approx(1.0 - np.arange(6) * 0.1)
+
+
+def test_a_demo_with_a_bad_sensor_model_is_refused_naming_the_field(tmp_path):
+    from modelio import ModelFileError
+    from sim.demo_format import Demo, load_demo, save_demo
+    from sim.recording import columns
+
+    cols = columns()
+    data = np.zeros((3, len(cols)))
+    data[:, 0] = [0.0, 0.04, 0.08]
+    path = save_demo(tmp_path, Demo("d", data, cols, {"rate_hz": 25, "sensors": SensorModel().as_dict()}))
+    assert SensorModel.from_dict(load_demo(path).meta["sensors"]) == SensorModel()
+    path.write_text(path.read_text().replace("position_std: 0.001", "position_std: -2"))
+    with pytest.raises(ModelFileError, match="sensors"):
+        load_demo(path)
