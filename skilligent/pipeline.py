@@ -59,32 +59,44 @@ class WeightLevels:
         return tuple(range(max(2, len(self.thresholds) + 1)))
 
 
-def steady(readings: np.ndarray) -> np.ndarray:
+def steady(readings: np.ndarray, resolution: float = WEIGHT_RESOLUTION_KG) -> np.ndarray:
     """Mask of readings held steady (within the resolution of both neighbours): a load being
     lifted, set down or poured out is on its way between levels, not a level."""
     w = np.asarray(readings, dtype=float)
     ok = np.zeros(len(w), dtype=bool)
     if len(w) >= 3:
         d = np.abs(np.diff(w))
-        ok[1:-1] = (d[:-1] < WEIGHT_RESOLUTION_KG) & (d[1:] < WEIGHT_RESOLUTION_KG)
+        ok[1:-1] = (d[:-1] < resolution) & (d[1:] < resolution)
     return ok
 
 
-def weight_levels(readings: np.ndarray, seed: int = 0) -> WeightLevels:
-    """Levels from the data: a 1-D GMM over carried loads, its size by BIC; thresholds halfway
-    between neighbouring level means (and halfway to zero for the lightest). Pass steady readings
-    (see :func:`steady`)."""
-    carried = np.asarray(readings)[np.asarray(readings) > WEIGHT_RESOLUTION_KG].reshape(-1, 1)
+EMPTY_HAND_S = 1.0  # every demonstration starts with the hand at rest, holding nothing, this long at least
+
+
+def load_resolution(series: list[np.ndarray], t: list[np.ndarray]) -> float:
+    """The smallest load the readings resolve, kg: the sensor's resolution, or three standard
+    deviations of what they read with nothing held (the first second of every demo), whichever is
+    larger. With a noisy load cell a load within its noise is no level (sim.noise)."""
+    empty = np.concatenate([x[ti - ti[0] < EMPTY_HAND_S] for x, ti in zip(series, t)])
+    return max(WEIGHT_RESOLUTION_KG, 3.0 * float(np.std(empty))) if len(empty) > 1 else WEIGHT_RESOLUTION_KG
+
+
+def weight_levels(readings: np.ndarray, seed: int = 0, resolution: float = WEIGHT_RESOLUTION_KG) -> WeightLevels:
+    """Levels from the data: a 1-D GMM over carried loads (above ``resolution``), its size by BIC;
+    thresholds halfway between neighbouring level means (and halfway to zero for the lightest).
+    Pass steady readings (see :func:`steady`)."""
+    carried = np.asarray(readings)[np.asarray(readings) > resolution].reshape(-1, 1)
     if len(carried) < 4:
-        return WeightLevels([WEIGHT_RESOLUTION_KG])
+        return WeightLevels([resolution])
     best = None
     for k in range(1, min(5, len(carried) // 2) + 1):
         # No level narrower than the resolution: loads a few grams apart are one level.
-        gmm = GaussianMixture(k, random_state=seed, reg_covar=WEIGHT_RESOLUTION_KG**2).fit(carried)
+        gmm = GaussianMixture(k, random_state=seed, reg_covar=resolution**2).fit(carried)
         if best is None or gmm.bic(carried) < best.bic(carried):
             best = gmm
     means = np.sort(best.means_.ravel())
-    return WeightLevels([means[0] / 2] + [float((a + b) / 2) for a, b in zip(means[:-1], means[1:])])
+    # A load within the resolution is not carried, whatever the lightest level's mean.
+    return WeightLevels([max(float(means[0] / 2), resolution)] + [float((a + b) / 2) for a, b in zip(means[:-1], means[1:])])
 
 
 def incidental_noise(changes: np.ndarray, seed: int = 0) -> float:
@@ -120,11 +132,12 @@ def entity_variables(demos, seed: int = 0, segments=None) -> tuple[list[Variable
     variables, levels = [], {}
     for c in columns:
         name = c["name"]
-        held = np.concatenate([d.column(name)[steady(d.column(name))] for d in demos])
         if c.get("kind") == "discrete":
             variables.append(Variable(name, "discrete", tuple(int(s) for s in c["states"]), noise=0.01))
         elif c["unit"] == "kg":
-            levels[name] = weight_levels(held, seed)
+            resolution = load_resolution([d.column(name) for d in demos], [d.t for d in demos])
+            held = np.concatenate([d.column(name)[steady(d.column(name), resolution)] for d in demos])
+            levels[name] = weight_levels(held, seed, resolution)
             variables.append(Variable(name, "discrete", levels[name].states, noise=0.01))
         else:
             variables.append(_distance_variable(name, [d.column(name) for d in demos], segments, seed))

@@ -113,3 +113,25 @@ def test_the_models_carry_the_physics_of_their_demos(tmp_path, two_demos):
     with pytest.raises(ModelFileError) as info:
         load_model_folder(tmp_path)
     assert info.value.field == "world" and "manifest.yaml" in str(info.value)
+
+
+def test_a_noisy_load_cell_resolves_no_load_within_its_noise():
+    """With nothing held the readings are the sensor's noise; no level is learned inside it, and
+    with perfect readings the resolution is the sensor's own."""
+    from skilligent.pipeline import WEIGHT_RESOLUTION_KG, load_resolution, weight_levels
+
+    rng = np.random.default_rng(0)
+    t = [np.arange(100) / 25.0 for _ in range(20)]
+    series = []
+    for ti in t:
+        x = rng.normal(0.0, 0.008, len(ti))
+        x[50:80] += 0.3  # a 300 g load held for a while
+        series.append(x)
+    r = load_resolution(series, t)
+    assert r == pytest.approx(3 * 0.008, rel=0.2)
+    empty = np.concatenate([x[:50] for x in series])
+    levels = weight_levels(np.concatenate(series), resolution=r)
+    assert np.mean(levels(empty) == 0) > 0.99 and np.all(levels(np.full(5, 0.3)) > 0)
+    naive = weight_levels(np.concatenate(series))  # the sensor's own resolution: the noise becomes a level
+    assert np.mean(naive(empty) == 0) < 0.9
+    assert load_resolution([np.zeros(100)] * 3, t[:3]) == WEIGHT_RESOLUTION_KG
