@@ -141,7 +141,7 @@ def test_a_snatched_teabag_is_fetched_again(models):
     from skilligent.evaluation import trial_scenario
 
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "snatch_teabag.yaml"), 0)
-    scenario.time_limit = 10.0
+    scenario.time_limit = 14.0  # the robot yields while the person takes the teabag, and waits until they are done
     world = scenario.world()
     try:
         trace = run_episode(Agent(models, world.ik, fk=world.fk), world, scenario)
@@ -295,7 +295,7 @@ def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(models):
     # Carried along its joint DMP the kettle's body lands on the cup's rim; along the grasp
     # point's path (lift, travel, come down from above) it keeps clear and arrives.
     scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "move_cup.yaml"), 7, 0)
-    scenario.time_limit = 12.5
+    scenario.time_limit = 17.0  # the robot yields while the person moves the cup
     touched, nearest = _kettle_near_cup(models, scenario, fk=True)
     assert not touched and nearest < 0.12  # at the pouring place beside the cup (demos: 11 cm)
     touched, _ = _kettle_near_cup(models, scenario, fk=False)
