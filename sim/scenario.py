@@ -139,8 +139,20 @@ class ScenarioDriver:
         return [entry for iv in self.finished + self.active for entry in iv.log]
 
 
+KEYS = ("format", "name", "placement", "time_limit", "unavailable_sensors", "sensors", "events")
+EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay")
+
+
+def _no_unknown_keys(f: Fields, data, known: tuple[str, ...]) -> None:
+    """A typo (``unavailable_sensor:``) must not run as if the key were absent."""
+    unknown = sorted(set(data) - set(known)) if isinstance(data, dict) else []
+    if unknown:
+        raise f.error(f"unknown key (known: {', '.join(known)})", str(unknown[0]))
+
+
 def scenario_from_dict(data, path: str | None = None) -> Scenario:
     top = Fields(data, path).require_format(FORMAT)
+    _no_unknown_keys(top, data, KEYS)
     pl = top.sub("placement")
     placement = {}
     for e, n in (("teabag", 2), ("cup", 2), ("kettle", 2), ("hand", 3)):
@@ -151,6 +163,7 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
     events = []
     for k, raw in enumerate(top.raw("events", []) or []):
         f = Fields(raw, path, f"events[{k}]")
+        _no_unknown_keys(f, raw, EVENT_KEYS)
         kind = f.string("type", choices=EVENT_TYPES)
         trigger = trigger_from_fields(f.sub("trigger"))
         params = {}

@@ -15,8 +15,8 @@ def main(argv: list[str] | None = None) -> int:
     demo.add_argument("--noise", type=float, default=0.005, help="sensor noise, rad")
     demos = sub.add_parser("demos", help="generate demonstrations of the tea service in pybullet")
     demos.add_argument("--out", required=True, help="output folder")
-    demos.add_argument("--configs", type=int, default=10, help="placements of the entities")
-    demos.add_argument("--per-config", type=int, default=5, help="demonstrations per placement")
+    demos.add_argument("--configs", type=_positive, default=10, help="placements of the entities")
+    demos.add_argument("--per-config", type=_positive, default=5, help="demonstrations per placement")
     demos.add_argument("--seed", type=int, default=0)
     demos.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
     demos.add_argument("--coupled-fingers", action="store_true",
@@ -46,10 +46,10 @@ def main(argv: list[str] | None = None) -> int:
     ev = sub.add_parser("eval", help="many episodes of scenarios, in parallel, with a success table")
     ev.add_argument("--models", default="models/tea_service", help="a model folder")
     ev.add_argument("--scenarios", default="sim/scenarios", help="a folder of scenario files, or one file")
-    ev.add_argument("--trials", type=int, default=50, help="randomised trials per scenario")
+    ev.add_argument("--trials", type=_positive, default=50, help="randomised trials per scenario")
     ev.add_argument("--seed", type=int, nargs="+", default=[0],
                     help="seed of the trials' placements; several pool independent sets (N trials each)")
-    ev.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
+    ev.add_argument("--workers", type=_positive, default=None, help="processes (default: every core)")
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
     ev.add_argument("--rules", nargs="*", default=None, metavar="RULE",
@@ -64,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
     tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")
     tea.add_argument("--models", default="data/models", help="model folder to learn into")
-    tea.add_argument("--trials", type=int, default=50, help="randomised trials per scenario")
+    tea.add_argument("--trials", type=_positive, default=50, help="randomised trials per scenario")
     tea.add_argument("--seed", type=int, default=0)
     tea.add_argument("--workers", type=int, default=None)
     tea.add_argument("--json", default="data/tea_service.json", help="where the results go")
@@ -75,7 +75,22 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     verbs = {"demo": _motion_demo, "demos": _demos, "render": _render, "learn": _learn, "run": _run, "eval": _eval,
              "tea-service": _tea_service}
-    return verbs[args.command](args)
+    from modelio import ModelFileError
+
+    try:
+        return verbs[args.command](args)
+    except (ModelFileError, FileNotFoundError, IsADirectoryError, NotADirectoryError) as err:
+        # A user's mistake (a bad or missing file) is one line; anything else is a bug and shows its traceback.
+        print(f"skilligent {args.command}: error: {err}", file=sys.stderr)
+        return 2
+
+
+def _positive(text: str) -> int:
+    """argparse type: an integer of at least 1."""
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
 
 
 def _motion_demo(args) -> int:
@@ -173,6 +188,12 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
     from skilligent.evaluation import evaluate, summarise, table
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
+    from sim.scenario import load_scenario
+
+    if not paths:
+        raise FileNotFoundError("no scenario files (*.yaml) found")
+    for path in paths:  # a bad scenario is reported before minutes of loading and running
+        load_scenario(path)
     start = time.perf_counter()
     results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules, mvp,
                        sensors)

@@ -111,3 +111,17 @@ def test_no_water_counts_at_the_hand_in_a_nominal_demo():
         assert world.water.cup_ml > 200.0 and world.water.at_hand_ml == 0.0
     finally:
         world.close()
+
+
+def test_a_key_typo_is_refused_naming_it(tmp_path):
+    from modelio import ModelFileError
+
+    text = (SCENARIOS / "nominal.yaml").read_text()
+    for typo, field in (("unavailable_sensors:", "unavailable_sensor"), ("time_limit:", "timelimit")):
+        path = tmp_path / "typo.yaml"
+        path.write_text(text.replace(typo, field + ":"))
+        with pytest.raises(ModelFileError, match=field):
+            load_scenario(path)
+    path.write_text(text.replace("events: []", "events:\n  - {type: insert_teabag, trigger: {time: 1.0}, when: 2}"))
+    with pytest.raises(ModelFileError, match="when"):
+        load_scenario(path)

@@ -79,3 +79,33 @@ def test_run_replays_a_trial_of_any_placement_seed(monkeypatch):
             main(["run", "--scenario", str(path), "--trial", "16", "--seed", str(seed)])
     base = load_scenario(path)
     assert seen == [evaluation.trial_scenario(base, 16, s).placement for s in (0, 1)] and seen[0] != seen[1]
+
+
+def test_a_users_mistake_is_one_line_and_exit_2(tmp_path, capsys):
+    """A bad or missing file prints ``skilligent VERB: error: ...`` naming it, no traceback; a
+    bad scenario is reported before the models load."""
+    import pytest
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[2]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((root / "sim" / "scenarios" / "nominal.yaml").read_text().replace("time_limit:", "timelimit:"))
+    cases = [
+        ["eval", "--models", str(tmp_path / "nowhere"), "--scenarios", str(bad), "--trials", "1"],
+        ["eval", "--models", str(root / "models" / "tea_service"), "--scenarios", str(tmp_path / "none.yaml")],
+        ["learn", str(tmp_path / "no_demos"), "--out", str(tmp_path / "m")],
+        ["run", "--models", str(tmp_path / "nowhere"), "--scenario", str(root / "sim" / "scenarios" / "nominal.yaml")],
+    ]
+    for argv in cases:
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert err.startswith(f"skilligent {argv[0]}: error:") and "Traceback" not in err, err
+    assert "timelimit" in _err(main, ["eval", "--scenarios", str(bad), "--trials", "1"], capsys)
+    for argv in (["eval", "--trials", "0"], ["demos", "--out", str(tmp_path), "--configs", "-3"]):
+        with pytest.raises(SystemExit) as stop:
+            main(argv)
+        assert stop.value.code == 2 and "at least 1" in capsys.readouterr().err
+
+
+def _err(main, argv, capsys) -> str:
+    assert main(argv) == 2
+    return capsys.readouterr().err
