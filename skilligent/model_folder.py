@@ -13,7 +13,10 @@ MODELS/
 """
 from __future__ import annotations
 
+import os
 import platform
+import shutil
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -47,8 +50,34 @@ def table_text(learner) -> str:
 
 
 def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int) -> Path:
-    """Write every learned model as files; returns the manifest's path."""
-    out = Path(out)
+    """Write every learned model as files; returns the manifest's path.
+
+    The folder is written whole or not at all: into a sibling temporary folder, which then takes
+    the place of ``out`` (an earlier folder there is replaced, none of its files left behind; an
+    interruption leaves the earlier folder as it was)."""
+    final = Path(out)
+    final.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.", dir=final.parent))
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o777 & ~umask)  # a folder like any other, not mkdtemp's private 0700
+    try:
+        _write_files(tmp, models, demos, seed)
+        if final.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{final.name}.old.", dir=final.parent))
+            old.rmdir()
+            final.rename(old)
+            tmp.rename(final)
+            shutil.rmtree(old)
+        else:
+            tmp.rename(final)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return final / "manifest.yaml"
+
+
+def _write_files(out: Path, models: LearnedModels, demos, seed: int) -> None:
     save_library(out / "library", models.library, dimensions=JOINTS + ["gripper_command_scaled"],
                  demo_ids=[d.id for d in demos], path_dimensions=EE)
     for aff in models.learner.affordances_:
@@ -89,7 +118,6 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
                     "nominal_sequence": graph.graph["nominal"]},
     }
     write_mapping(out / "manifest.yaml", manifest)
-    return out / "manifest.yaml"
 
 
 @dataclass

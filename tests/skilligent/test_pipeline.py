@@ -70,6 +70,28 @@ def test_learn_writes_a_model_folder(tmp_path, two_demos):
     assert len(load_library(tmp_path / "models" / "library").primitives_) == manifest["summary"]["primitives"]
 
 
+def test_learning_into_an_existing_folder_replaces_it_whole(tmp_path, two_demos):
+    """No stale file of the earlier models survives; an interrupted write leaves them as they were."""
+    from unittest import mock
+
+    from skilligent import model_folder
+    from skilligent.pipeline import learn_models
+
+    out = tmp_path / "models"
+    (out / "affordances").mkdir(parents=True)
+    (out / "affordances" / "aff99.yaml").write_text("stale")
+    (out / "manifest.yaml").write_text("old")
+    models = learn_models(two_demos)
+    with mock.patch.object(model_folder, "save_skills", side_effect=KeyboardInterrupt):
+        with pytest.raises(KeyboardInterrupt):
+            model_folder.write_model_folder(out, models, two_demos, 0)
+    assert (out / "manifest.yaml").read_text() == "old" and [p.name for p in tmp_path.iterdir()] == ["models"]
+    model_folder.write_model_folder(out, models, two_demos, 0)
+    assert not (out / "affordances" / "aff99.yaml").exists() and [p.name for p in tmp_path.iterdir()] == ["models"]
+    assert oct(out.stat().st_mode & 0o777) != oct(0o700)
+    model_folder.load_model_folder(out)
+
+
 def test_model_folder_loads_back_and_is_cross_checked(tmp_path, two_demos):
     import networkx as nx
     import pytest
