@@ -185,7 +185,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
 
     from modelio import atomic_write_text
     from skilligent.agent import DEFAULT_RULES, rule_set
-    from skilligent.evaluation import evaluate, summarise, table
+    from skilligent.evaluation import Interrupted, evaluate, summarise, table
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
     from sim.scenario import load_scenario
@@ -195,13 +195,18 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
     for path in paths:  # a bad scenario is reported before minutes of loading and running
         load_scenario(path)
     start = time.perf_counter()
-    results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules, mvp,
-                       sensors)
+    interrupted = False
+    try:
+        results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules,
+                           mvp, sensors)
+    except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
+        results, interrupted = stop.results, True
+        print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
     wall = time.perf_counter() - start
     summary = summarise(results)
     print(table(summary))
     report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
-              "mvp": mvp, "sensors": sensors, "wall_s": round(wall, 1),
+              "mvp": mvp, "sensors": sensors, "interrupted": interrupted, "wall_s": round(wall, 1),
               "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
     print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
     if json_path:
@@ -221,9 +226,9 @@ def _eval(args) -> int:
         return 2
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
-    _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json, args.decay,
-              rules, args.mvp, args.sensors)
-    return 0
+    report = _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json,
+                       args.decay, rules, args.mvp, args.sensors)
+    return 130 if report["interrupted"] else 0
 
 
 def _tea_service(args) -> int:

@@ -148,18 +148,33 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
             for k in range(trials)]
     workers = workers or os.cpu_count() or 1
     results = []
-    if workers == 1:
-        for n, job in enumerate(jobs, 1):
-            results.append(_job(job))
-            if progress:
-                progress(n, len(jobs))
-        return results
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        for n, res in enumerate(pool.map(_job, jobs), 1):
-            results.append(res)
-            if progress:
-                progress(n, len(jobs))
+    try:
+        if workers == 1:
+            for n, job in enumerate(jobs, 1):
+                results.append(_job(job))
+                if progress:
+                    progress(n, len(jobs))
+            return results
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            try:
+                for n, res in enumerate(pool.map(_job, jobs), 1):
+                    results.append(res)
+                    if progress:
+                        progress(n, len(jobs))
+            except KeyboardInterrupt:
+                pool.shutdown(wait=False, cancel_futures=True)
+                raise
+    except KeyboardInterrupt:
+        raise Interrupted(results) from None
     return results
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`evaluate`; ``results`` holds the episodes finished by then, in order."""
+
+    def __init__(self, results: list[dict]):
+        super().__init__(f"interrupted after {len(results)} episodes")
+        self.results = results
 
 
 def summarise(results: list[dict]) -> dict:

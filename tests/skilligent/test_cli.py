@@ -109,3 +109,28 @@ def test_a_users_mistake_is_one_line_and_exit_2(tmp_path, capsys):
 def _err(main, argv, capsys) -> str:
     assert main(argv) == 2
     return capsys.readouterr().err
+
+
+def test_ctrl_c_during_eval_keeps_the_finished_episodes(tmp_path, monkeypatch):
+    import json
+    from pathlib import Path
+
+    from skilligent import evaluation
+
+    root = Path(__file__).resolve().parents[2]
+    calls = []
+    real = evaluation._job
+
+    def job(j):
+        if calls:
+            raise KeyboardInterrupt
+        calls.append(j)
+        return real(j)
+
+    monkeypatch.setattr(evaluation, "_job", job)
+    out = tmp_path / "r.json"
+    scenario = root / "sim" / "scenarios" / "nominal.yaml"
+    code = main(["eval", "--scenarios", str(scenario), "--trials", "3", "--workers", "1", "--json", str(out)])
+    report = json.loads(out.read_text())
+    assert code == 130 and report["interrupted"] and len(report["episodes"]) == 1
+    assert report["summary"]["nominal"]["trials"] == 1
