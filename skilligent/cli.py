@@ -155,11 +155,13 @@ def _run(args) -> int:
         scenario = trial_scenario(scenario, args.trial, args.seed)
     recorder = Recorder(every=2) if args.record else None
     result, trace = run_scenario(models, scenario, trace_path=args.trace, recorder=recorder)
-    for t, aff, prim in trace.skills():
-        print(f"{t:6.2f} s  {aff:>8} {prim}")
-    for t, e in zip(trace.t, trace.events):
-        if e and not e.startswith(("start", "complete")):
-            print(f"{t:6.2f} s  {e}")
+    # Skills, the person's interventions and the robot's yields, in the order they happened.
+    for t, e, running in zip(trace.t, trace.events, trace.running):
+        for tag in e.split("; ") if e else ():
+            if tag.startswith(("start ", "preempt ")):
+                print(f"{t:6.2f} s  {running}")
+            elif not tag.startswith("complete "):
+                print(f"{t:6.2f} s  {tag}")
     if recorder is not None:
         print(f"recorded {len(recorder.frames)} frames to {recorder.save(args.record)}")
     if args.plot:

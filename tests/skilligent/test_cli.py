@@ -134,3 +134,20 @@ def test_ctrl_c_during_eval_keeps_the_finished_episodes(tmp_path, monkeypatch):
     report = json.loads(out.read_text())
     assert code == 130 and report["interrupted"] and len(report["episodes"]) == 1
     assert report["summary"]["nominal"]["trials"] == 1
+
+
+def test_run_prints_skills_and_the_persons_moves_in_time_order(tmp_path, capsys):
+    import re
+    from pathlib import Path
+
+    import yaml
+
+    root = Path(__file__).resolve().parents[2]
+    data = yaml.safe_load((root / "sim" / "scenarios" / "snatch_teabag.yaml").read_text())
+    data["time_limit"] = 5.0
+    (tmp_path / "short.yaml").write_text(yaml.safe_dump(data))
+    main(["run", "--models", str(root / "models" / "tea_service"), "--scenario", str(tmp_path / "short.yaml")])
+    lines = [line for line in capsys.readouterr().out.splitlines() if re.match(r"^\s*\d+\.\d\d s  ", line)]
+    times = [float(line.split(" s  ")[0]) for line in lines]
+    assert times == sorted(times) and any("snatch_teabag started" in line for line in lines)
+    assert any("started" in line for line in lines[1:-1])  # between skills, not after them
