@@ -13,6 +13,14 @@ from modelio.errors import ModelFileError
 from modelio.fields import Fields
 
 
+def default_mode(directory: bool = False) -> int:
+    """The permissions a file (0666) or folder (0777) gets when created the usual way, under the
+    process's umask; mkstemp and mkdtemp make theirs private (0600, 0700) instead."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return (0o777 if directory else 0o666) & ~umask
+
+
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     """Write ``text`` to ``path`` so that readers see either the old or the new file, never half.
 
@@ -23,6 +31,7 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.fchmod(fd, default_mode())  # readable like any file the user writes, not mkstemp's 0600
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
             handle.write(text)
             handle.flush()

@@ -27,6 +27,7 @@ from affordance.files import save_affordance, variable_to_dict
 from graphs import learn_motivation_graph
 from graphs.files import to_dot, write_graphml, write_yaml
 from modelio import atomic_write_text, write_mapping
+from modelio.files import default_mode
 from motion.library_file import save_library
 from skilligent.decision import option_id
 from skilligent.skills import EE, load_skills, save_skills
@@ -58,9 +59,7 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
     final = Path(out)
     final.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.", dir=final.parent))
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o777 & ~umask)  # a folder like any other, not mkdtemp's private 0700
+    os.chmod(tmp, default_mode(directory=True))  # a folder like any other, not mkdtemp's private 0700
     try:
         _write_files(tmp, models, demos, seed)
         if final.exists():

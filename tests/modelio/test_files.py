@@ -59,3 +59,15 @@ def test_read_fields_checks_the_format(tmp_path):
     assert read_fields(tmp_path / "m.yaml", "thing/1").integer("x") == 1
     with pytest.raises(ModelFileError, match=r"m.yaml, field 'format': expected 'thing/2', got 'thing/1'"):
         read_fields(tmp_path / "m.yaml", "thing/2")
+
+
+def test_written_files_are_readable_like_any_other(tmp_path):
+    from modelio.files import default_mode
+
+    old = os.umask(0o022)
+    try:
+        atomic_write_text(tmp_path / "a.yaml", "x: 1\n")
+        assert (tmp_path / "a.yaml").stat().st_mode & 0o777 == 0o644 == default_mode()
+        assert default_mode(directory=True) == 0o755
+    finally:
+        os.umask(old)
