@@ -34,9 +34,18 @@ class Recorder:
             self.frames.append(frame(world, self.width, self.height))
         self._count += 1
 
+    @staticmethod
+    def check_target(path: str | os.PathLike) -> None:
+        """Raise ValueError unless ``path`` is a .gif file or a folder (no other format is written:
+        ``ep.mp4`` would otherwise become a folder of PNGs)."""
+        suffix = Path(path).suffix.lower()
+        if suffix and suffix != ".gif":
+            raise ValueError(f"{path}: can write a .gif or a folder of PNG frames, not {suffix}")
+
     def save(self, path: str | os.PathLike) -> Path:
         from PIL import Image
 
+        self.check_target(path)
         path = Path(path)
         images = [Image.fromarray(f) for f in self.frames]
         if not images:

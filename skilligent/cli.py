@@ -149,6 +149,12 @@ def _run(args) -> int:
     from skilligent.evaluation import run_scenario, trial_scenario
     from skilligent.model_folder import load_model_folder
 
+    if args.record:
+        try:
+            Recorder.check_target(args.record)
+        except ValueError as err:
+            print(f"skilligent run: error: {err}", file=sys.stderr)
+            return 2
     models = load_model_folder(args.models)
     scenario = load_scenario(args.scenario)
     if args.trial >= 0:
@@ -263,6 +269,11 @@ def _render(args) -> int:
     from sim.recording import replay
     from sim.render import Recorder
 
+    try:
+        Recorder.check_target(args.out)
+    except ValueError as err:
+        print(f"skilligent render: error: {err}", file=sys.stderr)
+        return 2
     demo = load_demo(args.demo)
     recorder = Recorder(every=args.every)
     result = replay(demo, placement_from_dict(demo.meta["placement"]), recorder)
