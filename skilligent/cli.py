@@ -109,6 +109,16 @@ def _progress(done: int, total: int, what: str = "demos") -> None:
     sys.stderr.flush()
 
 
+def _stage(start: float):
+    """A progress callback for learning: each stage on stderr with the seconds since ``start``."""
+    import time
+
+    def say(stage: str) -> None:
+        print(f"[{time.perf_counter() - start:6.1f} s] {stage}", file=sys.stderr, flush=True)
+
+    return say
+
+
 def _demos(args) -> int:
     import time
 
@@ -135,7 +145,7 @@ def _learn(args) -> int:
 
     start = time.perf_counter()
     demos = load_demo_folder(args.demos)
-    models = learn_models(demos, seed=args.seed)
+    models = learn_models(demos, seed=args.seed, progress=_stage(start))
     manifest = write_model_folder(args.out, models, demos, args.seed)
     print(models.learner.clustering_.table())
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances from "
@@ -240,6 +250,7 @@ def _eval(args) -> int:
 
 
 def _tea_service(args) -> int:
+    import time
     from pathlib import Path
 
     from sim.demo_format import load_demo_folder
@@ -255,7 +266,7 @@ def _tea_service(args) -> int:
         print(f"reusing the demonstrations in {demos_dir}")
     demos = load_demo_folder(demos_dir)
     print(f"learning from {len(demos)} demos")
-    models = learn_models(demos, seed=args.seed)
+    models = learn_models(demos, seed=args.seed, progress=_stage(time.perf_counter()))
     write_model_folder(args.models, models, demos, args.seed)
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances -> {args.models}")
     here = Path(__file__).resolve().parent.parent / "sim" / "scenarios"

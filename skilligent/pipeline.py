@@ -9,6 +9,7 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 from sklearn.mixture import GaussianMixture
@@ -234,12 +235,15 @@ class LearnedModels:
     agents: list[str] = field(default_factory=list)  # entities that move of their own accord
 
 
-def learn_models(demos, seed: int = 0) -> LearnedModels:
-    """Run stages 2-5 on loaded demos (no files written)."""
+def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = None) -> LearnedModels:
+    """Run stages 2-5 on loaded demos (no files written); ``progress`` is told each stage as it begins."""
+    say = progress or (lambda stage: None)
+    say(f"segmenting {len(demos)} demonstrations and fitting the primitives")
     # The gripper command is the last motion channel; a grasp closes the hand in one primitive.
     # Each primitive also learns the grasp point's path, which the arm follows (skilligent.agent, "Motion").
     library = MotionLibrary(whole_ramps=[len(JOINTS)]).fit([(d.t, motion_channels(d)) for d in demos],
                                                             paths=[d.block(EE) for d in demos])
+    say(f"{len(library.primitives_)} primitives; clustering the effects and learning the affordances")
     variables, _, levels = entity_variables(demos, seed, library.segments_)
     sets = []
     for k, d in enumerate(demos):
@@ -248,6 +252,7 @@ def learn_models(demos, seed: int = 0) -> LearnedModels:
     tuples = TupleSet.concatenate(sets)
     # A motion appears at most once per demo: with fewer than three demos, ask for all of them.
     learner = AffordanceLearner(min_support=min(3, len(demos))).fit(tuples)
+    say(f"{len(learner.affordances_)} affordances; learning the skills and the motivation graph")
     # Skills per primitive, and per option (affordance, primitive) from its own members: "descend
     # over the cup" ends at another height with the kettle in hand than with the teabag.
     groups = segment_groups(library.segments_, [library.segment_names(k) for k in range(len(demos))])

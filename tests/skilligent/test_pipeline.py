@@ -45,7 +45,7 @@ def test_variables_come_from_the_files(two_demos):
     assert kinds["kettle_weight"] == "discrete" and "kettle_weight" in levels
 
 
-def test_learn_writes_a_model_folder(tmp_path, two_demos):
+def test_learn_writes_a_model_folder(tmp_path, two_demos, capsys):
     import yaml
 
     from affordance.files import load_affordance
@@ -57,6 +57,8 @@ def test_learn_writes_a_model_folder(tmp_path, two_demos):
     for d in two_demos:
         save_demo(tmp_path / "demos", d)
     assert main(["learn", str(tmp_path / "demos"), "--out", str(tmp_path / "models")]) == 0
+    stages = [line for line in capsys.readouterr().err.splitlines() if line.startswith("[")]
+    assert len(stages) == 3 and "segmenting 2 demonstrations" in stages[0]  # learning says what it is doing
     manifest = yaml.safe_load((tmp_path / "models" / "manifest.yaml").read_text())
     assert manifest["format"] == "skilligent.models/1" and manifest["demos"]["count"] == 2
     assert len(manifest["demos"]["sha256"]) == 64
