@@ -112,8 +112,12 @@ def affordance_from_dict(data: Any, path: str | None = None) -> Affordance:
     actions = tuple(actions_raw)
     expected = sorted(map(tuple, structure_edges(variables)))
     given = top.raw("structure")
-    if not isinstance(given, list) or sorted(map(tuple, given)) != expected:
-        have = {tuple(e) for e in given} if isinstance(given, list) else set()
+    edges = isinstance(given, list) and all(isinstance(e, list) and len(e) == 2 and all(isinstance(n, str) for n in e)
+                                            for e in given)
+    if not edges:
+        raise top.error("expected a list of edges, each [parent, child]", "structure")
+    if sorted(map(tuple, given)) != expected:
+        have = {tuple(e) for e in given}
         missing = sorted(set(expected) - have)
         raise top.error(f"must be the edges Z_j -> S_j -> Y_j <- a of every variable; missing {missing[:3]}"
                         if missing else "has edges the affordance structure does not allow", "structure")

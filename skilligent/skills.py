@@ -158,7 +158,7 @@ def load_skills(path: str | os.PathLike, frames: list[str] | None = None, pairs:
         if not 0.9 < np.linalg.norm(orn) < 1.1:
             raise f.error(f"not a unit quaternion (norm {np.linalg.norm(orn):.3f})", "orientation")
         goal = GoalFrame(frame, f.array("offset", (3,)), f.number("spread", default=0.0, nonnegative=True),
-                         {k: float(v) for k, v in f.raw("spreads", {}).items()})
+                         _distances(f, "spreads", None))
         out[name] = Skill(f.string("primitive", default=name), goal, orn / np.linalg.norm(orn),
                           f.number("gripper_command", nonnegative=True),
                           f.array("rest", (7,)), f.number("duration", positive=True),
@@ -169,13 +169,18 @@ def load_skills(path: str | os.PathLike, frames: list[str] | None = None, pairs:
 
 
 def _keeps(f, pairs: list[str] | None) -> dict[str, float]:
-    keeps = f.raw("keeps", {})
-    if not isinstance(keeps, dict):
-        raise f.error("must be a mapping of pair distance -> allowed change (m)", "keeps")
-    sub = f.sub("keeps")
+    return _distances(f, "keeps", pairs)
+
+
+def _distances(f, key: str, names: list[str] | None) -> dict[str, float]:
+    """An optional mapping name -> non-negative distance (m), its names among ``names`` if given."""
+    raw = f.raw(key, {})
+    if not isinstance(raw, dict):
+        raise f.error("must be a mapping of name -> distance (m)", key)
+    sub = f.sub(key)
     out = {}
-    for name in keeps:
-        if pairs is not None and name not in pairs:
-            raise sub.error(f"not a pair distance of the models (known: {', '.join(pairs)})", str(name))
+    for name in raw:
+        if names is not None and name not in names:
+            raise sub.error(f"not a pair distance of the models (known: {', '.join(names)})", str(name))
         out[str(name)] = sub.number(name, nonnegative=True)
     return out

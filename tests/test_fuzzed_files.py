@@ -1,0 +1,161 @@
+"""Every loader against mutated copies of valid files: a key dropped, a value of the wrong type,
+NaN, a negative or huge number, a list emptied, the text cut short. A loader either loads the
+file or raises ``ModelFileError`` naming the file; it never raises anything else.
+
+(Whether a mutated file that loads is the same model is not checked here: some mutations are
+harmless, such as dropping an optional key; the loaders' own tests pin their fields.)
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+
+from modelio import ModelFileError
+
+ROOT = Path(__file__).resolve().parents[1]
+MODELS = ROOT / "models" / "tea_service"
+BAD_VALUES = [None, "x", [], {}, math.nan, -1.0, -1e9, 1e300, 0, True, [1, "a"], {"a": 1}]
+
+
+def _paths(node, prefix=()):
+    """Every path (tuple of keys and indices) into a nested mapping/list, the root excluded."""
+    out = []
+    items = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(node, list) else ()
+    for k, v in items:
+        out.append(prefix + (k,))
+        out += _paths(v, prefix + (k,))
+    return out
+
+
+def _mutate(data, path, value, delete: bool):
+    parent = data
+    for k in path[:-1]:
+        parent = parent[k]
+    if delete:
+        del parent[path[-1]]
+    else:
+        parent[path[-1]] = value
+
+
+def _check(loader, path: Path) -> None:
+    try:
+        loader(path)
+    except ModelFileError as err:
+        # It names the file, or the file beside it that disagrees with it (a demo's CSV).
+        assert str(path.parent) in str(err), f"the error does not name the file: {err}"
+
+
+@st.composite
+def mutations(draw, data):
+    paths = _paths(data)
+    path = paths[draw(st.integers(0, len(paths) - 1))]
+    return path, draw(st.sampled_from(BAD_VALUES)), draw(st.booleans())
+
+
+def _fuzz_yaml(source: Path, loader, tmp_path_factory, examples: int):
+    """A hypothesis test of ``loader`` over mutations of ``source`` (a YAML mapping)."""
+    original = yaml.safe_load(source.read_text())
+    text = source.read_text()
+
+    target = tmp_path_factory.mktemp("fuzz") / source.name
+
+    # No shrinking: a failure is reported as drawn (shrinking a YAML mutation took minutes).
+    @settings(max_examples=examples, deadline=None, suppress_health_check=list(HealthCheck), database=None,
+              phases=[Phase.explicit, Phase.generate])
+    @given(mutation=mutations(original), cut=st.integers(0, len(text)), truncate=st.booleans())
+    def run(mutation, cut, truncate):
+        if truncate:
+            target.write_text(text[:cut])
+        else:
+            data = yaml.safe_load(text)
+            path, value, delete = mutation
+            _mutate(data, path, value, delete)
+            target.write_text(yaml.safe_dump(data, sort_keys=False))
+        _check(loader, target)
+
+    run()
+
+
+def test_scenario_files(tmp_path_factory):
+    from sim.scenario import load_scenario
+
+    for name in ("snatch_teabag.yaml", "move_cup_while_pouring.yaml", "sensors/nominal_noise_x2.yaml"):
+        _fuzz_yaml(ROOT / "sim" / "scenarios" / name, load_scenario, tmp_path_factory, 80)
+
+
+def test_affordance_files(tmp_path_factory):
+    from affordance.files import load_affordance
+
+    _fuzz_yaml(MODELS / "affordances" / "aff13.yaml", load_affordance, tmp_path_factory, 120)
+
+
+def test_skill_files(tmp_path_factory):
+    from skilligent.skills import load_skills
+
+    _fuzz_yaml(MODELS / "skills.yaml", lambda p: load_skills(p, frames=["world", "start", "teabag", "cup", "kettle",
+                                                                          "hand"]), tmp_path_factory, 60)
+
+
+def test_dmp_files(tmp_path_factory):
+    from motion.dmp_file import load_dmp
+
+    _fuzz_yaml(MODELS / "library" / "primitives" / "m13.yaml", load_dmp, tmp_path_factory, 120)
+
+
+def test_graph_yaml_files(tmp_path_factory):
+    from graphs.files import read_yaml
+
+    _fuzz_yaml(MODELS / "graph.yaml", read_yaml, tmp_path_factory, 80)
+
+
+@pytest.mark.parametrize("name", ["graph.graphml"])
+def test_graphml_cut_short(tmp_path, name):
+    from graphs.files import read_graphml
+
+    text = (MODELS / name).read_text()
+    for cut in range(0, len(text), max(1, len(text) // 60)):
+        target = tmp_path / name
+        target.write_text(text[:cut])
+        _check(read_graphml, target)
+
+
+def test_demo_manifests(tmp_path_factory):
+    import numpy as np
+
+    from sim.demo_format import Demo, load_demo, save_demo
+    from sim.noise import SensorModel
+    from sim.recording import columns
+
+    cols = columns()
+    data = np.zeros((4, len(cols)))
+    data[:, 0] = np.arange(4) / 25.0
+    meta = {"rate_hz": 25, "placement": {"teabag": [0.4, -0.2], "cup": [0.5, 0.0], "kettle": [0.45, 0.25],
+                                         "hand": [0.7, 0.0, 0.2]}, "seed": 1, "attempts": 1,
+            "world": {"coupled_fingers": False, "box_finger_pads": False}, "sensors": SensorModel().as_dict()}
+    manifest = save_demo(tmp_path_factory.mktemp("demo"), Demo("d", data, cols, meta))
+    # The CSV stays beside the mutated manifest: copy it next to the fuzzed file.
+    folder = tmp_path_factory.mktemp("fuzzdemo")
+    (folder / "d.csv").write_bytes((manifest.parent / "d.csv").read_bytes())
+    original = yaml.safe_load(manifest.read_text())
+    text = manifest.read_text()
+
+    @settings(max_examples=80, deadline=None, suppress_health_check=list(HealthCheck), database=None,
+              phases=[Phase.explicit, Phase.generate])
+    @given(mutation=mutations(original), cut=st.integers(0, len(text)), truncate=st.booleans())
+    def run(mutation, cut, truncate):
+        target = folder / "d.yaml"
+        if truncate:
+            target.write_text(text[:cut])
+        else:
+            data = yaml.safe_load(text)
+            path, value, delete = mutation
+            _mutate(data, path, value, delete)
+            target.write_text(yaml.safe_dump(data, sort_keys=False))
+        _check(load_demo, target)
+
+    run()
