@@ -30,6 +30,8 @@ def _check(G: nx.DiGraph, path: str) -> nx.DiGraph:
     nominal = G.graph.get("nominal", [])
     if isinstance(nominal, str):
         nominal = [n for n in nominal.split(",") if n]
+    if not isinstance(nominal, list) or not all(isinstance(n, str) for n in nominal):
+        raise ModelFileError(f"nominal must be a list of node names, got {nominal!r}"[:200], path, "nominal")
     missing = [n for n in nominal if n not in G]
     if missing:
         raise ModelFileError(f"nominal sequence names nodes not in the graph: {missing}", path, "nominal")
@@ -67,10 +69,10 @@ def write_yaml(path: str | os.PathLike, G: nx.DiGraph) -> None:
 def read_yaml(path: str | os.PathLike) -> nx.DiGraph:
     top = read_fields(path, FORMAT)
     G = nx.DiGraph()
-    for k, node in enumerate(top.raw("nodes") or []):
+    for k, node in enumerate(_mappings(top, "nodes")):
         f = Fields(node, str(path), f"nodes[{k}]")
         G.add_node(f.string("id"), **{a: b for a, b in node.items() if a != "id"})
-    for k, edge in enumerate(top.raw("edges") or []):
+    for k, edge in enumerate(_mappings(top, "edges")):
         f = Fields(edge, str(path), f"edges[{k}]")
         u, v = f.string("from"), f.string("to")
         for end in (u, v):
@@ -79,6 +81,17 @@ def read_yaml(path: str | os.PathLike) -> nx.DiGraph:
         G.add_edge(u, v, **{a: b for a, b in edge.items() if a not in ("from", "to")})
     G.graph["nominal"] = top.raw("nominal", []) or []
     return _check(G, str(path))
+
+
+def _mappings(top: Fields, key: str) -> list[dict]:
+    """A list of mappings under ``key`` (absent or null: none)."""
+    items = top.raw(key, []) or []
+    if not isinstance(items, list):
+        raise top.error("expected a list", key)
+    for k, item in enumerate(items):
+        if not isinstance(item, dict):
+            raise top.error("expected a mapping", f"{key}[{k}]")
+    return items
 
 
 def to_dot(G: nx.DiGraph) -> str:

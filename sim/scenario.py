@@ -161,8 +161,13 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
     if not isinstance(unavailable, list) or any(s not in SENSOR_NAMES for s in unavailable):
         raise top.error(f"must list sensors among {list(SENSOR_NAMES)}", "unavailable_sensors")
     events = []
-    for k, raw in enumerate(top.raw("events", []) or []):
+    raw_events = top.raw("events", []) or []
+    if not isinstance(raw_events, list):
+        raise top.error("expected a list of events", "events")
+    for k, raw in enumerate(raw_events):
         f = Fields(raw, path, f"events[{k}]")
+        if not isinstance(raw, dict):
+            raise top.error("expected a mapping {type, trigger, ...}", f"events[{k}]")
         _no_unknown_keys(f, raw, EVENT_KEYS)
         kind = f.string("type", choices=EVENT_TYPES)
         trigger = trigger_from_fields(f.sub("trigger"))

@@ -8,6 +8,7 @@ harmless, such as dropping an optional key; the loaders' own tests pin their fie
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -59,14 +60,17 @@ def mutations(draw, data):
 
 def _fuzz_yaml(source: Path, loader, tmp_path_factory, examples: int):
     """A hypothesis test of ``loader`` over mutations of ``source`` (a YAML mapping)."""
-    original = yaml.safe_load(source.read_text())
-    text = source.read_text()
+    _fuzz_text(source.read_text(), tmp_path_factory.mktemp("fuzz") / source.name, loader, examples)
 
-    target = tmp_path_factory.mktemp("fuzz") / source.name
+
+def _fuzz_text(text: str, target: Path, loader, examples: int):
+    """Write mutations of the YAML ``text`` to ``target`` and load each with ``loader``."""
+    original = yaml.safe_load(text)
 
     # No shrinking: a failure is reported as drawn (shrinking a YAML mutation took minutes).
+    # Derandomised, so that CI tries the same cases every run; SKILLIGENT_FUZZ_RANDOM=1 explores new ones.
     @settings(max_examples=examples, deadline=None, suppress_health_check=list(HealthCheck), database=None,
-              phases=[Phase.explicit, Phase.generate])
+              phases=[Phase.explicit, Phase.generate], derandomize=not os.environ.get("SKILLIGENT_FUZZ_RANDOM"))
     @given(mutation=mutations(original), cut=st.integers(0, len(text)), truncate=st.booleans())
     def run(mutation, cut, truncate):
         if truncate:
@@ -141,21 +145,4 @@ def test_demo_manifests(tmp_path_factory):
     # The CSV stays beside the mutated manifest: copy it next to the fuzzed file.
     folder = tmp_path_factory.mktemp("fuzzdemo")
     (folder / "d.csv").write_bytes((manifest.parent / "d.csv").read_bytes())
-    original = yaml.safe_load(manifest.read_text())
-    text = manifest.read_text()
-
-    @settings(max_examples=80, deadline=None, suppress_health_check=list(HealthCheck), database=None,
-              phases=[Phase.explicit, Phase.generate])
-    @given(mutation=mutations(original), cut=st.integers(0, len(text)), truncate=st.booleans())
-    def run(mutation, cut, truncate):
-        target = folder / "d.yaml"
-        if truncate:
-            target.write_text(text[:cut])
-        else:
-            data = yaml.safe_load(text)
-            path, value, delete = mutation
-            _mutate(data, path, value, delete)
-            target.write_text(yaml.safe_dump(data, sort_keys=False))
-        _check(load_demo, target)
-
-    run()
+    _fuzz_text(manifest.read_text(), folder / "d.yaml", load_demo, 80)
