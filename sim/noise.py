@@ -61,10 +61,10 @@ class SensorModel:
         out = replace(self, position_std=self.position_std * noise, contact_std=self.contact_std * noise,
                       weight_std=self.weight_std * noise, weight_bias_std=self.weight_bias_std * noise)
         if dropout is not None:
-            mean = 0.5 * (out.occlusion_ticks[0] + out.occlusion_ticks[1]) if out.occlusion_ticks[1] else 4.0
-            ticks = out.occlusion_ticks if out.occlusion_ticks[1] else (2, 6)
+            # Perfect sensors have no occlusion length: take the default one.
+            ticks = out.occlusion_ticks if out.occlusion_ticks[1] else SensorModel.occlusion_ticks
             # A hidden spell of mean length L starting with rate r per visible tick hides r L / (1 + r L).
-            rate = dropout / (mean * (1.0 - dropout)) if dropout > 0 else 0.0
+            rate = dropout / (_mean_length(ticks) * (1.0 - dropout)) if dropout > 0 else 0.0
             out = replace(out, occlusion_rate=rate, occlusion_ticks=ticks)
         if latency is not None:
             out = replace(out, latency=int(latency))
@@ -72,7 +72,7 @@ class SensorModel:
 
     def dropout_share(self) -> float:
         """The long-run share of ticks a marker is hidden."""
-        mean = 0.5 * (self.occlusion_ticks[0] + self.occlusion_ticks[1])
+        mean = _mean_length(self.occlusion_ticks)
         return self.occlusion_rate * mean / (1.0 + self.occlusion_rate * mean)
 
     def as_dict(self) -> dict:
@@ -108,6 +108,11 @@ class SensorModel:
                 if not np.isfinite(values[k]) or values[k] < 0:
                     raise ValueError(f"{k} must be a non-negative number, got {v}")
         return cls(**{**asdict(cls()), **values})
+
+
+def _mean_length(ticks: tuple[int, int]) -> float:
+    """Mean length of an occlusion drawn uniformly from ``ticks`` (inclusive), ticks."""
+    return 0.5 * (ticks[0] + ticks[1])
 
 
 class NoisySensors:

@@ -83,8 +83,12 @@ class SensorAccumulator:
         for e in w.bodies:
             out[f"{e}_distance"] = float(np.linalg.norm(ee - w.grasp_point(e)))
             out[f"{e}_contact"] = int(w.fingers_touch(e))
-            out[f"{e}_weight"] = float(self._force[e] / self._support) if self._support > 0 else 0.0
+            out[f"{e}_weight"] = float(self._compensated(e))
         return out
+
+    def _compensated(self, e: str) -> float:
+        """The entity's load on the hand over the sample divided by g + a_z, kg (see the module docstring)."""
+        return self._force[e] / self._support if self._support > 0 else 0.0
 
     def forces(self) -> tuple[dict[str, float], dict[str, float], dict[str, float]]:
         """Over the sample: the fingers' mean normal force on each entity (N), and its load on the
@@ -93,5 +97,5 @@ class SensorAccumulator:
         n = max(self._steps, 1)
         grip = {e: f / n for e, f in self._grip.items()}
         load = {e: f / (G * n) for e, f in self._force.items()}
-        compensated = {e: (f / self._support if self._support > 0 else 0.0) for e, f in self._force.items()}
+        compensated = {e: self._compensated(e) for e in self._force}
         return grip, load, compensated

@@ -218,7 +218,8 @@ class TeaWorld:
 
     def read(self) -> Reading:
         """What the robot senses now: its joints, fingers and grasp point exactly (its own
-        kinematics), the entities through its sensors (a position is None while its marker is hidden)."""
+        kinematics), the entities through its sensors (a position is None while its marker is hidden).
+        With noisy sensors every call is one tick of them: read once per sample (``step`` does)."""
         ee_pos, ee_orn = self.grasp_pose()
         positions = {e: self.grasp_point(e) for e in ENTITIES}
         if self.noisy is None:

@@ -104,16 +104,18 @@ RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield"
 DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield")
 
 
+RECENT = 2  # the last this many completed primitives are not candidates for the next skill
+YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yields (one bad reading is not enough)
+OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
+SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
+
+
 def rule_set(rules: Iterable[str]) -> tuple[str, ...]:
     """``rules`` checked against ``RULES`` and in ``RULES``' order (so results name them alike)."""
     unknown = sorted(set(rules) - set(RULES))
     if unknown:
         raise ValueError(f"unknown rules {unknown}; known: {' '.join(RULES)}")
     return tuple(r for r in RULES if r in set(rules))
-RECENT = 2  # the last this many completed primitives are not candidates for the next skill
-YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yields (one bad reading is not enough)
-OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
-SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
 
 
 @dataclass
@@ -278,6 +280,7 @@ class Agent:
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
         self._pairs: list[tuple[str, str]] | None = None  # entity pairs whose distance is a variable
+        self._pair_of: dict[str, tuple[str, str]] = {}  # their names
         self._last_done: RunningSkill | None = None  # the skill completed last
         self._broken_streak = 0  # ticks the running skill's kept relations have been broken
         self._seen: dict[str, np.ndarray] = {}  # every entity's last seen position
@@ -320,7 +323,7 @@ class Agent:
         # Goals follow the last seen position of an entity whose marker is hidden (sim.noise);
         # evidence and the yield's watch take a hidden one as missing.
         self._seen.update({e: np.asarray(x, dtype=float) for e, x in positions.items() if x is not None})
-        where = dict(self._seen)
+        where = self._seen
         P = ev.evaluator.variable_probabilities(evidence)
         mhat = np.prod(P, axis=1)
         tags = [events] if events else []
@@ -422,6 +425,7 @@ class Agent:
         if self._pairs is None:
             names = {v.name for v in self.decider.evaluator.variables}
             self._pairs = [(a, b) for a in positions for b in positions if a != b and pair_name(a, b) in names]
+            self._pair_of = {pair_name(a, b): (a, b) for a, b in self._pairs}  # what a skill's watch reads
         return self.decider.evidence({**readings, **pair_distances(positions, self._pairs)})
 
     def _hand_rules_out(self) -> np.ndarray:
@@ -486,8 +490,7 @@ class Agent:
         run.origin = point  # the goal point, to tell when the entity has really moved
         run.lets_go = gripper is not None and skill.gripper_command > gripper
         if "yield" in self.rules and skill.keeps:
-            run.watch = Watch(skill.keeps, {pair_name(a, b): (a, b) for a, b in self._pairs or []}, positions, ee,
-                              self.models.agents)
+            run.watch = Watch(skill.keeps, self._pair_of, positions, ee, self.models.agents)
         self._broken_streak = 0
         self.running = run
 
@@ -503,7 +506,8 @@ class Agent:
         carried = run.watch.carried(positions, ee)
         floor = float(ee[2])
         point = None if prev is None else self._chain_end(prev, positions, carried, floor)
-        if point is not None:
+        fixed = point is None
+        if not fixed:
             skill, goal = prev.skill, self._goal(prev.skill, point)
         else:
             skill, point, goal = run.skill, run.start_ee, run.stepper.start
@@ -513,8 +517,7 @@ class Agent:
                             goal, np.asarray(ee, dtype=float), path, self._path_v, point,
                             duration=max(run.stepper.t, 0.5 * run.duration))
         back.origin, back.previous, back.retreat, back.watch = point, prev, True, run.watch
-        back.fixed = prev is None or self._chain_end(prev, positions, carried, floor) is None
-        back.carried, back.floor = carried, floor
+        back.fixed, back.carried, back.floor = fixed, carried, floor
         self.running = back
 
     def _chain_end(self, run: RunningSkill, positions, carried: set[str], floor: float = -np.inf
@@ -529,31 +532,30 @@ class Agent:
         set the load down where it was picked up, or press the empty hand onto the table next to
         what the person has just put there: a retreat backs off, it does not descend.
         """
+        return self._chain(run, positions, carried, floor)[0]
+
+    def _chain(self, run: RunningSkill, positions, carried: set[str], floor: float) -> tuple[np.ndarray | None, bool]:
+        """:meth:`_chain_end`'s point, and whether the chain hangs on the robot's load (then every
+        point along it keeps to the floor)."""
         frame = run.skill.goal.frame
         if frame == "world":
-            return None
+            return None, False
         if frame in carried:
-            return np.array([run.origin[0], run.origin[1], max(float(run.origin[2]), floor)])
+            return np.array([run.origin[0], run.origin[1], max(float(run.origin[2]), floor)]), True
         if frame == "start":
             if run.previous is None:
-                return None
-            start = self._chain_end(run.previous, positions, carried, floor)
+                return None, False
+            start, on_load = self._chain(run.previous, positions, carried, floor)
             if start is None:
-                return None
+                return None, on_load
             point = np.asarray(run.skill.goal.goal(start), dtype=float)
-            # A chain through the robot's load keeps to the floor all the way.
-            if self._through_load(run.previous, carried):
+            if on_load:
                 point[2] = max(float(point[2]), floor)
-            return point
+            return point, on_load
         origin = positions.get(frame)
-        return None if origin is None else np.asarray(run.skill.goal.goal(np.asarray(origin, dtype=float)), dtype=float)
-
-    @staticmethod
-    def _through_load(run: RunningSkill | None, carried: set[str]) -> bool:
-        """Whether the chain of start-relative goals back from ``run`` hangs on a carried entity."""
-        while run is not None and run.skill.goal.frame == "start":
-            run = run.previous
-        return run is not None and run.skill.goal.frame in carried
+        if origin is None:
+            return None, False
+        return np.asarray(run.skill.goal.goal(np.asarray(origin, dtype=float)), dtype=float), False
 
     def _follow_path(self, run: RunningSkill) -> np.ndarray | None:
         """Joints that put the grasp point on ``run``'s task-space path, in the posture and hand

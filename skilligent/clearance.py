@@ -34,20 +34,30 @@ STILL_TICKS = 12  # half a second at 25 Hz without motion: the person has stoppe
 KEPT_SHARE = 0.9  # a pair is kept if at least this share of a skill's segments kept it (one in ten may jostle it)
 
 
-def still_threshold(changes: np.ndarray, seed: int = 0) -> float | None:
-    """The change, m, between "kept" and "moved".
-
-    Changes at or below ``RESOLUTION`` are no change at all; the rest form two groups, jitter and
-    motion, and a two-component Gaussian mixture on their log10 finds them; the threshold is where
-    the larger component's posterior passes one half. None when fewer than ten changes are left
-    or BIC prefers one component (no threshold can be read from them).
-    """
-    x = np.abs(np.asarray(changes, dtype=float))
-    x = np.log10(x[x > RESOLUTION]).reshape(-1, 1)
+def two_log_groups(values: np.ndarray, floor: float = 0.0, seed: int = 0) -> GaussianMixture | None:
+    """A two-component Gaussian mixture on log10 of the ``values`` above ``floor`` (their absolute
+    values), or None when fewer than ten are left or BIC prefers one component: the reading of
+    "small changes and large ones" that :func:`still_threshold` and
+    ``skilligent.pipeline.incidental_noise`` share."""
+    x = np.abs(np.asarray(values, dtype=float))
+    x = np.log10(x[x > floor]).reshape(-1, 1)
     if len(x) < 10:
         return None
     two = GaussianMixture(2, random_state=seed).fit(x)
     if two.bic(x) >= GaussianMixture(1, random_state=seed).fit(x).bic(x):
+        return None
+    return two
+
+
+def still_threshold(changes: np.ndarray, seed: int = 0) -> float | None:
+    """The change, m, between "kept" and "moved".
+
+    Changes at or below ``RESOLUTION`` are no change at all; the rest form two groups, jitter and
+    motion (:func:`two_log_groups`); the threshold is where the larger component's posterior
+    passes one half. None when no two groups can be read from them.
+    """
+    two = two_log_groups(changes, RESOLUTION, seed)
+    if two is None:
         return None
     means = two.means_.ravel()
     grid = np.linspace(means.min(), means.max(), 2001).reshape(-1, 1)
@@ -147,6 +157,8 @@ class Watch:
         self.positions = {e: np.asarray(p, dtype=float).copy() for e, p in self.positions.items()}
         self.ee = np.asarray(self.ee, dtype=float).copy()
         self._start = {n: self._distance(self.positions, n) for n in self.keeps}
+        # The change below which nothing moved: the least any kept pair may change.
+        self.threshold = min(self.keeps.values(), default=0.0)
 
     def _distance(self, positions, name: str) -> float | None:
         a, b = self.pairs[name]
@@ -158,7 +170,7 @@ class Watch:
         """The robot's own load: entities at the grasp point (within the allowed change of it) or
         that moved with it since the start (their offset from it changed by less than the allowed
         change while they moved by more; a kettle turning in the grip may do either)."""
-        threshold = min(self.keeps.values(), default=0.0)
+        threshold = self.threshold
         ee = np.asarray(ee, dtype=float)
         out = set()
         for e, p0 in self.positions.items():
@@ -188,7 +200,7 @@ class Watch:
         """Who intervened: the agents that moved from where they were at the start (remembered
         for :meth:`clear`). None when the robot broke the relation itself (a teabag pushed by a
         finger on the way in)."""
-        threshold = min(self.keeps.values(), default=0.0)
+        threshold = self.threshold
         self.intruders = sorted(e for e in self.agents if positions.get(e) is not None and e in self.positions
                                 and float(distance(positions[e], self.positions[e])) > threshold)
         return self.intruders
@@ -199,7 +211,7 @@ class Watch:
         where it was at the start, or has withdrawn from what it came for: it is further than the
         allowed change from its closest approach to the watched entity it came closest to (a hand
         that stays at the cup has not; one that rests elsewhere may be nearer another entity)."""
-        threshold = min(self.keeps.values(), default=0.0)
+        threshold = self.threshold
         now = {e: np.asarray(p, dtype=float).copy() for e, p in positions.items() if p is not None}
         watched = {e for n in self.keeps for e in self.pairs[n]}
         for e in self.intruders:

@@ -53,8 +53,8 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
     ev.add_argument("--rules", nargs="*", default=None, metavar="RULE",
-                    help="the decision rules on top of the highest-m choice (default: order no_repeat hand_state; "
-                         "known: order no_repeat hand_state preemption replanning)")
+                    help="the decision rules on top of the highest-m choice (default: order no_repeat hand_state "
+                         "yield; known: order no_repeat hand_state preemption replanning yield)")
     ev.add_argument("--without", nargs="+", default=[], metavar="RULE", help="rules to switch off (ablation)")
     ev.add_argument("--sensors", choices=["models", "default", "perfect"], default="models",
                     help="the sensors the scenarios' conditions apply to: the models' demos' own (default), "
@@ -79,10 +79,24 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         return verbs[args.command](args)
-    except (ModelFileError, FileNotFoundError, IsADirectoryError, NotADirectoryError) as err:
+    except (ModelFileError, UsageError, FileNotFoundError, IsADirectoryError, NotADirectoryError) as err:
         # A user's mistake (a bad or missing file) is one line; anything else is a bug and shows its traceback.
         print(f"skilligent {args.command}: error: {err}", file=sys.stderr)
         return 2
+
+
+class UsageError(Exception):
+    """A value the user gave that the command cannot use (printed as one line, exit 2)."""
+
+
+def _render_target(path: str) -> None:
+    """A GIF or a folder of frames, or UsageError before anything runs (sim.render)."""
+    from sim.render import Recorder
+
+    try:
+        Recorder.check_target(path)
+    except ValueError as err:
+        raise UsageError(str(err)) from None
 
 
 def _positive(text: str) -> int:
@@ -160,11 +174,7 @@ def _run(args) -> int:
     from skilligent.model_folder import load_model_folder
 
     if args.record:
-        try:
-            Recorder.check_target(args.record)
-        except ValueError as err:
-            print(f"skilligent run: error: {err}", file=sys.stderr)
-            return 2
+        _render_target(args.record)
     models = load_model_folder(args.models)
     scenario = load_scenario(args.scenario)
     if args.trial >= 0:
@@ -240,8 +250,7 @@ def _eval(args) -> int:
     try:
         rule_set([*args.without, *(args.rules or ())])
     except ValueError as err:
-        print(f"skilligent eval: {err}", file=sys.stderr)
-        return 2
+        raise UsageError(str(err)) from None
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
     report = _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json,
@@ -280,11 +289,7 @@ def _render(args) -> int:
     from sim.recording import replay
     from sim.render import Recorder
 
-    try:
-        Recorder.check_target(args.out)
-    except ValueError as err:
-        print(f"skilligent render: error: {err}", file=sys.stderr)
-        return 2
+    _render_target(args.out)
     demo = load_demo(args.demo)
     recorder = Recorder(every=args.every)
     result = replay(demo, placement_from_dict(demo.meta["placement"]), recorder)

@@ -112,11 +112,15 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
 SENSOR_BASES = ("models", "default", "perfect")
 
 
+def _check_sensor_base(which: str) -> None:
+    if which not in SENSOR_BASES:
+        raise ValueError(f"sensors must be one of {SENSOR_BASES}, got {which!r}")
+
+
 def base_sensors(models: ModelFolder, which: str = "models") -> SensorModel:
     """The sensors a scenario's conditions apply to: those of the models' demonstrations
     (``models``), the default noisy ones (``default``) or perfect ones (``perfect``)."""
-    if which not in SENSOR_BASES:
-        raise ValueError(f"sensors must be one of {SENSOR_BASES}, got {which!r}")
+    _check_sensor_base(which)
     return {"models": models.sensors, "default": SensorModel(), "perfect": SensorModel.perfect()}[which]
 
 
@@ -142,8 +146,7 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
     (:func:`base_sensors`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
     rules = rule_set(rules)
-    if sensors not in SENSOR_BASES:
-        raise ValueError(f"sensors must be one of {SENSOR_BASES}, got {sensors!r}")
+    _check_sensor_base(sensors)  # before any worker starts
     jobs = [(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors) for s in seeds for p in scenario_paths
             for k in range(trials)]
     workers = workers or os.cpu_count() or 1

@@ -89,6 +89,7 @@ def _write_files(out: Path, models: LearnedModels, demos, seed: int) -> None:
     save_skills(out / "skills.yaml", models.skills)
     import numpy, pgmpy, pybullet, scipy, sklearn  # noqa: E401 - versions for the manifest
 
+    sensors = demos_sensors(demos)
     manifest = {
         "format": FORMAT,
         "seed": int(seed),
@@ -104,7 +105,7 @@ def _write_files(out: Path, models: LearnedModels, demos, seed: int) -> None:
         # Entities no demonstration moved: one that moves is someone else (skilligent.clearance).
         "agents": list(models.agents),
         # The sensors the demos were recorded with (sim.noise): evaluation reads through the same.
-        **({"sensors": demos_sensors(demos)} if demos_sensors(demos) else {}),
+        **({"sensors": sensors} if sensors else {}),
         # The primitives' last dimension is the gripper command times this (the representative demo's).
         "gripper_scale": gripper_scale(demos[models.library.representative_]),
         "files": {"library": "library/library.yaml",

@@ -19,7 +19,7 @@ from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
-from skilligent.clearance import learn_clearance
+from skilligent.clearance import learn_clearance, two_log_groups
 from skilligent.decision import option_id
 from skilligent.relations import distance, entity_pairs, pair_name
 from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
@@ -109,16 +109,10 @@ def incidental_noise(changes: np.ndarray, seed: int = 0) -> float:
     median of the small component, 10^mu, is 0.6745 sigma for zero-mean Gaussian changes. With
     fewer than ten segments, or no clear second component, it returns 0 (no estimate).
     """
-    changes = np.abs(np.asarray(changes, dtype=float))
-    changes = changes[changes > 0]
-    if len(changes) < 10:
+    gmm = two_log_groups(changes, 0.0, seed)
+    if gmm is None:
         return 0.0
-    logs = np.log10(changes).reshape(-1, 1)
-    gmm = GaussianMixture(2, random_state=seed).fit(logs)
-    low = int(np.argmin(gmm.means_.ravel()))
-    if gmm.bic(logs) >= GaussianMixture(1, random_state=seed).fit(logs).bic(logs):
-        return 0.0
-    return float(10 ** gmm.means_.ravel()[low] / 0.6745)
+    return float(10 ** gmm.means_.ravel().min() / 0.6745)
 
 
 def entity_variables(demos, seed: int = 0, segments=None) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
@@ -186,32 +180,28 @@ def entity_values(demo, variables: list[Variable], levels: dict[str, WeightLevel
     return np.column_stack(cols)
 
 
+def _agreed(found: dict, what: str, fix: str):
+    """The one value every demo has (``found``: demo id -> value), or ValueError naming those that differ."""
+    first_id, first = next(iter(found.items()), (None, None))
+    odd = [i for i, v in found.items() if v != first]
+    if odd:
+        raise ValueError(f"the demos were recorded with different {what} ({odd[:3]} differ from {first_id}); {fix}")
+    return first
+
+
 def demos_physics(demos) -> dict:
     """The physics settings the demos were recorded with (sim.physics); all must agree, since the
     models will be run in that world."""
     from sim.physics import physics_settings
 
     settings = {d.id: physics_settings(d.meta.get("world")) for d in demos}
-    distinct = {tuple(sorted(s.items())) for s in settings.values()}
-    if len(distinct) > 1:
-        first = next(iter(settings.values()))
-        odd = [i for i, s in settings.items() if s != first]
-        raise ValueError(f"the demos were recorded with different physics settings ({odd[:3]} differ from "
-                         f"{next(iter(settings))}); learn from one world at a time")
-    return next(iter(settings.values()), physics_settings(None))
+    return _agreed(settings, "physics settings", "learn from one world at a time") if settings else physics_settings(None)
 
 
 def demos_sensors(demos) -> dict | None:
     """The sensor model the demos were recorded with (sim.noise; None: perfect); all must agree,
     since the models will be run with the same sensors."""
-    found = {d.id: d.meta.get("sensors") for d in demos}
-    distinct = {repr(v) for v in found.values()}
-    if len(distinct) > 1:
-        first = next(iter(found.values()))
-        odd = [i for i, v in found.items() if v != first]
-        raise ValueError(f"the demos were recorded with different sensors ({odd[:3]} differ from {next(iter(found))}); "
-                         "learn from one sensor model at a time")
-    return next(iter(found.values()), None)
+    return _agreed({d.id: d.meta.get("sensors") for d in demos}, "sensors", "learn from one sensor model at a time")
 
 
 def demos_hash(demos) -> str:

@@ -162,14 +162,10 @@ def load_skills(path: str | os.PathLike, frames: list[str] | None = None, pairs:
         out[name] = Skill(f.string("primitive", default=name), goal, orn / np.linalg.norm(orn),
                           f.number("gripper_command", nonnegative=True),
                           f.array("rest", (7,)), f.number("duration", positive=True),
-                          f.integer("instances", default=1, minimum=1), _keeps(f, pairs))
+                          f.integer("instances", default=1, minimum=1), _distances(f, "keeps", pairs))
     if not out:
         raise ModelFileError("no skills", str(path), "skills")
     return out
-
-
-def _keeps(f, pairs: list[str] | None) -> dict[str, float]:
-    return _distances(f, "keeps", pairs)
 
 
 def _distances(f, key: str, names: list[str] | None) -> dict[str, float]:

@@ -154,3 +154,14 @@ def test_run_prints_skills_and_the_persons_moves_in_time_order(tmp_path, capsys)
     times = [float(line.split(" s  ")[0]) for line in lines]
     assert times == sorted(times) and any("snatch_teabag started" in line for line in lines)
     assert any("started" in line for line in lines[1:-1])  # between skills, not after them
+
+
+def test_eval_help_names_every_rule_and_the_defaults(capsys):
+    import pytest
+
+    from skilligent.agent import DEFAULT_RULES, RULES
+
+    with pytest.raises(SystemExit):
+        main(["eval", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert f"default: {' '.join(DEFAULT_RULES)};" in text and f"known: {' '.join(RULES)})" in text
