@@ -133,6 +133,21 @@ def snatch_teabag(world, put_xy) -> Intervention:
     ])
 
 
+def knock_teabag(world, put_xy) -> Intervention:
+    """Knock the teabag out of the gripper: a quick swipe from the front takes it and lets it drop
+    onto the table at ``put_xy`` from a few centimetres up (a teabag lost on the way, not handed over)."""
+    rest = np.asarray(world.placement.hand, dtype=float)
+    side = bodies.TEABAG_HALF[0] + bodies.HAND_HALF[0] + 0.003
+    drop = np.array([put_xy[0] + side, put_xy[1], bodies.TEABAG_HALF[2] + 0.03])
+    return Intervention("knock_teabag", "teabag", [
+        Phase(0.5, _beside("teabag", side + 0.03)),
+        Phase(0.15, _beside("teabag", side), then="grab"),
+        Phase(0.4, _fixed(drop), then="release"),
+        Phase(0.3, _by([0.06, 0.0, 0.06])),
+        Phase(0.8, _fixed(rest)),
+    ])
+
+
 # The palm beside the cup, on the person's side (+x), its edge 3 mm off the wall, below the rim.
 CUP_SIDE = np.array([bodies.CUP_RADIUS + 0.004 + bodies.HAND_HALF[0] + 0.003, 0.0, 0.6 * bodies.CUP_HEIGHT])
 GRIPS = ("rim", "side")

@@ -4,6 +4,7 @@
 
     name: snatch while carrying
     placement: {teabag: [0.44, -0.26], cup: [0.53, 0.0], kettle: [0.46, 0.25], hand: [0.72, 0.0, 0.2]}
+    fixed: [cup]                            # optional: entities every trial leaves where the file puts them
     time_limit: 60.0                        # seconds
     unavailable_sensors: [teabag_contact]   # these read as missing (NaN)
     sensors: {noise: 2.0, dropout: 0.1, latency: 2}   # optional: the sensors' conditions (below)
@@ -13,6 +14,12 @@
       - {type: insert_teabag, trigger: {time_between: [0.2, 2.0]}}
       - {type: move_cup, trigger: {while: pouring}, to: [0.55, 0.05], grip: side}   # reaches under the spout
       - {type: reach_cup, trigger: {while: pouring, delay: 0.3}, stay: 1.0}        # a hand at the cup
+      - {type: knock_teabag, trigger: {while: carrying_teabag, delay: 0.6}, put: [0.60, 0.0], frame: cup}
+
+Trials (:func:`skilligent.evaluation.trial_scenario`) draw new placements; an event's
+destination (``put``, ``to``) moves with the entity it acts on unless ``frame`` says otherwise:
+another entity (``frame: cup``: "7 cm in front of the cup") or ``table`` (an absolute position).
+Entities listed in ``fixed`` keep the file's position in every trial.
 
 Triggers (:mod:`sim.triggers`) are a time, a moment drawn per trial (``{time_between: [a, b]}``),
 or a condition on the physics, when it first holds (``{while: pouring}``) or first stops holding
@@ -42,7 +49,7 @@ from sim.triggers import Trigger, TriggerWatch, trigger_from_fields
 from sim.world import ENTITIES, TeaWorld
 
 FORMAT = "skilligent.scenario/1"
-EVENT_TYPES = ("snatch_teabag", "move_cup", "insert_teabag", "reach_cup")
+EVENT_TYPES = ("snatch_teabag", "knock_teabag", "move_cup", "insert_teabag", "reach_cup")
 EVENT_STREAM = 6007  # the random moments' stream, apart from placements and demonstrations
 SENSOR_NAMES = tuple(f"{e}_{k}" for e in ENTITIES for k in ("distance", "contact", "weight"))
 
@@ -65,6 +72,7 @@ class Scenario:
     # skilligent.evaluation.trial_scenario); the file's own run draws from (EVENT_STREAM,).
     seed: tuple[int, ...] = ()
     sensors: dict = field(default_factory=dict)  # {noise, dropout, latency}, relative to the models' sensors
+    fixed: list[str] = field(default_factory=list)  # entities trials do not move
 
     def sensor_model(self, base: SensorModel | None) -> SensorModel:
         """The sensors of this scenario: ``base`` (the models' own; None: perfect) under its conditions."""
@@ -128,6 +136,8 @@ class ScenarioDriver:
     def _make(self, world, event: Event) -> perturbations.Intervention:
         if event.type == "snatch_teabag":
             return perturbations.snatch_teabag(world, event.params["put"])
+        if event.type == "knock_teabag":
+            return perturbations.knock_teabag(world, event.params["put"])
         if event.type == "move_cup":
             return perturbations.move_cup(world, event.params["to"], event.params["grip"])
         if event.type == "reach_cup":
@@ -139,8 +149,11 @@ class ScenarioDriver:
         return [entry for iv in self.finished + self.active for entry in iv.log]
 
 
-KEYS = ("format", "name", "placement", "time_limit", "unavailable_sensors", "sensors", "events")
-EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay")
+KEYS = ("format", "name", "placement", "fixed", "time_limit", "unavailable_sensors", "sensors", "events")
+EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay", "frame")
+# The entity an event's destination moves with by default, and the frames it may name instead.
+TARGET_FRAME = {"put": "teabag", "to": "cup"}
+FRAMES = ("teabag", "cup", "kettle", "table")
 
 
 def _no_unknown_keys(f: Fields, data, known: tuple[str, ...]) -> None:
@@ -172,16 +185,23 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
         kind = f.string("type", choices=EVENT_TYPES)
         trigger = trigger_from_fields(f.sub("trigger"))
         params = {}
-        if kind == "snatch_teabag":
+        if kind in ("snatch_teabag", "knock_teabag"):
             params["put"] = f.array("put", (2,)).tolist()
         if kind == "move_cup":
             params["to"] = f.array("to", (2,)).tolist()
             params["grip"] = f.string("grip", "rim", choices=perturbations.GRIPS)
         if kind == "reach_cup":
             params["stay"] = f.number("stay", 1.0, positive=True)
+        if f.has("frame"):
+            if kind not in ("snatch_teabag", "knock_teabag", "move_cup"):
+                raise f.error("only an event with a destination (put, to) has a frame", "frame")
+            params["frame"] = f.string("frame", choices=FRAMES)
         events.append(Event(kind, trigger, params))
+    fixed = top.raw("fixed", []) or []
+    if not isinstance(fixed, list) or any(e not in placement for e in fixed):
+        raise top.error(f"must list entities among {list(placement)}", "fixed")
     return Scenario(top.string("name"), placement, top.number("time_limit", positive=True), list(unavailable), events,
-                    sensors=_sensor_conditions(top))
+                    sensors=_sensor_conditions(top), fixed=list(fixed))
 
 
 def _sensor_conditions(top: Fields) -> dict:

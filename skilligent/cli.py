@@ -43,6 +43,8 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("--plot", help="plot motivation over time to this PNG")
     run.add_argument("--trial", type=int, default=-1, help="use trial N's randomised placement (default: the file's)")
     run.add_argument("--seed", type=int, default=0, help="the placement seed of --trial (as in eval --seed)")
+    run.add_argument("--placements", choices=["random", "file", "wide"], default="random",
+                     help="how --trial places the entities (as in eval --placements)")
     ev = sub.add_parser("eval", help="many episodes of scenarios, in parallel, with a success table")
     ev.add_argument("--models", default="models/tea_service", help="a model folder")
     ev.add_argument("--scenarios", default="sim/scenarios", help="a folder of scenario files, or one file")
@@ -59,6 +61,9 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--sensors", choices=["models", "default", "perfect"], default="models",
                     help="the sensors the scenarios' conditions apply to: the models' demos' own (default), "
                          "the default noisy ones, or perfect ones")
+    ev.add_argument("--placements", choices=["random", "file", "wide"], default="random",
+                    help="trials' placements: drawn from the demonstrated ranges (random), the scenario file's own "
+                         "(file), or drawn from ranges widened by half their width past each end (wide)")
     ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
                     help="motivation from the active option: the paper's recursion (default) or the source variant")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
@@ -178,7 +183,7 @@ def _run(args) -> int:
     models = load_model_folder(args.models)
     scenario = load_scenario(args.scenario)
     if args.trial >= 0:
-        scenario = trial_scenario(scenario, args.trial, args.seed)
+        scenario = trial_scenario(scenario, args.trial, args.seed, args.placements)
     recorder = Recorder(every=2) if args.record else None
     result, trace = run_scenario(models, scenario, trace_path=args.trace, recorder=recorder)
     # Skills, the person's interventions and the robot's yields, in the order they happened.
@@ -207,7 +212,7 @@ def _scenario_paths(where: str) -> list:
 
 
 def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5,
-              rules=None, mvp: str = "recursion", sensors: str = "models") -> dict:
+              rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random") -> dict:
     import json
     import time
 
@@ -226,7 +231,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
     interrupted = False
     try:
         results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules,
-                           mvp, sensors)
+                           mvp, sensors, placements)
     except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
         results, interrupted = stop.results, True
         print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
@@ -234,7 +239,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
     summary = summarise(results)
     print(table(summary))
     report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
-              "mvp": mvp, "sensors": sensors, "interrupted": interrupted, "wall_s": round(wall, 1),
+              "mvp": mvp, "sensors": sensors, "placements": placements, "interrupted": interrupted, "wall_s": round(wall, 1),
               "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
     print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
     if json_path:
@@ -254,7 +259,7 @@ def _eval(args) -> int:
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
     report = _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json,
-                       args.decay, rules, args.mvp, args.sensors)
+                       args.decay, rules, args.mvp, args.sensors, args.placements)
     return 130 if report["interrupted"] else 0
 
 

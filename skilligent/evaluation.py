@@ -18,9 +18,9 @@ from typing import Sequence
 import numpy as np
 
 from sim.noise import SensorModel
-from sim.placements import make_placements
+from sim.placements import WIDE, make_placements
 from sim.predicates import predicates
-from sim.scenario import Scenario, load_scenario
+from sim.scenario import TARGET_FRAME, Scenario, load_scenario
 from skilligent.agent import DEFAULT_RULES, Agent, Trace, rule_set, run_episode
 from skilligent.model_folder import ModelFolder, load_model_folder
 
@@ -45,17 +45,29 @@ class EpisodeResult:
         return dict(self.__dict__)
 
 
-def trial_scenario(scenario: Scenario, trial: int, seed: int = 0) -> Scenario:
-    """``scenario`` with the placement of trial ``trial`` (events moved along with their entity)."""
-    placement = make_placements(trial + 1, seed * 7 + EVAL_STREAM)[trial].as_dict()
+PLACEMENTS = ("random", "file", "wide")
+
+
+def trial_scenario(scenario: Scenario, trial: int, seed: int = 0, placements: str = "random") -> Scenario:
+    """``scenario`` as trial ``trial`` runs it: with that trial's placement (``random``: drawn from
+    the demonstrated ranges; ``wide``: from ranges widened by :data:`sim.placements.WIDE` past each
+    end; ``file``: the file's own), its ``fixed`` entities left where the
+    file puts them, and every event's destination moved along with its frame's entity
+    (:mod:`sim.scenario`). The trial's random moments and sensor noise are seeded by (seed, trial)."""
+    if placements not in PLACEMENTS:
+        raise ValueError(f"placements must be one of {PLACEMENTS}, got {placements!r}")
     out = deepcopy(scenario)
-    old = scenario.placement
-    out.placement = placement
     out.seed = (int(seed), int(trial))  # the trial's random moments (``time_between`` triggers)
+    if placements == "file":
+        return out
+    old = scenario.placement
+    drawn = make_placements(trial + 1, seed * 7 + EVAL_STREAM, WIDE if placements == "wide" else 0.0)[trial].as_dict()
+    out.placement = {e: (old[e] if e in scenario.fixed else drawn[e]) for e in old}
     for ev in out.events:
-        for key, entity in (("put", "teabag"), ("to", "cup")):  # targets relative to their entity
-            if key in ev.params:
-                ev.params[key] = (np.add(placement[entity], ev.params[key]) - np.asarray(old[entity])).tolist()
+        for key, entity in TARGET_FRAME.items():  # destinations relative to their frame's entity
+            frame = ev.params.get("frame", entity)
+            if key in ev.params and frame != "table":
+                ev.params[key] = (np.add(out.placement[frame], ev.params[key]) - np.asarray(old[frame])).tolist()
     return out
 
 
@@ -127,28 +139,45 @@ def base_sensors(models: ModelFolder, which: str = "models") -> SensorModel:
 _MODELS: dict[str, ModelFolder] = {}
 
 
-def _job(job: tuple[str, str, int, int, float, tuple[str, ...], str, str]) -> dict:
-    models_dir, scenario_path, trial, seed, decay, rules, mvp, sensors = job
-    if models_dir not in _MODELS:
-        _MODELS[models_dir] = load_model_folder(models_dir)
-    base = load_scenario(scenario_path)
-    result, _ = run_scenario(_MODELS[models_dir], trial_scenario(base, trial, seed), Path(scenario_path).stem, trial,
-                             decay=decay, rules=rules, mvp=mvp, sensors=sensors)
-    return {**result.as_dict(), "seed": seed}
+@dataclass(frozen=True)
+class Job:
+    """One episode of a campaign, as plain values a worker process can take: the models and the
+    scenario travel as paths and are read (and validated) there."""
+
+    models_dir: str
+    scenario_path: str
+    trial: int
+    seed: int
+    decay: float
+    rules: tuple[str, ...]
+    mvp: str
+    sensors: str
+    placements: str
+
+
+def _job(job: Job) -> dict:
+    if job.models_dir not in _MODELS:
+        _MODELS[job.models_dir] = load_model_folder(job.models_dir)
+    scenario = trial_scenario(load_scenario(job.scenario_path), job.trial, job.seed, job.placements)
+    result, _ = run_scenario(_MODELS[job.models_dir], scenario, Path(job.scenario_path).stem, job.trial,
+                             decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors)
+    return {**result.as_dict(), "seed": job.seed}
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
-             mvp: str = "recursion", sensors: str = "models") -> list[dict]:
+             mvp: str = "recursion", sensors: str = "models", placements: str = "random") -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
     independent sets of placements), on ``workers`` processes (every core by default); ``decay``,
     ``rules`` and ``mvp`` are the agent's, ``sensors`` the base of the scenarios' sensor conditions
-    (:func:`base_sensors`)."""
+    (:func:`base_sensors`), ``placements`` how trials place the entities (:func:`trial_scenario`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
     rules = rule_set(rules)
     _check_sensor_base(sensors)  # before any worker starts
-    jobs = [(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors) for s in seeds for p in scenario_paths
-            for k in range(trials)]
+    if placements not in PLACEMENTS:
+        raise ValueError(f"placements must be one of {PLACEMENTS}, got {placements!r}")
+    jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements) for s in seeds
+            for p in scenario_paths for k in range(trials)]
     workers = workers or os.cpu_count() or 1
     results = []
     try:

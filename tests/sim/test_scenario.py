@@ -125,3 +125,20 @@ def test_a_key_typo_is_refused_naming_it(tmp_path):
     path.write_text(text.replace("events: []", "events:\n  - {type: insert_teabag, trigger: {time: 1.0}, when: 2}"))
     with pytest.raises(ModelFileError, match="when"):
         load_scenario(path)
+
+
+def test_fixed_entities_and_event_frames_are_validated():
+    from modelio import ModelFileError
+    from sim.scenario import scenario_from_dict
+
+    base = {"format": "skilligent.scenario/1", "name": "x", "time_limit": 10.0,
+            "placement": {"teabag": [0.44, -0.26], "cup": [0.53, 0.0], "kettle": [0.46, 0.25], "hand": [0.72, 0.0, 0.2]}}
+    assert scenario_from_dict({**base, "fixed": ["cup"]}).fixed == ["cup"]
+    with pytest.raises(ModelFileError, match="fixed"):
+        scenario_from_dict({**base, "fixed": ["spoon"]})
+    knock = {"type": "knock_teabag", "trigger": {"time": 1.0}, "put": [0.5, -0.1], "frame": "cup"}
+    assert scenario_from_dict({**base, "events": [knock]}).events[0].params == {"put": [0.5, -0.1], "frame": "cup"}
+    with pytest.raises(ModelFileError, match="frame"):
+        scenario_from_dict({**base, "events": [{**knock, "frame": "saucer"}]})
+    with pytest.raises(ModelFileError, match="frame"):
+        scenario_from_dict({**base, "events": [{"type": "reach_cup", "trigger": {"time": 1.0}, "frame": "cup"}]})

@@ -58,8 +58,8 @@ def test_wilson_interval():
 
 
 def test_several_seeds_pool_independent_sets_of_placements(monkeypatch):
-    monkeypatch.setattr(evaluation, "_job", lambda job: {"scenario": Path(job[1]).stem, "trial": job[2],
-                                                         "seed": job[3], "success": True})
+    monkeypatch.setattr(evaluation, "_job", lambda job: {"scenario": Path(job.scenario_path).stem, "trial": job.trial,
+                                                         "seed": job.seed, "success": True})
     rows = evaluation.evaluate("models", ["a.yaml", "b.yaml"], 3, seed=[0, 2], workers=1)
     assert len(rows) == 12 and sorted({r["seed"] for r in rows}) == [0, 2]
     assert {(r["scenario"], r["trial"]) for r in rows if r["seed"] == 2} == {(s, k) for s in "ab" for k in range(3)}
@@ -93,3 +93,31 @@ def test_a_trial_draws_its_own_random_moments():
     times = [moment(k) for k in range(8)]
     assert all(9.0 <= t <= 14.0 for t in times) and len(set(times)) == 8
     assert moment(3) == moment(3) != moment(3, seed=1001)
+
+
+def test_placement_modes_file_wide_fixed_entities_and_event_frames():
+    base = load_scenario(ROOT / "sim" / "scenarios" / "knock_teabag_near_cup.yaml")
+    own = trial_scenario(base, 3, 5, placements="file")
+    assert own.placement == base.placement and own.seed == (5, 3)  # same place, the trial's own moments
+    assert own.events[0].params == base.events[0].params
+    drawn, wide = trial_scenario(base, 3, 5), trial_scenario(base, 3, 5, placements="wide")
+    assert wide.placement != drawn.placement
+    # ``frame: cup``: the knock's destination keeps its offset from the cup, not from the teabag.
+    rel = np.subtract(base.events[0].params["put"], base.placement["cup"])
+    assert np.allclose(np.subtract(drawn.events[0].params["put"], drawn.placement["cup"]), rel)
+    far = load_scenario(ROOT / "sim" / "scenarios" / "reach" / "cup_beyond_range.yaml")
+    moved = trial_scenario(far, 2, 1000)
+    assert moved.placement["cup"] == far.placement["cup"] and moved.placement["hand"] == far.placement["hand"]
+    assert moved.placement["teabag"] != far.placement["teabag"]
+    with pytest.raises(ValueError, match="placements"):
+        trial_scenario(base, 0, placements="everywhere")
+
+
+def test_a_table_frame_is_absolute(tmp_path):
+    from sim.scenario import scenario_from_dict
+
+    data = {"format": "skilligent.scenario/1", "name": "x", "time_limit": 10.0,
+            "placement": {"teabag": [0.44, -0.26], "cup": [0.53, 0.0], "kettle": [0.46, 0.25], "hand": [0.72, 0.0, 0.2]},
+            "events": [{"type": "move_cup", "trigger": {"time": 1.0}, "to": [0.5, 0.05], "frame": "table"}]}
+    sc = trial_scenario(scenario_from_dict(data), 4, 2)
+    assert sc.events[0].params["to"] == [0.5, 0.05] and sc.placement["cup"] != data["placement"]["cup"]
