@@ -30,6 +30,7 @@ class Phase:
     duration: float
     target: Callable[[object, np.ndarray], np.ndarray]
     then: str | None = None  # "grab" or "release"
+    hold: bool = False  # the person waits there (a stay), rather than moves: no speed scales it
 
 
 @dataclass
@@ -199,7 +200,7 @@ def reach_cup(world, stay: float = 1.0) -> Intervention:
     return Intervention("reach_cup", "cup", [
         Phase(0.8, _at_cup(over, 0.06)),
         Phase(0.4, _at_cup(over, 0.0)),
-        Phase(stay, _at_cup(over, 0.0)),
+        Phase(stay, _at_cup(over, 0.0), hold=True),
         Phase(0.4, _at_cup(over, 0.08)),
         Phase(0.8, _fixed(rest)),
     ])

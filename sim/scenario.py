@@ -19,7 +19,8 @@
 Trials (:func:`skilligent.evaluation.trial_scenario`) draw new placements; an event's
 destination (``put``, ``to``) moves with the entity it acts on unless ``frame`` says otherwise:
 another entity (``frame: cup``: "7 cm in front of the cup") or ``table`` (an absolute position).
-Entities listed in ``fixed`` keep the file's position in every trial.
+Entities listed in ``fixed`` keep the file's position in every trial. Every event may set the
+person's ``speed`` (default 1: each of the hand's moves takes 1/speed as long).
 
 Triggers (:mod:`sim.triggers`) are a time, a moment drawn per trial (``{time_between: [a, b]}``),
 or a condition on the physics, when it first holds (``{while: pouring}``) or first stops holding
@@ -134,6 +135,14 @@ class ScenarioDriver:
             iv.step(world)
 
     def _make(self, world, event: Event) -> perturbations.Intervention:
+        iv = self._intervention(world, event)
+        speed = event.params.get("speed", 1.0)
+        for phase in iv.phases:  # a quicker or slower person: every move takes 1/speed as long
+            if not phase.hold:
+                phase.duration /= speed
+        return iv
+
+    def _intervention(self, world, event: Event) -> perturbations.Intervention:
         if event.type == "snatch_teabag":
             return perturbations.snatch_teabag(world, event.params["put"])
         if event.type == "knock_teabag":
@@ -150,7 +159,7 @@ class ScenarioDriver:
 
 
 KEYS = ("format", "name", "placement", "fixed", "time_limit", "unavailable_sensors", "sensors", "events")
-EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay", "frame")
+EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay", "frame", "speed")
 # The entity an event's destination moves with by default, and the frames it may name instead.
 TARGET_FRAME = {"put": "teabag", "to": "cup"}
 FRAMES = ("teabag", "cup", "kettle", "table")
@@ -192,6 +201,8 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
             params["grip"] = f.string("grip", "rim", choices=perturbations.GRIPS)
         if kind == "reach_cup":
             params["stay"] = f.number("stay", 1.0, positive=True)
+        if f.has("speed"):
+            params["speed"] = f.number("speed", positive=True)
         if f.has("frame"):
             if kind not in ("snatch_teabag", "knock_teabag", "move_cup"):
                 raise f.error("only an event with a destination (put, to) has a frame", "frame")

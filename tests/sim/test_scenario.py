@@ -142,3 +142,23 @@ def test_fixed_entities_and_event_frames_are_validated():
         scenario_from_dict({**base, "events": [{**knock, "frame": "saucer"}]})
     with pytest.raises(ModelFileError, match="frame"):
         scenario_from_dict({**base, "events": [{"type": "reach_cup", "trigger": {"time": 1.0}, "frame": "cup"}]})
+
+
+def test_the_persons_speed_scales_every_move_but_not_a_stay():
+    from types import SimpleNamespace
+
+    from sim.scenario import ScenarioDriver, scenario_from_dict
+
+    data = {"format": "skilligent.scenario/1", "name": "x", "time_limit": 10.0,
+            "placement": {"teabag": [0.44, -0.26], "cup": [0.53, 0.0], "kettle": [0.46, 0.25], "hand": [0.72, 0.0, 0.2]},
+            "events": [{"type": "reach_cup", "trigger": {"time": 1.0}, "stay": 1.5},
+                       {"type": "reach_cup", "trigger": {"time": 1.0}, "stay": 1.5, "speed": 2.0}]}
+    scenario = scenario_from_dict(data)
+    world = SimpleNamespace(placement=SimpleNamespace(hand=(0.72, 0.0, 0.2)))
+    driver = ScenarioDriver(scenario, world)
+    normal, quick = (driver._make(world, ev) for ev in scenario.events)
+    for a, b in zip(normal.phases, quick.phases):
+        assert b.duration == (a.duration if a.hold else a.duration / 2)
+    assert [p.duration for p in quick.phases if p.hold] == [1.5]
+    with pytest.raises(ModelFileError, match="speed"):
+        scenario_from_dict({**data, "events": [{**data["events"][0], "speed": 0}]})
