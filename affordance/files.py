@@ -7,7 +7,8 @@ Layout (``format: skilligent.affordance/1``)::
     action: release_teabag               # the cluster's most common primitive
     actions: [release_teabag]            # states of the action node a
     action_prior: [1.0]
-    cluster: {pattern: "+--+00000000", count: 34, primitives: {release_teabag: 34}}
+    cluster: {pattern: "+--+00000000", count: 34, primitives: {release_teabag: 34},
+              fixed: {release_teabag: [teabag_distance]}}   # distances the demos fixed (affordance/context.py)
     variables:
       - {name: teabag_distance, kind: continuous, noise: 0.003}
       - {name: teabag_contact, kind: discrete, states: [0, 1], noise: 0.01}
@@ -128,13 +129,29 @@ def affordance_from_dict(data: Any, path: str | None = None) -> Affordance:
             raise cpd_fields.error("missing: every variable needs its CPDs (a node is missing)", v.name)
         f = cpd_fields.sub(v.name)
         cpds[v.name] = _discrete_cpds(f, v, actions) if v.discrete else _continuous_cpds(f, actions)
+    cluster = top.raw("cluster", {}) or {}
+    _check_fixed(top, cluster, actions, variables)
     aff = Affordance(top.string("name"), variables, actions, TableCPD(top.array("action_prior", (len(actions),))),
-                     top.string("action"), cpds, top.raw("cluster", {}) or {})
+                     top.string("action"), cpds, cluster)
     problems = aff.problems()
     if problems:
         field, message = problems[0]
         raise ModelFileError(message, path, field)
     return aff
+
+
+def _check_fixed(top: Fields, cluster: Any, actions: tuple[str, ...], variables: list[Variable]) -> None:
+    """``cluster.fixed`` (optional): action -> the distances its demonstrations fix."""
+    if not isinstance(cluster, dict):
+        raise top.error("expected a mapping", "cluster")
+    fixed = cluster.get("fixed")
+    if fixed is None:
+        return
+    distances = {v.name for v in variables if not v.discrete}
+    ok = isinstance(fixed, dict) and all(a in actions and isinstance(names, list) and set(names) <= distances
+                                         for a, names in fixed.items())
+    if not ok:
+        raise top.error(f"must map actions {list(actions)} to lists of distance variables", "cluster.fixed")
 
 
 def _per_action(f: Fields, key: str, actions: tuple[str, ...]) -> Fields:

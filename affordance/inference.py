@@ -119,9 +119,13 @@ class AffordanceEvaluator:
         # Effect condition per continuous option and variable: sign (+1, -1, 0) and dead band;
         # NaN sign = no condition.
         e, band = np.full(shape, np.nan), np.zeros(shape)
+        # Where a reading outside the postcondition may be a new placement (``outlier``): every
+        # distance the option's demonstrations did not fix (affordance.context).
+        self._forgive = np.ones(shape, dtype=bool)
         for row, (i, action) in enumerate(self.options):
             aff = affordances[i]
             a = aff.actions.index(action)
+            fixed = set((aff.cluster.get("fixed") or {}).get(action, ()))
             signs = _effect_signs(aff) if effects else None
             for col, j in enumerate(self._disc):
                 c = aff.cpds[self.variables[j].name]
@@ -139,6 +143,7 @@ class AffordanceEvaluator:
                 (self._w[row, col], self._c[row, col], self._s_obs[row, col],
                  self._m_miss[row, col], self._s_miss[row, col]) = predictive_gaussian(c, a)
                 self._lo[row, col], self._hi[row, col] = c.postcondition[a]
+                self._forgive[row, col] = self.variables[j].name not in fixed
                 if signs is not None:
                     e[row, col], band[row, col] = signs[0][j], signs[1][j]
         self._disc_rows = np.arange(len(self._disc))
@@ -158,7 +163,9 @@ class AffordanceEvaluator:
         ``outlier`` is the probability that a distance reading does not represent the situation
         the affordance was learned in (a placement outside the demonstrated range): that share of
         each observed distance's answer is the missing-reading answer, so one reading outside the
-        training range bounds an option's probability from below instead of zeroing it.
+        training range bounds an option's probability from below instead of zeroing it. Distances
+        the option's demonstrations fixed (``cluster["fixed"]``, :mod:`affordance.context`) are
+        not forgiven: outside their interval the action's outcome is not there.
         """
         if not 0.0 <= outlier < 1.0:
             raise ValueError(f"outlier must be in [0, 1), got {outlier}")
@@ -181,7 +188,7 @@ class AffordanceEvaluator:
                 hi = np.where(obs, np.minimum(hi, z + self._off_hi), hi)
             p = interval_probability(lo, hi, mean, std)
             if outlier > 0:
-                p = np.where(obs, (1.0 - outlier) * p + outlier * self._p_miss, p)
+                p = np.where(obs & self._forgive, (1.0 - outlier) * p + outlier * self._p_miss, p)
             out[:, self._cont] = p
         return out
 

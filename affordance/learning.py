@@ -14,6 +14,7 @@ from scipy.special import ndtri
 
 from affordance.cpds import (ConditionalLinearGaussianCPD, GaussianCPD, LinearGaussianCPD, TableCPD,
                              VariableCPDs)
+from affordance.context import fixed_distances
 from affordance.effects import EffectClustering
 from affordance.model import Affordance
 from affordance.tuples import TupleSet
@@ -49,6 +50,8 @@ class AffordanceLearner:
         all continuous variables together (each interval covers coverage^(1/n_variables)).
     dead_band_factor : float
         Passed to :class:`EffectClustering`.
+    seed : int
+        Seeds the mixture that says whether the spreads form two groups (:mod:`affordance.context`).
     min_support : int
         Fewest tuples a cluster, and an action within it, needs to be learned. Three is the fewest
         from which a mean and a spread mean anything; below it a cluster is a one-off (a segment
@@ -63,14 +66,18 @@ class AffordanceLearner:
         One per supported cluster, named ``affNN`` after its cluster number.
     clusters_ : list of int
         The cluster of each affordance.
+    fixed_ : list of dict
+        Per cluster, action -> the distances its demonstrations fix (:mod:`affordance.context`),
+        also in each affordance's ``cluster["fixed"]``.
     """
 
     def __init__(self, smoothing: float = 1.0, coverage: float = 0.95, dead_band_factor: float = 3.0,
-                 min_support: int = 3):
+                 min_support: int = 3, seed: int = 0):
         self.smoothing = smoothing
         self.coverage = coverage
         self.dead_band_factor = dead_band_factor
         self.min_support = min_support
+        self.seed = seed
 
     def fit(self, tuples: TupleSet) -> "AffordanceLearner":
         if len(tuples) == 0:
@@ -78,6 +85,7 @@ class AffordanceLearner:
         if not (self.smoothing > 0 and 0 < self.coverage < 1):
             raise ValueError("smoothing must be positive and coverage in (0, 1)")
         self.clustering_ = EffectClustering(self.dead_band_factor).fit(tuples)
+        self.fixed_ = fixed_distances(tuples, self.clustering_.members_, self.min_support, self.seed)
         self.affordances_, self.clusters_ = [], []
         for k, members in enumerate(self.clustering_.members_):
             counts = Counter(tuples.labels[i] for i in members)
@@ -88,7 +96,8 @@ class AffordanceLearner:
                 tuples.subset(np.asarray(keep)), f"aff{k:02d}",
                 {"pattern": self.clustering_.patterns_[k], "bands": [float(b) for b in self.clustering_.bands_],
                  "count": int(len(members)),
-                 "primitives": dict(self.clustering_.label_counts_[k].most_common())}))
+                 "primitives": dict(self.clustering_.label_counts_[k].most_common()),
+                 "fixed": self.fixed_[k]}))
             self.clusters_.append(k)
         if not self.affordances_:
             raise ValueError(f"no effect cluster has {self.min_support} tuples of one primitive")

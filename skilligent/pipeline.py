@@ -241,7 +241,7 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
         sets.append(TupleSet.from_segments(variables, values, library.segments_[k], library.segment_names(k)))
     tuples = TupleSet.concatenate(sets)
     # A motion appears at most once per demo: with fewer than three demos, ask for all of them.
-    learner = AffordanceLearner(min_support=min(3, len(demos))).fit(tuples)
+    learner = AffordanceLearner(min_support=min(3, len(demos)), seed=seed).fit(tuples)
     say(f"{len(learner.affordances_)} affordances; learning the skills and the motivation graph")
     # Skills per primitive, and per option (affordance, primitive) from its own members: "descend
     # over the cup" ends at another height with the kettle in hand than with the teabag.

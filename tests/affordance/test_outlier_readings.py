@@ -22,7 +22,9 @@ def test_the_mixture_is_exact_per_variable(tea, effects):
         missing = ev.variable_probabilities({n: (None if not tuples.variables[j].discrete else x)
                                              for j, (n, x) in enumerate(evidence.items())})
         robust = ev.variable_probabilities(evidence, 0.01)
-        assert np.allclose(robust[:, cont], 0.99 * plain[:, cont] + 0.01 * missing[:, cont], rtol=0, atol=1e-15)
+        # Only distances the option's demonstrations did not fix are forgiven (affordance.context).
+        mixed = np.where(ev._forgive, 0.99 * plain[:, cont] + 0.01 * missing[:, cont], plain[:, cont])
+        assert np.allclose(robust[:, cont], mixed, rtol=0, atol=1e-15)
         assert np.array_equal(robust[:, disc], plain[:, disc])  # discrete sensors have their own error rate
 
 
@@ -36,8 +38,12 @@ def test_a_reading_far_outside_bounds_the_answer_below(tea):
     zeroed = plain[:, cont] < 1e-12  # most options (an option that goes to a place does not care)
     assert zeroed.mean() > 0.5
     missing = ev.variable_probabilities({v.name: None for v in tuples.variables})
-    assert np.all(robust[:, cont] >= 1e-3 * missing[:, cont] * (1 - 1e-12))
-    assert np.all(robust[:, cont][zeroed] > 1e-6)
+    forgiven = ev._forgive
+    assert forgiven.any() and not forgiven.all()  # the synthetic demos fix some distances, not all
+    assert np.all(robust[:, cont][forgiven] >= 1e-3 * missing[:, cont][forgiven] * (1 - 1e-12))
+    assert np.all(robust[:, cont][zeroed & forgiven] > 1e-6)
+    # A distance the option fixes, read far outside its interval: the outcome is not there.
+    assert np.array_equal(robust[:, cont][~forgiven], plain[:, cont][~forgiven])
     assert np.all((robust >= 0) & (robust <= 1))
 
 

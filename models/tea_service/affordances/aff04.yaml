@@ -9,6 +9,9 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 60
   primitives: {m04: 50, m03: 9, m26: 1}
+  fixed:
+    m04: [teabag_distance, cup_distance]
+    m03: [teabag_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

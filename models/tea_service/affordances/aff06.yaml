@@ -9,6 +9,9 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 60
   primitives: {m06: 45, m10: 15}
+  fixed:
+    m06: [cup_distance, teabag_cup_distance]
+    m10: [kettle_distance, teabag_cup_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

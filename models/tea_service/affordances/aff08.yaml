@@ -9,6 +9,8 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 13
   primitives: {m08: 11, m21: 2}
+  fixed:
+    m08: [kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

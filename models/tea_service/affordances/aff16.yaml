@@ -9,6 +9,9 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 68
   primitives: {m21: 38, m16: 30}
+  fixed:
+    m16: [cup_distance, kettle_distance, teabag_cup_distance]
+    m21: [cup_distance, kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 54
   primitives: {m26: 45, m03: 9}
+  fixed:
+    m26: [teabag_distance, cup_distance, hand_distance, cup_hand_distance]
+    m03: [teabag_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -9,6 +9,8 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 50
   primitives: {m28: 50}
+  fixed:
+    m28: [cup_distance, hand_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

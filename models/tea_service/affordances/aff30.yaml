@@ -9,6 +9,9 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 9
   primitives: {m03: 5, m26: 4}
+  fixed:
+    m03: [teabag_distance]
+    m26: [cup_distance, hand_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

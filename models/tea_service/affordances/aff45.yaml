@@ -9,6 +9,9 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 3
   primitives: {m10: 3}
+  fixed:
+    m10: [cup_distance, kettle_distance, hand_distance, teabag_cup_distance, cup_kettle_distance, cup_hand_distance,
+      kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -9,6 +9,8 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 21
   primitives: {m13: 20, m14: 1}
+  fixed:
+    m13: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

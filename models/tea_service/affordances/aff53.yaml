@@ -9,6 +9,9 @@ cluster:
     0.009154058907004103, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 4
   primitives: {m17: 3, m12: 1}
+  fixed:
+    m17: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

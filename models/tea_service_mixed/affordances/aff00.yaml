@@ -9,6 +9,10 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 32
   primitives: {m22: 16, m01: 11, m14: 4, m00: 1}
+  fixed:
+    m01: [kettle_distance]
+    m14: [teabag_distance, kettle_distance, cup_kettle_distance]
+    m22: [cup_distance, kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,10 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 63
   primitives: {m04: 46, m09: 8, m05: 8, m22: 1}
+  fixed:
+    m04: [kettle_distance]
+    m09: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
+    m05: [cup_distance, kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 42
   primitives: {m11: 39, m10: 3}
+  fixed:
+    m11: [cup_distance, kettle_distance, cup_kettle_distance]
+    m10: [cup_distance, kettle_distance, hand_distance, cup_kettle_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 22
   primitives: {m12: 17, m21: 5}
+  fixed:
+    m12: [cup_distance, kettle_distance]
+    m21: [teabag_cup_distance, teabag_kettle_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

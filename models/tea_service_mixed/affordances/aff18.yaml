@@ -9,6 +9,11 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 49
   primitives: {m30: 21, m22: 17, m13: 8, m14: 3}
+  fixed:
+    m22: [cup_distance, kettle_distance, teabag_kettle_distance, cup_kettle_distance]
+    m30: [teabag_distance]
+    m13: []
+    m14: [cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 37
   primitives: {m24: 34, m25: 3}
+  fixed:
+    m24: [cup_distance, kettle_distance]
+    m25: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

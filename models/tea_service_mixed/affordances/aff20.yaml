@@ -9,6 +9,10 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 43
   primitives: {m25: 26, m32: 9, m33: 8}
+  fixed:
+    m25: [cup_distance, kettle_distance]
+    m32: [teabag_distance, cup_distance, kettle_distance, cup_kettle_distance]
+    m33: [kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 44
   primitives: {m27: 40, m17: 3, m22: 1}
+  fixed:
+    m27: [cup_distance, hand_distance, cup_hand_distance]
+    m17: [teabag_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

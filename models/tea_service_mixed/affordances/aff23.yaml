@@ -9,6 +9,8 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 34
   primitives: {m28: 34}
+  fixed:
+    m28: [teabag_distance, cup_distance, hand_distance, teabag_cup_distance, teabag_hand_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 53
   primitives: {m29: 48, m21: 5}
+  fixed:
+    m29: [cup_distance, hand_distance, cup_hand_distance]
+    m21: [teabag_cup_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

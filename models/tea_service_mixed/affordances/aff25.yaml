@@ -9,6 +9,8 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 7
   primitives: {m00: 4, m01: 2, m21: 1}
+  fixed:
+    m00: []
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,8 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 19
   primitives: {m17: 19}
+  fixed:
+    m17: [teabag_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

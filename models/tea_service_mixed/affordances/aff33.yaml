@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 13
   primitives: {m03: 8, m21: 5}
+  fixed:
+    m03: [kettle_distance]
+    m21: []
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

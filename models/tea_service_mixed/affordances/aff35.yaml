@@ -9,6 +9,10 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 24
   primitives: {m09: 14, m22: 6, m14: 4}
+  fixed:
+    m14: [teabag_distance]
+    m09: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
+    m22: [cup_distance, kettle_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 32
   primitives: {m31: 25, m00: 4, m21: 2, m01: 1}
+  fixed:
+    m31: [teabag_cup_distance]
+    m00: []
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 17
   primitives: {m03: 13, m21: 4}
+  fixed:
+    m21: [teabag_distance, cup_distance, teabag_cup_distance]
+    m03: [kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -9,6 +9,9 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 15
   primitives: {m05: 8, m09: 3, m22: 1, m14: 1, m19: 1, m23: 1}
+  fixed:
+    m05: [cup_distance, kettle_distance]
+    m09: [cup_distance, kettle_distance, hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

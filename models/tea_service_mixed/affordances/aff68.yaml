@@ -9,6 +9,8 @@ cluster:
     0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 7
   primitives: {m21: 6, m00: 1}
+  fixed:
+    m21: [teabag_cup_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

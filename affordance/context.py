@@ -1,0 +1,56 @@
+"""Which distances an action's demonstrations fix, and which the placement sets.
+
+After "release the teabag", and every step after it, the teabag-to-cup distance is the same few
+centimetres in every demonstration ("the teabag is in the cup"); after "approach the teabag" the
+hand is a few centimetres from it. After "grasp the teabag", though, the hand-to-cup and
+teabag-to-cup distances are wherever the person had set the two down: their postcondition
+intervals are the demonstrated placement range. A reading outside an interval of the first kind
+means the action's outcome is not there (a teabag knocked out of the cup); outside one of the
+second kind, only that the placement is new (``AffordanceEvaluator``'s ``outlier`` forgives
+those alone).
+
+Per cluster, action and distance: the spread of the post-values relative to that distance's
+spread over all tuples. A distance the action fixes has a spread of a few percent, one the
+placement sets of tens of percent; the split between the groups is read from the data
+(:func:`affordance.magnitudes.log_two_means_split`: a mixture's posterior crossing fell into the
+tail of one-placement actions, whose spreads are thousandths).
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+from affordance.magnitudes import log_two_means_split
+from affordance.tuples import TupleSet
+
+
+def spread_ratios(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3
+                  ) -> list[dict[str, np.ndarray]]:
+    """Per cluster, per action of at least ``min_support`` tuples: the std of its post-values over
+    the std of all values, per continuous variable, shape (n_continuous,)."""
+    cont = [j for j, v in enumerate(tuples.variables) if not v.discrete]
+    overall = np.array([np.std(np.concatenate([tuples.Z[:, j], tuples.Y[:, j]])) for j in cont])
+    labels = np.asarray(tuples.labels)
+    out = []
+    for m in members:
+        m = np.asarray(m, dtype=int)
+        ratios = {}
+        for action in dict.fromkeys(labels[m]):
+            rows = m[labels[m] == action]
+            if len(rows) >= min_support:
+                ratios[str(action)] = np.std(tuples.Y[rows][:, cont], axis=0, ddof=1) / np.maximum(overall, 1e-12)
+        out.append(ratios)
+    return out
+
+
+def fixed_distances(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3,
+                    seed: int = 0) -> list[dict[str, list[str]]]:
+    """Per cluster, action -> the continuous variables its demonstrations fix (in the group of
+    small spreads), in variable order; every list is empty when the spreads form no two groups."""
+    cont = [v.name for v in tuples.variables if not v.discrete]
+    ratios = spread_ratios(tuples, members, min_support)
+    every = np.concatenate([r for per in ratios for r in per.values()] or [np.zeros(0)])
+    split = log_two_means_split(every, 0.0, seed)
+    return [{a: [n for n, r in zip(cont, row) if split is not None and r < split] for a, row in per.items()}
+            for per in ratios]
