@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-$(shell cat pyproject.toml | cksum | cut -d' ' -f1)
 OUT ?= out
 
-.PHONY: test demo motion-demo bench clean
+.PHONY: test demo paper motion-demo bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -21,6 +21,10 @@ test: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/skilligent tea-service --trials 10
+
+# The paper's experiments (experiments/paper.yaml): hours on two cores; resumes where it stopped.
+paper: $(STAMP)
+	$(BIN)/skilligent paper --out $(OUT)/paper
 
 motion-demo: $(STAMP)
 	$(BIN)/skilligent demo --out $(OUT)

@@ -73,13 +73,19 @@ def main(argv: list[str] | None = None) -> int:
     tea.add_argument("--seed", type=int, default=0)
     tea.add_argument("--workers", type=int, default=None)
     tea.add_argument("--json", default="data/tea_service.json", help="where the results go")
+    paper = sub.add_parser("paper", help="the paper's experiments, from demonstrations to report.md and figures")
+    paper.add_argument("--out", required=True, help="the campaign folder (finished steps and episodes are kept)")
+    paper.add_argument("--campaign", default=None, help="a campaign file (default: experiments/paper.yaml)")
+    paper.add_argument("--quick", action="store_true", help="the campaign's reduced quick block (a smoke run)")
+    paper.add_argument("--plot-only", action="store_true", help="rebuild report.md and the figures from results.json")
+    paper.add_argument("--workers", type=_positive, default=None, help="processes (default: every core)")
     render = sub.add_parser("render", help="replay a recorded demo and render it to a GIF or PNG frames")
     render.add_argument("demo", help="a demo manifest (.yaml)")
     render.add_argument("--out", required=True, help="a .gif file, or a folder for PNG frames")
     render.add_argument("--every", type=int, default=2, help="render every n-th 25 Hz sample")
     args = parser.parse_args(argv)
     verbs = {"demo": _motion_demo, "demos": _demos, "render": _render, "learn": _learn, "run": _run, "eval": _eval,
-             "tea-service": _tea_service}
+             "tea-service": _tea_service, "paper": _paper}
     from modelio import ModelFileError
 
     try:
@@ -285,6 +291,33 @@ def _tea_service(args) -> int:
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances -> {args.models}")
     here = Path(__file__).resolve().parent.parent / "sim" / "scenarios"
     _evaluate(args.models, sorted(here.glob("*.yaml")), args.trials, args.seed, args.workers, args.json)
+    return 0
+
+
+def _paper(args) -> int:
+    import time
+    from pathlib import Path
+
+    from skilligent.campaign import load_campaign
+    from skilligent.evaluation import Interrupted
+    from skilligent.paper import run_campaign
+    from skilligent.paper_report import write_report
+
+    if args.plot_only:
+        if not (Path(args.out) / "results.json").exists():
+            raise FileNotFoundError(f"{args.out}/results.json: run the campaign first")
+        print(f"report: {write_report(args.out)}")
+        return 0
+    campaign_file = args.campaign or Path(__file__).resolve().parents[1] / "experiments" / "paper.yaml"
+    campaign = load_campaign(campaign_file, quick=args.quick)
+    start = time.perf_counter()
+    try:
+        run_campaign(campaign, args.out, args.workers, _stage(start), lambda d, n: _progress(d, n, "episodes"))
+    except Interrupted as stop:  # finished episodes are in the campaign folder: run again to go on
+        print(f"\ninterrupted: {len(stop.results)} more episodes kept in {args.out}; run again to resume",
+              file=sys.stderr)
+        return 130
+    print(f"report: {write_report(args.out)} ({time.perf_counter() - start:.0f} s)")
     return 0
 
 

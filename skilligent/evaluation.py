@@ -178,21 +178,32 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
         raise ValueError(f"placements must be one of {PLACEMENTS}, got {placements!r}")
     jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements) for s in seeds
             for p in scenario_paths for k in range(trials)]
+    return run_jobs(jobs, workers, progress)
+
+
+def run_jobs(jobs: Sequence[Job], workers: int | None = None, progress=None, on_result=None) -> list[dict]:
+    """Run episodes on ``workers`` processes (every core by default); results in the jobs' order.
+    ``progress(done, total)`` and ``on_result(job, result)`` are told as each one finishes (a
+    campaign keeps finished episodes even when interrupted: :class:`Interrupted`)."""
     workers = workers or os.cpu_count() or 1
     results = []
+
+    def finished(job: Job, res: dict) -> None:
+        results.append(res)
+        if on_result:
+            on_result(job, res)
+        if progress:
+            progress(len(results), len(jobs))
+
     try:
         if workers == 1:
-            for n, job in enumerate(jobs, 1):
-                results.append(_job(job))
-                if progress:
-                    progress(n, len(jobs))
+            for job in jobs:
+                finished(job, _job(job))
             return results
         with ProcessPoolExecutor(max_workers=workers) as pool:
             try:
-                for n, res in enumerate(pool.map(_job, jobs), 1):
-                    results.append(res)
-                    if progress:
-                        progress(n, len(jobs))
+                for job, res in zip(jobs, pool.map(_job, jobs)):
+                    finished(job, res)
             except KeyboardInterrupt:
                 pool.shutdown(wait=False, cancel_futures=True)
                 raise

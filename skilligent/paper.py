@@ -1,0 +1,163 @@
+"""The paper's experiments, from demonstrations to one JSON of every number (``skilligent paper``).
+
+Steps, each resumable (its output in the campaign folder is reused, never redone):
+
+1. demonstrations per demo seed (``DIR/demos/seed_K``, kept once its index is written);
+2. models per demo seed (``DIR/models/seed_K``) and that seed's Table I (``DIR/table1_seed_K.json``):
+   tuples, clusters with their effect patterns, counts and primitives, and the clusters' purity
+   against the teacher's labels, which only this evaluation reads (the truth files);
+3. the perturbation table: every scenario of the campaign on every seed's models;
+4. the sensitivity of MVP's decay d, on the first seed's models.
+
+Episodes are appended to ``DIR/episodes.jsonl`` as they finish, keyed by everything that defines
+them, so an interrupted campaign reruns only what did not finish. :mod:`skilligent.paper_report`
+turns ``DIR/results.json`` into the report and its figures.
+"""
+from __future__ import annotations
+
+import json
+from collections import Counter
+from dataclasses import asdict
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from modelio import atomic_write_text
+from skilligent.agent import DEFAULT_RULES
+from skilligent.campaign import Campaign
+from skilligent.evaluation import Job, run_jobs, summarise
+
+PAPER_TUPLES, PAPER_CLUSTERS = 700, 31  # the paper's Table I
+
+
+def job_key(job: Job) -> str:
+    """Everything that defines an episode, as one string (the scenario by its file name)."""
+    d = asdict(job)
+    d["scenario_path"] = Path(job.scenario_path).name
+    d["models_dir"] = Path(job.models_dir).name
+    return json.dumps(d, sort_keys=True)
+
+
+def run_campaign(campaign: Campaign, out: str | Path, workers: int | None = None,
+                 say: Callable[[str], None] = lambda s: None, progress=None) -> dict:
+    """Run every step of ``campaign`` into ``out``; returns (and writes) ``out/results.json``."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    tables = {}
+    for seed in campaign.demo_seeds:
+        demos = _demos(campaign, out, seed, workers, say)
+        tables[str(seed)] = _models(out, seed, demos, say)
+    cache = EpisodeCache(out / "episodes.jsonl")
+    models = {seed: str(out / "models" / f"seed_{seed}") for seed in campaign.demo_seeds}
+    rules = tuple(DEFAULT_RULES)
+    pert = [Job(models[s], sc, k, p, 0.5, rules, "recursion", "models", "random") for s in campaign.demo_seeds
+            for sc in campaign.scenarios for p in campaign.placement_seeds for k in range(campaign.trials)]
+    first = models[campaign.demo_seeds[0]]
+    dec = [Job(first, sc, k, p, d, rules, "recursion", "models", "random") for d in campaign.decays
+           for sc in campaign.decay_scenarios for p in campaign.decay_placement_seeds for k in range(campaign.decay_trials)]
+    say(f"{len(pert)} perturbation and {len(dec)} decay episodes ({cache.count(pert + dec)} already done)")
+    cache.run(pert + dec, workers, progress)
+    results = {
+        "campaign": campaign.as_dict(),
+        "table1": tables,
+        "paper": {"tuples": PAPER_TUPLES, "clusters": PAPER_CLUSTERS},
+        "perturbations": {str(s): summarise([cache.get(j) for j in pert if j.models_dir == models[s]])
+                          for s in campaign.demo_seeds},
+        "perturbations_pooled": summarise([cache.get(j) for j in pert]),
+        "decay": {str(d): summarise([cache.get(j) for j in dec if j.decay == d]) for d in campaign.decays},
+    }
+    atomic_write_text(out / "results.json", json.dumps(results, indent=1) + "\n")
+    return results
+
+
+class EpisodeCache:
+    """Finished episodes, one JSON line each ({key, result}); appended as they finish."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.done: dict[str, dict] = {}
+        if path.exists():
+            for line in path.read_text().splitlines():
+                try:
+                    entry = json.loads(line)
+                    self.done[entry["key"]] = entry["result"]
+                except (ValueError, KeyError, TypeError):
+                    continue  # a line cut short by an interruption: that episode runs again
+
+    def count(self, jobs) -> int:
+        return sum(job_key(j) in self.done for j in jobs)
+
+    def get(self, job: Job) -> dict:
+        return self.done[job_key(job)]
+
+    def run(self, jobs, workers, progress) -> None:
+        todo = [j for j in jobs if job_key(j) not in self.done]
+        if not todo:
+            return
+        with self.path.open("a") as f:
+            def keep(job, result):
+                self.done[job_key(job)] = result
+                f.write(json.dumps({"key": job_key(job), "result": result}) + "\n")
+                f.flush()
+
+            run_jobs(todo, workers, progress, keep)
+
+
+def _demos(campaign: Campaign, out: Path, seed: int, workers, say) -> Path:
+    from sim.generate import generate_demos
+
+    where = out / "demos" / f"seed_{seed}"
+    if not (where / "index.yaml").exists():
+        say(f"demonstrations, seed {seed}: {campaign.configs} x {campaign.per_config}")
+        generate_demos(where, campaign.configs, campaign.per_config, seed, workers)
+    return where
+
+
+def _models(out: Path, seed: int, demo_folder: Path, say) -> dict:
+    """Learn seed ``seed``'s models (unless there) and return its Table I."""
+    table_path = out / f"table1_seed_{seed}.json"
+    if (out / "models" / f"seed_{seed}" / "manifest.yaml").exists() and table_path.exists():
+        return json.loads(table_path.read_text())
+    from sim.demo_format import load_demo_folder
+    from skilligent.model_folder import write_model_folder
+    from skilligent.pipeline import learn_models
+
+    say(f"learning, seed {seed}")
+    demos = load_demo_folder(demo_folder)
+    models = learn_models(demos, seed=seed)
+    write_model_folder(out / "models" / f"seed_{seed}", models, demos, seed)
+    table = table_one(models, demos, demo_folder)
+    atomic_write_text(table_path, json.dumps(table, indent=1) + "\n")
+    return table
+
+
+def table_one(models, demos, demo_folder: Path) -> dict:
+    """Table I: tuples and clusters (pattern, count, primitives), with each cluster's teacher
+    labels and the purity against them (each tuple's label: the teacher's segment holding the
+    learned segment's middle sample; evaluation only)."""
+    from sim.demo_format import load_truth
+
+    teacher = []
+    for k, d in enumerate(demos):
+        truth = load_truth(demo_folder, d.id)["segments"]
+        for a, b in models.library.segments_[k]:
+            mid = (int(a) + int(b)) // 2
+            teacher.append(next((s["label"] for s in truth if s["start"] <= mid < s["end"]), truth[-1]["label"]))
+    clustering = models.learner.clustering_
+    rows = []
+    for k, (pattern, members) in enumerate(zip(clustering.patterns_, clustering.members_)):
+        labels = Counter(teacher[i] for i in members)
+        rows.append({"cluster": k, "count": int(len(members)), "pattern": pattern,
+                     "primitives": dict(clustering.label_counts_[k].most_common()),
+                     "teacher_labels": dict(labels.most_common()),
+                     "affordance": models.learner.affordance_of_cluster(k) is not None})
+    purity = sum(max(r["teacher_labels"].values()) for r in rows) / max(len(teacher), 1)
+    return {"tuples": len(models.tuples), "clusters": len(rows),
+            "affordances": len(models.learner.affordances_),
+            "variables": [v.name for v in models.variables],
+            "purity_teacher": round(float(purity), 4),
+            "purity_primitives": round(float(clustering.purity_), 4),
+            "teacher_labels": sorted(set(teacher)), "rows": rows,
+            "demos": len(demos), "primitives": len(models.library.primitives_),
+            "mean_tuples_per_demo": round(float(np.mean([len(s) for s in models.library.segments_])), 2)}

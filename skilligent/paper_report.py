@@ -1,0 +1,131 @@
+"""The paper's report from the campaign's JSON alone (``skilligent paper --plot-only DIR``).
+
+``DIR/report.md`` holds every table, with the figures (PNG) beside it; every number in it comes
+from ``DIR/results.json``, so the report can be rebuilt, and checked, from that file.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from modelio import atomic_write_text
+
+
+def write_report(out: str | Path) -> Path:
+    """Write ``out/report.md`` and its figures from ``out/results.json``; returns the report's path."""
+    out = Path(out)
+    results = json.loads((out / "results.json").read_text())
+    figures = {"perturbations": _plot_perturbations(results, out / "perturbations.png"),
+               "decay": _plot_decay(results, out / "decay.png")}
+    lines = [f"# {results['campaign']['name']}", ""]
+    if results["campaign"].get("quick"):
+        lines += ["**Quick campaign** (`--quick`): a smoke run of every step, too small to be a result.", ""]
+    lines += _table_one(results) + _perturbations(results, figures["perturbations"]) + _decay(results, figures["decay"])
+    lines += ["## Not in this report", "",
+              "Fig. 9(a) (success against the number of demonstrations), Fig. 9(b) (the four motivation-graph types) "
+              "and the affordance-quality criteria are not built yet.", ""]
+    path = out / "report.md"
+    atomic_write_text(path, "\n".join(lines))
+    return path
+
+
+def _rate(s: dict) -> str:
+    lo, hi = s["interval_95"]
+    return f"{s['successes']} of {s['trials']} ({s['rate']:.0%}, {lo:.0%}-{hi:.0%})"
+
+
+def _table_one(results: dict) -> list[str]:
+    paper = results["paper"]
+    lines = ["## Table I: tuples and effect clusters", "",
+             "| demo seed | demos | tuples | clusters | affordances | purity vs teacher labels "
+             "| purity vs learned primitives |", "| --- | --- | --- | --- | --- | --- | --- |"]
+    for seed, t in results["table1"].items():
+        lines.append(f"| {seed} | {t['demos']} | {t['tuples']} | {t['clusters']} | {t['affordances']} | "
+                     f"{t['purity_teacher']:.3f} | {t['purity_primitives']:.3f} |")
+    lines += ["", f"The paper: {paper['tuples']} tuples, {paper['clusters']} clusters.", ""]
+    seed, t = next(iter(results["table1"].items()))
+    lines += [f"Clusters of demo seed {seed} (pattern order: {', '.join(t['variables'])}):", "",
+              "| cluster | count | effect pattern | primitives | teacher labels | affordance |",
+              "| --- | --- | --- | --- | --- | --- |"]
+    for r in t["rows"]:
+        prims = ", ".join(f"{k} x{v}" for k, v in r["primitives"].items())
+        teach = ", ".join(f"{k} x{v}" for k, v in r["teacher_labels"].items())
+        lines.append(f"| {r['cluster']} | {r['count']} | `{r['pattern']}` | {prims} | {teach} | "
+                     f"{'yes' if r['affordance'] else 'no (fewer than 3 tuples of one primitive)'} |")
+    return lines + [""]
+
+
+def _perturbations(results: dict, figure: str | None) -> list[str]:
+    seeds = list(results["perturbations"])
+    pooled = results["perturbations_pooled"]
+    lines = ["## Perturbations: every scenario, models of every demo seed", "",
+             "| scenario | " + " | ".join(f"seed {s}" for s in seeds) + " | pooled (95 % interval) |",
+             "| --- |" + " --- |" * (len(seeds) + 1)]
+    for name, s in pooled.items():
+        per = [results["perturbations"][k].get(name) for k in seeds]
+        cells = [f"{p['successes']}/{p['trials']}" if p else "-" for p in per]
+        lines.append(f"| {name} | " + " | ".join(cells) + f" | {_rate(s)} |")
+    return lines + ([""] + ([f"![success per scenario]({figure})", ""] if figure else []))
+
+
+def _decay(results: dict, figure: str | None) -> list[str]:
+    decays = list(results["decay"])
+    names = list(next(iter(results["decay"].values()), {}))
+    lines = ["## Sensitivity of MVP's decay d (first demo seed's models)", "",
+             "| d | " + " | ".join(names) + " |", "| --- |" + " --- |" * len(names)]
+    for d in decays:
+        lines.append(f"| {d} | " + " | ".join(_rate(results["decay"][d][n]) for n in names) + " |")
+    return lines + ([""] + ([f"![success against the decay d]({figure})", ""] if figure else []))
+
+
+def _pyplot():
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:  # the figures are optional: pip install -e '.[plot]'
+        return None
+    return plt
+
+
+def _plot_perturbations(results: dict, path: Path) -> str | None:
+    plt = _pyplot()
+    pooled = results["perturbations_pooled"]
+    if plt is None or not pooled:
+        return None
+    names = list(pooled)
+    rates = [pooled[n]["rate"] for n in names]
+    err = [[r - pooled[n]["interval_95"][0] for r, n in zip(rates, names)],
+           [pooled[n]["interval_95"][1] - r for r, n in zip(rates, names)]]
+    fig, ax = plt.subplots(figsize=(8, 0.4 * len(names) + 1.5))
+    ax.barh(names, rates, xerr=err, color="#4c72b0", capsize=3)
+    ax.set_xlim(0, 1.02)
+    ax.set_xlabel("success (95 % Wilson interval)")
+    ax.invert_yaxis()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path.name
+
+
+def _plot_decay(results: dict, path: Path) -> str | None:
+    plt = _pyplot()
+    if plt is None or not results["decay"]:
+        return None
+    decays = [float(d) for d in results["decay"]]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for name in next(iter(results["decay"].values())):
+        s = [results["decay"][d][name] for d in results["decay"]]
+        rates = [x["rate"] for x in s]
+        ax.errorbar(decays, rates, yerr=[[r - x["interval_95"][0] for r, x in zip(rates, s)],
+                                         [x["interval_95"][1] - r for r, x in zip(rates, s)]],
+                    marker="o", capsize=3, label=name)
+    ax.set_ylim(0, 1.02)
+    ax.set_xlabel("decay d")
+    ax.set_ylabel("success (95 % Wilson interval)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path.name
