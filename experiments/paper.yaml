@@ -10,8 +10,16 @@ decay:
   scenarios: [sim/scenarios/nominal.yaml, sim/scenarios/snatch_teabag.yaml]
   trials: 30
   placement_seeds: [1000]
+# Fig. 9(b): the paper's four motivation-graph types (skilligent/graph_types.py), mapped onto the
+# first demo seed's options, in a normal and an abnormal situation.
+graphs:
+  types: [type1, type2, type3, type4]
+  scenarios: [sim/scenarios/nominal.yaml, sim/scenarios/snatch_teabag.yaml]
+  trials: 30
+  placement_seeds: [1000]
 # --quick: these replace the keys above (a smoke run of every step in minutes, not a result).
 quick:
   demos: {seeds: [0], configs: 2, per_config: 3}
   perturbations: {scenarios: [sim/scenarios/nominal.yaml, sim/scenarios/snatch_teabag.yaml], trials: 2}
   decay: {values: [0.1, 0.9], scenarios: [sim/scenarios/nominal.yaml], trials: 2}
+  graphs: {scenarios: [sim/scenarios/nominal.yaml], trials: 1}

@@ -110,3 +110,17 @@ def write_png(path: str | os.PathLike, G: nx.DiGraph) -> bool:
         return False
     result = subprocess.run(["dot", "-Tpng", "-o", str(path)], input=to_dot(G), text=True, capture_output=True)
     return result.returncode == 0 and Path(path).exists()
+
+
+def read_graph(path: str | os.PathLike) -> nx.DiGraph:
+    """Any motivation graph file: GraphML, the YAML graph over options, or a letter graph
+    (:mod:`graphs.letters`, expanded onto its options), told apart by suffix and ``format``."""
+    from modelio import read_mapping
+    from graphs.letters import FORMAT as LETTERS, letter_graph_from_dict
+
+    if str(path).endswith(".graphml"):
+        return read_graphml(path)
+    data = read_mapping(path)
+    if isinstance(data, dict) and data.get("format") == LETTERS:
+        return letter_graph_from_dict(data, str(path))
+    return read_yaml(path)

@@ -6,6 +6,7 @@
     demos: {seeds: [0, 1, 2, 3, 4], configs: 10, per_config: 5}
     perturbations: {scenarios: sim/scenarios, trials: 50, placement_seeds: [1000]}
     decay: {values: [0.1, 0.5, 0.9], scenarios: [sim/scenarios/nominal.yaml], trials: 30, placement_seeds: [1000]}
+    graphs: {types: [type1, type2, type3, type4], scenarios: [...], trials: 30, placement_seeds: [1000]}
     quick: {demos: {...}, perturbations: {...}, decay: {...}}   # --quick: replaces those keys
 
 ``scenarios`` is a folder (every ``*.yaml`` in it) or a list of files, relative to the campaign
@@ -21,7 +22,8 @@ from pathlib import Path
 from modelio import Fields, read_mapping
 
 FORMAT = "skilligent.campaign/1"
-SECTIONS = ("demos", "perturbations", "decay")
+SECTIONS = ("demos", "perturbations", "decay", "graphs")
+GRAPH_TYPES = ("type1", "type2", "type3", "type4")  # the paper's Fig. 9(b) (skilligent.graph_types)
 
 
 @dataclass(frozen=True)
@@ -37,6 +39,10 @@ class Campaign:
     decay_scenarios: tuple[str, ...]
     decay_trials: int
     decay_placement_seeds: tuple[int, ...]
+    graph_types: tuple[str, ...]
+    graph_scenarios: tuple[str, ...]
+    graph_trials: int
+    graph_placement_seeds: tuple[int, ...]
     quick: bool = False
 
     def as_dict(self) -> dict:
@@ -62,6 +68,10 @@ def load_campaign(path: str | os.PathLike, quick: bool = False) -> Campaign:
     demos = Fields(sections["demos"], str(path), "demos")
     pert = Fields(sections["perturbations"], str(path), "perturbations")
     decay = Fields(sections["decay"], str(path), "decay")
+    graphs = Fields(sections["graphs"], str(path), "graphs")
+    types = graphs.raw("types")
+    if not (isinstance(types, list) and types and all(t in GRAPH_TYPES for t in types)):
+        raise graphs.error(f"expected a list of graph types among {list(GRAPH_TYPES)}", "types")
     return Campaign(
         name=top.string("name"),
         demo_seeds=_integers(demos, "seeds"),
@@ -74,6 +84,10 @@ def load_campaign(path: str | os.PathLike, quick: bool = False) -> Campaign:
         decay_scenarios=_scenarios(decay, root),
         decay_trials=decay.integer("trials", minimum=1),
         decay_placement_seeds=_integers(decay, "placement_seeds", (1000,)),
+        graph_types=tuple(types),
+        graph_scenarios=_scenarios(graphs, root),
+        graph_trials=graphs.integer("trials", minimum=1),
+        graph_placement_seeds=_integers(graphs, "placement_seeds", (1000,)),
         quick=quick,
     )
 

@@ -64,6 +64,8 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--placements", choices=["random", "file", "wide"], default="random",
                     help="trials' placements: drawn from the demonstrated ranges (random), the scenario file's own "
                          "(file), or drawn from ranges widened by half their width past each end (wide)")
+    ev.add_argument("--graph", default="", help="a motivation graph file to use instead of the models' own "
+                                                "(GraphML, YAML, or a letter graph: models/tea_service/graphs/)")
     ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
                     help="motivation from the active option: the paper's recursion (default) or the source variant")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
@@ -218,7 +220,8 @@ def _scenario_paths(where: str) -> list:
 
 
 def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5,
-              rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random") -> dict:
+              rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random",
+              graph: str = "") -> dict:
     import json
     import time
 
@@ -237,7 +240,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
     interrupted = False
     try:
         results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules,
-                           mvp, sensors, placements)
+                           mvp, sensors, placements, graph)
     except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
         results, interrupted = stop.results, True
         print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
@@ -245,7 +248,8 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, j
     summary = summarise(results)
     print(table(summary))
     report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
-              "mvp": mvp, "sensors": sensors, "placements": placements, "interrupted": interrupted, "wall_s": round(wall, 1),
+              "mvp": mvp, "sensors": sensors, "placements": placements, "graph": graph, "interrupted": interrupted,
+              "wall_s": round(wall, 1),
               "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
     print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
     if json_path:
@@ -265,7 +269,7 @@ def _eval(args) -> int:
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
     report = _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json,
-                       args.decay, rules, args.mvp, args.sensors, args.placements)
+                       args.decay, rules, args.mvp, args.sensors, args.placements, args.graph)
     return 130 if report["interrupted"] else 0
 
 

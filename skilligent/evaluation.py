@@ -136,7 +136,7 @@ def base_sensors(models: ModelFolder, which: str = "models") -> SensorModel:
     return {"models": models.sensors, "default": SensorModel(), "perfect": SensorModel.perfect()}[which]
 
 
-_MODELS: dict[str, ModelFolder] = {}
+_MODELS: dict = {}  # per worker: model folders by path, and by (path, graph file)
 
 
 @dataclass(frozen=True)
@@ -153,30 +153,41 @@ class Job:
     mvp: str
     sensors: str
     placements: str
+    graph: str = ""  # another motivation graph file for the models ("": their own)
+
+
+def _models(job: Job) -> ModelFolder:
+    key = (job.models_dir, job.graph)
+    if key not in _MODELS:
+        if job.models_dir not in _MODELS:
+            _MODELS[job.models_dir] = load_model_folder(job.models_dir)
+        _MODELS[key] = _MODELS[job.models_dir].with_graph(job.graph) if job.graph else _MODELS[job.models_dir]
+    return _MODELS[key]
 
 
 def _job(job: Job) -> dict:
-    if job.models_dir not in _MODELS:
-        _MODELS[job.models_dir] = load_model_folder(job.models_dir)
     scenario = trial_scenario(load_scenario(job.scenario_path), job.trial, job.seed, job.placements)
-    result, _ = run_scenario(_MODELS[job.models_dir], scenario, Path(job.scenario_path).stem, job.trial,
+    result, _ = run_scenario(_models(job), scenario, Path(job.scenario_path).stem, job.trial,
                              decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors)
     return {**result.as_dict(), "seed": job.seed}
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
-             mvp: str = "recursion", sensors: str = "models", placements: str = "random") -> list[dict]:
+             mvp: str = "recursion", sensors: str = "models", placements: str = "random", graph: str = "") -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
     independent sets of placements), on ``workers`` processes (every core by default); ``decay``,
     ``rules`` and ``mvp`` are the agent's, ``sensors`` the base of the scenarios' sensor conditions
-    (:func:`base_sensors`), ``placements`` how trials place the entities (:func:`trial_scenario`)."""
+    (:func:`base_sensors`), ``placements`` how trials place the entities (:func:`trial_scenario`),
+    ``graph`` a motivation graph file used instead of the models' own (:meth:`ModelFolder.with_graph`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
     rules = rule_set(rules)
     _check_sensor_base(sensors)  # before any worker starts
     if placements not in PLACEMENTS:
         raise ValueError(f"placements must be one of {PLACEMENTS}, got {placements!r}")
-    jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements) for s in seeds
+    if graph:  # a bad graph file is reported before any worker starts
+        load_model_folder(models_dir).with_graph(graph)
+    jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements, str(graph)) for s in seeds
             for p in scenario_paths for k in range(trials)]
     return run_jobs(jobs, workers, progress)
 

@@ -141,6 +141,21 @@ class ModelFolder:
 
         return physics_settings(self.manifest.get("world"))
 
+    def with_graph(self, path: str | Path) -> "ModelFolder":
+        """These models with another motivation graph (a file written by hand: one of the paper's
+        graph types, :mod:`graphs.letters`); every node must be one of the models' options."""
+        from dataclasses import replace
+
+        from graphs.files import read_graph
+        from modelio import ModelFileError
+
+        G = read_graph(path)
+        options = {option_id(a.name, act) for a in self.affordances for act in a.actions}
+        unknown = sorted(n for n in G.nodes if n not in options)
+        if unknown:
+            raise ModelFileError(f"names options the models do not have: {unknown[:3]}", str(path), "mapping")
+        return replace(self, graph=G)
+
     @property
     def weight_levels(self) -> dict[str, list[float]]:
         return self.manifest.get("weight_levels_kg", {})

@@ -7,7 +7,9 @@ Steps, each resumable (its output in the campaign folder is reused, never redone
    tuples, clusters with their effect patterns, counts and primitives, and the clusters' purity
    against the teacher's labels, which only this evaluation reads (the truth files);
 3. the perturbation table: every scenario of the campaign on every seed's models;
-4. the sensitivity of MVP's decay d, on the first seed's models.
+4. the sensitivity of MVP's decay d, on the first seed's models;
+5. Fig. 9(b): the paper's four motivation-graph types (:mod:`skilligent.graph_types`, written into
+   the first seed's model folder, ``graphs/``), in a normal and an abnormal situation.
 
 Episodes are appended to ``DIR/episodes.jsonl`` as they finish, keyed by everything that defines
 them, so an interrupted campaign reruns only what did not finish. :mod:`skilligent.paper_report`
@@ -56,8 +58,13 @@ def run_campaign(campaign: Campaign, out: str | Path, workers: int | None = None
     first = models[campaign.demo_seeds[0]]
     dec = [Job(first, sc, k, p, d, rules, "recursion", "models", "random") for d in campaign.decays
            for sc in campaign.decay_scenarios for p in campaign.decay_placement_seeds for k in range(campaign.decay_trials)]
-    say(f"{len(pert)} perturbation and {len(dec)} decay episodes ({cache.count(pert + dec)} already done)")
-    cache.run(pert + dec, workers, progress)
+    graph_files = _graph_types(out, campaign)
+    gra = [Job(first, sc, k, p, 0.5, rules, "recursion", "models", "random", graph_files[t]) for t in campaign.graph_types
+           for sc in campaign.graph_scenarios for p in campaign.graph_placement_seeds for k in range(campaign.graph_trials)]
+    every = pert + dec + gra
+    say(f"{len(pert)} perturbation, {len(dec)} decay and {len(gra)} graph-type episodes "
+        f"({cache.count(every)} already done)")
+    cache.run(every, workers, progress)
     results = {
         "campaign": campaign.as_dict(),
         "table1": tables,
@@ -66,6 +73,8 @@ def run_campaign(campaign: Campaign, out: str | Path, workers: int | None = None
                           for s in campaign.demo_seeds},
         "perturbations_pooled": summarise([cache.get(j) for j in pert]),
         "decay": {str(d): summarise([cache.get(j) for j in dec if j.decay == d]) for d in campaign.decays},
+        "graphs": {t: summarise([cache.get(j) for j in gra if j.graph == graph_files[t]]) for t in campaign.graph_types},
+        "paper_graphs_average": 0.75,  # "above 75 % on average even with the abnormal graphs"
     }
     atomic_write_text(out / "results.json", json.dumps(results, indent=1) + "\n")
     return results
@@ -102,6 +111,18 @@ class EpisodeCache:
                 f.flush()
 
             run_jobs(todo, workers, progress, keep)
+
+
+def _graph_types(out: Path, campaign: Campaign) -> dict[str, str]:
+    """The graph-type files over the first seed's options (written once)."""
+    from skilligent.graph_types import write_graph_types
+
+    seed = campaign.demo_seeds[0]
+    folder = out / "models" / f"seed_{seed}"
+    files = {t: folder / "graphs" / f"{t}.yaml" for t in campaign.graph_types}
+    if not all(f.exists() for f in files.values()):
+        write_graph_types(folder, out / "demos" / f"seed_{seed}")
+    return {t: str(f) for t, f in files.items()}
 
 
 def _demos(campaign: Campaign, out: Path, seed: int, workers, say) -> Path:

@@ -15,15 +15,18 @@ def write_report(out: str | Path) -> Path:
     """Write ``out/report.md`` and its figures from ``out/results.json``; returns the report's path."""
     out = Path(out)
     results = json.loads((out / "results.json").read_text())
-    figures = {"perturbations": _plot_perturbations(results, out / "perturbations.png"),
-               "decay": _plot_decay(results, out / "decay.png")}
+    figures = {"perturbations": _plot_bars(results["perturbations_pooled"], out / "perturbations.png"),
+               "decay": _plot_decay(results, out / "decay.png"),
+               "graphs": _plot_bars({f"{t}, {n}": s for t, per in results.get("graphs", {}).items()
+                                     for n, s in per.items()}, out / "graphs.png")}
     lines = [f"# {results['campaign']['name']}", ""]
     if results["campaign"].get("quick"):
         lines += ["**Quick campaign** (`--quick`): a smoke run of every step, too small to be a result.", ""]
     lines += _table_one(results) + _perturbations(results, figures["perturbations"]) + _decay(results, figures["decay"])
+    lines += _graphs(results, figures["graphs"])
     lines += ["## Not in this report", "",
-              "Fig. 9(a) (success against the number of demonstrations), Fig. 9(b) (the four motivation-graph types) "
-              "and the affordance-quality criteria are not built yet.", ""]
+              "Fig. 9(a) (success against the number of demonstrations) and the affordance-quality criteria are not "
+              "built yet.", ""]
     path = out / "report.md"
     atomic_write_text(path, "\n".join(lines))
     return path
@@ -78,6 +81,23 @@ def _decay(results: dict, figure: str | None) -> list[str]:
     return lines + ([""] + ([f"![success against the decay d]({figure})", ""] if figure else []))
 
 
+def _graphs(results: dict, figure: str | None) -> list[str]:
+    graphs = results.get("graphs", {})
+    if not graphs:
+        return []
+    names = list(next(iter(graphs.values())))
+    lines = ["## Fig. 9(b): the paper's motivation-graph types (first demo seed's models)", "",
+             "Letter graphs over the learned options (`graphs/` of the models; the mapping and how it was made are in "
+             "each file).", "", "| graph type | " + " | ".join(names) + " | mean rate |",
+             "| --- |" + " --- |" * (len(names) + 1)]
+    for t, per in graphs.items():
+        mean = sum(per[n]["rate"] for n in names) / len(names)
+        lines.append(f"| {t} | " + " | ".join(_rate(per[n]) for n in names) + f" | {mean:.0%} |")
+    paper = results.get("paper_graphs_average", 0.75)
+    lines += ["", f"The paper: above {paper:.0%} on average, abnormal graphs included.", ""]
+    return lines + ([f"![success per graph type and scenario]({figure})", ""] if figure else [])
+
+
 def _pyplot():
     try:
         import matplotlib
@@ -89,9 +109,9 @@ def _pyplot():
     return plt
 
 
-def _plot_perturbations(results: dict, path: Path) -> str | None:
+def _plot_bars(pooled: dict, path: Path) -> str | None:
+    """Success rates as horizontal bars with their 95 % intervals."""
     plt = _pyplot()
-    pooled = results["perturbations_pooled"]
     if plt is None or not pooled:
         return None
     names = list(pooled)

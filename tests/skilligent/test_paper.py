@@ -31,7 +31,9 @@ def test_the_quick_campaign_writes_every_table_and_figure(quick):
     pooled = results["perturbations_pooled"]
     assert sum(s["trials"] for s in pooled.values()) == len(campaign.scenarios) * campaign.trials
     assert set(results["decay"]) == {str(d) for d in campaign.decays}
-    for name in ("report.md", "perturbations.png", "decay.png", "episodes.jsonl"):
+    assert set(results["graphs"]) == set(campaign.graph_types)
+    assert all((quick / "models" / "seed_0" / "graphs" / f"{t}.yaml").exists() for t in campaign.graph_types)
+    for name in ("report.md", "perturbations.png", "decay.png", "graphs.png", "episodes.jsonl"):
         assert (quick / name).stat().st_size > 0
 
 
