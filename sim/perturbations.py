@@ -118,14 +118,21 @@ def _beside(entity: str, dx: float) -> Callable:
     return target
 
 
+# The palm's centre beside the teabag on the person's side (+x), its edge 3 mm off the bag.
+TEABAG_SIDE = bodies.TEABAG_HALF[0] + bodies.HAND_HALF[0] + 0.003
+
+
+def _take_teabag(approach: float, grab: float, away: float) -> list[Phase]:
+    """The palm to ``away`` in front of the teabag (which may be moving), then to its side, and grab."""
+    return [Phase(approach, _beside("teabag", TEABAG_SIDE + away)), Phase(grab, _beside("teabag", TEABAG_SIDE), then="grab")]
+
+
 def snatch_teabag(world, put_xy) -> Intervention:
     """Take the teabag out of the gripper from the front and put it down at ``put_xy``."""
     rest = np.asarray(world.placement.hand, dtype=float)
-    side = bodies.TEABAG_HALF[0] + bodies.HAND_HALF[0] + 0.003
-    put = np.array([put_xy[0] + side, put_xy[1], bodies.TEABAG_HALF[2] + 0.012])
+    put = np.array([put_xy[0] + TEABAG_SIDE, put_xy[1], bodies.TEABAG_HALF[2] + 0.012])
     return Intervention("snatch_teabag", "teabag", [
-        Phase(0.8, _beside("teabag", side + 0.04)),
-        Phase(0.3, _beside("teabag", side), then="grab"),
+        *_take_teabag(0.8, 0.3, 0.04),
         Phase(0.5, _by([0.12, 0.0, 0.03])),
         Phase(0.7, _fixed(put + np.array([0, 0, 0.08]))),
         Phase(0.4, _fixed(put), then="release"),
@@ -138,11 +145,9 @@ def knock_teabag(world, put_xy) -> Intervention:
     """Knock the teabag out of the gripper: a quick swipe from the front takes it and lets it drop
     onto the table at ``put_xy`` from a few centimetres up (a teabag lost on the way, not handed over)."""
     rest = np.asarray(world.placement.hand, dtype=float)
-    side = bodies.TEABAG_HALF[0] + bodies.HAND_HALF[0] + 0.003
-    drop = np.array([put_xy[0] + side, put_xy[1], bodies.TEABAG_HALF[2] + 0.03])
+    drop = np.array([put_xy[0] + TEABAG_SIDE, put_xy[1], bodies.TEABAG_HALF[2] + 0.03])
     return Intervention("knock_teabag", "teabag", [
-        Phase(0.5, _beside("teabag", side + 0.03)),
-        Phase(0.15, _beside("teabag", side), then="grab"),
+        *_take_teabag(0.5, 0.15, 0.03),
         Phase(0.4, _fixed(drop), then="release"),
         Phase(0.3, _by([0.06, 0.0, 0.06])),
         Phase(0.8, _fixed(rest)),

@@ -115,18 +115,13 @@ def _plot_bars(pooled: dict, path: Path) -> str | None:
     if plt is None or not pooled:
         return None
     names = list(pooled)
-    rates = [pooled[n]["rate"] for n in names]
-    err = [[r - pooled[n]["interval_95"][0] for r, n in zip(rates, names)],
-           [pooled[n]["interval_95"][1] - r for r, n in zip(rates, names)]]
+    rates, err = _rates_and_errors([pooled[n] for n in names])
     fig, ax = plt.subplots(figsize=(8, 0.4 * len(names) + 1.5))
     ax.barh(names, rates, xerr=err, color="#4c72b0", capsize=3)
     ax.set_xlim(0, 1.02)
     ax.set_xlabel("success (95 % Wilson interval)")
     ax.invert_yaxis()
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path.name
+    return _save(plt, fig, path)
 
 
 def _plot_decay(results: dict, path: Path) -> str | None:
@@ -136,15 +131,23 @@ def _plot_decay(results: dict, path: Path) -> str | None:
     decays = [float(d) for d in results["decay"]]
     fig, ax = plt.subplots(figsize=(6, 4))
     for name in next(iter(results["decay"].values())):
-        s = [results["decay"][d][name] for d in results["decay"]]
-        rates = [x["rate"] for x in s]
-        ax.errorbar(decays, rates, yerr=[[r - x["interval_95"][0] for r, x in zip(rates, s)],
-                                         [x["interval_95"][1] - r for r, x in zip(rates, s)]],
-                    marker="o", capsize=3, label=name)
+        rates, err = _rates_and_errors([results["decay"][d][name] for d in results["decay"]])
+        ax.errorbar(decays, rates, yerr=err, marker="o", capsize=3, label=name)
     ax.set_ylim(0, 1.02)
     ax.set_xlabel("decay d")
     ax.set_ylabel("success (95 % Wilson interval)")
     ax.legend()
+    return _save(plt, fig, path)
+
+
+def _rates_and_errors(summaries: list[dict]) -> tuple[list[float], list[list[float]]]:
+    """Rates and their interval's distances below and above, as matplotlib's error bars take them."""
+    rates = [s["rate"] for s in summaries]
+    return rates, [[r - s["interval_95"][0] for r, s in zip(rates, summaries)],
+                   [s["interval_95"][1] - r for r, s in zip(rates, summaries)]]
+
+
+def _save(plt, fig, path: Path) -> str:
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
