@@ -11,6 +11,21 @@ import numpy as np
 from sklearn.mixture import GaussianMixture
 
 
+def two_log_groups(values: np.ndarray, floor: float = 0.0, seed: int = 0) -> GaussianMixture | None:
+    """A two-component Gaussian mixture on log10 of the ``values`` above ``floor`` (their absolute
+    values), or None when fewer than ten are left or BIC prefers one component: the reading of
+    "small values and large ones" that :func:`log_two_means_split`, ``skilligent.clearance`` and
+    ``skilligent.pipeline.incidental_noise`` share."""
+    x = np.abs(np.asarray(values, dtype=float))
+    x = np.log10(x[x > floor]).reshape(-1, 1)
+    if len(x) < 10:
+        return None
+    two = GaussianMixture(2, random_state=seed).fit(x)
+    if two.bic(x) >= GaussianMixture(1, random_state=seed).fit(x).bic(x):
+        return None
+    return two
+
+
 def log_two_means_split(values: np.ndarray, floor: float = 0.0, seed: int = 0) -> float | None:
     """The split of the ``values`` above ``floor`` into two groups that minimises the squared
     spread of their logs within the groups (exact two-means in one dimension), at the geometric
@@ -19,13 +34,10 @@ def log_two_means_split(values: np.ndarray, floor: float = 0.0, seed: int = 0) -
 
     Unlike a mixture's posterior crossing it does not fit each group's width, so a long tail of
     tiny values in the small group does not drag the split into it."""
+    if two_log_groups(values, floor, seed) is None:
+        return None
     x = np.abs(np.asarray(values, dtype=float))
     x = np.sort(np.log10(x[x > floor]))
-    if len(x) < 10:
-        return None
-    X = x.reshape(-1, 1)
-    if GaussianMixture(2, random_state=seed).fit(X).bic(X) >= GaussianMixture(1, random_state=seed).fit(X).bic(X):
-        return None
     n = len(x)
     csum, csq = np.cumsum(x), np.cumsum(x * x)
     k = np.arange(1, n)  # the first k values form the small group

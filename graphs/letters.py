@@ -19,11 +19,9 @@ has no edge at all, not even inside a letter: only the action probabilities deci
 """
 from __future__ import annotations
 
-import os
-
 import networkx as nx
 
-from modelio import Fields, read_fields
+from modelio import Fields
 
 FORMAT = "skilligent.letter-graph/1"
 
@@ -32,10 +30,7 @@ KEYS = ("format", "name", "letters", "mapping", "mapping_method", "goal", "seque
 
 
 def letter_graph_from_dict(data, path: str | None = None) -> nx.DiGraph:
-    top = Fields(data, path).require_format(FORMAT)
-    unknown = sorted(set(data) - set(KEYS))
-    if unknown:
-        raise top.error(f"unknown key (known: {', '.join(KEYS)})", unknown[0])
+    top = Fields(data, path).require_format(FORMAT).only(KEYS)
     letters = top.sub("letters").data
     mapping = top.sub("mapping")
     options: dict[str, list[str]] = {}
@@ -66,7 +61,3 @@ def letter_graph_from_dict(data, path: str | None = None) -> nx.DiGraph:
     G.graph["nominal"] = list(dict.fromkeys(chain))
     return G
 
-
-def read_letter_graph(path: str | os.PathLike) -> nx.DiGraph:
-    """Read, validate and expand a letter graph; errors name the file and the field."""
-    return letter_graph_from_dict(read_fields(path, FORMAT).data, str(path))

@@ -37,6 +37,14 @@ class Fields:
             raise self.error(f"expected {expected!r}, got {self.raw('format')!r}", "format")
         return self
 
+    def only(self, known: tuple[str, ...]) -> "Fields":
+        """Refuse a key not in ``known``: a typo (``unavailable_sensor:``) must not read as if the
+        key were absent."""
+        unknown = sorted(map(str, set(self.data) - set(known)))
+        if unknown:
+            raise self.error(f"unknown key (known: {', '.join(known)})", unknown[0])
+        return self
+
     def has(self, key: str) -> bool:
         return key in self.data
 

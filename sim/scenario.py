@@ -165,16 +165,8 @@ TARGET_FRAME = {"put": "teabag", "to": "cup"}
 FRAMES = ("teabag", "cup", "kettle", "table")
 
 
-def _no_unknown_keys(f: Fields, data, known: tuple[str, ...]) -> None:
-    """A typo (``unavailable_sensor:``) must not run as if the key were absent."""
-    unknown = sorted(set(data) - set(known)) if isinstance(data, dict) else []
-    if unknown:
-        raise f.error(f"unknown key (known: {', '.join(known)})", str(unknown[0]))
-
-
 def scenario_from_dict(data, path: str | None = None) -> Scenario:
-    top = Fields(data, path).require_format(FORMAT)
-    _no_unknown_keys(top, data, KEYS)
+    top = Fields(data, path).require_format(FORMAT).only(KEYS)
     pl = top.sub("placement")
     placement = {}
     for e, n in (("teabag", 2), ("cup", 2), ("kettle", 2), ("hand", 3)):
@@ -187,10 +179,7 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
     if not isinstance(raw_events, list):
         raise top.error("expected a list of events", "events")
     for k, raw in enumerate(raw_events):
-        f = Fields(raw, path, f"events[{k}]")
-        if not isinstance(raw, dict):
-            raise top.error("expected a mapping {type, trigger, ...}", f"events[{k}]")
-        _no_unknown_keys(f, raw, EVENT_KEYS)
+        f = Fields(raw, path, f"events[{k}]").only(EVENT_KEYS)
         kind = f.string("type", choices=EVENT_TYPES)
         trigger = trigger_from_fields(f.sub("trigger"))
         params = {}
@@ -204,7 +193,7 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
         if f.has("speed"):
             params["speed"] = f.number("speed", positive=True)
         if f.has("frame"):
-            if kind not in ("snatch_teabag", "knock_teabag", "move_cup"):
+            if not any(key in params for key in TARGET_FRAME):
                 raise f.error("only an event with a destination (put, to) has a frame", "frame")
             params["frame"] = f.string("frame", choices=FRAMES)
         events.append(Event(kind, trigger, params))
@@ -219,12 +208,9 @@ def _sensor_conditions(top: Fields) -> dict:
     if not top.has("sensors"):
         return {}
     raw = top.raw("sensors")
-    f = top.sub("sensors")
     if not isinstance(raw, dict):
         raise top.error("expected a mapping {noise, dropout, latency}", "sensors")
-    unknown = sorted(set(raw) - {"noise", "dropout", "latency"})
-    if unknown:
-        raise f.error(f"unknown key {unknown[0]!r} (known: noise, dropout, latency)", unknown[0])
+    f = top.sub("sensors").only(("noise", "dropout", "latency"))
     out = {}
     if "noise" in raw:
         out["noise"] = f.number("noise", nonnegative=True)

@@ -54,10 +54,7 @@ def load_campaign(path: str | os.PathLike, quick: bool = False) -> Campaign:
     file and the field."""
     path = Path(path)
     data = read_mapping(path)
-    top = Fields(data, str(path)).require_format(FORMAT)
-    unknown = sorted(set(data) - {"format", "name", "quick", *SECTIONS})
-    if unknown:
-        raise top.error(f"unknown key (known: name, quick, {', '.join(SECTIONS)})", unknown[0])
+    top = Fields(data, str(path)).require_format(FORMAT).only(("format", "name", "quick", *SECTIONS))
     sections = {s: dict(top.sub(s).data) for s in SECTIONS}
     if quick:
         q = top.sub("quick")

@@ -25,8 +25,8 @@ from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 import numpy as np
-from sklearn.mixture import GaussianMixture
 
+from affordance.magnitudes import two_log_groups
 from skilligent.relations import distance, entity_pairs, pair_name
 
 RESOLUTION = 1e-4  # m: the noise floor of a tracked distance (skilligent.pipeline), below it no change is read
@@ -34,26 +34,11 @@ STILL_TICKS = 12  # half a second at 25 Hz without motion: the person has stoppe
 KEPT_SHARE = 0.9  # a pair is kept if at least this share of a skill's segments kept it (one in ten may jostle it)
 
 
-def two_log_groups(values: np.ndarray, floor: float = 0.0, seed: int = 0) -> GaussianMixture | None:
-    """A two-component Gaussian mixture on log10 of the ``values`` above ``floor`` (their absolute
-    values), or None when fewer than ten are left or BIC prefers one component: the reading of
-    "small changes and large ones" that :func:`still_threshold` and
-    ``skilligent.pipeline.incidental_noise`` share."""
-    x = np.abs(np.asarray(values, dtype=float))
-    x = np.log10(x[x > floor]).reshape(-1, 1)
-    if len(x) < 10:
-        return None
-    two = GaussianMixture(2, random_state=seed).fit(x)
-    if two.bic(x) >= GaussianMixture(1, random_state=seed).fit(x).bic(x):
-        return None
-    return two
-
-
 def still_threshold(changes: np.ndarray, seed: int = 0) -> float | None:
     """The change, m, between "kept" and "moved".
 
     Changes at or below ``RESOLUTION`` are no change at all; the rest form two groups, jitter and
-    motion (:func:`two_log_groups`); the threshold is where the larger component's posterior
+    motion (:func:`affordance.magnitudes.two_log_groups`); the threshold is where the larger component's posterior
     passes one half. None when no two groups can be read from them.
     """
     two = two_log_groups(changes, RESOLUTION, seed)

@@ -5,6 +5,9 @@ import argparse
 import sys
 
 
+PLACEMENTS = ("random", "file", "wide")  # skilligent.evaluation.PLACEMENTS (not imported here: it loads pybullet)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="skilligent", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -43,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("--plot", help="plot motivation over time to this PNG")
     run.add_argument("--trial", type=int, default=-1, help="use trial N's randomised placement (default: the file's)")
     run.add_argument("--seed", type=int, default=0, help="the placement seed of --trial (as in eval --seed)")
-    run.add_argument("--placements", choices=["random", "file", "wide"], default="random",
+    run.add_argument("--placements", choices=PLACEMENTS, default="random",
                      help="how --trial places the entities (as in eval --placements)")
     ev = sub.add_parser("eval", help="many episodes of scenarios, in parallel, with a success table")
     ev.add_argument("--models", default="models/tea_service", help="a model folder")
@@ -61,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--sensors", choices=["models", "default", "perfect"], default="models",
                     help="the sensors the scenarios' conditions apply to: the models' demos' own (default), "
                          "the default noisy ones, or perfect ones")
-    ev.add_argument("--placements", choices=["random", "file", "wide"], default="random",
+    ev.add_argument("--placements", choices=PLACEMENTS, default="random",
                     help="trials' placements: drawn from the demonstrated ranges (random), the scenario file's own "
                          "(file), or drawn from ranges widened by half their width past each end (wide)")
     ev.add_argument("--graph", default="", help="a motivation graph file to use instead of the models' own "

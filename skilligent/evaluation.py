@@ -54,8 +54,7 @@ def trial_scenario(scenario: Scenario, trial: int, seed: int = 0, placements: st
     end; ``file``: the file's own), its ``fixed`` entities left where the
     file puts them, and every event's destination moved along with its frame's entity
     (:mod:`sim.scenario`). The trial's random moments and sensor noise are seeded by (seed, trial)."""
-    if placements not in PLACEMENTS:
-        raise ValueError(f"placements must be one of {PLACEMENTS}, got {placements!r}")
+    _one_of("placements", placements, PLACEMENTS)
     out = deepcopy(scenario)
     out.seed = (int(seed), int(trial))  # the trial's random moments (``time_between`` triggers)
     if placements == "file":
@@ -124,15 +123,15 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
 SENSOR_BASES = ("models", "default", "perfect")
 
 
-def _check_sensor_base(which: str) -> None:
-    if which not in SENSOR_BASES:
-        raise ValueError(f"sensors must be one of {SENSOR_BASES}, got {which!r}")
+def _one_of(what: str, value: str, choices: tuple[str, ...]) -> None:
+    if value not in choices:
+        raise ValueError(f"{what} must be one of {choices}, got {value!r}")
 
 
 def base_sensors(models: ModelFolder, which: str = "models") -> SensorModel:
     """The sensors a scenario's conditions apply to: those of the models' demonstrations
     (``models``), the default noisy ones (``default``) or perfect ones (``perfect``)."""
-    _check_sensor_base(which)
+    _one_of("sensors", which, SENSOR_BASES)
     return {"models": models.sensors, "default": SensorModel(), "perfect": SensorModel.perfect()}[which]
 
 
@@ -182,9 +181,8 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
     ``graph`` a motivation graph file used instead of the models' own (:meth:`ModelFolder.with_graph`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
     rules = rule_set(rules)
-    _check_sensor_base(sensors)  # before any worker starts
-    if placements not in PLACEMENTS:
-        raise ValueError(f"placements must be one of {PLACEMENTS}, got {placements!r}")
+    _one_of("sensors", sensors, SENSOR_BASES)  # before any worker starts
+    _one_of("placements", placements, PLACEMENTS)
     if graph:  # a bad graph file is reported before any worker starts
         load_model_folder(models_dir).with_graph(graph)
     jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements, str(graph)) for s in seeds

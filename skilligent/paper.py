@@ -30,14 +30,17 @@ from skilligent.agent import DEFAULT_RULES
 from skilligent.campaign import Campaign
 from skilligent.evaluation import Job, run_jobs, summarise
 
-PAPER_TUPLES, PAPER_CLUSTERS = 700, 31  # the paper's Table I
+# The paper's figures: Table I's tuples and clusters; Fig. 9(b), "above 75 % on average even with
+# the abnormal graphs".
+PAPER = {"tuples": 700, "clusters": 31, "graphs_average": 0.75}
 
 
 def job_key(job: Job) -> str:
-    """Everything that defines an episode, as one string (the scenario by its file name)."""
+    """Everything that defines an episode, as one string (files by their names, so that a campaign
+    folder that moved still knows its episodes)."""
     d = asdict(job)
-    d["scenario_path"] = Path(job.scenario_path).name
-    d["models_dir"] = Path(job.models_dir).name
+    for key in ("scenario_path", "models_dir", "graph"):
+        d[key] = Path(d[key]).name
     return json.dumps(d, sort_keys=True)
 
 
@@ -52,15 +55,15 @@ def run_campaign(campaign: Campaign, out: str | Path, workers: int | None = None
         tables[str(seed)] = _models(out, seed, demos, say)
     cache = EpisodeCache(out / "episodes.jsonl")
     models = {seed: str(out / "models" / f"seed_{seed}") for seed in campaign.demo_seeds}
-    rules = tuple(DEFAULT_RULES)
-    pert = [Job(models[s], sc, k, p, 0.5, rules, "recursion", "models", "random") for s in campaign.demo_seeds
-            for sc in campaign.scenarios for p in campaign.placement_seeds for k in range(campaign.trials)]
     first = models[campaign.demo_seeds[0]]
-    dec = [Job(first, sc, k, p, d, rules, "recursion", "models", "random") for d in campaign.decays
-           for sc in campaign.decay_scenarios for p in campaign.decay_placement_seeds for k in range(campaign.decay_trials)]
     graph_files = _graph_types(out, campaign)
-    gra = [Job(first, sc, k, p, 0.5, rules, "recursion", "models", "random", graph_files[t]) for t in campaign.graph_types
-           for sc in campaign.graph_scenarios for p in campaign.graph_placement_seeds for k in range(campaign.graph_trials)]
+    pert = [job for s in campaign.demo_seeds
+            for job in _episodes(models[s], campaign.scenarios, campaign.placement_seeds, campaign.trials)]
+    dec = [job for d in campaign.decays for job in _episodes(first, campaign.decay_scenarios,
+                                                             campaign.decay_placement_seeds, campaign.decay_trials, d)]
+    gra = [job for t in campaign.graph_types for job in _episodes(first, campaign.graph_scenarios,
+                                                                  campaign.graph_placement_seeds, campaign.graph_trials,
+                                                                  graph=graph_files[t])]
     every = pert + dec + gra
     say(f"{len(pert)} perturbation, {len(dec)} decay and {len(gra)} graph-type episodes "
         f"({cache.count(every)} already done)")
@@ -68,16 +71,21 @@ def run_campaign(campaign: Campaign, out: str | Path, workers: int | None = None
     results = {
         "campaign": campaign.as_dict(),
         "table1": tables,
-        "paper": {"tuples": PAPER_TUPLES, "clusters": PAPER_CLUSTERS},
+        "paper": PAPER,
         "perturbations": {str(s): summarise([cache.get(j) for j in pert if j.models_dir == models[s]])
                           for s in campaign.demo_seeds},
         "perturbations_pooled": summarise([cache.get(j) for j in pert]),
         "decay": {str(d): summarise([cache.get(j) for j in dec if j.decay == d]) for d in campaign.decays},
         "graphs": {t: summarise([cache.get(j) for j in gra if j.graph == graph_files[t]]) for t in campaign.graph_types},
-        "paper_graphs_average": 0.75,  # "above 75 % on average even with the abnormal graphs"
     }
     atomic_write_text(out / "results.json", json.dumps(results, indent=1) + "\n")
     return results
+
+
+def _episodes(models_dir: str, scenarios, placement_seeds, trials: int, decay: float = 0.5, graph: str = "") -> list[Job]:
+    """Every trial of every scenario on every placement seed, with the default decision."""
+    return [Job(models_dir, sc, k, p, decay, tuple(DEFAULT_RULES), "recursion", "models", "random", graph)
+            for sc in scenarios for p in placement_seeds for k in range(trials)]
 
 
 class EpisodeCache:

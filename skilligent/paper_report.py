@@ -93,8 +93,7 @@ def _graphs(results: dict, figure: str | None) -> list[str]:
     for t, per in graphs.items():
         mean = sum(per[n]["rate"] for n in names) / len(names)
         lines.append(f"| {t} | " + " | ".join(_rate(per[n]) for n in names) + f" | {mean:.0%} |")
-    paper = results.get("paper_graphs_average", 0.75)
-    lines += ["", f"The paper: above {paper:.0%} on average, abnormal graphs included.", ""]
+    lines += ["", f"The paper: above {results['paper']['graphs_average']:.0%} on average, abnormal graphs included.", ""]
     return lines + ([f"![success per graph type and scenario]({figure})", ""] if figure else [])
 
 

@@ -15,11 +15,12 @@ import numpy as np
 from sklearn.mixture import GaussianMixture
 
 from affordance.learning import AffordanceLearner
+from affordance.magnitudes import two_log_groups
 from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
-from skilligent.clearance import learn_clearance, two_log_groups
+from skilligent.clearance import learn_clearance
 from skilligent.decision import option_id
 from skilligent.relations import distance, entity_pairs, pair_name
 from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
