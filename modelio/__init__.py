@@ -6,6 +6,7 @@ mid-write leaves the old file intact.
 """
 from modelio.errors import ModelFileError
 from modelio.fields import Fields
-from modelio.files import atomic_write_text, read_fields, read_mapping, write_mapping
+from modelio.files import atomic_write_text, read_fields, read_mapping, replace_folder, write_mapping
 
-__all__ = ["ModelFileError", "Fields", "atomic_write_text", "read_fields", "read_mapping", "write_mapping"]
+__all__ = ["ModelFileError", "Fields", "atomic_write_text", "read_fields", "read_mapping", "replace_folder",
+           "write_mapping"]

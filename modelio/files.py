@@ -3,9 +3,10 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import tempfile
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import yaml
 
@@ -22,9 +23,14 @@ def default_mode(directory: bool = False) -> int:
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
-    """Write ``text`` to ``path`` so that readers see either the old or the new file, never half.
+    """Write ``text`` (UTF-8) to ``path`` so that readers see either the old or the new file, never half."""
+    atomic_write_bytes(path, text.encode("utf-8"))
 
-    The text goes to a temporary file in the same folder, is flushed to disk, then renamed over the
+
+def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``path`` so that readers see either the old or the new file, never half.
+
+    The bytes go to a temporary file in the same folder, are flushed to disk, then renamed over the
     target (``os.replace`` is atomic on POSIX and Windows).
     """
     path = Path(path)
@@ -32,8 +38,8 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         os.fchmod(fd, default_mode())  # readable like any file the user writes, not mkstemp's 0600
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(tmp, path)
@@ -41,6 +47,30 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def replace_folder(out: str | os.PathLike, fill: Callable[[Path], None]) -> Path:
+    """Write a folder whole or not at all: ``fill(tmp)`` writes into a sibling temporary folder,
+    which then takes the place of ``out`` (an earlier folder there is replaced, none of its files
+    left behind; an interruption leaves the earlier folder as it was). Returns ``out``."""
+    final = Path(out)
+    final.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.", dir=final.parent))
+    os.chmod(tmp, default_mode(directory=True))  # a folder like any other, not mkdtemp's private 0700
+    try:
+        fill(tmp)
+        if final.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{final.name}.old.", dir=final.parent))
+            old.rmdir()
+            final.rename(old)
+            tmp.rename(final)
+            shutil.rmtree(old)
+        else:
+            tmp.rename(final)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return final
 
 
 def write_mapping(path: str | os.PathLike, data: dict[str, Any]) -> None:

@@ -1,14 +1,20 @@
-"""Generating the data set: configurations x demonstrations, in parallel on every core."""
+"""Generating the data set: configurations x demonstrations, on any executor.
+
+Each demonstration is recorded where the executor runs it (a worker process, or a machine of a
+cluster) and comes back as its files' bytes; only this process writes into the data set's folder.
+"""
 from __future__ import annotations
 
 import os
-from concurrent.futures import ProcessPoolExecutor
+import shutil
+import tempfile
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
 from modelio import write_mapping
+from modelio.bundle import read_tree, write_tree
 from sim.demo_format import save_demo
 from sim.physics import physics_settings
 from sim.placements import make_placements, placement_from_dict
@@ -27,16 +33,22 @@ def demo_order(seed: int, orders: Sequence[str]) -> str:
     return orders[int(np.random.default_rng([seed, ORDER_STREAM]).integers(len(orders)))]
 
 
-def _one(job: tuple[str, dict, int, str, dict, str, str, dict | None]) -> tuple[str, dict]:
-    demo_id, placement, seed, out, physics, order, style, sensors = job
+def record_job(context, job: tuple[str, dict, int, dict, str, str, dict | None]) -> tuple[str, dict, dict[str, bytes]]:
+    """One demonstration, recorded into a private folder and returned as (id, its predicates, its
+    files by relative path); ``context`` is unused (an executor's shared value)."""
+    demo_id, placement, seed, physics, order, style, sensors = job
     demo, truth = record_demo(demo_id, placement_from_dict(placement), seed, physics=physics, order=order, style=style,
                               sensors=SensorModel.from_dict(sensors))
-    save_demo(out, demo, truth)
-    return demo_id, truth["predicates"]
+    where = tempfile.mkdtemp(prefix="skilligent-demo-")
+    try:
+        save_demo(where, demo, truth)
+        return demo_id, truth["predicates"], read_tree(where)
+    finally:
+        shutil.rmtree(where, ignore_errors=True)
 
 
 def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 5, seed: int = 0,
-                   workers: int | None = None, progress: Callable[[int, int], None] | None = None,
+                   executor=None, progress: Callable[[int, int], None] | None = None,
                    physics: Mapping[str, bool] | None = None, orders: Sequence[str] = ("teabag_first",),
                    style: str = "classic", sensors: SensorModel | None = None) -> dict:
     """Write ``configs * per_config`` demos into ``out``; returns a summary.
@@ -44,7 +56,9 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     ``physics`` are the world's settings (:mod:`sim.physics`; the defaults if None). Each demo is
     served in one of ``orders``, drawn from its seed (:func:`demo_order`), by a teacher of
     ``style`` (:class:`sim.teacher.Teacher`); the index states the mix. ``sensors`` is what the
-    robot's sensors record (:mod:`sim.noise`; None: perfect).
+    robot's sensors record (:mod:`sim.noise`; None: perfect). ``executor`` runs the recordings: any
+    object with ``map(fn, items, context, on_result)`` in the items' order (the application's
+    :mod:`skilligent.executor`); None records them here, one after the other.
 
     Demo ``k`` of configuration ``c`` is seeded by (seed, c, k) alone, so the files do not depend on
     the number of workers or the order they finish in.
@@ -61,30 +75,34 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     for c, placement in enumerate(placements):
         for k in range(per_config):
             demo_seed = int(seed * 1_000_003 + c * 1000 + k)
-            jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), demo_seed, str(out), settings,
+            jobs.append((f"demo_c{c:02d}_{k:02d}", placement.as_dict(), demo_seed, settings,
                          demo_order(demo_seed, orders), style, noisy))
-    results = {}
-    workers = workers or os.cpu_count() or 1
-    if workers == 1:
-        for n, job in enumerate(jobs, 1):
-            demo_id, pred = _one(job)
-            results[demo_id] = pred
-            if progress:
-                progress(n, len(jobs))
+    results, lost = {}, {}
+
+    def keep(job, result) -> None:
+        if not isinstance(result, tuple):  # the executor's record of a recording it could not run
+            lost[job[0]] = getattr(result, "cause", str(result))
+            return
+        demo_id, pred, files = result
+        write_tree(out, files)
+        results[demo_id] = pred
+        if progress:
+            progress(len(results) + len(lost), len(jobs))
+
+    if executor is None:
+        for job in jobs:
+            keep(job, record_job(None, job))
     else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            for n, (demo_id, pred) in enumerate(pool.map(_one, jobs), 1):
-                results[demo_id] = pred
-                if progress:
-                    progress(n, len(jobs))
+        executor.map(record_job, jobs, None, keep)
     index = {
         "format": "skilligent.demo-index/1",
         "seed": seed,
         "teacher": {"orders": orders, "style": style},
         **({"sensors": noisy} if noisy else {}),
         "configs": [{"id": f"c{c:02d}", "placement": p.as_dict()} for c, p in enumerate(placements)],
-        "demos": [{"id": j[0], "config": f"c{int(j[0][6:8]):02d}"} for j in jobs],
+        "demos": [{"id": j[0], "config": f"c{int(j[0][6:8]):02d}"} for j in jobs if j[0] in results],
+        **({"lost": lost} if lost else {}),
     }
     write_mapping(out / "index.yaml", index)
     complete = sum(1 for p in results.values() if p["complete"])
-    return {"demos": len(jobs), "complete": complete, "out": str(out)}
+    return {"demos": len(jobs), "complete": complete, "lost": lost, "out": str(out)}

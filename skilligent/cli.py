@@ -21,7 +21,7 @@ def main(argv: list[str] | None = None) -> int:
     demos.add_argument("--configs", type=_positive, default=10, help="placements of the entities")
     demos.add_argument("--per-config", type=_positive, default=5, help="demonstrations per placement")
     demos.add_argument("--seed", type=int, default=0)
-    demos.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
+    _campaign_options(demos)
     demos.add_argument("--coupled-fingers", action="store_true",
                        help="couple the fingers by a gear, as the real Panda hand (sim.world.TeaWorld)")
     demos.add_argument("--box-finger-pads", action="store_true",
@@ -54,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--trials", type=_positive, default=50, help="randomised trials per scenario")
     ev.add_argument("--seed", type=int, nargs="+", default=[0],
                     help="seed of the trials' placements; several pool independent sets (N trials each)")
-    ev.add_argument("--workers", type=_positive, default=None, help="processes (default: every core)")
+    _campaign_options(ev)
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
     ev.add_argument("--rules", nargs="*", default=None, metavar="RULE",
@@ -76,14 +76,14 @@ def main(argv: list[str] | None = None) -> int:
     tea.add_argument("--models", default="data/models", help="model folder to learn into")
     tea.add_argument("--trials", type=_positive, default=50, help="randomised trials per scenario")
     tea.add_argument("--seed", type=int, default=0)
-    tea.add_argument("--workers", type=int, default=None)
+    _campaign_options(tea)
     tea.add_argument("--json", default="data/tea_service.json", help="where the results go")
     paper = sub.add_parser("paper", help="the paper's experiments, from demonstrations to report.md and figures")
     paper.add_argument("--out", required=True, help="the campaign folder (finished steps and episodes are kept)")
     paper.add_argument("--campaign", default=None, help="a campaign file (default: experiments/paper.yaml)")
     paper.add_argument("--quick", action="store_true", help="the campaign's reduced quick block (a smoke run)")
     paper.add_argument("--plot-only", action="store_true", help="rebuild report.md and the figures from results.json")
-    paper.add_argument("--workers", type=_positive, default=None, help="processes (default: every core)")
+    _campaign_options(paper)
     render = sub.add_parser("render", help="replay a recorded demo and render it to a GIF or PNG frames")
     render.add_argument("demo", help="a demo manifest (.yaml)")
     render.add_argument("--out", required=True, help="a .gif file, or a folder for PNG frames")
@@ -103,6 +103,32 @@ def main(argv: list[str] | None = None) -> int:
 
 class UsageError(Exception):
     """A value the user gave that the command cannot use (printed as one line, exit 2)."""
+
+
+def _campaign_options(p: argparse.ArgumentParser) -> None:
+    """Where a campaign runs and what it says while it does (skilligent.executor, skilligent.progress)."""
+    p.add_argument("--workers", type=_positive, default=None,
+                   help="local processes (default: every core); with --cluster auto, the CPUs of the local Ray")
+    p.add_argument("--cluster", default=None, metavar="ADDRESS",
+                   help="run on Ray: 'auto' (RAY_ADDRESS if set, else a local Ray started here) or ray://HOST:PORT "
+                        "(needs the optional extra: pip install -e '.[cluster]')")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
+def _executor(args):
+    """The executor ``args`` ask for; a missing Ray or an unreachable cluster is a usage error."""
+    from skilligent.executor import ClusterUnavailable, make_executor
+
+    try:
+        return make_executor(args.workers, args.cluster)
+    except ClusterUnavailable as err:
+        raise UsageError(str(err)) from None
+
+
+def _progress(args, what: str = "episodes"):
+    from skilligent.progress import Progress
+
+    return Progress(what, quiet=args.quiet)
 
 
 def _render_target(path: str) -> None:
@@ -130,15 +156,6 @@ def _motion_demo(args) -> int:
     return 0
 
 
-def _progress(done: int, total: int, what: str = "demos") -> None:
-    width = 30
-    filled = int(width * done / total)
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {what}")
-    if done == total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
-
-
 def _stage(start: float):
     """A progress callback for learning: each stage on stderr with the seconds since ``start``."""
     import time
@@ -156,11 +173,21 @@ def _demos(args) -> int:
     from sim.noise import SensorModel
     from sim.physics import PHYSICS_DEFAULTS
 
+    from skilligent.executor import Interrupted
+
     start = time.perf_counter()
-    # One flag per physics setting, named after it.
-    summary = generate_demos(args.out, args.configs, args.per_config, args.seed, args.workers, _progress,
-                             physics={name: getattr(args, name) for name in PHYSICS_DEFAULTS}, orders=args.orders,
-                             style=args.style, sensors=SensorModel() if args.sensors == "default" else None)
+    try:
+        with _executor(args) as executor:
+            # One flag per physics setting, named after it.
+            summary = generate_demos(args.out, args.configs, args.per_config, args.seed, executor, _progress(args, "demos"),
+                                     physics={name: getattr(args, name) for name in PHYSICS_DEFAULTS},
+                                     orders=args.orders, style=args.style,
+                                     sensors=SensorModel() if args.sensors == "default" else None)
+    except Interrupted as stop:
+        print(f"\ninterrupted: {len(stop.results)} demonstrations written to {args.out} (no index.yaml)", file=sys.stderr)
+        return 130
+    for demo_id, cause in summary["lost"].items():
+        print(f"{demo_id}: not recorded: {cause}", file=sys.stderr)
     print(f"{summary['complete']}/{summary['demos']} demonstrations complete the task, "
           f"written to {summary['out']} in {time.perf_counter() - start:.1f} s")
     return 0 if summary["complete"] == summary["demos"] else 1
@@ -222,43 +249,51 @@ def _scenario_paths(where: str) -> list:
     return sorted(p.glob("*.yaml")) if p.is_dir() else [p]
 
 
-def _evaluate(models: str, paths, trials: int, seed: int | list[int], workers, json_path, decay: float = 0.5,
+def _evaluate(models: str, paths, trials: int, seed: int | list[int], args, json_path, decay: float = 0.5,
               rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random",
               graph: str = "") -> dict:
+    """Run and report an evaluation on the executor ``args`` ask for. The JSON at ``json_path`` holds
+    only what the seeds fix (the same bytes on any executor and number of workers); the wall-clock
+    times go beside it, into ``<name>.timing.json``."""
     import json
     import time
+    from pathlib import Path
 
     from modelio import atomic_write_text
+    from sim.scenario import load_scenario
     from skilligent.agent import DEFAULT_RULES, rule_set
-    from skilligent.evaluation import Interrupted, evaluate, summarise, table
+    from skilligent.evaluation import Interrupted, evaluate, split_timing, summarise, table
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
-    from sim.scenario import load_scenario
-
     if not paths:
         raise FileNotFoundError("no scenario files (*.yaml) found")
     for path in paths:  # a bad scenario is reported before minutes of loading and running
         load_scenario(path)
     start = time.perf_counter()
     interrupted = False
-    try:
-        results = evaluate(models, paths, trials, seed, workers, lambda d, n: _progress(d, n, "episodes"), decay, rules,
-                           mvp, sensors, placements, graph)
-    except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
-        results, interrupted = stop.results, True
-        print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
+    with _executor(args) as executor:
+        try:
+            results = evaluate(models, paths, trials, seed, progress=_progress(args), decay=decay, rules=rules, mvp=mvp,
+                               sensors=sensors, placements=placements, graph=graph, executor=executor)
+        except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
+            results, interrupted = stop.results, True
+            print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
+        where = executor.describe()
     wall = time.perf_counter() - start
     summary = summarise(results)
     print(table(summary))
+    episodes, wall_times = split_timing(results)
     report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
               "mvp": mvp, "sensors": sensors, "placements": placements, "graph": graph, "interrupted": interrupted,
-              "wall_s": round(wall, 1),
-              "episodes_per_min": round(60 * len(results) / wall, 2), "summary": summary, "episodes": results}
-    print(f"{len(results)} episodes in {wall:.0f} s ({report['episodes_per_min']} per minute)")
+              "summary": summary, "episodes": episodes}
+    timing = {"executor": where, "wall_s": round(wall, 1), "episodes_per_min": round(60 * len(results) / wall, 2),
+              "episode_wall_s": [round(t, 3) for t in wall_times]}
+    print(f"{len(results)} episodes in {wall:.0f} s ({timing['episodes_per_min']} per minute, {where})")
     if json_path:
         atomic_write_text(json_path, json.dumps(report, indent=1) + "\n")
+        atomic_write_text(Path(json_path).with_suffix(".timing.json"), json.dumps(timing, indent=1) + "\n")
     print(json.dumps({"summary": {k: {"trials": v["trials"], "rate": v["rate"]} for k, v in summary.items()},
-                      "episodes_per_min": report["episodes_per_min"]}))
+                      "episodes_per_min": timing["episodes_per_min"]}))
     return report
 
 
@@ -271,7 +306,7 @@ def _eval(args) -> int:
         raise UsageError(str(err)) from None
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
-    report = _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args.workers, args.json,
+    report = _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args, args.json,
                        args.decay, rules, args.mvp, args.sensors, args.placements, args.graph)
     return 130 if report["interrupted"] else 0
 
@@ -288,7 +323,8 @@ def _tea_service(args) -> int:
     demos_dir = Path(args.demos)
     if not list(demos_dir.glob("*.yaml")):
         print(f"generating 50 demonstrations into {demos_dir}")
-        generate_demos(demos_dir, 10, 5, args.seed, args.workers, _progress)
+        with _executor(args) as executor:
+            generate_demos(demos_dir, 10, 5, args.seed, executor, _progress(args, "demos"))
     else:
         print(f"reusing the demonstrations in {demos_dir}")
     demos = load_demo_folder(demos_dir)
@@ -297,7 +333,7 @@ def _tea_service(args) -> int:
     write_model_folder(args.models, models, demos, args.seed)
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances -> {args.models}")
     here = Path(__file__).resolve().parent.parent / "sim" / "scenarios"
-    _evaluate(args.models, sorted(here.glob("*.yaml")), args.trials, args.seed, args.workers, args.json)
+    _evaluate(args.models, sorted(here.glob("*.yaml")), args.trials, args.seed, args, args.json)
     return 0
 
 
@@ -319,7 +355,8 @@ def _paper(args) -> int:
     campaign = load_campaign(campaign_file, quick=args.quick)
     start = time.perf_counter()
     try:
-        run_campaign(campaign, args.out, args.workers, _stage(start), lambda d, n: _progress(d, n, "episodes"))
+        with _executor(args) as executor:
+            run_campaign(campaign, args.out, executor, _stage(start), lambda what: _progress(args, what))
     except Interrupted as stop:  # finished episodes are in the campaign folder: run again to go on
         print(f"\ninterrupted: {len(stop.results)} more episodes kept in {args.out}; run again to resume",
               file=sys.stderr)

@@ -7,21 +7,21 @@ they act on, so "put the teabag 10 cm nearer the robot" stays that in every tria
 """
 from __future__ import annotations
 
-import os
 import time
-from concurrent.futures import ProcessPoolExecutor
 from copy import deepcopy
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
+from modelio.bundle import forget, pack, unpack
 from sim.noise import SensorModel
 from sim.placements import WIDE, make_placements
 from sim.predicates import predicates
 from sim.scenario import TARGET_FRAME, Scenario, load_scenario
 from skilligent.agent import DEFAULT_RULES, Agent, Trace, rule_set, run_episode
+from skilligent.executor import Executor, Failed, Interrupted, make_executor
 from skilligent.model_folder import ModelFolder, load_model_folder
 
 # Trials draw placements from (EVAL_STREAM, seed): a stream the demonstrations (seed, 7919) never use.
@@ -136,12 +136,14 @@ def base_sensors(models: ModelFolder, which: str = "models") -> SensorModel:
 
 
 _MODELS: dict = {}  # per worker: model folders by path, and by (path, graph file)
+_FILES: dict[str, dict[str, str]] = {}  # per worker: where each bundle's files were unpacked, by digest
 
 
 @dataclass(frozen=True)
 class Job:
-    """One episode of a campaign, as plain values a worker process can take: the models and the
-    scenario travel as paths and are read (and validated) there."""
+    """One episode of a campaign, as plain values a worker process can take: the models, the
+    scenario and the graph are named by path and travel as their files' bytes
+    (:mod:`modelio.bundle`), to be read and validated in the worker."""
 
     models_dir: str
     scenario_path: str
@@ -154,6 +156,9 @@ class Job:
     placements: str
     graph: str = ""  # another motivation graph file for the models ("": their own)
 
+    def files(self) -> list[str]:
+        return [self.models_dir, self.scenario_path, *([self.graph] if self.graph else [])]
+
 
 def _models(job: Job) -> ModelFolder:
     key = (job.models_dir, job.graph)
@@ -164,21 +169,29 @@ def _models(job: Job) -> ModelFolder:
     return _MODELS[key]
 
 
-def _job(job: Job) -> dict:
-    scenario = trial_scenario(load_scenario(job.scenario_path), job.trial, job.seed, job.placements)
-    result, _ = run_scenario(_models(job), scenario, Path(job.scenario_path).stem, job.trial,
+def _job(bundle: dict, job: Job) -> dict:
+    """A worker's episode: ``job``'s files taken from ``bundle`` (unpacked once per worker)."""
+    where = _FILES.get(bundle["digest"])
+    if where is None or not Path(where[job.models_dir]).exists():  # a long-lived worker may outlive a copy
+        where = _FILES[bundle["digest"]] = unpack(bundle)
+    local = replace(job, models_dir=where[job.models_dir], scenario_path=where[job.scenario_path],
+                    graph=where[job.graph] if job.graph else "")
+    scenario = trial_scenario(load_scenario(local.scenario_path), job.trial, job.seed, job.placements)
+    result, _ = run_scenario(_models(local), scenario, Path(job.scenario_path).stem, job.trial,
                              decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors)
     return {**result.as_dict(), "seed": job.seed}
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
-             mvp: str = "recursion", sensors: str = "models", placements: str = "random", graph: str = "") -> list[dict]:
+             mvp: str = "recursion", sensors: str = "models", placements: str = "random", graph: str = "",
+             executor: Executor | None = None) -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
-    independent sets of placements), on ``workers`` processes (every core by default); ``decay``,
-    ``rules`` and ``mvp`` are the agent's, ``sensors`` the base of the scenarios' sensor conditions
-    (:func:`base_sensors`), ``placements`` how trials place the entities (:func:`trial_scenario`),
-    ``graph`` a motivation graph file used instead of the models' own (:meth:`ModelFolder.with_graph`)."""
+    independent sets of placements), on ``executor`` (:mod:`skilligent.executor`; by default a
+    local pool of ``workers`` processes, every core if None); ``decay``, ``rules`` and ``mvp`` are
+    the agent's, ``sensors`` the base of the scenarios' sensor conditions (:func:`base_sensors`),
+    ``placements`` how trials place the entities (:func:`trial_scenario`), ``graph`` a motivation
+    graph file used instead of the models' own (:meth:`ModelFolder.with_graph`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
     rules = rule_set(rules)
     _one_of("sensors", sensors, SENSOR_BASES)  # before any worker starts
@@ -187,66 +200,68 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
         load_model_folder(models_dir).with_graph(graph)
     jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements, str(graph)) for s in seeds
             for p in scenario_paths for k in range(trials)]
-    return run_jobs(jobs, workers, progress)
+    if executor is not None:
+        return run_jobs(jobs, executor, progress)
+    with make_executor(workers) as own:
+        return run_jobs(jobs, own, progress)
 
 
-def run_jobs(jobs: Sequence[Job], workers: int | None = None, progress=None, on_result=None) -> list[dict]:
-    """Run episodes on ``workers`` processes (every core by default); results in the jobs' order.
-    ``progress(done, total)`` and ``on_result(job, result)`` are told as each one finishes (a
-    campaign keeps finished episodes even when interrupted: :class:`Interrupted`)."""
-    workers = workers or os.cpu_count() or 1
-    results = []
+def run_jobs(jobs: Sequence[Job], executor: Executor, progress=None, on_result=None) -> list[dict]:
+    """Run episodes on ``executor``; results in the jobs' order. Every file the jobs name is packed
+    once and sent to the workers as bytes. ``progress(done, total)`` and ``on_result(job, result)``
+    are told as each one finishes (a campaign keeps finished episodes even when interrupted:
+    :class:`Interrupted`). An episode whose worker died twice is an error record
+    (:func:`error_record`), counted apart from the trials."""
+    bundle = pack(path for job in jobs for path in job.files())
+    order = {id(job): i for i, job in enumerate(jobs)}
+    records: dict[int, dict] = {}
 
-    def finished(job: Job, res: dict) -> None:
-        results.append(res)
+    def finished(job: Job, res) -> None:
+        records[order[id(job)]] = record = res if not isinstance(res, Failed) else error_record(job, res)
         if on_result:
-            on_result(job, res)
+            on_result(job, record)
         if progress:
-            progress(len(results), len(jobs))
+            progress(len(records), len(jobs))
 
     try:
-        if workers == 1:
-            for job in jobs:
-                finished(job, _job(job))
-            return results
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            try:
-                for job, res in zip(jobs, pool.map(_job, jobs)):
-                    finished(job, res)
-            except KeyboardInterrupt:
-                pool.shutdown(wait=False, cancel_futures=True)
-                raise
-    except KeyboardInterrupt:
-        raise Interrupted(results) from None
-    return results
+        executor.map(_job, jobs, bundle, finished)
+    except Interrupted:
+        raise Interrupted([records[i] for i in sorted(records)]) from None
+    finally:
+        forget(bundle)  # this machine's copy (a cluster's nodes keep theirs in their temporary folder)
+    return [records[i] for i in range(len(jobs))]
 
 
-class Interrupted(KeyboardInterrupt):
-    """Ctrl-C during :func:`evaluate`; ``results`` holds the episodes finished by then, in order."""
-
-    def __init__(self, results: list[dict]):
-        super().__init__(f"interrupted after {len(results)} episodes")
-        self.results = results
+def error_record(job: Job, failed: Failed) -> dict:
+    """An episode that could not run (its worker died twice), as a record the summaries count apart."""
+    return {"scenario": Path(job.scenario_path).stem, "trial": job.trial, "seed": job.seed, "error": failed.cause}
 
 
 def summarise(results: list[dict]) -> dict:
-    """Per scenario: trials, successes, rate, its 95 % interval, failures by cause, mean episode times."""
+    """Per scenario: trials, successes, rate, its 95 % interval, failures by cause, mean simulated
+    time, and the episodes that could not run (``errors``: not trials, neither success nor failure).
+    Nothing here depends on the machine, so the same episodes summarise to the same bytes anywhere."""
     out = {}
     for r in results:
-        s = out.setdefault(r["scenario"], {"trials": 0, "successes": 0, "failures": {}, "sim_time": 0.0,
-                                           "wall_time": 0.0})
+        s = out.setdefault(r["scenario"], {"trials": 0, "successes": 0, "failures": {}, "sim_time": 0.0, "errors": 0})
+        if "error" in r:
+            s["errors"] += 1
+            continue
         s["trials"] += 1
         s["successes"] += int(r["success"])
         if not r["success"]:
             s["failures"][r["cause"]] = s["failures"].get(r["cause"], 0) + 1
         s["sim_time"] += r["sim_time"]
-        s["wall_time"] += r["wall_time"]
     for s in out.values():
-        s["rate"] = s["successes"] / s["trials"]
+        s["rate"] = s["successes"] / s["trials"] if s["trials"] else 0.0
         s["interval_95"] = [round(v, 4) for v in wilson_interval(s["successes"], s["trials"])]
-        s["sim_time"] = round(s["sim_time"] / s["trials"], 2)
-        s["wall_time"] = round(s["wall_time"] / s["trials"], 2)
+        s["sim_time"] = round(s["sim_time"] / max(s["trials"], 1), 2)
     return out
+
+
+def split_timing(results: list[dict]) -> tuple[list[dict], list[float]]:
+    """Episode records without their wall-clock time (which no seed fixes), and those times."""
+    return [{k: v for k, v in r.items() if k != "wall_time"} for r in results], [r.get("wall_time", 0.0) for r in results]
 
 
 def wilson_interval(successes: int, trials: int, z: float = 1.959964) -> tuple[float, float]:
@@ -273,5 +288,6 @@ def table(summary: dict) -> str:
         causes = ", ".join(f"{c} x{n}" for c, n in sorted(s["failures"].items(), key=lambda cn: -cn[1])) or "-"
         lo, hi = s["interval_95"]
         interval = f"{lo:.0%}-{hi:.0%}"
-        lines.append(f"{name:<{w}} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%} {interval:>13}  {causes}")
+        errors = f" ({s['errors']} could not run)" if s.get("errors") else ""
+        lines.append(f"{name:<{w}} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%} {interval:>13}  {causes}{errors}")
     return "\n".join(lines)

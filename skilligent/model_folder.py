@@ -13,10 +13,7 @@ MODELS/
 """
 from __future__ import annotations
 
-import os
 import platform
-import shutil
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,8 +23,7 @@ import skilligent
 from affordance.files import save_affordance, variable_to_dict
 from graphs import learn_motivation_graph
 from graphs.files import to_dot, write_graphml, write_yaml
-from modelio import atomic_write_text, write_mapping
-from modelio.files import default_mode
+from modelio import atomic_write_text, replace_folder, write_mapping
 from motion.library_file import save_library
 from skilligent.decision import option_id
 from skilligent.skills import EE, load_skills, save_skills
@@ -56,24 +52,7 @@ def write_model_folder(out: str | Path, models: LearnedModels, demos, seed: int)
     The folder is written whole or not at all: into a sibling temporary folder, which then takes
     the place of ``out`` (an earlier folder there is replaced, none of its files left behind; an
     interruption leaves the earlier folder as it was)."""
-    final = Path(out)
-    final.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.", dir=final.parent))
-    os.chmod(tmp, default_mode(directory=True))  # a folder like any other, not mkdtemp's private 0700
-    try:
-        _write_files(tmp, models, demos, seed)
-        if final.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{final.name}.old.", dir=final.parent))
-            old.rmdir()
-            final.rename(old)
-            tmp.rename(final)
-            shutil.rmtree(old)
-        else:
-            tmp.rename(final)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return final / "manifest.yaml"
+    return replace_folder(out, lambda tmp: _write_files(tmp, models, demos, seed)) / "manifest.yaml"
 
 
 def _write_files(out: Path, models: LearnedModels, demos, seed: int) -> None:

@@ -25,10 +25,12 @@ from typing import Callable
 
 import numpy as np
 
-from modelio import atomic_write_text
+from modelio import atomic_write_text, replace_folder
+from modelio.bundle import pack, read_tree, unpack, write_tree
 from skilligent.agent import DEFAULT_RULES
 from skilligent.campaign import Campaign
 from skilligent.evaluation import Job, run_jobs, summarise
+from skilligent.executor import Executor, Failed
 
 # The paper's figures: Table I's tuples and clusters; Fig. 9(b), "above 75 % on average even with
 # the abnormal graphs".
@@ -44,15 +46,17 @@ def job_key(job: Job) -> str:
     return json.dumps(d, sort_keys=True)
 
 
-def run_campaign(campaign: Campaign, out: str | Path, workers: int | None = None,
-                 say: Callable[[str], None] = lambda s: None, progress=None) -> dict:
-    """Run every step of ``campaign`` into ``out``; returns (and writes) ``out/results.json``."""
+def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
+                 say: Callable[[str], None] = lambda s: None, progress_for: Callable[[str], Callable] | None = None) -> dict:
+    """Run every step of ``campaign`` into ``out`` on ``executor`` (:mod:`skilligent.executor`);
+    returns (and writes) ``out/results.json``. ``progress_for(what)`` gives each step's
+    ``progress(done, total)`` callback."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    tables = {}
+    progress_for = progress_for or (lambda what: None)
     for seed in campaign.demo_seeds:
-        demos = _demos(campaign, out, seed, workers, say)
-        tables[str(seed)] = _models(out, seed, demos, say)
+        _demos(campaign, out, seed, executor, say, progress_for("demos"))
+    tables = _learn_all(campaign, out, executor, say, progress_for("model sets"))
     cache = EpisodeCache(out / "episodes.jsonl")
     models = {seed: str(out / "models" / f"seed_{seed}") for seed in campaign.demo_seeds}
     first = models[campaign.demo_seeds[0]]
@@ -67,7 +71,7 @@ def run_campaign(campaign: Campaign, out: str | Path, workers: int | None = None
     every = pert + dec + gra
     say(f"{len(pert)} perturbation, {len(dec)} decay and {len(gra)} graph-type episodes "
         f"({cache.count(every)} already done)")
-    cache.run(every, workers, progress)
+    cache.run(every, executor, progress_for("episodes"))
     results = {
         "campaign": campaign.as_dict(),
         "table1": tables,
@@ -108,7 +112,7 @@ class EpisodeCache:
     def get(self, job: Job) -> dict:
         return self.done[job_key(job)]
 
-    def run(self, jobs, workers, progress) -> None:
+    def run(self, jobs, executor: Executor, progress) -> None:
         todo = [j for j in jobs if job_key(j) not in self.done]
         if not todo:
             return
@@ -118,7 +122,7 @@ class EpisodeCache:
                 f.write(json.dumps({"key": job_key(job), "result": result}) + "\n")
                 f.flush()
 
-            run_jobs(todo, workers, progress, keep)
+            run_jobs(todo, executor, progress, keep)
 
 
 def _graph_types(out: Path, campaign: Campaign) -> dict[str, str]:
@@ -133,32 +137,61 @@ def _graph_types(out: Path, campaign: Campaign) -> dict[str, str]:
     return {t: str(f) for t, f in files.items()}
 
 
-def _demos(campaign: Campaign, out: Path, seed: int, workers, say) -> Path:
+def _demos(campaign: Campaign, out: Path, seed: int, executor: Executor, say, progress) -> Path:
     from sim.generate import generate_demos
 
     where = out / "demos" / f"seed_{seed}"
     if not (where / "index.yaml").exists():
         say(f"demonstrations, seed {seed}: {campaign.configs} x {campaign.per_config}")
-        generate_demos(where, campaign.configs, campaign.per_config, seed, workers)
+        generate_demos(where, campaign.configs, campaign.per_config, seed, executor, progress)
     return where
 
 
-def _models(out: Path, seed: int, demo_folder: Path, say) -> dict:
-    """Learn seed ``seed``'s models (unless there) and return its Table I."""
-    table_path = out / f"table1_seed_{seed}.json"
-    if (out / "models" / f"seed_{seed}" / "manifest.yaml").exists() and table_path.exists():
-        return json.loads(table_path.read_text())
+def _learn_all(campaign: Campaign, out: Path, executor: Executor, say, progress) -> dict[str, dict]:
+    """Every demo seed's models and Table I, learned (those not there yet) as parallel jobs: each
+    takes its demos as bytes and returns its model folder as bytes, written here whole or not at all."""
+    def table_path(seed: int) -> Path:
+        return out / f"table1_seed_{seed}.json"
+
+    def folder(seed: int) -> Path:
+        return out / "models" / f"seed_{seed}"
+
+    todo = [s for s in campaign.demo_seeds
+            if not ((folder(s) / "manifest.yaml").exists() and table_path(s).exists())]
+    if todo:
+        say(f"learning, demo seeds {todo}")
+
+    learned = []
+
+    def keep(job, result) -> None:
+        if isinstance(result, Failed):
+            raise RuntimeError(f"learning demo seed {job[0]}: {result.cause}")
+        replace_folder(folder(job[0]), lambda tmp: write_tree(tmp, result["models"]))
+        atomic_write_text(table_path(job[0]), json.dumps(result["table"], indent=1) + "\n")
+        learned.append(job[0])
+        if progress:
+            progress(len(learned), len(todo))
+
+    executor.map(learn_job, [(s, pack([out / "demos" / f"seed_{s}"])) for s in todo], None, keep)
+    return {str(s): json.loads(table_path(s).read_text()) for s in campaign.demo_seeds}
+
+
+def learn_job(context, job: tuple[int, dict]) -> dict:
+    """A worker's learning: ``job`` is (demo seed, its demo folder as a bundle); returns the model
+    folder's files as bytes and its Table I."""
+    import tempfile
+
     from sim.demo_format import load_demo_folder
     from skilligent.model_folder import write_model_folder
     from skilligent.pipeline import learn_models
 
-    say(f"learning, seed {seed}")
-    demos = load_demo_folder(demo_folder)
-    models = learn_models(demos, seed=seed)
-    write_model_folder(out / "models" / f"seed_{seed}", models, demos, seed)
-    table = table_one(models, demos, demo_folder)
-    atomic_write_text(table_path, json.dumps(table, indent=1) + "\n")
-    return table
+    seed, bundle = job
+    with tempfile.TemporaryDirectory(prefix="skilligent-learn-") as tmp:
+        demo_folder = Path(next(iter(unpack(bundle, Path(tmp) / "demos").values())))
+        demos = load_demo_folder(demo_folder)
+        models = learn_models(demos, seed=seed)
+        write_model_folder(Path(tmp) / "models", models, demos, seed)
+        return {"models": read_tree(Path(tmp) / "models"), "table": table_one(models, demos, demo_folder)}
 
 
 def table_one(models, demos, demo_folder: Path) -> dict:

@@ -124,11 +124,11 @@ def test_ctrl_c_during_eval_keeps_the_finished_episodes(tmp_path, monkeypatch):
     calls = []
     real = evaluation._job
 
-    def job(j):
+    def job(bundle, j):
         if calls:
             raise KeyboardInterrupt
         calls.append(j)
-        return real(j)
+        return real(bundle, j)
 
     monkeypatch.setattr(evaluation, "_job", job)
     out = tmp_path / "r.json"

@@ -57,13 +57,16 @@ def test_wilson_interval():
     assert "86%-94%" in table(summarise(rows))
 
 
-def test_several_seeds_pool_independent_sets_of_placements(monkeypatch):
-    monkeypatch.setattr(evaluation, "_job", lambda job: {"scenario": Path(job.scenario_path).stem, "trial": job.trial,
-                                                         "seed": job.seed, "success": True})
-    rows = evaluation.evaluate("models", ["a.yaml", "b.yaml"], 3, seed=[0, 2], workers=1)
+def test_several_seeds_pool_independent_sets_of_placements(monkeypatch, tmp_path):
+    monkeypatch.setattr(evaluation, "_job", lambda bundle, job: {"scenario": Path(job.scenario_path).stem,
+                                                                 "trial": job.trial, "seed": job.seed, "success": True})
+    (tmp_path / "models").mkdir()
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    a.write_text("a"), b.write_text("b")
+    rows = evaluation.evaluate(tmp_path / "models", [a, b], 3, seed=[0, 2], workers=1)
     assert len(rows) == 12 and sorted({r["seed"] for r in rows}) == [0, 2]
     assert {(r["scenario"], r["trial"]) for r in rows if r["seed"] == 2} == {(s, k) for s in "ab" for k in range(3)}
-    assert len(evaluation.evaluate("models", ["a.yaml"], 2, seed=1, workers=1)) == 2
+    assert len(evaluation.evaluate(tmp_path / "models", [a], 2, seed=1, workers=1)) == 2
 
 
 def test_an_episode_runs_in_the_physics_the_models_were_learned_in():
