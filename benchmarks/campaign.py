@@ -14,7 +14,8 @@ import json
 import os
 import time
 
-import _path  # noqa: F401,E402  (keeps this folder off the import path)
+if __name__ == "__main__":  # a spawned worker runs this file again as __mp_main__, its path already clean
+    import _path  # noqa: F401  (keeps this folder off the import path)
 
 from skilligent.evaluation import evaluate, split_timing  # noqa: E402
 from skilligent.executor import PoolExecutor, RayExecutor  # noqa: E402

@@ -99,23 +99,14 @@ class SerialExecutor(Executor):
             finished(i, fn(context, item))
 
 
-_CONTEXT: Any = None  # per pool worker: the campaign's shared context, sent once
-
-
-def _set_context(context: Any) -> None:
-    global _CONTEXT
-    _CONTEXT = context
-
-
-def _call(fn: Callable, item: Any) -> Any:
-    return fn(_CONTEXT, item)
-
-
 class PoolExecutor(Executor):
-    """A local process pool: ``workers`` processes, the context sent to each once.
+    """A local process pool of ``workers`` spawned processes.
 
     At most ``workers`` items are in flight, so that when a worker dies the suspects are the items
-    that were running; each runs again alone before anything else is started.
+    that were running; each runs again alone before anything else is started. The context goes
+    with every call (pickling a bundle of a few MB takes milliseconds, an episode seconds); sent
+    once through the pool's initializer instead, it left the pool waiting forever on a worker
+    that died while starting.
     """
 
     name = "pool"
@@ -123,18 +114,18 @@ class PoolExecutor(Executor):
     def _run(self, fn, items, context, finished) -> None:
         todo = deque(range(len(items)))
         again: deque[int] = deque()  # items whose worker died once: each runs alone
-        pool = self._pool(context)
+        pool = self._pool()
         running: dict = {}
         try:
             while todo or again or running:
                 if again:
                     if not running:
                         i = again.popleft()
-                        running[pool.submit(_call, fn, items[i])] = (i, True)
+                        running[pool.submit(fn, context, items[i])] = (i, True)
                 else:
                     while todo and len(running) < self.workers:
                         i = todo.popleft()
-                        running[pool.submit(_call, fn, items[i])] = (i, False)
+                        running[pool.submit(fn, context, items[i])] = (i, False)
                 done, _ = wait(running, return_when=FIRST_COMPLETED)
                 broken = False
                 for future in done:
@@ -151,17 +142,16 @@ class PoolExecutor(Executor):
                     again.extend(i for i, _ in running.values())
                     running.clear()
                     pool.shutdown(wait=True)
-                    pool = self._pool(context)
+                    pool = self._pool()
         except BaseException:
             _stop(pool)
             raise
         pool.shutdown(wait=True)
 
-    def _pool(self, context) -> ProcessPoolExecutor:
+    def _pool(self) -> ProcessPoolExecutor:
         # Spawned, not forked: a fork of a process whose OpenMP (scikit-learn's k-means, BLAS) has
         # already run hangs in the child's first parallel region; a spawned worker starts clean.
-        return ProcessPoolExecutor(max_workers=self.workers, initializer=_set_context, initargs=(context,),
-                                   mp_context=multiprocessing.get_context("spawn"))
+        return ProcessPoolExecutor(max_workers=self.workers, mp_context=multiprocessing.get_context("spawn"))
 
 
 def _death(pool: ProcessPoolExecutor) -> str:

@@ -32,8 +32,7 @@ class Progress:
         self.stream = stream or sys.stderr
         self.every = every
         self._bar = None
-        self._start = None
-        self._last = 0.0
+        self._start = self._last = time.perf_counter()  # the campaign step starts when its progress is made
 
     @property
     def terminal(self) -> bool:
@@ -43,8 +42,6 @@ class Progress:
         if self.quiet or total <= 0:
             return
         now = time.perf_counter()
-        if self._start is None:
-            self._start = self._last = now
         if self.terminal:
             self._tick_bar(done, total)
         elif done >= total or now - self._last >= self.every:

@@ -131,16 +131,20 @@ def alive_in_group(pgid: int, within: float) -> list[str]:
         time.sleep(0.2)
 
 
-def test_ctrl_c_to_the_main_process_stops_every_worker_and_keeps_finished_episodes(tmp_path):
+@pytest.mark.parametrize("where", [["--workers", "2"], ["--cluster", "auto"]], ids=["pool", "ray"])
+def test_ctrl_c_to_the_main_process_stops_every_worker_and_keeps_finished_episodes(tmp_path, where):
     import json
     import subprocess
 
+    if where[0] == "--cluster":
+        pytest.importorskip("ray", reason="the optional cluster extra is not installed")
     root = Path(__file__).resolve().parents[2]
     out = tmp_path / "r.json"
     code = ("import sys; from skilligent.cli import main; sys.exit(main(['eval', '--scenarios', "
-            f"{str(root / 'sim' / 'scenarios' / 'nominal.yaml')!r}, '--trials', '40', '--workers', '2', '--quiet', "
+            f"{str(root / 'sim' / 'scenarios' / 'nominal.yaml')!r}, '--trials', '40', *{where!r}, '--quiet', "
             f"'--json', {str(out)!r}]))")
-    proc = subprocess.Popen([sys.executable, "-c", code], cwd=root, start_new_session=True,
+    env = {k: v for k, v in os.environ.items() if k != "RAY_ADDRESS"}  # a local Ray of its own
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=root, start_new_session=True, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     time.sleep(15)
     assert proc.poll() is None, proc.stderr.read().decode()
@@ -148,6 +152,6 @@ def test_ctrl_c_to_the_main_process_stops_every_worker_and_keeps_finished_episod
     proc.send_signal(signal.SIGINT)  # the main process alone, as `kill -INT` does
     assert proc.wait(timeout=30) == 130
     assert time.perf_counter() - sent < 10  # acts at once, without finishing the running episodes
-    assert not alive_in_group(proc.pid, within=5.0)  # no worker left in the campaign's process group
+    assert not alive_in_group(proc.pid, within=5.0)  # no worker (nor Ray) left in the campaign's process group
     report = json.loads(out.read_text())
     assert report["interrupted"] and 1 <= len(report["episodes"]) < 40
