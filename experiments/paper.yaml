@@ -17,9 +17,18 @@ graphs:
   scenarios: [sim/scenarios/nominal.yaml, sim/scenarios/snatch_teabag.yaml]
   trials: 30
   placement_seeds: [1000]
+# Fig. 9(a): success against the number of demonstrations. Models learned from random subsets of the
+# first demo seed's demos; each runs the whole task and, alone, the approach to the teabag.
+training:
+  sizes: [5, 10, 20, 30, 40, 50]
+  subsets: 3
+  scenarios: [sim/scenarios/nominal.yaml]
+  trials: 30
+  placement_seeds: [1000]
 # --quick: these replace the keys above (a smoke run of every step in minutes, not a result).
 quick:
   demos: {seeds: [0], configs: 2, per_config: 3}
   perturbations: {scenarios: [sim/scenarios/nominal.yaml, sim/scenarios/snatch_teabag.yaml], trials: 2}
   decay: {values: [0.1, 0.9], scenarios: [sim/scenarios/nominal.yaml], trials: 2}
   graphs: {scenarios: [sim/scenarios/nominal.yaml], trials: 1}
+  training: {sizes: [3, 6], subsets: 1, trials: 1}

@@ -14,20 +14,23 @@ import os
 import shutil
 import tempfile
 from pathlib import Path
-from typing import Iterable
+from typing import Callable, Iterable
 
 from modelio.files import atomic_write_bytes, default_mode
 
 
-def read_tree(root: str | os.PathLike) -> dict[str, bytes]:
+def read_tree(root: str | os.PathLike, keep: Callable[[str], bool] | None = None) -> dict[str, bytes]:
     """Every file under ``root`` (or ``root`` itself, if a file) by its path relative to ``root``
-    (``/``-separated, sorted; a file's own name when ``root`` is a file)."""
+    (``/``-separated, sorted; a file's own name when ``root`` is a file); ``keep(relative path)``
+    chooses some of them."""
     root = Path(root)
     if root.is_file():
         return {root.name: root.read_bytes()}
     if not root.is_dir():
         raise FileNotFoundError(f"{root}: no such file or folder")
-    return {p.relative_to(root).as_posix(): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+    files = (p for p in sorted(root.rglob("*")) if p.is_file())
+    return {p.relative_to(root).as_posix(): p.read_bytes() for p in files
+            if keep is None or keep(p.relative_to(root).as_posix())}
 
 
 def write_tree(root: str | os.PathLike, files: dict[str, bytes]) -> None:
@@ -41,8 +44,9 @@ def write_tree(root: str | os.PathLike, files: dict[str, bytes]) -> None:
         atomic_write_bytes(target, data)
 
 
-def pack(paths: Iterable[str | os.PathLike]) -> dict:
-    """One bundle of every given file or folder (each given path once, in the order given)."""
+def pack(paths: Iterable[str | os.PathLike], keep: Callable[[str], bool] | None = None) -> dict:
+    """One bundle of every given file or folder (each given path once, in the order given);
+    ``keep(path relative to its folder)`` chooses a folder's files (all by default)."""
     roots: dict[str, str] = {}
     files: dict[str, bytes] = {}
     for path in paths:
@@ -50,7 +54,7 @@ def pack(paths: Iterable[str | os.PathLike]) -> dict:
         if key in roots:
             continue
         prefix = f"{len(roots)}"
-        tree = read_tree(path)
+        tree = read_tree(path, keep)
         roots[key] = prefix if Path(path).is_dir() else f"{prefix}/{next(iter(tree))}"
         files.update({f"{prefix}/{rel}": data for rel, data in tree.items()})
     return {"digest": pack_digest(files), "roots": roots, "files": files}

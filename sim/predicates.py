@@ -5,6 +5,8 @@ import numpy as np
 import pybullet as p
 
 from sim import bodies
+from sim.teacher import TEABAG_GRIP_ABOVE
+from sim.world import FINGER_LINKS, SAMPLE_HZ
 
 
 def _upright(world, entity: str) -> bool:
@@ -24,6 +26,26 @@ def cup_delivered(world) -> bool:
     on_palm = np.linalg.norm(cup[:2] - palm[:2]) < bodies.HAND_HALF[0] and abs(cup[2] - palm[2]) < 0.02
     held = bool(p.getContactPoints(bodyA=world.robot, bodyB=world.bodies["cup"], physicsClientId=world.cid))
     return bool(on_palm and not held and _upright(world, "cup"))
+
+
+def teabag_graspable(world, descend: float = 0.9, close: float = 1.0) -> bool:
+    """Whether the teacher's grasp, begun where the hand is now, takes hold of the teabag: the grasp
+    point straight down to the teacher's grasp height over ``descend`` seconds, the fingers closed
+    for ``close`` seconds, and both then touch it. A judge's test of an approach (it moves the arm),
+    run after the episode: an approach that ended off the mark, or knocked the teabag, fails it."""
+    start, orn = world.grasp_pose()
+    goal = start.copy()
+    goal[2] = world.grasp_point("teabag")[2] + TEABAG_GRIP_ABOVE
+    q = world.read().q
+    n = max(1, int(round(descend * SAMPLE_HZ)))
+    for k in range(1, n + 1):
+        q = world.ik(start + (goal - start) * k / n, orn, q)
+        world.command(q)
+        world.step()
+    world.command(q, 0.0)
+    for _ in range(int(round(close * SAMPLE_HZ))):
+        world.step()
+    return world.fingers_touching("teabag") == set(FINGER_LINKS)
 
 
 def predicates(world) -> dict:

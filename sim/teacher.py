@@ -38,6 +38,7 @@ POUR_ANGLE = np.radians(75.0)
 # The grasp point above the kettle bar's centre: the fingertips, 11 mm below it, close on the
 # bar's middle. (Deeper grasps were measured, docs/results.md: they halve the kettle hook, not end it.)
 KETTLE_GRIP_ABOVE = 0.011
+TEABAG_GRIP_ABOVE = 0.006  # the grasp point's height above the teabag's when the fingers close on it
 # The spout tip relative to the handle's grasp point, in the kettle's frame.
 SPOUT_FROM_HANDLE = bodies.SPOUT_OFFSET - np.array([0.0, 0.0, bodies.KETTLE_HANDLE_HEIGHT])
 
@@ -186,7 +187,7 @@ class Teacher:
         up = np.array([0.0, 0.0, 1.0])
         # Grasp heights: the fingertips reach 11 mm below the grasp point.
         def teabag():
-            tb = w.grasp_point("teabag") + self._jitter(0.002) * [1, 1, 0] + up * 0.006
+            tb = w.grasp_point("teabag") + self._jitter(0.002) * [1, 1, 0] + up * TEABAG_GRIP_ABOVE
             approach("approach_teabag", tb, 0.08, 0.14, 0.006, [tb + up * 0.02], 1.6)
             move("grasp_teabag", [here(), tb], 0.9, grip=CLOSED, hold=0.1, arm=(0.0, 0.55), fingers=(0.5, 1.0))
             over_cup = cup + up * (rim + self.rng.uniform(0.04, 0.06)) + self._jitter(0.003) * [1, 1, 0]

@@ -208,8 +208,12 @@ class TeaWorld:
 
     def fingers_touch(self, entity: str) -> bool:
         """Whether a finger touches ``entity`` now (pybullet contact points)."""
-        return any(c[3] in FINGER_LINKS for c in p.getContactPoints(bodyA=self.robot, bodyB=self.bodies[entity],
-                                                                    physicsClientId=self.cid))
+        return bool(self.fingers_touching(entity))
+
+    def fingers_touching(self, entity: str) -> set[int]:
+        """The finger links that touch ``entity`` now (pybullet contact points)."""
+        return {c[3] for c in p.getContactPoints(bodyA=self.robot, bodyB=self.bodies[entity], physicsClientId=self.cid)
+                if c[3] in FINGER_LINKS}
 
     def use_sensors(self, model: SensorModel | None, seed=()) -> None:
         """Read the entities through ``model`` from now on (None or perfect: exactly), its noise

@@ -82,7 +82,7 @@ import csv
 import io
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable, Mapping
+from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -232,11 +232,14 @@ class Agent:
         option of highest m starts whenever the robot is idle and every skill runs to completion.
     mvp : {"recursion", "source"}
         How motivation flows from the active option (:class:`graphs.MotivationOperator`).
+    plan : sequence of str, optional
+        Option ids to execute in this order, with no inference: an affordance's skill "executed
+        alone" (the paper's Fig. 9a). The agent is done when the last one completes.
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
                  unavailable: Iterable[str] = (), fk: Callable | None = None,
-                 rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion"):
+                 rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion", plan: Sequence[str] | None = None):
         self.rules = frozenset(rule_set(rules))
         self.models = models
         self.ik, self.fk = ik, fk
@@ -284,6 +287,9 @@ class Agent:
         self._last_done: RunningSkill | None = None  # the skill completed last
         self._broken_streak = 0  # ticks the running skill's kept relations have been broken
         self._seen: dict[str, np.ndarray] = {}  # every entity's last seen position
+        self._plan = None if plan is None else [self.names.index(_known(o, self.names)) for o in plan]
+        if self._plan == []:
+            raise ValueError("plan: no option to execute")
 
     # ------------------------------------------------------------------ one tick
     def act(self, t: float, q: np.ndarray, ee: np.ndarray, positions: Mapping[str, np.ndarray],
@@ -339,7 +345,7 @@ class Agent:
             self._active = run.option_id
             self._recent = (self._recent + [run.primitive])[-RECENT:]
             self._last_done = run
-            if run.option_id in self._terminal:
+            if (run.option_id in self._terminal) if self._plan is None else not self._plan:
                 self.done = True
                 tags.append("done")
             self.running = None
@@ -367,7 +373,10 @@ class Agent:
             active = None
         m = ev.motivation(p_sel, active)
         if not self.done:
-            if self.running is None:
+            if self.running is None and self._plan is not None:
+                self._start(self._plan.pop(0), ee, where, gripper)
+                tags.append(f"start {self.running.option_id}")
+            elif self.running is None:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
                 robust = np.prod(self._lenient.variable_probabilities(evidence, OUTLIER), axis=1)
@@ -584,6 +593,12 @@ class Agent:
             run.stepper.goal_target = self._goal(run.skill, point)
             if run.path is not None:
                 run.path.goal_target = point
+
+
+def _known(option: str, names: Sequence[str]) -> str:
+    if option not in names:
+        raise ValueError(f"plan: unknown option {option!r} (the models have {len(names)} options)")
+    return option
 
 
 def spring(dmp):

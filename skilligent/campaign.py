@@ -7,6 +7,7 @@
     perturbations: {scenarios: sim/scenarios, trials: 50, placement_seeds: [1000]}
     decay: {values: [0.1, 0.5, 0.9], scenarios: [sim/scenarios/nominal.yaml], trials: 30, placement_seeds: [1000]}
     graphs: {types: [type1, type2, type3, type4], scenarios: [...], trials: 30, placement_seeds: [1000]}
+    training: {sizes: [5, 10, 20, 30, 40, 50], subsets: 3, scenarios: [...], trials: 30, placement_seeds: [1000]}
     quick: {demos: {...}, perturbations: {...}, decay: {...}}   # --quick: replaces those keys
 
 ``scenarios`` is a folder (every ``*.yaml`` in it) or a list of files, relative to the campaign
@@ -22,7 +23,7 @@ from pathlib import Path
 from modelio import Fields, read_mapping
 
 FORMAT = "skilligent.campaign/1"
-SECTIONS = ("demos", "perturbations", "decay", "graphs")
+SECTIONS = ("demos", "perturbations", "decay", "graphs", "training")
 GRAPH_TYPES = ("type1", "type2", "type3", "type4")  # the paper's Fig. 9(b) (skilligent.graph_types)
 
 
@@ -43,6 +44,11 @@ class Campaign:
     graph_scenarios: tuple[str, ...]
     graph_trials: int
     graph_placement_seeds: tuple[int, ...]
+    training_sizes: tuple[int, ...] = ()  # Fig. 9(a): models from this many of the first seed's demos
+    training_subsets: int = 0  # random subsets per size
+    training_scenarios: tuple[str, ...] = ()  # the whole task's scenarios
+    training_trials: int = 0
+    training_placement_seeds: tuple[int, ...] = ()
     quick: bool = False
 
     def as_dict(self) -> dict:
@@ -66,6 +72,7 @@ def load_campaign(path: str | os.PathLike, quick: bool = False) -> Campaign:
     pert = Fields(sections["perturbations"], str(path), "perturbations")
     decay = Fields(sections["decay"], str(path), "decay")
     graphs = Fields(sections["graphs"], str(path), "graphs")
+    training = Fields(sections["training"], str(path), "training")
     types = graphs.raw("types")
     if not (isinstance(types, list) and types and all(t in GRAPH_TYPES for t in types)):
         raise graphs.error(f"expected a list of graph types among {list(GRAPH_TYPES)}", "types")
@@ -85,8 +92,20 @@ def load_campaign(path: str | os.PathLike, quick: bool = False) -> Campaign:
         graph_scenarios=_scenarios(graphs, root),
         graph_trials=graphs.integer("trials", minimum=1),
         graph_placement_seeds=_integers(graphs, "placement_seeds", (1000,)),
+        training_sizes=_sizes(training, demos.integer("configs", minimum=1) * demos.integer("per_config", minimum=1)),
+        training_subsets=training.integer("subsets", minimum=1),
+        training_scenarios=_scenarios(training, root),
+        training_trials=training.integer("trials", minimum=1),
+        training_placement_seeds=_integers(training, "placement_seeds", (1000,)),
         quick=quick,
     )
+
+
+def _sizes(f: Fields, demos: int) -> tuple[int, ...]:
+    sizes = _integers(f, "sizes")
+    if any(not 1 <= n <= demos for n in sizes):
+        raise f.error(f"expected sizes between 1 and the {demos} demonstrations of a demo seed", "sizes")
+    return tuple(sorted(set(sizes)))
 
 
 def _integers(f: Fields, key: str, default=...) -> tuple[int, ...]:

@@ -18,7 +18,7 @@ import numpy as np
 from modelio.bundle import forget, pack, unpack
 from sim.noise import SensorModel
 from sim.placements import WIDE, make_placements
-from sim.predicates import predicates
+from sim.predicates import predicates, teabag_graspable
 from sim.scenario import TARGET_FRAME, Scenario, load_scenario
 from skilligent.agent import DEFAULT_RULES, Agent, Trace, rule_set, run_episode
 from skilligent.executor import Executor, Failed, Interrupted, make_executor
@@ -46,6 +46,7 @@ class EpisodeResult:
 
 
 PLACEMENTS = ("random", "file", "wide")
+REACHABLE = ("teabag",)  # the entities a plan's approach is judged on (:func:`run_scenario`)
 
 
 def trial_scenario(scenario: Scenario, trial: int, seed: int = 0, placements: str = "random") -> Scenario:
@@ -92,10 +93,14 @@ def judge(pred: dict, scenario: Scenario, touched_teabag: bool, done: bool) -> t
 
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
                  trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
-                 mvp: str = "recursion", sensors: str = "models") -> tuple[EpisodeResult, Trace]:
+                 mvp: str = "recursion", sensors: str = "models", plan: Sequence[str] = (),
+                 reach: str = "") -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given).
     ``decay``, ``rules`` and ``mvp`` are the agent's (:class:`skilligent.agent.Agent`); ``sensors``
-    the base sensors the scenario's conditions apply to (:func:`base_sensors`)."""
+    the base sensors the scenario's conditions apply to (:func:`base_sensors`). With a ``plan``
+    (option ids), those skills run alone, in order, with no inference, and the episode succeeds if
+    the teacher's grasp begun where the last one ended takes hold of ``reach``
+    (:func:`sim.predicates.teabag_graspable`; the teabag is the one entity judged so)."""
     start = time.perf_counter()
     world = scenario.world(sensors=base_sensors(models, sensors), **models.physics)
     touched = {"teabag": False}
@@ -107,12 +112,19 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
         world.sample_hooks.append(watch)
     try:
         agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors, fk=world.fk, rules=rules,
-                      mvp=mvp)
+                      mvp=mvp, plan=list(plan) if plan else None)
         trace = run_episode(agent, world, scenario, recorder)
         pred = predicates(world)
+        if plan:
+            _one_of("reach", reach, REACHABLE)
+            pred["graspable"] = teabag_graspable(world)
     finally:
         world.close()
-    ok, cause = judge(pred, scenario, touched["teabag"], agent.done)
+    if plan:
+        ok = pred["graspable"] and agent.done
+        cause = "" if ok else (f"closing the hand does not take hold of the {reach}" if agent.done else "plan not done")
+    else:
+        ok, cause = judge(pred, scenario, touched["teabag"], agent.done)
     result = EpisodeResult(name or scenario.name, trial, ok, cause, pred, agent.done, float(trace.t[-1]) if trace.t else 0.0,
                            time.perf_counter() - start, len(trace.skills()), touched["teabag"])
     if trace_path is not None:
@@ -155,6 +167,8 @@ class Job:
     sensors: str
     placements: str
     graph: str = ""  # another motivation graph file for the models ("": their own)
+    plan: tuple[str, ...] = ()  # options to execute alone, with no inference (:func:`run_scenario`)
+    reach: str = ""  # the entity the plan must reach
 
     def files(self) -> list[str]:
         return [self.models_dir, self.scenario_path, *([self.graph] if self.graph else [])]
@@ -178,7 +192,8 @@ def _job(bundle: dict, job: Job) -> dict:
                     graph=where[job.graph] if job.graph else "")
     scenario = trial_scenario(load_scenario(local.scenario_path), job.trial, job.seed, job.placements)
     result, _ = run_scenario(_models(local), scenario, Path(job.scenario_path).stem, job.trial,
-                             decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors)
+                             decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors, plan=job.plan,
+                             reach=job.reach)
     return {**result.as_dict(), "seed": job.seed}
 
 

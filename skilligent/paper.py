@@ -9,7 +9,9 @@ Steps, each resumable (its output in the campaign folder is reused, never redone
 3. the perturbation table: every scenario of the campaign on every seed's models;
 4. the sensitivity of MVP's decay d, on the first seed's models;
 5. Fig. 9(b): the paper's four motivation-graph types (:mod:`skilligent.graph_types`, written into
-   the first seed's model folder, ``graphs/``), in a normal and an abnormal situation.
+   the first seed's model folder, ``graphs/``), in a normal and an abnormal situation;
+6. Fig. 9(a): models from subsets of the first seed's demos (``DIR/models/train_nNN_sK``, learned in
+   step 2's jobs), the whole task and the approach to the teabag alone (:mod:`skilligent.training_curve`).
 
 Episodes are appended to ``DIR/episodes.jsonl`` as they finish, keyed by everything that defines
 them, so an interrupted campaign reruns only what did not finish. :mod:`skilligent.paper_report`
@@ -19,7 +21,7 @@ from __future__ import annotations
 
 import json
 from collections import Counter
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable
 
@@ -27,6 +29,7 @@ import numpy as np
 
 from modelio import atomic_write_text, replace_folder
 from modelio.bundle import pack, read_tree, unpack, write_tree
+from skilligent import training_curve
 from skilligent.agent import DEFAULT_RULES
 from skilligent.campaign import Campaign
 from skilligent.evaluation import Job, run_jobs, summarise
@@ -56,7 +59,11 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
     progress_for = progress_for or (lambda what: None)
     for seed in campaign.demo_seeds:
         _demos(campaign, out, seed, executor, say, progress_for("demos"))
-    tables = _learn_all(campaign, out, executor, say, progress_for("model sets"))
+    seed_plans = [LearnPlan(out / "models" / f"seed_{s}", out / f"table1_seed_{s}.json", s, out / "demos" / f"seed_{s}")
+                  for s in campaign.demo_seeds]
+    train_plans = training_curve.plans(campaign, out)
+    learn_into([*seed_plans, *train_plans.values()], executor, say, progress_for("model sets"))
+    tables = _tables(seed_plans)
     cache = EpisodeCache(out / "episodes.jsonl")
     models = {seed: str(out / "models" / f"seed_{seed}") for seed in campaign.demo_seeds}
     first = models[campaign.demo_seeds[0]]
@@ -68,9 +75,11 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
     gra = [job for t in campaign.graph_types for job in _episodes(first, campaign.graph_scenarios,
                                                                   campaign.graph_placement_seeds, campaign.graph_trials,
                                                                   graph=graph_files[t])]
-    every = pert + dec + gra
-    say(f"{len(pert)} perturbation, {len(dec)} decay and {len(gra)} graph-type episodes "
-        f"({cache.count(every)} already done)")
+    task, approach, missing = training_curve.jobs(campaign, train_plans)
+    curve = [job for jobs in (*task.values(), *approach.values()) for job in jobs]
+    every = pert + dec + gra + curve
+    say(f"{len(pert)} perturbation, {len(dec)} decay, {len(gra)} graph-type and {len(curve)} training-curve "
+        f"episodes ({cache.count(every)} already done)")
     cache.run(every, executor, progress_for("episodes"))
     results = {
         "campaign": campaign.as_dict(),
@@ -81,6 +90,7 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
         "perturbations_pooled": summarise([cache.get(j) for j in pert]),
         "decay": {str(d): summarise([cache.get(j) for j in dec if j.decay == d]) for d in campaign.decays},
         "graphs": {t: summarise([cache.get(j) for j in gra if j.graph == graph_files[t]]) for t in campaign.graph_types},
+        "training": training_curve.curve(campaign, train_plans, task, approach, missing, cache.get),
     }
     atomic_write_text(out / "results.json", json.dumps(results, indent=1) + "\n")
     return results
@@ -147,52 +157,79 @@ def _demos(campaign: Campaign, out: Path, seed: int, executor: Executor, say, pr
     return where
 
 
-def _learn_all(campaign: Campaign, out: Path, executor: Executor, say, progress) -> dict[str, dict]:
-    """Every demo seed's models and Table I, learned (those not there yet) as parallel jobs: each
-    takes its demos as bytes and returns its model folder as bytes, written here whole or not at all."""
-    def table_path(seed: int) -> Path:
-        return out / f"table1_seed_{seed}.json"
+def _tables(plans) -> dict[str, dict]:
+    """Every demo seed's Table I; demos of a seed that cannot be learned from stop the campaign."""
+    tables = {str(p.seed): json.loads(p.table.read_text()) for p in plans}
+    for seed, table in tables.items():
+        if "error" in table:
+            raise RuntimeError(f"learning from demo seed {seed}'s demonstrations: {table['error']}")
+    return tables
 
-    def folder(seed: int) -> Path:
-        return out / "models" / f"seed_{seed}"
 
-    todo = [s for s in campaign.demo_seeds
-            if not ((folder(s) / "manifest.yaml").exists() and table_path(s).exists())]
-    if todo:
-        say(f"learning, demo seeds {todo}")
+@dataclass(frozen=True)
+class LearnPlan:
+    """A model folder to learn (with its Table I) from a demo folder's demos (``keep``: their ids,
+    all by default)."""
 
+    folder: Path
+    table: Path
+    seed: int
+    demos: Path
+    keep: tuple[str, ...] = ()
+
+    def done(self) -> bool:
+        return self.table.exists() and ((self.folder / "manifest.yaml").exists() or
+                                        "error" in json.loads(self.table.read_text()))
+
+    def bundle(self) -> dict:
+        ids = set(self.keep)
+        return pack([self.demos], None if not ids else lambda rel: Path(rel).stem in ids and rel.count("/") <= 1)
+
+
+def learn_into(plans: list[LearnPlan], executor: Executor, say, progress) -> None:
+    """Learn every plan not done yet, as parallel jobs: each takes its demos as bytes and returns
+    its model folder as bytes, written here whole or not at all, and its Table I. Demos that
+    cannot be learned from (too few, say) leave a Table I holding only the error."""
+    todo = list({p.folder: p for p in plans if not p.done()}.values())  # a folder planned twice is learned once
+    if not todo:
+        return
+    say(f"learning {len(todo)} model set{'s' if len(todo) > 1 else ''}")
     learned = []
 
     def keep(job, result) -> None:
+        plan = todo[job[0]]
         if isinstance(result, Failed):
-            raise RuntimeError(f"learning demo seed {job[0]}: {result.cause}")
-        replace_folder(folder(job[0]), lambda tmp: write_tree(tmp, result["models"]))
-        atomic_write_text(table_path(job[0]), json.dumps(result["table"], indent=1) + "\n")
-        learned.append(job[0])
+            raise RuntimeError(f"learning {plan.folder.name}: {result.cause}")
+        if "models" in result:
+            replace_folder(plan.folder, lambda tmp: write_tree(tmp, result["models"]))
+        atomic_write_text(plan.table, json.dumps(result["table"], indent=1) + "\n")
+        learned.append(plan)
         if progress:
             progress(len(learned), len(todo))
 
-    executor.map(learn_job, [(s, pack([out / "demos" / f"seed_{s}"])) for s in todo], None, keep)
-    return {str(s): json.loads(table_path(s).read_text()) for s in campaign.demo_seeds}
+    executor.map(learn_job, [(k, p.seed, p.bundle()) for k, p in enumerate(todo)], None, keep)
 
 
-def learn_job(context, job: tuple[int, dict]) -> dict:
-    """A worker's learning: ``job`` is (demo seed, its demo folder as a bundle); returns the model
-    folder's files as bytes and its Table I."""
+def learn_job(context, job: tuple[int, int, dict]) -> dict:
+    """A worker's learning: ``job`` is (index, learning seed, a demo folder as a bundle); returns
+    the model folder's files as bytes and its Table I, or only ``{"table": {"error": why}}`` when
+    the demos cannot be learned from."""
     import tempfile
 
     from sim.demo_format import load_demo_folder
     from skilligent.model_folder import write_model_folder
     from skilligent.pipeline import learn_models
 
-    seed, bundle = job
+    _, seed, bundle = job
     with tempfile.TemporaryDirectory(prefix="skilligent-learn-") as tmp:
         demo_folder = Path(next(iter(unpack(bundle, Path(tmp) / "demos").values())))
         demos = load_demo_folder(demo_folder)
-        models = learn_models(demos, seed=seed)
+        try:
+            models = learn_models(demos, seed=seed)
+        except ValueError as err:  # e.g. too few demonstrations for a primitive or a cluster
+            return {"table": {"error": str(err), "demos": len(demos)}}
         write_model_folder(Path(tmp) / "models", models, demos, seed)
         return {"models": read_tree(Path(tmp) / "models"), "table": table_one(models, demos, demo_folder)}
-
 
 def table_one(models, demos, demo_folder: Path) -> dict:
     """Table I: tuples and clusters (pattern, count, primitives), with each cluster's teacher

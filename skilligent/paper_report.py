@@ -16,17 +16,22 @@ def write_report(out: str | Path) -> Path:
     out = Path(out)
     results = json.loads((out / "results.json").read_text())
     figures = {"perturbations": _plot_bars(results["perturbations_pooled"], out / "perturbations.png"),
-               "decay": _plot_decay(results, out / "decay.png"),
+               "decay": _plot_lines([float(d) for d in results["decay"]],
+                                    {name: [results["decay"][d][name] for d in results["decay"]]
+                                     for name in next(iter(results["decay"].values()), {})}, "decay d",
+                                    out / "decay.png"),
+               "training": _plot_lines([int(n) for n in results.get("training", {})],
+                                       {label: [p[key] for p in results.get("training", {}).values()]
+                                        for key, label in TRAINING}, "demonstrations learned from",
+                                       out / "training.png"),
                "graphs": _plot_bars({f"{t}, {n}": s for t, per in results.get("graphs", {}).items()
                                      for n, s in per.items()}, out / "graphs.png")}
     lines = [f"# {results['campaign']['name']}", ""]
     if results["campaign"].get("quick"):
         lines += ["**Quick campaign** (`--quick`): a smoke run of every step, too small to be a result.", ""]
     lines += _table_one(results) + _perturbations(results, figures["perturbations"]) + _decay(results, figures["decay"])
-    lines += _graphs(results, figures["graphs"])
-    lines += ["## Not in this report", "",
-              "Fig. 9(a) (success against the number of demonstrations) and the affordance-quality criteria are not "
-              "built yet.", ""]
+    lines += _graphs(results, figures["graphs"]) + _training(results, figures["training"])
+    lines += ["## Not in this report", "", "The affordance-quality criteria are not built yet.", ""]
     path = out / "report.md"
     atomic_write_text(path, "\n".join(lines))
     return path
@@ -97,6 +102,23 @@ def _graphs(results: dict, figure: str | None) -> list[str]:
     return lines + ([f"![success per graph type and scenario]({figure})", ""] if figure else [])
 
 
+TRAINING = (("task", "the whole task"), ("approach", "the approach to the teabag, alone"))
+
+
+def _training(results: dict, figure: str | None) -> list[str]:
+    curve = results.get("training", {})
+    if not curve:
+        return []
+    lines = ["## Fig. 9(a): success against the number of demonstrations (first demo seed's demos)", "",
+             "Models learned from random subsets of the demonstrations; the approach runs the options of the "
+             "paper's b) alone, with no inference, and succeeds if the teacher's grasp begun where it ended takes "
+             "hold of the teabag.", "", "| demonstrations | subsets | " + " | ".join(t for _, t in TRAINING) + " |",
+             "| --- | --- |" + " --- |" * len(TRAINING)]
+    for n, point in curve.items():
+        lines.append(f"| {n} | {len(point['subsets'])} | " + " | ".join(_rate(point[k]) for k, _ in TRAINING) + " |")
+    return lines + ([""] + ([f"![success against the number of demonstrations]({figure})", ""] if figure else []))
+
+
 def _pyplot():
     try:
         import matplotlib
@@ -123,17 +145,17 @@ def _plot_bars(pooled: dict, path: Path) -> str | None:
     return _save(plt, fig, path)
 
 
-def _plot_decay(results: dict, path: Path) -> str | None:
+def _plot_lines(xs: list[float], series: dict[str, list[dict]], xlabel: str, path: Path) -> str | None:
+    """Success rates against ``xs``, one line with 95 % intervals per series."""
     plt = _pyplot()
-    if plt is None or not results["decay"]:
+    if plt is None or not xs or not series:
         return None
-    decays = [float(d) for d in results["decay"]]
     fig, ax = plt.subplots(figsize=(6, 4))
-    for name in next(iter(results["decay"].values())):
-        rates, err = _rates_and_errors([results["decay"][d][name] for d in results["decay"]])
-        ax.errorbar(decays, rates, yerr=err, marker="o", capsize=3, label=name)
+    for name, summaries in series.items():
+        rates, err = _rates_and_errors(summaries)
+        ax.errorbar(xs, rates, yerr=err, marker="o", capsize=3, label=name)
     ax.set_ylim(0, 1.02)
-    ax.set_xlabel("decay d")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("success (95 % Wilson interval)")
     ax.legend()
     return _save(plt, fig, path)

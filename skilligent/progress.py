@@ -1,8 +1,8 @@
 """Progress of a long campaign on stderr: a tqdm bar on a terminal, plain periodic lines elsewhere.
 
 A bar redrawn with carriage returns turns a CI log into one enormous line, so when stderr is not a
-terminal the same figures (done, rate, time left) come as a line at most every ``every`` seconds and
-at the end. ``quiet`` says nothing at all.
+terminal the same figures (done, rate, time left) come as a line when the first item is done, then
+at most every ``every`` seconds, and at the end. ``quiet`` says nothing at all.
 """
 from __future__ import annotations
 
@@ -44,7 +44,7 @@ class Progress:
         now = time.perf_counter()
         if self.terminal:
             self._tick_bar(done, total)
-        elif done >= total or now - self._last >= self.every:
+        elif done == 1 or done >= total or now - self._last >= self.every:  # the first says it has begun
             self._last = now
             self.stream.write(self.line(done, total, now - self._start) + "\n")
             self.stream.flush()

@@ -124,3 +124,19 @@ def test_a_table_frame_is_absolute(tmp_path):
             "events": [{"type": "move_cup", "trigger": {"time": 1.0}, "to": [0.5, 0.05], "frame": "table"}]}
     sc = trial_scenario(scenario_from_dict(data), 4, 2)
     assert sc.events[0].params["to"] == [0.5, 0.05] and sc.placement["cup"] != data["placement"]["cup"]
+
+
+def test_a_plan_runs_its_skills_alone_and_the_approach_is_judged_by_a_grasp():
+    from skilligent.evaluation import run_scenario, trial_scenario
+    from skilligent.model_folder import load_model_folder
+
+    models = load_model_folder(ROOT / "models" / "tea_service")
+    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 0, 5)
+    nominal = models.graph.graph["nominal"]  # aff00/m00 first: the approach to the teabag (graphs/type1.yaml)
+    approach, _ = run_scenario(models, scenario, plan=nominal[:1], reach="teabag")
+    assert approach.success and approach.skills == 1 and approach.done
+    kettle = next(o for o in nominal if o.split("/")[1] == "m07")  # the approach to the kettle
+    wrong, _ = run_scenario(models, scenario, plan=[kettle], reach="teabag")
+    assert not wrong.success and "does not take hold of the teabag" in wrong.cause
+    with pytest.raises(ValueError, match="unknown option"):
+        run_scenario(models, scenario, plan=["aff99/m99"], reach="teabag")

@@ -141,13 +141,15 @@ def test_ctrl_c_to_the_main_process_stops_every_worker_and_keeps_finished_episod
     root = Path(__file__).resolve().parents[2]
     out = tmp_path / "r.json"
     code = ("import sys; from skilligent.cli import main; sys.exit(main(['eval', '--scenarios', "
-            f"{str(root / 'sim' / 'scenarios' / 'nominal.yaml')!r}, '--trials', '40', *{where!r}, '--quiet', "
+            f"{str(root / 'sim' / 'scenarios' / 'nominal.yaml')!r}, '--trials', '40', *{where!r}, "
             f"'--json', {str(out)!r}]))")
     env = {k: v for k, v in os.environ.items() if k != "RAY_ADDRESS"}  # a local Ray of its own
     proc = subprocess.Popen([sys.executable, "-c", code], cwd=root, start_new_session=True, env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    time.sleep(15)
-    assert proc.poll() is None, proc.stderr.read().decode()
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    first = ""
+    while not first.startswith("1/40 episodes"):  # progress, not a terminal: a line when the first is done
+        first = proc.stderr.readline()
+        assert first or proc.poll() is None, "eval ended before its first episode"
     sent = time.perf_counter()
     proc.send_signal(signal.SIGINT)  # the main process alone, as `kill -INT` does
     assert proc.wait(timeout=30) == 130

@@ -33,7 +33,14 @@ def test_the_quick_campaign_writes_every_table_and_figure(quick):
     assert set(results["decay"]) == {str(d) for d in campaign.decays}
     assert set(results["graphs"]) == set(campaign.graph_types)
     assert all((quick / "models" / "seed_0" / "graphs" / f"{t}.yaml").exists() for t in campaign.graph_types)
-    for name in ("report.md", "perturbations.png", "decay.png", "graphs.png", "episodes.jsonl"):
+    curve = results["training"]
+    assert [int(n) for n in curve] == list(campaign.training_sizes)
+    for n, point in curve.items():
+        assert point["task"]["trials"] == campaign.training_subsets * campaign.training_trials
+        assert point["approach"]["trials"] == campaign.training_subsets * campaign.training_trials
+        chosen = next(iter(point["demos"].values()))
+        assert chosen == "all" or len(chosen) == int(n)
+    for name in ("report.md", "perturbations.png", "decay.png", "graphs.png", "training.png", "episodes.jsonl"):
         assert (quick / name).stat().st_size > 0
 
 

@@ -15,7 +15,8 @@ def test_lines_when_not_a_terminal_at_most_every_period_and_at_the_end():
     for done in range(1, 11):
         p(done, 10)
     lines = out.getvalue().splitlines()
-    assert len(lines) == 1 and "\r" not in out.getvalue()  # the end only, within the period
+    assert len(lines) == 2 and "\r" not in out.getvalue()  # the first and the end, nothing between
+    assert lines[0].startswith("1/10 episodes") and "left" in lines[0]
     assert lines[-1].startswith("10/10 episodes") and lines[-1].endswith("done")
     out = io.StringIO()
     p = Progress("episodes", stream=out, every=0)
