@@ -1,7 +1,9 @@
 """Affordance benchmark: latency of one batched evaluation of every affordance of the task with 4 of
 12 variables missing, beside pgmpy VariableElimination and pyAgrum LazyPropagation on one
-affordance's discretised network (bench extra), and the held-out top-1 accuracies beside the
-ceiling of any rule that sees only the pre-configuration (a random forest on the same tuples).
+affordance's discretised network (bench extra), the held-out top-1 accuracies beside the
+ceiling of any rule that sees only the pre-configuration (a random forest on the same tuples), and
+the affordances' quality on the held-out tuples (affordance/quality.py: calibration of the action
+probability, hidden sensor nodes with contact and weight removed, effect prediction).
 
 Tuples: the synthetic tea service of affordance/synthetic.py (10 placements x 5 demos, trained on
 7 placements, tested on 3), or with ``--demos DIR`` the simulator's demonstrations through the
@@ -26,6 +28,7 @@ from affordance.evaluation import (evidence_for, held_out_recognition, held_out_
                                    precondition_ceiling)
 from affordance.inference import AffordanceEvaluator  # noqa: E402
 from affordance.learning import AffordanceLearner  # noqa: E402
+from affordance.quality import calibration, effect_prediction, hidden_nodes  # noqa: E402
 from affordance.structure import ACTION, node_name  # noqa: E402
 from affordance.synthetic import tea_service_tuples  # noqa: E402
 
@@ -198,6 +201,17 @@ def main() -> None:
         "recognition_full": held_out_recognition(tuples, test, learner),
         "recognition_contact_weight_missing": held_out_recognition(
             tuples, test, learner, contact_weight),
+    }
+    # Affordance quality on the held-out tuples (affordance/quality.py), with the floors of the
+    # paper's experiments: calibration error at most 0.05, hidden nodes at least 0.95 per variable.
+    affs = learner.affordances_
+    cal = calibration(affs, tuples, test)
+    hidden = hidden_nodes(affs, tuples, test)
+    result["quality"] = {
+        "calibration": cal, "hidden_nodes": hidden,
+        "effect_prediction": effect_prediction(affs, tuples, test, train, learner.clustering_.bands_),
+        "floors": {"ece_at_most_0.05": cal["ece"] <= 0.05,
+                   "hidden_nodes_at_least_0.95": all(h["accuracy"] >= 0.95 for h in hidden.values())},
     }
     aff = max(learner.affordances_, key=lambda a: a.cluster["count"])
     rows = list(test[:20])

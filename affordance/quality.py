@@ -1,0 +1,123 @@
+"""How good the learned affordances are on tuples they were not learned from: three criteria.
+
+- **Calibration** of the action probability P(effect | Z, a) (what the agent asks,
+  :class:`affordance.inference.AffordanceEvaluator` with ``effects=True``): for every held-out
+  tuple and every option of the tuple's primitive, the predicted probability against whether the
+  tuple's post-configuration met that option's postcondition and effect; a reliability diagram
+  and the expected calibration error (the bins' gaps weighted by their counts).
+- **Hidden sensor nodes**: with every discrete reading (contact, weight) removed from the
+  pre-configuration, the option that best explains the transition is found from the rest
+  (:class:`affordance.recognition.TransitionLikelihood`), and each removed reading's hidden node is
+  inferred from what the action left, P(S | Y, a) ∝ P(S) P(Y | S, a) with P(S) = sum_z P(z) P(S | z);
+  its most probable state against the state the sensor actually read.
+- **Effect prediction**: the effect pattern of the most probable option of the tuple's primitive
+  given Z, against the observed pattern; beside a baseline that predicts, for every tuple of a
+  primitive, that primitive's most common training pattern.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from typing import Sequence
+
+import numpy as np
+
+from affordance.effects import effect_signs, pattern_signs, pattern_string
+from affordance.inference import AffordanceEvaluator
+from affordance.model import Affordance
+from affordance.recognition import TransitionLikelihood
+from affordance.tuples import TupleSet
+
+
+def meets(aff: Affordance, action: str, z: np.ndarray, y: np.ndarray) -> bool:
+    """Whether a transition z -> y, shape (n_variables,) each, ended in ``action``'s postcondition
+    with the affordance's effect (the event whose probability the agent's query gives)."""
+    a = aff.actions.index(action)
+    pattern = aff.cluster.get("pattern")
+    signs = pattern_signs(pattern) if pattern else None
+    bands = np.asarray(aff.cluster.get("bands", [0.0] * len(aff.variables)), dtype=float)
+    observed = effect_signs(z[None], y[None], bands)[0]
+    for j, v in enumerate(aff.variables):
+        post = aff.cpds[v.name].postcondition[a]
+        if v.discrete:
+            if int(y[j]) != int(post):
+                return False
+        elif not post[0] <= y[j] <= post[1]:
+            return False
+        if signs is not None and np.isfinite(bands[j]) and observed[j] != signs[j]:
+            return False
+    return True
+
+
+def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bins: int = 10) -> dict:
+    """Reliability diagram and expected calibration error of P(effect | Z, a) on ``indices``."""
+    ev = AffordanceEvaluator(affordances, effects=True)
+    names = [v.name for v in tuples.variables]
+    p, hit = [], []
+    for i in indices:
+        mhat = ev.evaluate(dict(zip(names, tuples.Z[i])))
+        for row, (k, action) in enumerate(ev.options):
+            if action == tuples.labels[i]:
+                p.append(mhat[row])
+                hit.append(meets(affordances[k], action, tuples.Z[i], tuples.Y[i]))
+    p, hit = np.asarray(p), np.asarray(hit, dtype=float)
+    edges = np.linspace(0.0, 1.0, bins + 1)
+    which = np.clip(np.digitize(p, edges[1:-1]), 0, bins - 1)
+    diagram, ece = [], 0.0
+    for b in range(bins):
+        inside = which == b
+        if inside.any():
+            mean_p, freq = float(p[inside].mean()), float(hit[inside].mean())
+            ece += inside.sum() / len(p) * abs(mean_p - freq)
+            diagram.append({"bin": [round(edges[b], 2), round(edges[b + 1], 2)], "count": int(inside.sum()),
+                            "predicted": round(mean_p, 4), "observed": round(freq, 4)})
+    return {"pairs": int(len(p)), "ece": round(float(ece), 4), "diagram": diagram,
+            "base_rate": round(float(hit.mean()), 4) if len(hit) else 0.0}
+
+
+def hidden_nodes(affordances: Sequence[Affordance], tuples: TupleSet, indices) -> dict:
+    """Per discrete variable: how often the most probable state of its hidden node, inferred with
+    every discrete pre-reading removed, is the state the sensor read."""
+    lik = TransitionLikelihood(affordances)
+    names = [v.name for v in tuples.variables]
+    removed = [j for j, v in enumerate(tuples.variables) if v.discrete]
+    right = Counter()
+    total = Counter()
+    for i in indices:
+        pre = {n: (None if j in removed else tuples.Z[i, j]) for j, n in enumerate(names)}
+        ll = lik.log_likelihood(pre, dict(zip(names, tuples.Y[i])))
+        rows = [r for r, (_, action) in enumerate(lik.options) if action == tuples.labels[i]]
+        if not rows:
+            continue
+        k, action = lik.options[max(rows, key=lambda r: ll[r])]
+        aff = affordances[k]
+        a = aff.actions.index(action)
+        for j in removed:
+            v = tuples.variables[j]
+            c = aff.cpds[v.name]
+            y = v.states.index(int(tuples.Y[i, j]))
+            posterior = (c.pre.values @ c.sensor.values) * c.post.values[a][:, y]
+            right[v.name] += int(v.states[int(np.argmax(posterior))] == int(tuples.Z[i, j]))
+            total[v.name] += 1
+    return {n: {"tuples": total[n], "accuracy": round(right[n] / total[n], 4)} for n in total}
+
+
+def effect_prediction(affordances: Sequence[Affordance], tuples: TupleSet, indices, train, bands) -> dict:
+    """Accuracy of the most probable option's effect pattern given Z, beside the per-primitive
+    majority pattern of the training tuples ``train``; ``bands`` are the clustering's dead bands."""
+    ev = AffordanceEvaluator(affordances, effects=True)
+    names = [v.name for v in tuples.variables]
+    observed = [pattern_string(s) for s in effect_signs(tuples.Z, tuples.Y, np.asarray(bands, dtype=float))]
+    majority = {}
+    for label in set(tuples.labels[t] for t in train):
+        majority[label] = Counter(observed[t] for t in train if tuples.labels[t] == label).most_common(1)[0][0]
+    right = base = n = 0
+    for i in indices:
+        rows = [r for r, (_, action) in enumerate(ev.options) if action == tuples.labels[i]]
+        if not rows:
+            continue
+        mhat = ev.evaluate(dict(zip(names, tuples.Z[i])))
+        best = max(rows, key=lambda r: mhat[r])
+        right += int(affordances[ev.options[best][0]].cluster.get("pattern") == observed[i])
+        base += int(majority.get(tuples.labels[i]) == observed[i])
+        n += 1
+    return {"tuples": n, "accuracy": round(right / max(n, 1), 4), "majority_baseline": round(base / max(n, 1), 4)}

@@ -1,0 +1,44 @@
+"""Affordance quality on held-out tuples: calibration, hidden sensor nodes, effect prediction."""
+import numpy as np
+
+from affordance.effects import effect_signs, pattern_string
+from affordance.quality import calibration, effect_prediction, hidden_nodes, meets
+
+
+def test_a_training_tuple_meets_its_own_clusters_effect_and_not_a_siblings(tea):
+    tuples, train, _, learner = tea
+    sub = tuples.subset(train)
+    met = own = 0
+    for k, members in enumerate(learner.clustering_.members_):
+        a = learner.affordance_of_cluster(k)
+        if a is None:
+            continue
+        aff = learner.affordances_[a]
+        for i in members:
+            if sub.labels[i] in aff.actions:
+                own += 1
+                met += meets(aff, sub.labels[i], sub.Z[i], sub.Y[i])
+    assert own and met / own >= 0.9  # postconditions cover 95 % of each variable's post-values
+    # The effect is part of the event: a tuple whose pattern differs from the cluster's never meets it.
+    aff = learner.affordances_[0]
+    i = next(i for i in range(len(sub.labels)) if pattern_string(effect_signs(sub.Z[i:i + 1], sub.Y[i:i + 1],
+             learner.clustering_.bands_)[0]) != aff.cluster["pattern"] and sub.labels[i] in aff.actions)
+    assert not meets(aff, sub.labels[i], sub.Z[i], sub.Y[i])
+
+
+def test_calibration_bins_every_pair_once_and_its_error_is_the_weighted_gap(tea):
+    tuples, _, test, learner = tea
+    cal = calibration(learner.affordances_, tuples, test)
+    assert sum(b["count"] for b in cal["diagram"]) == cal["pairs"] > len(test)  # sibling options too
+    gap = sum(b["count"] * abs(b["predicted"] - b["observed"]) for b in cal["diagram"]) / cal["pairs"]
+    assert abs(gap - cal["ece"]) < 1e-3 and 0 <= cal["ece"] <= 1
+
+
+def test_hidden_nodes_name_the_removed_readings_and_effects_beat_nothing(tea):
+    tuples, train, test, learner = tea
+    hidden = hidden_nodes(learner.affordances_, tuples, test)
+    assert set(hidden) == {v.name for v in tuples.variables if v.discrete}
+    assert all(h["tuples"] == len(test) and h["accuracy"] >= 0.95 for h in hidden.values())
+    effects = effect_prediction(learner.affordances_, tuples, test, train, learner.clustering_.bands_)
+    assert effects["tuples"] == len(test) and 0.5 < effects["accuracy"] <= 1
+    assert np.isfinite(effects["majority_baseline"])
