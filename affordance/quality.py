@@ -48,17 +48,39 @@ def meets(aff: Affordance, action: str, z: np.ndarray, y: np.ndarray) -> bool:
     return True
 
 
-def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bins: int = 10) -> dict:
-    """Reliability diagram and expected calibration error of P(effect | Z, a) on ``indices``."""
+def precondition_log_density(aff: Affordance, z: np.ndarray) -> float:
+    """log P(Z = z | cluster) under the affordance's precondition priors (every variable's P(Z))."""
+    out = 0.0
+    for j, v in enumerate(aff.variables):
+        pre = aff.cpds[v.name].pre
+        if v.discrete:
+            out += float(np.log(max(pre.values[v.states.index(int(z[j]))], np.finfo(float).tiny)))
+        else:
+            out += float(-0.5 * ((z[j] - pre.mean) / pre.std) ** 2 - np.log(pre.std) - 0.5 * np.log(2 * np.pi))
+    return out
+
+
+def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bins: int = 10,
+                mixture: bool = False) -> dict:
+    """Reliability diagram and expected calibration error of P(effect | Z, a) on ``indices``.
+    ``mixture``: the candidate that weighs each option by P(cluster | Z, a) among the options of
+    its primitive, proportional to the cluster's count times P(Z | cluster) (docs/design.md)."""
     ev = AffordanceEvaluator(affordances, effects=True)
     names = [v.name for v in tuples.variables]
     p, hit = [], []
     for i in indices:
         mhat = ev.evaluate(dict(zip(names, tuples.Z[i])))
-        for row, (k, action) in enumerate(ev.options):
-            if action == tuples.labels[i]:
-                p.append(mhat[row])
-                hit.append(meets(affordances[k], action, tuples.Z[i], tuples.Y[i]))
+        rows = [row for row, (_, action) in enumerate(ev.options) if action == tuples.labels[i]]
+        weight = np.ones(len(rows))
+        if mixture and rows:
+            log_w = np.array([np.log(affordances[ev.options[r][0]].cluster.get("count", 1)) +
+                              precondition_log_density(affordances[ev.options[r][0]], tuples.Z[i]) for r in rows])
+            weight = np.exp(log_w - log_w.max())
+            weight /= weight.sum()
+        for row, w in zip(rows, weight):
+            k, action = ev.options[row]
+            p.append(w * mhat[row])
+            hit.append(meets(affordances[k], action, tuples.Z[i], tuples.Y[i]))
     p, hit = np.asarray(p), np.asarray(hit, dtype=float)
     edges = np.linspace(0.0, 1.0, bins + 1)
     which = np.clip(np.digitize(p, edges[1:-1]), 0, bins - 1)

@@ -208,7 +208,8 @@ def main() -> None:
     cal = calibration(affs, tuples, test)
     hidden = hidden_nodes(affs, tuples, test)
     result["quality"] = {
-        "calibration": cal, "hidden_nodes": hidden,
+        "calibration": cal, "calibration_mixture_candidate": calibration(affs, tuples, test, mixture=True),
+        "hidden_nodes": hidden,
         "effect_prediction": effect_prediction(affs, tuples, test, train, learner.clustering_.bands_),
         "floors": {"ece_at_most_0.05": cal["ece"] <= 0.05,
                    "hidden_nodes_at_least_0.95": all(h["accuracy"] >= 0.95 for h in hidden.values())},
