@@ -32,6 +32,10 @@ def test_calibration_bins_every_pair_once_and_its_error_is_the_weighted_gap(tea)
     assert sum(b["count"] for b in cal["diagram"]) == cal["pairs"] > len(test)  # sibling options too
     gap = sum(b["count"] * abs(b["predicted"] - b["observed"]) for b in cal["diagram"]) / cal["pairs"]
     assert abs(gap - cal["ece"]) < 1e-3 and 0 <= cal["ece"] <= 1
+    mixed = calibration(learner.affordances_, tuples, test, mixture=True)
+    assert mixed["pairs"] == cal["pairs"]  # the same pairs, each option's probability weighed among its siblings
+    assert sum(b["count"] * b["predicted"] for b in mixed["diagram"]) < sum(b["count"] * b["predicted"]
+                                                                           for b in cal["diagram"])
 
 
 def test_hidden_nodes_name_the_removed_readings_and_effects_beat_nothing(tea):
