@@ -31,7 +31,8 @@ def write_report(out: str | Path) -> Path:
         lines += ["**Quick campaign** (`--quick`): a smoke run of every step, too small to be a result.", ""]
     lines += _table_one(results) + _perturbations(results, figures["perturbations"]) + _decay(results, figures["decay"])
     lines += _graphs(results, figures["graphs"]) + _training(results, figures["training"])
-    lines += ["## Not in this report", "", "The affordance-quality criteria: `python benchmarks/affordance.py --demos DIR` (docs/results.md).", ""]
+    lines += ["## Not in this report", "",
+              "The affordance-quality criteria: `python benchmarks/affordance.py --demos DIR` (docs/results.md).", ""]
     path = out / "report.md"
     atomic_write_text(path, "\n".join(lines))
     return path
