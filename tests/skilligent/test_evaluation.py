@@ -140,3 +140,25 @@ def test_a_plan_runs_its_skills_alone_and_the_approach_is_judged_by_a_grasp():
     assert not wrong.success and "does not take hold of the teabag" in wrong.cause
     with pytest.raises(ValueError, match="unknown option"):
         run_scenario(models, scenario, plan=["aff99/m99"], reach="teabag")
+
+
+def test_episodes_leak_no_file_handle_and_no_pybullet_client():
+    import os
+
+    import pybullet as p
+
+    from skilligent.evaluation import run_scenario, trial_scenario
+    from skilligent.model_folder import load_model_folder
+
+    def handles():
+        return len(os.listdir("/proc/self/fd")), [k for k in range(64)
+                                                   if p.getConnectionInfo(physicsClientId=k)["isConnected"]]
+
+    models = load_model_folder(ROOT / "models" / "tea_service")
+    base = load_scenario(ROOT / "sim" / "scenarios" / "snatch_teabag.yaml")
+    base.time_limit = 2.0
+    run_scenario(models, trial_scenario(base, 0, 5))  # what the first episode opens for good (imports, caches)
+    before = handles()
+    for trial in range(1, 4):
+        run_scenario(models, trial_scenario(base, trial, 5))
+        assert handles() == before  # every world's pybullet clients disconnected, its files closed
