@@ -36,6 +36,8 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/affordance.py
 	$(BIN)/python benchmarks/sim.py
 	$(BIN)/python benchmarks/agent.py
+	$(BIN)/python benchmarks/campaign.py
+	$(BIN)/python benchmarks/episode_memory.py
 
 clean:
 	rm -rf $(VENV) $(OUT) data .pytest_cache
