@@ -221,6 +221,14 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
         return run_jobs(jobs, own, progress)
 
 
+def campaign_episodes(models_dir: str | Path, scenarios, placement_seeds, trials: int, decay: float = 0.5,
+                      graph: str = "", plan: Sequence[str] = (), reach: str = "") -> list[Job]:
+    """Every trial of every scenario on every placement seed, with the default decision (the
+    paper's campaigns), on the models in ``models_dir``; ``graph``, ``plan`` and ``reach`` as in :class:`Job`."""
+    return [Job(str(models_dir), str(sc), k, p, decay, tuple(DEFAULT_RULES), "recursion", "models", "random",
+                str(graph), tuple(plan), reach) for sc in scenarios for p in placement_seeds for k in range(trials)]
+
+
 def run_jobs(jobs: Sequence[Job], executor: Executor, progress=None, on_result=None) -> list[dict]:
     """Run episodes on ``executor``; results in the jobs' order. Every file the jobs name is packed
     once and sent to the workers as bytes. ``progress(done, total)`` and ``on_result(job, result)``

@@ -30,9 +30,8 @@ import numpy as np
 from modelio import atomic_write_text, replace_folder
 from modelio.bundle import pack, read_tree, unpack, write_tree
 from skilligent import training_curve
-from skilligent.agent import DEFAULT_RULES
 from skilligent.campaign import Campaign
-from skilligent.evaluation import Job, run_jobs, summarise
+from skilligent.evaluation import Job, campaign_episodes, run_jobs, summarise
 from skilligent.executor import Executor, Failed
 
 # The paper's figures: Table I's tuples and clusters; Fig. 9(b), "above 75 % on average even with
@@ -69,10 +68,10 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
     first = models[campaign.demo_seeds[0]]
     graph_files = _graph_types(out, campaign)
     pert = [job for s in campaign.demo_seeds
-            for job in _episodes(models[s], campaign.scenarios, campaign.placement_seeds, campaign.trials)]
-    dec = [job for d in campaign.decays for job in _episodes(first, campaign.decay_scenarios,
+            for job in campaign_episodes(models[s], campaign.scenarios, campaign.placement_seeds, campaign.trials)]
+    dec = [job for d in campaign.decays for job in campaign_episodes(first, campaign.decay_scenarios,
                                                              campaign.decay_placement_seeds, campaign.decay_trials, d)]
-    gra = [job for t in campaign.graph_types for job in _episodes(first, campaign.graph_scenarios,
+    gra = [job for t in campaign.graph_types for job in campaign_episodes(first, campaign.graph_scenarios,
                                                                   campaign.graph_placement_seeds, campaign.graph_trials,
                                                                   graph=graph_files[t])]
     task, approach, missing = training_curve.jobs(campaign, train_plans)
@@ -94,12 +93,6 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
     }
     atomic_write_text(out / "results.json", json.dumps(results, indent=1) + "\n")
     return results
-
-
-def _episodes(models_dir: str, scenarios, placement_seeds, trials: int, decay: float = 0.5, graph: str = "") -> list[Job]:
-    """Every trial of every scenario on every placement seed, with the default decision."""
-    return [Job(models_dir, sc, k, p, decay, tuple(DEFAULT_RULES), "recursion", "models", "random", graph)
-            for sc in scenarios for p in placement_seeds for k in range(trials)]
 
 
 class EpisodeCache:

@@ -20,9 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from skilligent.agent import DEFAULT_RULES
 from skilligent.campaign import Campaign
-from skilligent.evaluation import Job, summarise
+from skilligent.evaluation import Job, campaign_episodes, summarise
 
 SUBSET_STREAM = 9173  # subsets are drawn from (SUBSET_STREAM, size, index)
 
@@ -66,13 +65,11 @@ def jobs(campaign: Campaign, plans_by_name) -> tuple[dict[str, list[Job]], dict[
             missing[name] = f"not learnable: {table['error']}"
             continue
         b = mapping(plan.folder, plan.demos).get("b")
-        task[name] = [Job(str(plan.folder), sc, k, p, 0.5, tuple(DEFAULT_RULES), "recursion", "models", "random")
-                      for sc in campaign.training_scenarios for p in campaign.training_placement_seeds
-                      for k in range(campaign.training_trials)]
+        task[name] = campaign_episodes(plan.folder, campaign.training_scenarios, campaign.training_placement_seeds,
+                                       campaign.training_trials)
         if b:
-            approach[name] = [Job(str(plan.folder), nominal, k, p, 0.5, tuple(DEFAULT_RULES), "recursion", "models",
-                                  "random", plan=tuple(b), reach="teabag")
-                              for p in campaign.training_placement_seeds for k in range(campaign.training_trials)]
+            approach[name] = campaign_episodes(plan.folder, [nominal], campaign.training_placement_seeds,
+                                               campaign.training_trials, plan=b, reach="teabag")
         else:
             missing[name] = "no option stands for the approach to the teabag"
     return task, approach, missing
