@@ -13,9 +13,9 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import time
 
+from _memory import rss_mb  # noqa: E402  (from this folder, before _path takes it off the import path)
 import _path  # noqa: F401,E402  (keeps this folder off the import path)
 
 from sim.scenario import load_scenario  # noqa: E402
@@ -23,15 +23,6 @@ from skilligent.evaluation import run_scenario, trial_scenario  # noqa: E402
 from skilligent.model_folder import load_model_folder  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def rss_mb() -> float:
-    """Resident memory now, MB (from /proc; the peak from getrusage where /proc is not there)."""
-    try:
-        with open("/proc/self/statm") as f:
-            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
-    except OSError:
-        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
 
 
 def main() -> None:

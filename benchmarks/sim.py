@@ -13,11 +13,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import tempfile
 import time
 
-import _path  # noqa: F401,E402  (keeps this folder off the import path)
+if __name__ == "__main__":  # a spawned demo worker runs this file again as __mp_main__, its path already clean
+    from _memory import rss_mb  # noqa: E402  (from this folder, before _path takes it off the import path)
+    import _path  # noqa: F401,E402  (keeps this folder off the import path)
 
 import pybullet  # noqa: E402
 
@@ -45,14 +46,7 @@ for _name in _timers:
 from sim.generate import generate_demos  # noqa: E402
 from sim.placements import make_placements  # noqa: E402
 from sim.recording import record_demo  # noqa: E402
-
-
-def rss_mb() -> float:
-    with open("/proc/self/status") as handle:
-        for line in handle:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024.0
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+from skilligent.executor import make_executor  # noqa: E402
 
 
 def main() -> None:
@@ -88,9 +82,10 @@ def main() -> None:
         "rss_growth_mb_second_half": memory[-1] - memory[len(memory) // 2],
     }
     if args.parallel_demos:
-        with tempfile.TemporaryDirectory() as out:
+        with tempfile.TemporaryDirectory() as out, make_executor() as every_core:
             start = time.perf_counter()
-            summary = generate_demos(out, configs=10, per_config=max(1, args.parallel_demos // 10), seed=0)
+            summary = generate_demos(out, configs=10, per_config=max(1, args.parallel_demos // 10), seed=0,
+                                     executor=every_core)
             result["parallel_demos"] = summary["demos"]
             result["parallel_complete"] = summary["complete"]
             result["parallel_seconds"] = time.perf_counter() - start

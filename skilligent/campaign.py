@@ -76,11 +76,12 @@ def load_campaign(path: str | os.PathLike, quick: bool = False) -> Campaign:
     types = graphs.raw("types")
     if not (isinstance(types, list) and types and all(t in GRAPH_TYPES for t in types)):
         raise graphs.error(f"expected a list of graph types among {list(GRAPH_TYPES)}", "types")
+    configs, per_config = demos.integer("configs", minimum=1), demos.integer("per_config", minimum=1)
     return Campaign(
         name=top.string("name"),
         demo_seeds=_integers(demos, "seeds"),
-        configs=demos.integer("configs", minimum=1),
-        per_config=demos.integer("per_config", minimum=1),
+        configs=configs,
+        per_config=per_config,
         scenarios=_scenarios(pert, root),
         trials=pert.integer("trials", minimum=1),
         placement_seeds=_integers(pert, "placement_seeds", (1000,)),
@@ -92,7 +93,7 @@ def load_campaign(path: str | os.PathLike, quick: bool = False) -> Campaign:
         graph_scenarios=_scenarios(graphs, root),
         graph_trials=graphs.integer("trials", minimum=1),
         graph_placement_seeds=_integers(graphs, "placement_seeds", (1000,)),
-        training_sizes=_sizes(training, demos.integer("configs", minimum=1) * demos.integer("per_config", minimum=1)),
+        training_sizes=_sizes(training, configs * per_config),
         training_subsets=training.integer("subsets", minimum=1),
         training_scenarios=_scenarios(training, root),
         training_trials=training.integer("trials", minimum=1),

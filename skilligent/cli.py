@@ -249,36 +249,42 @@ def _scenario_paths(where: str) -> list:
     return sorted(p.glob("*.yaml")) if p.is_dir() else [p]
 
 
-def _evaluate(models: str, paths, trials: int, seed: int | list[int], args, json_path, decay: float = 0.5,
+def _checked_scenarios(paths) -> list:
+    """``paths``, each loaded once: a bad or missing scenario is reported before any executor
+    starts or any model loads."""
+    from sim.scenario import load_scenario
+
+    if not paths:
+        raise FileNotFoundError("no scenario files (*.yaml) found")
+    for path in paths:
+        load_scenario(path)
+    return list(paths)
+
+
+def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, progress, json_path, decay: float = 0.5,
               rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random",
               graph: str = "") -> dict:
-    """Run and report an evaluation on the executor ``args`` ask for. The JSON at ``json_path`` holds
-    only what the seeds fix (the same bytes on any executor and number of workers); the wall-clock
-    times go beside it, into ``<name>.timing.json``."""
+    """Run and report an evaluation on ``executor``. The JSON at ``json_path`` holds only what the
+    seeds fix (the same bytes on any executor and number of workers); the wall-clock times go beside
+    it, into ``<name>.timing.json``."""
     import json
     import time
     from pathlib import Path
 
     from modelio import atomic_write_text
-    from sim.scenario import load_scenario
     from skilligent.agent import DEFAULT_RULES, rule_set
     from skilligent.evaluation import Interrupted, evaluate, split_timing, summarise, table
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
-    if not paths:
-        raise FileNotFoundError("no scenario files (*.yaml) found")
-    for path in paths:  # a bad scenario is reported before minutes of loading and running
-        load_scenario(path)
     start = time.perf_counter()
     interrupted = False
-    with _executor(args) as executor:
-        try:
-            results = evaluate(models, paths, trials, seed, progress=_progress(args), decay=decay, rules=rules, mvp=mvp,
-                               sensors=sensors, placements=placements, graph=graph, executor=executor)
-        except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
-            results, interrupted = stop.results, True
-            print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
-        where = executor.describe()
+    try:
+        results = evaluate(models, paths, trials, seed, progress=progress, decay=decay, rules=rules, mvp=mvp,
+                           sensors=sensors, placements=placements, graph=graph, executor=executor)
+    except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
+        results, interrupted = stop.results, True
+        print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
+    where = executor.describe()
     wall = time.perf_counter() - start
     summary = summarise(results)
     print(table(summary))
@@ -306,8 +312,10 @@ def _eval(args) -> int:
         raise UsageError(str(err)) from None
     rules = [r for r in (DEFAULT_RULES if args.rules is None else args.rules) if r not in args.without]
     seed = args.seed[0] if len(args.seed) == 1 else args.seed
-    report = _evaluate(args.models, _scenario_paths(args.scenarios), args.trials, seed, args, args.json,
-                       args.decay, rules, args.mvp, args.sensors, args.placements, args.graph)
+    paths = _checked_scenarios(_scenario_paths(args.scenarios))
+    with _executor(args) as executor:
+        report = _evaluate(args.models, paths, args.trials, seed, executor, _progress(args), args.json, args.decay, rules,
+                           args.mvp, args.sensors, args.placements, args.graph)
     return 130 if report["interrupted"] else 0
 
 
@@ -321,19 +329,20 @@ def _tea_service(args) -> int:
     from skilligent.pipeline import learn_models
 
     demos_dir = Path(args.demos)
-    if not list(demos_dir.glob("*.yaml")):
-        print(f"generating 50 demonstrations into {demos_dir}")
-        with _executor(args) as executor:
+    scenarios = _checked_scenarios(sorted((Path(__file__).resolve().parent.parent / "sim" / "scenarios").glob("*.yaml")))
+    with _executor(args) as executor:  # one for the command: a Ray it starts serves demos and episodes
+        if not list(demos_dir.glob("*.yaml")):
+            print(f"generating 50 demonstrations into {demos_dir}")
             generate_demos(demos_dir, 10, 5, args.seed, executor, _progress(args, "demos"))
-    else:
-        print(f"reusing the demonstrations in {demos_dir}")
-    demos = load_demo_folder(demos_dir)
-    print(f"learning from {len(demos)} demos")
-    models = learn_models(demos, seed=args.seed, progress=_stage(time.perf_counter()))
-    write_model_folder(args.models, models, demos, args.seed)
-    print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances -> {args.models}")
-    here = Path(__file__).resolve().parent.parent / "sim" / "scenarios"
-    _evaluate(args.models, sorted(here.glob("*.yaml")), args.trials, args.seed, args, args.json)
+        else:
+            print(f"reusing the demonstrations in {demos_dir}")
+        demos = load_demo_folder(demos_dir)
+        print(f"learning from {len(demos)} demos")
+        models = learn_models(demos, seed=args.seed, progress=_stage(time.perf_counter()))
+        write_model_folder(args.models, models, demos, args.seed)
+        print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances -> "
+              f"{args.models}")
+        _evaluate(args.models, scenarios, args.trials, args.seed, executor, _progress(args), args.json)
     return 0
 
 

@@ -236,23 +236,26 @@ def run_jobs(jobs: Sequence[Job], executor: Executor, progress=None, on_result=N
     :class:`Interrupted`). An episode whose worker died twice is an error record
     (:func:`error_record`), counted apart from the trials."""
     bundle = pack(path for job in jobs for path in job.files())
-    order = {id(job): i for i, job in enumerate(jobs)}
-    records: dict[int, dict] = {}
+    done = 0
+
+    def record(job: Job, res) -> dict:
+        return error_record(job, res) if isinstance(res, Failed) else res
 
     def finished(job: Job, res) -> None:
-        records[order[id(job)]] = record = res if not isinstance(res, Failed) else error_record(job, res)
+        nonlocal done
+        done += 1
         if on_result:
-            on_result(job, record)
+            on_result(job, record(job, res))
         if progress:
-            progress(len(records), len(jobs))
+            progress(done, len(jobs))
 
     try:
-        executor.map(_job, jobs, bundle, finished)
-    except Interrupted:
-        raise Interrupted([records[i] for i in sorted(records)]) from None
+        results = executor.map(_job, jobs, bundle, finished)
+    except Interrupted as stop:
+        raise Interrupted([record(jobs[i], r) for i, r in zip(stop.indices, stop.results)], stop.indices) from None
     finally:
         forget(bundle)  # this machine's copy (a cluster's nodes keep theirs in their temporary folder)
-    return [records[i] for i in range(len(jobs))]
+    return [record(job, r) for job, r in zip(jobs, results)]
 
 
 def error_record(job: Job, failed: Failed) -> dict:

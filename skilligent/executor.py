@@ -34,11 +34,13 @@ class Failed:
 
 
 class Interrupted(KeyboardInterrupt):
-    """Ctrl-C during a campaign; ``results`` holds the items finished by then, in the items' order."""
+    """Ctrl-C during a campaign; ``results`` holds the items finished by then, in the items' order,
+    and ``indices`` which items they are."""
 
-    def __init__(self, results: list):
+    def __init__(self, results: list, indices: list[int] | None = None):
         super().__init__(f"interrupted after {len(results)} items")
         self.results = results
+        self.indices = list(range(len(results))) if indices is None else indices
 
 
 class ClusterUnavailable(RuntimeError):
@@ -67,7 +69,8 @@ class Executor:
         try:
             self._run(fn, items, context, finished)
         except KeyboardInterrupt:
-            raise Interrupted([results[i] for i in sorted(results)]) from None
+            done = sorted(results)
+            raise Interrupted([results[i] for i in done], done) from None
         return [results[i] for i in range(len(items))]
 
     def _run(self, fn, items, context, finished: Callable[[int, Any], None]) -> None:
@@ -126,6 +129,8 @@ class PoolExecutor(Executor):
                     while todo and len(running) < self.workers:
                         i = todo.popleft()
                         running[pool.submit(fn, context, items[i])] = (i, False)
+                # The workers as they are now: once the pool breaks, it may forget them before we ask.
+                workers = list(getattr(pool, "_processes", {}).values())  # the pool keeps no public handle
                 done, _ = wait(running, return_when=FIRST_COMPLETED)
                 broken = False
                 for future in done:
@@ -135,7 +140,7 @@ class PoolExecutor(Executor):
                     except BrokenProcessPool:
                         broken = True
                         if alone:
-                            finished(i, Failed(f"worker died twice ({_death(pool)})"))
+                            finished(i, Failed(f"worker died twice ({_death(workers)})"))
                         else:
                             again.append(i)
                 if broken:  # the items still running failed with the pool: each runs again alone
@@ -154,12 +159,14 @@ class PoolExecutor(Executor):
         return ProcessPoolExecutor(max_workers=self.workers, mp_context=multiprocessing.get_context("spawn"))
 
 
-def _death(pool: ProcessPoolExecutor) -> str:
-    """How the pool's workers ended, as the operating system tells it (e.g. "killed by SIGKILL",
+def _death(workers) -> str:
+    """How a pool's dead worker ended, as the operating system tells it (e.g. "killed by SIGKILL",
     which is also what the kernel's out-of-memory killer sends)."""
     import signal
 
-    codes = [p.exitcode for p in getattr(pool, "_processes", {}).values() if p.exitcode]
+    for p in workers:
+        p.join(timeout=1.0)  # a dead one is reaped at once; its exit code is known only then
+    codes = [p.exitcode for p in workers if p.exitcode]
     for code in codes:
         if code < 0:
             try:
@@ -245,5 +252,5 @@ def make_executor(workers: int | None = None, cluster: str | None = None) -> Exe
     else in this process for one worker, else a local pool of ``workers`` (every core by default)."""
     if cluster:
         return RayExecutor(cluster, workers)
-    workers = max(1, int(workers or os.cpu_count() or 1))
-    return SerialExecutor() if workers == 1 else PoolExecutor(workers)
+    pool = PoolExecutor(workers)  # starts nothing until it maps
+    return SerialExecutor() if pool.workers == 1 else pool

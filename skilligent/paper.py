@@ -60,7 +60,7 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
         _demos(campaign, out, seed, executor, say, progress_for("demos"))
     seed_plans = [LearnPlan(out / "models" / f"seed_{s}", out / f"table1_seed_{s}.json", s, out / "demos" / f"seed_{s}")
                   for s in campaign.demo_seeds]
-    train_plans = training_curve.plans(campaign, out)
+    train_plans = training_curve.plans(campaign, out, seed_plans[0])
     learn_into([*seed_plans, *train_plans.values()], executor, say, progress_for("model sets"))
     tables = _tables(seed_plans)
     cache = EpisodeCache(out / "episodes.jsonl")

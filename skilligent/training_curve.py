@@ -39,16 +39,15 @@ def subsets(ids: list[str], sizes, count: int) -> dict[str, tuple[str, ...]]:
     return out
 
 
-def plans(campaign: Campaign, out: Path):
-    """The learning plans of the curve (:class:`skilligent.paper.LearnPlan`), by subset name."""
+def plans(campaign: Campaign, out: Path, every):
+    """The learning plans of the curve (:class:`skilligent.paper.LearnPlan`), by subset name;
+    ``every`` is the plan of the first seed's own models, which the subset of all its demos is."""
     from skilligent.paper import LearnPlan
 
-    seed = campaign.demo_seeds[0]
-    demos = out / "demos" / f"seed_{seed}"
-    ids = [p.stem for p in sorted(demos.glob("*.yaml")) if p.name != "index.yaml"]
-    every = LearnPlan(out / "models" / f"seed_{seed}", out / f"table1_seed_{seed}.json", seed, demos)  # step 2's
+    ids = [p.stem for p in sorted(every.demos.glob("*.yaml")) if p.name != "index.yaml"]
     return {name: every if len(chosen) == len(ids) else
-            LearnPlan(out / "models" / f"train_{name}", out / f"table1_train_{name}.json", seed, demos, chosen)
+            LearnPlan(out / "models" / f"train_{name}", out / f"table1_train_{name}.json", every.seed, every.demos,
+                      chosen)
             for name, chosen in subsets(ids, campaign.training_sizes, campaign.training_subsets).items()}
 
 
@@ -89,8 +88,8 @@ def curve(campaign: Campaign, plans_by_name, task, approach, missing, result_of)
         for what, episodes, trials in (("task", task, n_task), ("approach", approach, n_approach)):
             wins = total = 0
             for name in names:
-                if name in episodes:
-                    s = _pooled(summarise([result_of(j) for j in episodes[name]]))
+                if name in episodes:  # every scenario's episodes as one
+                    s = summarise([{**result_of(j), "scenario": what} for j in episodes[name]])[what]
                 else:
                     s = {"trials": trials, "successes": 0, "failures": {missing.get(name, "?"): trials}}
                 point["subsets"].setdefault(name, {})[what] = s
@@ -100,13 +99,3 @@ def curve(campaign: Campaign, plans_by_name, task, approach, missing, result_of)
         point["demos"] = {name: list(plans_by_name[name].keep) or "all" for name in names}
         out[str(n)] = point
     return out
-
-
-def _pooled(summary: dict) -> dict:
-    """One summary of every scenario's episodes: trials, successes and failures by cause."""
-    failures: dict[str, int] = {}
-    for s in summary.values():
-        for cause, count in s["failures"].items():
-            failures[cause] = failures.get(cause, 0) + count
-    return {"trials": sum(s["trials"] for s in summary.values()),
-            "successes": sum(s["successes"] for s in summary.values()), "failures": failures}
