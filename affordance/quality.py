@@ -22,6 +22,7 @@ from typing import Sequence
 import numpy as np
 
 from affordance.effects import effect_signs, pattern_signs, pattern_string
+from affordance.evaluation import evidence_for
 from affordance.inference import AffordanceEvaluator
 from affordance.model import Affordance
 from affordance.recognition import TransitionLikelihood
@@ -48,6 +49,11 @@ def meets(aff: Affordance, action: str, z: np.ndarray, y: np.ndarray) -> bool:
     return True
 
 
+def _rows_of(options, action: str) -> list[int]:
+    """The rows of the options (affordance, action) whose action is ``action``: a tuple's siblings."""
+    return [row for row, (_, a) in enumerate(options) if a == action]
+
+
 def precondition_log_density(aff: Affordance, z: np.ndarray) -> float:
     """log P(Z = z | cluster) under the affordance's precondition priors (every variable's P(Z))."""
     out = 0.0
@@ -66,11 +72,10 @@ def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bi
     ``mixture``: the candidate that weighs each option by P(cluster | Z, a) among the options of
     its primitive, proportional to the cluster's count times P(Z | cluster) (docs/design.md)."""
     ev = AffordanceEvaluator(affordances, effects=True)
-    names = [v.name for v in tuples.variables]
     p, hit = [], []
     for i in indices:
-        mhat = ev.evaluate(dict(zip(names, tuples.Z[i])))
-        rows = [row for row, (_, action) in enumerate(ev.options) if action == tuples.labels[i]]
+        mhat = ev.evaluate(evidence_for(tuples, i))
+        rows = _rows_of(ev.options, tuples.labels[i])
         weight = np.ones(len(rows))
         if mixture and rows:
             log_w = np.array([np.log(affordances[ev.options[r][0]].cluster.get("count", 1)) +
@@ -100,14 +105,13 @@ def hidden_nodes(affordances: Sequence[Affordance], tuples: TupleSet, indices) -
     """Per discrete variable: how often the most probable state of its hidden node, inferred with
     every discrete pre-reading removed, is the state the sensor read."""
     lik = TransitionLikelihood(affordances)
-    names = [v.name for v in tuples.variables]
     removed = [j for j, v in enumerate(tuples.variables) if v.discrete]
     right = Counter()
     total = Counter()
     for i in indices:
-        pre = {n: (None if j in removed else tuples.Z[i, j]) for j, n in enumerate(names)}
-        ll = lik.log_likelihood(pre, dict(zip(names, tuples.Y[i])))
-        rows = [r for r, (_, action) in enumerate(lik.options) if action == tuples.labels[i]]
+        pre = evidence_for(tuples, i, [tuples.variables[j].name for j in removed])
+        ll = lik.log_likelihood(pre, evidence_for(tuples, i, post=True))
+        rows = _rows_of(lik.options, tuples.labels[i])
         if not rows:
             continue
         k, action = lik.options[max(rows, key=lambda r: ll[r])]
@@ -127,17 +131,16 @@ def effect_prediction(affordances: Sequence[Affordance], tuples: TupleSet, indic
     """Accuracy of the most probable option's effect pattern given Z, beside the per-primitive
     majority pattern of the training tuples ``train``; ``bands`` are the clustering's dead bands."""
     ev = AffordanceEvaluator(affordances, effects=True)
-    names = [v.name for v in tuples.variables]
     observed = [pattern_string(s) for s in effect_signs(tuples.Z, tuples.Y, np.asarray(bands, dtype=float))]
     majority = {}
     for label in set(tuples.labels[t] for t in train):
         majority[label] = Counter(observed[t] for t in train if tuples.labels[t] == label).most_common(1)[0][0]
     right = base = n = 0
     for i in indices:
-        rows = [r for r, (_, action) in enumerate(ev.options) if action == tuples.labels[i]]
+        rows = _rows_of(ev.options, tuples.labels[i])
         if not rows:
             continue
-        mhat = ev.evaluate(dict(zip(names, tuples.Z[i])))
+        mhat = ev.evaluate(evidence_for(tuples, i))
         best = max(rows, key=lambda r: mhat[r])
         right += int(affordances[ev.options[best][0]].cluster.get("pattern") == observed[i])
         base += int(majority.get(tuples.labels[i]) == observed[i])
