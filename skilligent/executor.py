@@ -129,24 +129,23 @@ class PoolExecutor(Executor):
                     while todo and len(running) < self.workers:
                         i = todo.popleft()
                         running[pool.submit(fn, context, items[i])] = (i, False)
-                # The workers as they are now: once the pool breaks, it may forget them before we ask.
+                # The workers as they are now: once the pool breaks, it forgets them.
                 workers = list(getattr(pool, "_processes", {}).values())  # the pool keeps no public handle
                 done, _ = wait(running, return_when=FIRST_COMPLETED)
-                broken = False
+                broken, twice = False, []
                 for future in done:
                     i, alone = running.pop(future)
                     try:
                         finished(i, future.result())
                     except BrokenProcessPool:
                         broken = True
-                        if alone:
-                            finished(i, Failed(f"worker died twice ({_death(workers)})"))
-                        else:
-                            again.append(i)
+                        (twice if alone else again).append(i)
                 if broken:  # the items still running failed with the pool: each runs again alone
                     again.extend(i for i, _ in running.values())
                     running.clear()
-                    pool.shutdown(wait=True)
+                    pool.shutdown(wait=True)  # its workers are reaped: their exit codes are known
+                    for i in twice:
+                        finished(i, Failed(f"worker died twice ({_death(workers)})"))
                     pool = self._pool()
         except BaseException:
             _stop(pool)
@@ -164,8 +163,6 @@ def _death(workers) -> str:
     which is also what the kernel's out-of-memory killer sends)."""
     import signal
 
-    for p in workers:
-        p.join(timeout=1.0)  # a dead one is reaped at once; its exit code is known only then
     codes = [p.exitcode for p in workers if p.exitcode]
     for code in codes:
         if code < 0:
