@@ -19,7 +19,7 @@ import numpy as np
 from motion.integrate import input_times, linear_rollout, rk4_step
 from motion.validation import check_trajectory
 from motion.regression import interp_columns, ridge_solve, smoothed_derivatives
-from motion.phase import basis_centers_widths, forcing_features, forcing_values, gaussian_activations, phase
+from motion.phase import BAND, basis_centers_widths, forcing_features, forcing_values, gaussian_activations, phase
 
 FIT_METHODS = ("trajectory", "ridge", "lwr")
 GOAL_SCALINGS = ("similarity", "none")
@@ -317,6 +317,11 @@ class DMPStepper:
         self.dmp = dmp
         self.start = x0.copy()
         self.tau = tau
+        self._n, self._K = dmp.n_dims_, float(dmp.stiffness)
+        self._alpha_g = dmp.alpha if dmp.alpha_goal is None else dmp.alpha_goal
+        self._small_basis = len(dmp.centers_) <= 4 * BAND + 1  # forcing_values' full-matrix case
+        self._centers, self._widths = dmp.centers_[None, :], dmp.widths_[None, :]
+        self._weights_t = dmp.weights_.T
         self._S_for: tuple[bytes, np.ndarray | None] | None = None  # (filtered goal, its transform)
         self.goal_target = goal.copy()
         n = dmp.n_dims_
@@ -345,18 +350,30 @@ class DMPStepper:
         return self._S_for[1]
 
     def _deriv(self, z: np.ndarray) -> np.ndarray:
-        d = self.dmp
-        n, tau, K = d.n_dims_, self.tau, float(d.stiffness)
+        # Called four times per RK4 step on the control loop's path: the arithmetic is written out
+        # on preallocated slices (the same operations as the formulas, so the same numbers).
+        d, n, tau = self.dmp, self._n, self.tau
         x, v, g, s = z[:n], z[n:2 * n], z[2 * n:3 * n], z[3 * n]
-        S = self._transform(g)
-        f = d.forcing(np.array([s]), S)[0]
-        alpha_g = d.alpha if d.alpha_goal is None else d.alpha_goal
-        return np.concatenate([
-            v / tau,
-            (K * (g - x) - d.damping_ * v - K * (g - self.start) * s + K * f) / tau,
-            alpha_g * (self.goal_target - g) / tau,
-            [-d.alpha * s / tau],
-        ])
+        f = self._forcing_at(s, self._transform(g))
+        K = self._K
+        out = np.empty_like(z)
+        out[:n] = v / tau
+        out[n:2 * n] = (K * (g - x) - d.damping_ * v - K * (g - self.start) * s + K * f) / tau
+        out[2 * n:3 * n] = self._alpha_g * (self.goal_target - g) / tau
+        out[3 * n] = -d.alpha * s / tau
+        return out
+
+    def _forcing_at(self, s: float, S: np.ndarray | None) -> np.ndarray:
+        """The forcing term at one phase, shape (n_dims,): :meth:`DMP.forcing` for one sample."""
+        d = self.dmp
+        if not self._small_basis:
+            return d.forcing(np.array([s]), S)[0]
+        # forcing_features for one row, without its array conversions.
+        log_psi = -self._widths * (s - self._centers) ** 2
+        log_psi -= log_psi.max(axis=1, keepdims=True)
+        psi = np.exp(log_psi)
+        f = (s * psi / psi.sum(axis=1, keepdims=True)) @ self._weights_t
+        return (f if S is None else f @ S.T)[0]
 
     def step(self, dt: float, goal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Advance by ``dt`` seconds, optionally towards a new goal.

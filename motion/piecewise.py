@@ -19,6 +19,8 @@ O(n^2 p d log n) operations in C.
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from scipy.fft import irfft, next_fast_len, rfft
 from scipy.linalg import null_space
@@ -47,13 +49,27 @@ def _end_constraints(degree: int, derivatives: tuple[int, ...]) -> np.ndarray:
 
 def window_basis(length: int, degree: int = DEGREE, vanishing: tuple[int, ...] = ()) -> np.ndarray:
     """Orthonormal basis, shape (length, n_params), of the polynomials of ``degree`` on ``length``
-    equally spaced samples whose derivatives of the orders in ``vanishing`` are zero at both ends."""
+    equally spaced samples whose derivatives of the orders in ``vanishing`` are zero at both ends.
+    The array is shared (read-only): every cost matrix needs the bases of all its window lengths."""
+    return _window_basis(int(length), int(degree), tuple(vanishing))
+
+
+@functools.lru_cache(maxsize=8192)
+def _window_basis(length: int, degree: int, vanishing: tuple[int, ...]) -> np.ndarray:
     r = np.linspace(-1.0, 1.0, length)
     V = np.vander(r, degree + 1, increasing=True)
     if vanishing:
-        V = V @ null_space(_end_constraints(degree, vanishing))
+        V = V @ _constrained_space(degree, vanishing)
     Q, _ = np.linalg.qr(V)
+    Q.setflags(write=False)
     return Q
+
+
+@functools.lru_cache(maxsize=None)
+def _constrained_space(degree: int, vanishing: tuple[int, ...]) -> np.ndarray:
+    """Coefficient vectors (degree + 1, n_params) of the window's constrained polynomials; the
+    constraints are on r in [-1, 1], the same for every window length."""
+    return null_space(_end_constraints(degree, vanishing))
 
 
 def n_params(degree: int, vanishing: tuple[int, ...]) -> int:
@@ -143,12 +159,24 @@ def model_selected_costs(Y: np.ndarray, models: dict[str, tuple[int, ...]] | Non
     choice : array of int, shape (n + 1, n + 1)
         Index into ``list(models)`` of the model chosen for each window.
     """
+    return select_models(window_costs(Y, models, degree), Y.shape, models, degree)
+
+
+def window_costs(Y: np.ndarray, models: dict[str, tuple[int, ...]] | None = None,
+                 degree: int = DEGREE) -> np.ndarray:
+    """:func:`segment_costs` of every segment model, shape (n_models, n + 1, n + 1)."""
     models = SEGMENT_MODELS if models is None else models
-    n, d = Y.shape
-    min_length = degree + 2
-    costs = []
-    for vanishing in models.values():
-        costs.append(segment_costs(Y, min_length, degree, vanishing) + n_params(degree, vanishing) * d * np.log(n))
-    stack = np.stack(costs)
+    return np.stack([segment_costs(Y, degree + 2, degree, vanishing) for vanishing in models.values()])
+
+
+def select_models(sse: np.ndarray, shape: tuple[int, int], models: dict[str, tuple[int, ...]] | None = None,
+                  degree: int = DEGREE, scale: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`model_selected_costs` from the models' :func:`window_costs` of data of ``shape``
+    (n, d), the data divided by ``scale`` (a residual scales with the data's square, so a new
+    noise level needs no new costs)."""
+    models = SEGMENT_MODELS if models is None else models
+    n, d = shape
+    penalties = np.array([n_params(degree, v) * d * np.log(n) for v in models.values()])
+    stack = (sse / scale**2 if scale != 1.0 else sse) + penalties[:, None, None]
     choice = np.argmin(stack, axis=0)
     return np.take_along_axis(stack, choice[None], axis=0)[0], choice

@@ -10,7 +10,7 @@ from scipy.interpolate import splev, splrep
 from scipy.signal import argrelmin
 
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
-from motion.piecewise import DEGREE, SEGMENT_MODELS, model_selected_costs, n_params, optimal_partition
+from motion.piecewise import DEGREE, SEGMENT_MODELS, n_params, optimal_partition, select_models, window_costs
 from motion.reduction import AdaptivePCA
 from motion.validation import check_trajectory
 
@@ -115,8 +115,9 @@ class Segmenter:
         params = np.array([n_params(DEGREE, v) for v in SEGMENT_MODELS.values()]) * d
         allowed = slowdown_candidates(self.t_, Z, self.noise_std_)
         sigma, cuts = self.noise_std_, None
+        sse = window_costs(Z)  # of the data as it is; each noise level rescales them
         for _ in range(20):
-            C, choice = model_selected_costs(Z / sigma)
+            C, choice = select_models(sse, Z.shape, scale=sigma)
             C[~allowed, :] = np.inf
             C[:, ~allowed] = np.inf
             new_cuts, _ = optimal_partition(C, np.log(n))

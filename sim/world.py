@@ -26,6 +26,7 @@ ENTITIES = ("teabag", "cup", "kettle", "hand")
 ARM_JOINTS = tuple(range(7))
 FINGER_JOINTS = (9, 10)
 HAND_LINK, GRASP_LINK = 8, 11
+GRASP_LINK_NAME = "panda_grasptarget"  # the URDF's name of link GRASP_LINK
 FINGER_LINKS = FINGER_JOINTS  # each finger joint moves the link of the same index
 CARRYING_LINKS = (HAND_LINK, *FINGER_LINKS)
 HOME_Q = np.array([0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.785])
@@ -143,9 +144,9 @@ class TeaWorld:
 
     def fk(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Grasp-point position (3,) and orientation (4,) of the arm at joints ``q`` (7,), wherever
-        the simulated arm is now (a kinematic copy answers)."""
+        the simulated arm is now (closed-form kinematics from the URDF answer)."""
         if self._kinematics is None:
-            self._kinematics = ArmKinematics(panda_urdf(self.box_finger_pads), ARM_JOINTS, GRASP_LINK)
+            self._kinematics = ArmKinematics(panda_urdf(self.box_finger_pads), GRASP_LINK_NAME)
         return self._kinematics.pose(q)
 
     def command(self, q: np.ndarray, gripper: float | None = None) -> None:

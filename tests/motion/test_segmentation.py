@@ -76,6 +76,19 @@ def test_piecewise_costs_match_direct_least_squares():
     assert np.isinf(C[0, 6])
 
 
+def test_costs_of_rescaled_data_are_the_costs_rescaled():
+    from motion.piecewise import model_selected_costs, select_models, window_costs
+
+    rng = np.random.default_rng(2)
+    Y = np.cumsum(rng.normal(size=(80, 2)), axis=0)
+    direct, direct_choice = model_selected_costs(Y / 3.0)
+    C, choice = select_models(window_costs(Y), Y.shape, scale=3.0)
+    finite = np.isfinite(direct)
+    assert np.array_equal(finite, np.isfinite(C))
+    assert np.allclose(C[finite], direct[finite], rtol=1e-9)
+    assert np.array_equal(choice[finite], direct_choice[finite])
+
+
 def test_window_basis_respects_end_constraints():
     Q = window_basis(30, 5, (1, 2))
     assert Q.shape == (30, 2)

@@ -84,6 +84,39 @@ def test_forward_kinematics_inverts_ik_and_leaves_the_world_alone():
         assert not np.allclose(w.fk(before)[0], pos)
 
 
+@pytest.mark.parametrize("box_finger_pads", [False, True])
+def test_closed_form_kinematics_agree_with_the_simulated_arm(box_finger_pads):
+    import pybullet as p
+
+    from sim.placements import make_placements
+    from sim.world import ARM_JOINTS, LOWER, UPPER, TeaWorld
+
+    rng = np.random.default_rng(4)
+    with TeaWorld(make_placements(1, seed=3)[0], box_finger_pads=box_finger_pads) as w:
+        for q in rng.uniform(LOWER[:7], UPPER[:7], size=(200, 7)):
+            for j, v in zip(ARM_JOINTS, q):
+                p.resetJointState(w.robot, j, v, physicsClientId=w.cid)
+            pos, orn = w.grasp_pose()  # pybullet's own forward kinematics of the simulated arm
+            fk_pos, fk_orn = w.fk(q)
+            assert np.abs(fk_pos - pos).max() < 1e-6
+            assert np.abs(fk_orn - orn).max() < 1e-6  # the same quaternion, sign included
+
+
+def test_quaternions_from_matrices_take_bullets_sign():
+    import pybullet as p
+
+    from sim.kinematics import matrix_to_quaternion
+
+    rng = np.random.default_rng(1)
+    for q in rng.normal(size=(300, 4)):
+        q /= np.linalg.norm(q)
+        m = np.array(p.getMatrixFromQuaternion(q)).reshape(3, 3)
+        expected = q if q[3] >= 0 else -q
+        got = matrix_to_quaternion(m)
+        assert np.allclose(np.abs(got), np.abs(expected), atol=1e-9)
+        assert np.isclose(abs(float(got @ q)), 1.0, atol=1e-9)
+
+
 def test_a_water_first_demo_by_the_varied_teacher_serves_in_its_order():
     from sim.placements import make_placements
     from sim.recording import record_demo
