@@ -233,12 +233,13 @@ def _run(args) -> int:
                 print(f"{t:6.2f} s  {tag}")
     if recorder is not None:
         print(f"recorded {len(recorder.frames)} frames to {recorder.save(args.record)}")
+    outcome = f"{'served' if result.success else 'FAILED: ' + result.cause} in {result.sim_time:.1f} s of simulated time"
     if args.plot:
         from skilligent.trace_plot import plot_trace
 
-        print(f"motivation plot: {plot_trace(trace, args.plot)}")
-    print(f"{'served' if result.success else 'FAILED: ' + result.cause} in {result.sim_time:.1f} s of simulated time "
-          f"({result.wall_time:.1f} s wall), {result.skills} skills; predicates {result.predicates}")
+        trial = f", trial {args.trial} (seed {args.seed})" if args.trial >= 0 else ""
+        print(f"motivation plot: {plot_trace(trace, args.plot, title=f'{scenario.name}{trial}: {outcome}')}")
+    print(f"{outcome} ({result.wall_time:.1f} s wall), {result.skills} skills; predicates {result.predicates}")
     return 0 if result.success else 1
 
 
