@@ -21,6 +21,13 @@ SPOUT_OFFSET = np.array([0.0, -0.11, 0.08])  # spout tip in the kettle's frame (
 TEABAG_HALF = (0.015, 0.012, 0.014)  # a tea pyramid bag: small, light and tall enough to pinch
 TEABAG_MASS = 0.03  # weighted: at 12 g pybullet's solver squeezes it out of a 40 N grasp (4 of 8)
 HAND_HALF = (0.05, 0.04, 0.012)      # a flat palm, facing up
+# Each entity's horizontal radius around the point motion capture tracks (its grasp point), m:
+# the cup's wall, the kettle's body (its spout reaches 5 cm further, on one side), the teabag's
+# and the palm's half diagonals.
+FOOTPRINTS = {"teabag": 0.02, "cup": CUP_RADIUS + 0.004, "kettle": 0.08, "hand": 0.065}
+# Entities whose grasp is the same with the hand turned a quarter about the vertical: the teabag,
+# a near-square box whose both widths fit well inside the open fingers.
+QUARTER_TURN_GRASPS = ("teabag",)
 
 
 @dataclass

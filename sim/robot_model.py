@@ -21,6 +21,9 @@ import pybullet_data
 from modelio import atomic_write_text
 
 PANDA = "franka_panda/panda.urdf"
+# Half the Panda hand's horizontal extent along its fingers' travel and across it, m (the hand
+# link's collision box, pointing down: 212 x 71 mm).
+HAND_HALF_EXTENT = (0.106, 0.036)
 _FINGER_MESH = '<mesh filename="package://meshes/collision/finger.obj"/>'
 PAD_SIZE = (0.021, 0.014, 0.030)  # m: across the finger, thickness, along the finger
 PAD_CENTRE = 0.039  # m from the finger joint along the finger (the pad spans 24-54 mm in finger.obj)

@@ -93,15 +93,16 @@ from modelio import atomic_write_text
 from motion.dmp import DMPStepper
 from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
+from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
 from skilligent.relations import pair_distances, pair_name
 from skilligent.skills import Skill
 
 DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
-RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield")
+RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
-DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield")
+DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp")
 
 
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
@@ -235,12 +236,19 @@ class Agent:
     plan : sequence of str, optional
         Option ids to execute in this order, with no inference: an affordance's skill "executed
         alone" (the paper's Fig. 9a). The agent is done when the last one completes.
+    hand : HandGeometry, optional
+        The hand's and the entities' sizes, for ``turn_grasp`` (:mod:`skilligent.grasp_yaw`): the
+        open hand going down to a turnable object turns a quarter when that clears a neighbour
+        the demonstrated yaw would strike. Without it the rule does nothing.
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
                  unavailable: Iterable[str] = (), fk: Callable | None = None,
-                 rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion", plan: Sequence[str] | None = None):
+                 rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion", plan: Sequence[str] | None = None,
+                 hand: HandGeometry | None = None):
         self.rules = frozenset(rule_set(rules))
+        self.hand = hand
+        self._yaw = 0.0  # the running skill's turn of the hand about the vertical (see "Grasp yaw")
         self.models = models
         self.ik, self.fk = ik, fk
         self.margin, self.patience = margin, patience
@@ -481,9 +489,31 @@ class Agent:
         return np.asarray(positions[frame], dtype=float)
 
     def _goal(self, skill: Skill, point: np.ndarray) -> np.ndarray:
-        """The joint DMP's goal (joints and gripper) for the grasp-point goal ``point`` (3,)."""
-        q = self.ik(point, skill.orientation, skill.rest)
+        """The joint DMP's goal (joints and gripper) for the grasp-point goal ``point`` (3,), the
+        hand turned by the running yaw (see "Grasp yaw")."""
+        if self._yaw == 0.0:
+            q = self.ik(point, skill.orientation, skill.rest)
+        else:
+            # The last joint turns the hand about its own axis, which points down: a turn of +yaw
+            # about the vertical is -yaw on that joint (the rest posture only hints the IK).
+            rest = np.array(skill.rest, dtype=float)
+            rest[6] -= self._yaw
+            q = self.ik(point, turned(skill.orientation, self._yaw), rest)
         return np.concatenate([q, [skill.gripper_command * self.scale]])
+
+    def _turn_for(self, skill: Skill, point: np.ndarray, positions) -> float:
+        """The hand's yaw for a skill starting now (see "Grasp yaw"): chosen afresh when the hand
+        heads for a turnable entity to arrive open, kept by the moves on from the last one that
+        begin with the hand open (the descent, the closing of the hand), the demonstrated yaw
+        otherwise."""
+        if "turn_grasp" not in self.rules or self.hand is None:
+            return 0.0
+        frame = skill.goal.frame
+        if frame == "start":  # a move on from the last skill's end, the hand open as it begins
+            return self._yaw if self._x[-1] >= self._half_open else 0.0
+        if positions.get(frame) is None or skill.gripper_command * self.scale < self._half_open:
+            return 0.0  # the hand does not arrive open: it brings something or holds on
+        return clearing_yaw(frame, point, skill.orientation, positions, self.hand)
 
     def _start(self, row: int, ee: np.ndarray, positions, gripper: float | None) -> None:
         """Start option ``row``'s skill from the current state; ``gripper`` is the measured finger
@@ -492,6 +522,7 @@ class Agent:
         skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
         point = np.asarray(skill.goal.goal(origin), dtype=float)
+        self._yaw = self._turn_for(skill, point, positions)
         prim = self.primitives[action]
         path = prim.path if self.fk is not None else None
         run = RunningSkill(name, action, row, skill, prim.dmp, self._x, self._xd, self._goal(skill, point),
@@ -539,9 +570,16 @@ class Agent:
         and a retreat after it would run after itself): that skill's last goal stands, and the
         point is not lower than ``floor``, the hand's height when it yielded. Going back there would
         set the load down where it was picked up, or press the empty hand onto the table next to
-        what the person has just put there: a retreat backs off, it does not descend.
+        what the person has just put there: a retreat backs off, it does not descend. An empty
+        hand never goes below ``floor`` either: its chain may end on an object it does not hold
+        (the grasp of a teabag the person took and put back), and going down to it the hand
+        pushes the object along the table with the goal following it. A loaded hand may go back
+        down (from the pour to where it began).
         """
-        return self._chain(run, positions, carried, floor)[0]
+        point, _ = self._chain(run, positions, carried, floor)
+        if point is not None and not carried and point[2] < floor:
+            point = np.array([point[0], point[1], floor])
+        return point
 
     def _chain(self, run: RunningSkill, positions, carried: set[str], floor: float) -> tuple[np.ndarray | None, bool]:
         """:meth:`_chain_end`'s point, and whether the chain hangs on the robot's load (then every

@@ -16,12 +16,15 @@ from typing import Sequence
 import numpy as np
 
 from modelio.bundle import forget, pack, unpack
+from sim.bodies import FOOTPRINTS, QUARTER_TURN_GRASPS
 from sim.noise import SensorModel
 from sim.placements import WIDE, make_placements
 from sim.predicates import predicates, teabag_graspable
+from sim.robot_model import HAND_HALF_EXTENT
 from sim.scenario import TARGET_FRAME, Scenario, load_scenario
 from skilligent.agent import DEFAULT_RULES, Agent, Trace, rule_set, run_episode
 from skilligent.executor import Executor, Failed, Interrupted, make_executor
+from skilligent.grasp_yaw import HandGeometry
 from skilligent.model_folder import ModelFolder, load_model_folder
 
 # Trials draw placements from (EVAL_STREAM, seed): a stream the demonstrations (seed, 7919) never use.
@@ -91,6 +94,11 @@ def judge(pred: dict, scenario: Scenario, touched_teabag: bool, done: bool) -> t
     return True, ""
 
 
+def hand_geometry() -> HandGeometry:
+    """The simulated Panda hand's and the task entities' sizes (:mod:`skilligent.grasp_yaw`)."""
+    return HandGeometry(*HAND_HALF_EXTENT, footprints=dict(FOOTPRINTS), turnable=QUARTER_TURN_GRASPS)
+
+
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
                  trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
                  mvp: str = "recursion", sensors: str = "models", plan: Sequence[str] = (),
@@ -112,7 +120,7 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
         world.sample_hooks.append(watch)
     try:
         agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors, fk=world.fk, rules=rules,
-                      mvp=mvp, plan=list(plan) if plan else None)
+                      mvp=mvp, plan=list(plan) if plan else None, hand=hand_geometry())
         trace = run_episode(agent, world, scenario, recorder)
         pred = predicates(world)
         if plan:

@@ -460,3 +460,47 @@ def test_noisy_sensors_with_hidden_markers_neither_stop_nor_startle_the_robot(mo
         world.close()
     assert np.mean(hidden) > 0.5  # some marker hidden on most ticks
     assert len(trace.skills()) >= 8 and not any("yield" in e for e in trace.events)
+
+
+def test_the_open_hand_turns_a_quarter_for_a_teabag_beside_the_cup_and_turns_back_with_it(models):
+    from skilligent.evaluation import hand_geometry
+    from skilligent.grasp_yaw import QUARTER, finger_axis
+
+    asked = []
+
+    def ik(point, orientation, rest):
+        asked.append(np.asarray(orientation, dtype=float))
+        return np.asarray(rest, dtype=float)[:7]
+
+    agent = Agent(models, ik, hand=hand_geometry())
+    teabag = np.array([0.56, -0.11, 0.014])
+    positions = {"teabag": teabag, "cup": teabag + [0.0, 0.078, 0.046], "kettle": np.array([0.46, 0.25, 0.12]),
+                 "hand": np.array([0.72, 0.0, 0.2])}
+    agent.sense({}, positions)  # learns which entity pairs are variables (a running skill's watch reads them)
+    agent._x = np.concatenate([models.library.primitives_[0].dmp.start_[:7], [0.0]])  # the hand closed
+    agent._xd = np.zeros(8)
+    opening = agent._half_open / agent.scale
+    rows = {o: r for r, o in enumerate(agent.names)}
+    to_teabag = [o for o, s in models.skills.items() if "/" in o and s.goal.frame == "teabag"
+                 and s.gripper_command >= opening and o in rows]
+    moves_on = [o for o, s in models.skills.items() if "/" in o and s.goal.frame == "start" and o in rows]
+    assert to_teabag and moves_on
+    ee = np.array([0.49, -0.25, 0.30])
+    agent._start(rows[to_teabag[0]], ee, positions, 0.0)
+    assert agent._yaw == QUARTER  # the demonstrated yaw would put the hand's length over the cup
+    axis = finger_axis(asked[-1])
+    assert abs(axis[1]) < 0.01  # the fingers now travel across the line to the cup
+    agent._x[-1] = 2 * agent._half_open  # arrived open: the descent keeps the turn
+    agent._start(rows[moves_on[0]], ee, positions, 0.04)
+    assert agent._yaw == QUARTER
+    agent._x[-1] = 0.0  # closed on the teabag: the lift turns back to the demonstrated yaw
+    agent._start(rows[moves_on[0]], ee, positions, 0.0)
+    assert agent._yaw == 0.0
+    far = dict(positions, cup=teabag + [0.0, 0.25, 0.046])
+    agent._start(rows[to_teabag[0]], ee, far, 0.0)
+    assert agent._yaw == 0.0  # nothing in the way: the demonstrated yaw
+    off = Agent(models, ik, hand=hand_geometry(), rules=["order", "no_repeat", "hand_state", "yield"])
+    off.sense({}, positions)
+    off._x, off._xd = agent._x.copy(), np.zeros(8)
+    off._start(rows[to_teabag[0]], ee, positions, 0.0)
+    assert off._yaw == 0.0  # the rule switched off
