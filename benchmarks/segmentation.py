@@ -6,11 +6,12 @@ between motions or blending through the via points without stopping. Methods: th
 (piecewise BIC), the paper's GMM with one EM start and with 5, and the zero-velocity baseline.
 Prints one JSON object as its last line.
 
-    python benchmarks/segmentation.py [--seeds 20]
+    python benchmarks/segmentation.py [--seeds 20] [--methods default_piecewise ...]
 """
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import time
 
@@ -33,20 +34,27 @@ METHODS = {
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--seeds", type=int, default=20)
+    parser.add_argument("--methods", nargs="+", choices=list(METHODS), default=list(METHODS),
+                        help="the methods to run (default: all)")
     args = parser.parse_args()
+    methods = {name: METHODS[name] for name in args.methods}
     results = {}
+    # A digest of every boundary each method found: two versions of a method that cut the same
+    # samples on every trajectory print the same digest.
+    digests = {name: hashlib.sha256() for name in methods}
     for blend in (False, True):
         for equal in (True, False):
             for noise in (0.005, 0.02):
                 key = f"{'blended' if blend else 'resting'}_{'equal' if equal else 'varied'}_noise{noise}"
-                rows = {m: {"f1": [], "err": [], "ms": []} for m in METHODS}
+                rows = {m: {"f1": [], "err": [], "ms": []} for m in methods}
                 for seed in range(args.seeds):
                     t, X, truth = motion_sequence(noise=noise, blend=blend, seed=seed,
                                                   durations=np.ones(14) if equal else None)
-                    for name, fn in METHODS.items():
+                    for name, fn in methods.items():
                         start = time.perf_counter()
                         found = fn(t, X, seed)
                         rows[name]["ms"].append((time.perf_counter() - start) * 1e3)
+                        digests[name].update(np.asarray(found, dtype=np.int64).tobytes() + b"|")
                         f1, err = boundary_f1(found, truth)
                         rows[name]["f1"].append(f1)
                         rows[name]["err"].append(err)
@@ -57,7 +65,8 @@ def main() -> None:
                 }
                 line = "  ".join(f"{n} {v['f1']:.3f}" for n, v in results[key].items())
                 print(f"{key:32s} {line}", flush=True)
-    print(json.dumps({"benchmark": "segmentation", "seeds": args.seeds, "tolerance_samples": 2, "results": results}))
+    print(json.dumps({"benchmark": "segmentation", "seeds": args.seeds, "tolerance_samples": 2, "results": results,
+                      "boundaries_sha256": {name: d.hexdigest()[:16] for name, d in digests.items()}}))
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 The shipped fingers collide as the convex hull of ``finger.obj``. With two independent finger
 motors a grasped bar slides off centre, and during the pour it comes to rest on the hull's
 slanted tip: the contact normal turns from horizontal to about 74 degrees from it, and once the
-hand opens the finger still carries the kettle (docs/results.md, "the kettle hook"). The box-pad
+hand opens the finger still carries the kettle (docs/design.md, "Decisions": the kettle hook). The box-pad
 copy replaces each finger's collision by a box over the pad alone, the part of ``finger.obj``
 that touches a held object (21 x 14 x 30 mm, its inner face where the mesh's is); visuals,
 masses and joints are unchanged. The copy is derived at run time from the installed

@@ -83,7 +83,7 @@ class TeaWorld:
     box_finger_pads : bool
         Fingers that collide as boxes over their pads instead of the convex hull of the finger
         mesh (:mod:`sim.robot_model`): a released kettle no longer rests on a finger's tip. Off by
-        default for the same reason (docs/results.md, "the kettle hook").
+        default for the same reason (docs/design.md, "Decisions": the kettle hook).
     """
 
     def __init__(self, placement: Placement, gui: bool = False, water_ml: float = 250.0,

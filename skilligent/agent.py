@@ -570,14 +570,16 @@ class Agent:
         and a retreat after it would run after itself): that skill's last goal stands, and the
         point is not lower than ``floor``, the hand's height when it yielded. Going back there would
         set the load down where it was picked up, or press the empty hand onto the table next to
-        what the person has just put there: a retreat backs off, it does not descend. An empty
+        what the person has just put there: a retreat backs off, it does not descend. An open
         hand never goes below ``floor`` either: its chain may end on an object it does not hold
         (the grasp of a teabag the person took and put back), and going down to it the hand
         pushes the object along the table with the goal following it. A loaded hand may go back
         down (from the pour to where it began).
         """
         point, _ = self._chain(run, positions, carried, floor)
-        if point is not None and not carried and point[2] < floor:
+        # The hand's own state says it is empty (commanded open); what it holds by the watch's
+        # reckoning (``carried``) can miss a load held off its grasp point.
+        if point is not None and self._x[-1] >= self._half_open and point[2] < floor:
             point = np.array([point[0], point[1], floor])
         return point
 
