@@ -20,6 +20,8 @@ import os
 from pathlib import Path
 from typing import Any, Sequence
 
+import numpy as np
+
 from modelio import Fields, ModelFileError, read_fields, write_mapping
 from motion.dmp_file import dmp_to_dict, load_dmp_with_meta
 from motion.library import MotionLibrary, Primitive
@@ -116,7 +118,12 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
             labels = f.raw("labels")
             if not isinstance(labels, list) or any(lab not in names for lab in labels):
                 raise f.error(f"labels must name primitives of this library ({names})", "labels")
-            segs = f.array("segments", (len(labels), 2)).astype(int)
+            segs = f.array("segments", (len(labels), 2))
+            # Sample indices: whole, not negative, in order (a float cast to int would pass for one).
+            if (np.any(segs != np.round(segs)) or np.any(segs < 0) or np.any(segs >= 2**31)
+                    or np.any(segs[:, 1] < segs[:, 0])):
+                raise f.error("expected pairs of sample indices (whole numbers from 0, first <= last)", "segments")
+            segs = segs.astype(int)
             lib.segments_.append(segs)
             lib.labels_.append([names.index(lab) for lab in labels])
     return lib

@@ -146,3 +146,49 @@ def test_demo_manifests(tmp_path_factory):
     folder = tmp_path_factory.mktemp("fuzzdemo")
     (folder / "d.csv").write_bytes((manifest.parent / "d.csv").read_bytes())
     _fuzz_text(manifest.read_text(), folder / "d.yaml", load_demo, 80)
+
+
+def test_library_files(tmp_path_factory):
+    import shutil
+
+    from motion.library_file import load_library
+
+    folder = tmp_path_factory.mktemp("fuzzlib") / "library"
+    shutil.copytree(MODELS / "library", folder)  # the primitives stay; library.yaml is mutated in place
+    _fuzz_text((MODELS / "library" / "library.yaml").read_text(), folder / "library.yaml",
+               lambda p: load_library(p.parent), 40)
+
+
+def test_demo_csv_cells(tmp_path_factory):
+    """A cell of a demo's CSV replaced (a word, nothing, NaN, infinity, a huge number) or a row cut
+    short: the demo loads or the error names the CSV."""
+    import numpy as np
+
+    from sim.demo_format import Demo, load_demo, save_demo
+    from sim.recording import columns
+
+    cols = columns()
+    data = np.tile(np.linspace(0.0, 1.0, len(cols)), (6, 1))
+    data[:, 0] = np.arange(6) / 25.0
+    meta = {"rate_hz": 25, "placement": {"teabag": [0.4, -0.2], "cup": [0.5, 0.0], "kettle": [0.45, 0.25],
+                                         "hand": [0.7, 0.0, 0.2]}, "seed": 1, "attempts": 1}
+    manifest = save_demo(tmp_path_factory.mktemp("demo"), Demo("d", data, cols, meta))
+    lines = (manifest.parent / "d.csv").read_text().splitlines()
+    folder = tmp_path_factory.mktemp("fuzzcsv")
+    (folder / "d.yaml").write_text(manifest.read_text())
+    target = folder / "d.csv"
+
+    @settings(max_examples=60, deadline=None, database=None, phases=[Phase.explicit, Phase.generate],
+              derandomize=not os.environ.get("SKILLIGENT_FUZZ_RANDOM"))
+    @given(row=st.integers(0, len(lines) - 1), col=st.integers(0, len(cols) - 1),
+           cell=st.sampled_from(["x", "", "nan", "inf", "-inf", "1e400", "1,2", " "]), cut=st.booleans())
+    def run(row, col, cell, cut):
+        cells = lines[row].split(",")
+        if cut:
+            cells = cells[:col]
+        else:
+            cells[col] = cell
+        target.write_text("\n".join(lines[:row] + [",".join(cells)] + lines[row + 1:]) + "\n")
+        _check(load_demo, folder / "d.yaml")
+
+    run()

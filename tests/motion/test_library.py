@@ -128,3 +128,18 @@ def test_a_broken_path_file_names_the_file(tmp_path):
     bad.write_text(bad.read_text().replace("goal_scaling: similarity", "goal_scaling: sideways"))
     with pytest.raises(ModelFileError, match=r"path\.yaml.*goal_scaling"):
         load_library(tmp_path / "lib")
+
+
+def test_library_segments_must_be_sample_indices(tmp_path):
+    import shutil
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2] / "models" / "tea_service" / "library"
+    for bad in (2.5, -1, 1e300):
+        folder = tmp_path / f"lib{bad}"
+        shutil.copytree(root, folder)
+        data = yaml.safe_load((folder / "library.yaml").read_text())
+        data["demos"][0]["segments"][0][1] = bad
+        (folder / "library.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
+        with pytest.raises(ModelFileError, match="segments"):
+            load_library(folder)
