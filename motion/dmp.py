@@ -19,7 +19,8 @@ import numpy as np
 from motion.integrate import input_times, linear_rollout, rk4_step
 from motion.validation import check_trajectory
 from motion.regression import interp_columns, ridge_solve, smoothed_derivatives
-from motion.phase import BAND, basis_centers_widths, forcing_features, forcing_values, gaussian_activations, phase
+from motion.phase import (BAND, basis_centers_widths, forcing_features, forcing_values, gated_features,
+                          gaussian_activations, phase)
 
 FIT_METHODS = ("trajectory", "ridge", "lwr")
 GOAL_SCALINGS = ("similarity", "none")
@@ -368,11 +369,7 @@ class DMPStepper:
         d = self.dmp
         if not self._small_basis:
             return d.forcing(np.array([s]), S)[0]
-        # forcing_features for one row, without its array conversions.
-        log_psi = -self._widths * (s - self._centers) ** 2
-        log_psi -= log_psi.max(axis=1, keepdims=True)
-        psi = np.exp(log_psi)
-        f = (s * psi / psi.sum(axis=1, keepdims=True)) @ self._weights_t
+        f = gated_features(s, self._centers, self._widths) @ self._weights_t
         return (f if S is None else f @ S.T)[0]
 
     def step(self, dt: float, goal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

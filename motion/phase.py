@@ -63,12 +63,28 @@ def forcing_features(s: np.ndarray, centers: np.ndarray, widths: np.ndarray) -> 
     Phi : array, shape (n_samples, n_basis)
     """
     s = np.atleast_1d(np.asarray(s, dtype=float))
+    return gated_features(s[:, None], centers[None, :], widths[None, :])
+
+
+def gated_features(s: np.ndarray | float, centers: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    """:func:`forcing_features` on arrays already shaped for broadcasting, without conversions
+    (a DMP stepper evaluates one phase four times a step).
+
+    Parameters
+    ----------
+    s : array, shape (n_samples, 1), or float
+    centers, widths : arrays, shape (1, n_basis)
+
+    Returns
+    -------
+    Phi : array, shape (n_samples, n_basis) (1 row for a float ``s``)
+    """
     # Subtracting the row maximum of the exponent keeps the normalisation finite far from
     # every centre (s -> 0 after the nominal duration), where plain exp() underflows to 0/0.
-    log_psi = -widths[None, :] * (s[:, None] - centers[None, :]) ** 2
+    log_psi = -widths * (s - centers) ** 2
     log_psi -= log_psi.max(axis=1, keepdims=True)
     psi = np.exp(log_psi)
-    return s[:, None] * psi / psi.sum(axis=1, keepdims=True)
+    return s * psi / psi.sum(axis=1, keepdims=True)
 
 
 # Neighbours on each side that a banded evaluation keeps. Neighbouring Gaussians cross at half height,

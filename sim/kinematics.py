@@ -3,7 +3,8 @@
 Forward kinematics of a commanded posture cannot be asked of the simulated robot (its links are
 where the physics put them). A kinematic copy on a second pybullet client answered it before, at
 about 170 us a call (seven joint resets and a link-state query); composing the URDF's joint
-transforms in numpy gives the same pose (to 1e-12) in a fraction of that, with no second client.
+transforms in numpy gives the same pose (to 1e-7, the error of pybullet's own link frames) in a
+fraction of that, with no second client.
 """
 from __future__ import annotations
 

@@ -18,8 +18,8 @@ MARGIN = 0.08  # m of room around what must be seen
 
 
 def scene_box(world) -> tuple[np.ndarray, np.ndarray]:
-    """Lower and upper corners (3,) of what a frame must show: every link of the arm, every
-    entity (the person's hand too) and the arm's height at the home posture, with a margin."""
+    """Lower and upper corners (3,) of what a frame must show: every link of the arm as it stands
+    now and every entity (the person's hand too), with a margin."""
     boxes = [p.getAABB(world.robot, link, physicsClientId=world.cid)
              for link in range(-1, p.getNumJoints(world.robot, physicsClientId=world.cid))]
     boxes += [p.getAABB(uid, physicsClientId=world.cid) for uid in world.bodies.values()]

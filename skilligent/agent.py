@@ -448,7 +448,11 @@ class Agent:
     def _hand_rules_out(self) -> np.ndarray:
         """Options the hand's state rules out now, shape (n_options,): with the hand commanded
         open, those that start holding something (see "Hand state")."""
-        return self._holds & (self._x[-1] >= self._half_open)
+        return self._holds & self._hand_open()
+
+    def _hand_open(self) -> bool:
+        """Whether the hand is commanded open (its own state: nothing the watch infers)."""
+        return bool(self._x[-1] >= self._half_open)
 
     def _unavailable_now(self) -> np.ndarray:
         """Options that may not start after a skill completes, shape (n_options,): those of the
@@ -510,7 +514,7 @@ class Agent:
             return 0.0
         frame = skill.goal.frame
         if frame == "start":  # a move on from the last skill's end, the hand open as it begins
-            return self._yaw if self._x[-1] >= self._half_open else 0.0
+            return self._yaw if self._hand_open() else 0.0
         if positions.get(frame) is None or skill.gripper_command * self.scale < self._half_open:
             return 0.0  # the hand does not arrive open: it brings something or holds on
         return clearing_yaw(frame, point, skill.orientation, positions, self.hand)
@@ -579,7 +583,7 @@ class Agent:
         point, _ = self._chain(run, positions, carried, floor)
         # The hand's own state says it is empty (commanded open); what it holds by the watch's
         # reckoning (``carried``) can miss a load held off its grasp point.
-        if point is not None and self._x[-1] >= self._half_open and point[2] < floor:
+        if point is not None and self._hand_open() and point[2] < floor:
             point = np.array([point[0], point[1], floor])
         return point
 
