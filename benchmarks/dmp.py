@@ -5,7 +5,12 @@ noise-free signal) and "smooth" (clean, 100 Hz). skilligent's three fits, and mo
 (DFKI) in the same run when the bench extra is installed: with its default 10 weights per dimension
 and with as many weights as ours. Prints one JSON object as its last line.
 
-    python benchmarks/dmp.py [--repeats 7]
+Goal changes on curved shapes (the LASA handwriting data, 30 shapes x 7 demonstrations, when the
+test or bench extra has installed it): the goal moved by 20 % of the shape's range in 8 directions;
+the worst deviation of the motion from the demonstration with the goal offset blended in, as a
+fraction of the range (``motion.metrics.goal_offset_deviation``), per goal scaling.
+
+    python benchmarks/dmp.py [--repeats 7] [--no-lasa]
 """
 from __future__ import annotations
 
@@ -17,7 +22,8 @@ import time
 import _path  # noqa: F401  (keeps this folder off the import path)
 import numpy as np
 
-from motion.dmp import DMP
+from motion.dmp import DMP, GOAL_SCALINGS
+from motion.metrics import goal_offset_deviation
 from motion.synthetic import motion_sequence
 
 
@@ -84,9 +90,58 @@ def bench_mp(t, X, clean, goal, n_weights, repeats):
             "goal_error_at_T": float(np.abs(xg[-1] - goal).max()), "n_basis": n_weights}
 
 
+def mp_rollout(t, X, goal, n_weights):
+    """movement_primitives' motion from the demonstration's start to ``goal``, at its sampling."""
+    from movement_primitives.dmp import DMP as MPDMP
+
+    T = float(t[-1] - t[0])
+    dmp = MPDMP(n_dims=X.shape[1], execution_time=T, dt=T / (len(t) - 1), n_weights_per_dim=n_weights)
+    dmp.imitate(t - t[0], X)
+    dmp.configure(start_y=X[0], goal_y=goal)
+    return dmp.open_loop()
+
+
+def lasa_goal_changes(have_mp: bool, share: float = 0.2, n_directions: int = 8) -> dict:
+    """Worst goal-offset deviation per demonstration, summarised per goal scaling."""
+    from motion.datasets import lasa_demos, lasa_names
+
+    directions = [np.array([np.cos(a), np.sin(a)]) for a in 2 * np.pi * np.arange(n_directions) / n_directions]
+    worst: dict[str, list[float]] = {}
+    shapes: dict[str, dict[str, float]] = {}
+    for name in lasa_names():
+        for t, X in lasa_demos(name):
+            extent = float(np.max(X.max(axis=0) - X.min(axis=0)))
+            dmps = {mode: DMP(goal_scaling=mode).fit(t, X) for mode in GOAL_SCALINGS}
+            for mode, dmp in dmps.items():
+                devs = []
+                for u in directions:
+                    change = share * extent * u
+                    tt, xx, _ = dmp.rollout(t[-1] / (len(t) - 1), goal=X[-1] + change)
+                    devs.append(goal_offset_deviation(t, X, change, tt, xx))
+                worst.setdefault(mode, []).append(max(devs))
+                shapes.setdefault(mode, {})[name] = max(shapes.get(mode, {}).get(name, 0.0), max(devs))
+            if have_mp:
+                n = dmps["blend"].n_basis_
+                devs = []
+                for u in directions:
+                    change = share * extent * u
+                    tt, xx = mp_rollout(t, X, X[-1] + change, n)
+                    devs.append(goal_offset_deviation(t, X, change, tt, xx))
+                worst.setdefault("movement_primitives_same_basis", []).append(max(devs))
+    out = {}
+    for mode, values in worst.items():
+        v = np.array(values)
+        out[mode] = {"demos": len(v), "worst": float(v.max()), "median": float(np.median(v)),
+                     "above_10_percent": int((v > 0.10).sum()), "above_25_percent": int((v > 0.25).sum())}
+        if mode in shapes:
+            out[mode]["worst_shape"] = max(shapes[mode], key=shapes[mode].get)
+    return {"goal_moved_by": share, "directions": n_directions, "results": out}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--no-lasa", action="store_true", help="skip the goal changes on the LASA shapes")
     args = parser.parse_args()
     try:
         import movement_primitives  # noqa: F401
@@ -114,6 +169,15 @@ def main() -> None:
         theirs = results["tea_like"]["movement_primitives_default"]
         summary["rollout_speedup_vs_mp_default_1ms"] = theirs["rollout_1ms_ms"] / ours["rollout_1ms_ms"]
         summary["rmse_ratio_vs_mp_default"] = ours["rmse"] / theirs["rmse"]
+    if not args.no_lasa:
+        try:
+            summary["lasa_goal_changes"] = lasa = lasa_goal_changes(have_mp)
+        except FileNotFoundError as exc:
+            summary["lasa_goal_changes"] = {"skipped": str(exc)}
+        else:
+            for mode, r in lasa["results"].items():
+                print(f"LASA, goal moved 20 %: {mode:32s} worst {r['worst']:.3f}  median {r['median']:.3f}  "
+                      f"above 10 %: {r['above_10_percent']}  above 25 %: {r['above_25_percent']}")
     print(json.dumps(summary))
 
 

@@ -8,7 +8,8 @@
 This is the paper's eq. (5)-(7). The forcing term is *not* multiplied by (g - x0) per dimension, so
 a dimension whose start equals its goal cannot blow up. To reach a new goal without mirrored or
 overshooting paths the learned forcing term is mapped by the similarity transform that takes the
-demonstrated displacement onto the new one (see :func:`shape_transform`, docs/design.md).
+demonstrated displacement onto the new one (see :func:`shape_transform`), or by its blend with the
+identity that deforms the demonstration least (see :func:`least_deformation_weight`, docs/design.md).
 """
 from __future__ import annotations
 
@@ -23,7 +24,8 @@ from motion.phase import (BAND, basis_centers_widths, forcing_features, forcing_
                           gaussian_activations, phase)
 
 FIT_METHODS = ("trajectory", "ridge", "lwr")
-GOAL_SCALINGS = ("similarity", "none")
+GOAL_SCALINGS = ("blend", "similarity", "none")
+PROFILE_SAMPLES = 200  # samples of the reproduction the blend weight is computed on
 
 
 def shape_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.ndarray, goal: np.ndarray,
@@ -64,6 +66,51 @@ def shape_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.nda
     return (norm_new / norm_demo) * rot
 
 
+def min_jerk_blend(u: np.ndarray) -> np.ndarray:
+    """The minimum-jerk ramp 10 u^3 - 15 u^4 + 6 u^5 from 0 to 1 on u in [0, 1]."""
+    u = np.clip(u, 0.0, 1.0)
+    return u**3 * (10.0 - 15.0 * u + 6.0 * u**2)
+
+
+def least_deformation_weight(path: np.ndarray, goal_response: np.ndarray, ramp: np.ndarray,
+                             S: np.ndarray, change: np.ndarray) -> float:
+    """Weight lambda in [0, 1] of the forcing map ``(1 - lambda) I + lambda S`` that keeps a moved
+    motion closest to the demonstration with the offsets blended in.
+
+    The DMP is linear in its forcing term and equivariant under affine maps of its state, so both
+    candidate motions are known without a rollout: with the identity (the paper's equation) the
+    spring adds ``r(t) (d_new - d_demo)`` to the reproduction, ``r`` its response to a unit goal
+    shift; with ``S`` the motion is the reproduction mapped by ``x0' + S (x - x0)``. The reference is
+    the reproduction plus the start and goal offsets blended in by the minimum-jerk ramp ``b(t)``:
+    the demonstrated shape kept where it was shown, moved as smoothly as the goal asks. Deviations
+    from it are ``e_I = (r - b) delta`` and ``e_S = (S - I)(x - x0) - b delta`` (delta the change of
+    displacement), and the motion with weight lambda deviates by ``(1 - lambda) e_I + lambda e_S``:
+    the least-squares lambda is closed form.
+
+    Parameters
+    ----------
+    path : array, shape (n_samples, n_dims)
+        The reproduction minus its start, on [0, tau].
+    goal_response, ramp : arrays, shape (n_samples,)
+        ``r(t)`` and ``b(t)`` on the same samples.
+    S : array, shape (n_dims, n_dims)
+        The similarity map (:func:`shape_transform`).
+    change : array, shape (n_dims,)
+        ``delta = (goal - start) - (demo_goal - demo_start)``.
+
+    Returns
+    -------
+    float
+    """
+    e_identity = (goal_response - ramp)[:, None] * change
+    e_similar = path @ (S - np.eye(len(change))).T - ramp[:, None] * change
+    diff = e_similar - e_identity
+    den = float(np.sum(diff * diff))
+    if den <= 1e-300:
+        return 1.0  # the two motions coincide (no change of displacement)
+    return float(np.clip(-np.sum(e_identity * diff) / den, 0.0, 1.0))
+
+
 class DMP:
     """A discrete DMP for any number of dimensions.
 
@@ -86,8 +133,13 @@ class DMP:
     regularization : float or None
         Ridge penalty relative to the mean squared singular value of the design matrix; ``None``
         chooses it by generalised cross-validation.
-    goal_scaling : {"similarity", "none"}
-        How the forcing term adapts to a new start or goal; ``"none"`` is the paper verbatim.
+    goal_scaling : {"blend", "similarity", "none"}
+        How the forcing term adapts to a new start or goal. ``"similarity"`` maps it by the
+        similarity transform of the displacement (:func:`shape_transform`); ``"none"`` is the
+        paper verbatim (the spring alone moves the shape); ``"blend"`` (default) mixes the two by
+        the weight that keeps the motion closest to the demonstration with the offsets blended in
+        (:func:`least_deformation_weight`): a reach is scaled and turned towards its new goal, a
+        curved shape whose goal moves a little stays where it was demonstrated.
     alpha_goal : float or None
         Rate of the goal filter used while stepping, ``tau g' = alpha_goal (g_target - g)``;
         ``None`` uses ``alpha``. It keeps the commanded acceleration continuous when the goal moves.
@@ -108,7 +160,7 @@ class DMP:
 
     def __init__(self, n_basis: int | None = None, stiffness: float = 150.0, damping: float | None = None,
                  alpha: float = 4.0, fit_method: str = "trajectory", regularization: float | None = None,
-                 goal_scaling: str = "similarity", alpha_goal: float | None = None):
+                 goal_scaling: str = "blend", alpha_goal: float | None = None):
         self.n_basis = n_basis
         self.stiffness = stiffness
         self.damping = damping
@@ -155,6 +207,7 @@ class DMP:
         self.extent_ = float(np.linalg.norm(X.max(axis=0) - X.min(axis=0)))
         self.damping_ = D
         self.n_dims_, self.n_basis_ = X.shape[1], n_basis
+        self._profile = None
         return self
 
     # ------------------------------------------------------------------ reproduction
@@ -167,7 +220,29 @@ class DMP:
         """The forcing-term map for a motion from ``start`` to ``goal`` (``None`` means identity)."""
         if self.goal_scaling == "none":
             return None
-        return shape_transform(self.start_, self.goal_, start, goal, self.extent_)
+        S = shape_transform(self.start_, self.goal_, start, goal, self.extent_)
+        if self.goal_scaling == "similarity":
+            return S
+        change = (goal - start) - (self.goal_ - self.start_)
+        if not np.any(change):
+            return S  # the demonstrated displacement: S is the identity
+        lam = least_deformation_weight(*self.profile(), S, change)
+        return lam * S + (1.0 - lam) * np.eye(self.n_dims_)
+
+    def profile(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """What :func:`least_deformation_weight` needs, on ``PROFILE_SAMPLES`` samples of [0, tau]:
+        the reproduction minus its start, shape (n, n_dims), the response to a unit goal shift and
+        the minimum-jerk ramp, shape (n,). Computed once per fitted DMP (two rollouts)."""
+        self._check_fitted()
+        if getattr(self, "_profile", None) is None:
+            n_steps = PROFILE_SAMPLES - 1
+            dt = self.tau_ / n_steps
+            _, x, _ = self.rollout(dt)
+            s = phase(input_times(n_steps, dt), self.tau_, self.alpha)
+            K = float(self.stiffness)
+            r, _ = linear_rollout(K * (1.0 - s)[:, None], np.zeros(1), np.zeros(1), K, self.damping_, self.tau_, dt)
+            self._profile = (x - self.start_, r[:, 0], min_jerk_blend(np.linspace(0.0, 1.0, PROFILE_SAMPLES)))
+        return self._profile
 
     def _fit_forcing(self, t, X, centers, widths, tau, K, D) -> np.ndarray:
         """Weights from forcing-term targets (paper eq. 8-9): LWR per basis, or ridge over all."""

@@ -13,13 +13,16 @@ segment). Dynamic programming finds the exact minimum over all partitions and mo
 segmenter restricts the boundaries to where the motion slows down, see
 ``motion.segmentation.slowdown_candidates``).
 
-The sums of squared residuals of *every* window come from sliding correlations with the orthonormal
-discrete polynomials of each window length, done by FFT, so the whole cost matrix takes
-O(n^2 p d log n) operations in C.
+The segmenter needs the costs of the windows between candidate boundaries only
+(:func:`candidate_costs`): per candidate start, cumulative power moments of the data give every
+window's projection onto its orthonormal basis, O(m n p d) for m candidates. :func:`segment_costs`
+computes every window of the whole matrix by FFT (O(n^2 p d log n)); it is the reference the tests
+compare with.
 """
 from __future__ import annotations
 
 import functools
+from math import comb
 
 import numpy as np
 from scipy.fft import irfft, next_fast_len, rfft
@@ -70,6 +73,70 @@ def _constrained_space(degree: int, vanishing: tuple[int, ...]) -> np.ndarray:
     """Coefficient vectors (degree + 1, n_params) of the window's constrained polynomials; the
     constraints are on r in [-1, 1], the same for every window length."""
     return null_space(_end_constraints(degree, vanishing))
+
+
+@functools.lru_cache(maxsize=8192)
+def _moment_map(length: int, degree: int, vanishing: tuple[int, ...]) -> np.ndarray:
+    """``T``, shape (degree + 1, n_params), with ``window_basis = W T`` for the power basis
+    ``W[m, e] = m^e`` (m = 0 .. length - 1): the window's projection is ``T^T`` times its power
+    moments. Built from the well-conditioned basis in r = 2 m / (length - 1) - 1 and the binomial
+    expansion of r^k in m."""
+    Q = _window_basis(length, degree, vanishing)
+    r = np.linspace(-1.0, 1.0, length)
+    G = np.linalg.lstsq(np.vander(r, degree + 1, increasing=True), Q, rcond=None)[0]
+    alpha = 2.0 / (length - 1)
+    A = np.zeros((degree + 1, degree + 1))
+    for k in range(degree + 1):
+        for e in range(k + 1):
+            A[e, k] = comb(k, e) * alpha**e * (-1.0) ** (k - e)
+    T = A @ G
+    T.setflags(write=False)
+    return T
+
+
+def candidate_costs(Y: np.ndarray, candidates: np.ndarray, min_length: int, degree: int = DEGREE,
+                    models: tuple[tuple[int, ...], ...] = ((),)) -> np.ndarray:
+    """Residual sum of squares of the best fit of each segment model on every window between two
+    candidate boundaries: :func:`segment_costs` at those windows only.
+
+    Parameters
+    ----------
+    Y : array, shape (n_samples, n_dims)
+        Uniformly sampled, whitened data.
+    candidates : array of int, shape (m,)
+        Increasing partition points in [0, n_samples] (a window ``[a, b)`` runs from one to a later one).
+    min_length : int
+        Shortest window considered.
+    models : tuple of tuples
+        The ``vanishing`` derivatives of each segment model (:func:`window_basis`).
+
+    Returns
+    -------
+    C : array, shape (n_models, m, m)
+        ``C[k, u, v]`` is the cost of samples ``candidates[u] .. candidates[v] - 1`` under model k;
+        ``inf`` where ``v <= u`` or the window is shorter than ``min_length``.
+    """
+    n, d = Y.shape
+    P = np.asarray(candidates, dtype=int)
+    Y = Y - Y.mean(axis=0)  # as in segment_costs: the constant is in every model
+    sq = np.concatenate([[0.0], np.cumsum(np.sum(Y**2, axis=1))])
+    powers = np.arange(n, dtype=float)[:, None] ** np.arange(degree + 1)  # (n, degree + 1)
+    C = np.full((len(models), len(P), len(P)), np.inf)
+    for u, a in enumerate(P[:-1]):
+        later = np.flatnonzero(P[u + 1:] - a >= min_length) + u + 1
+        if len(later) == 0:
+            continue
+        lengths = P[later] - a
+        top = int(lengths[-1])
+        # Power moments about the window's own start, M_e(L) = sum_{m < L} m^e Y[a + m]: local
+        # coordinates keep the sums free of the cancellation a global prefix sum would have.
+        moments = np.cumsum(powers[:top, :, None] * Y[a:a + top, None, :], axis=0)[lengths - 1]
+        energy = sq[a + lengths] - sq[a]
+        for k, vanishing in enumerate(models):
+            T = np.stack([_moment_map(int(L), degree, vanishing) for L in lengths])
+            proj = np.einsum("kep,ked->kpd", T, moments)
+            C[k, u, later] = np.maximum(energy - np.sum(proj**2, axis=(1, 2)), 0.0)
+    return C
 
 
 def n_params(degree: int, vanishing: tuple[int, ...]) -> int:
@@ -163,9 +230,12 @@ def model_selected_costs(Y: np.ndarray, models: dict[str, tuple[int, ...]] | Non
 
 
 def window_costs(Y: np.ndarray, models: dict[str, tuple[int, ...]] | None = None,
-                 degree: int = DEGREE) -> np.ndarray:
-    """:func:`segment_costs` of every segment model, shape (n_models, n + 1, n + 1)."""
+                 degree: int = DEGREE, candidates: np.ndarray | None = None) -> np.ndarray:
+    """:func:`segment_costs` of every segment model, shape (n_models, n + 1, n + 1); with
+    ``candidates`` (m partition points), :func:`candidate_costs`, shape (n_models, m, m)."""
     models = SEGMENT_MODELS if models is None else models
+    if candidates is not None:
+        return candidate_costs(Y, candidates, degree + 2, degree, tuple(models.values()))
     return np.stack([segment_costs(Y, degree + 2, degree, vanishing) for vanishing in models.values()])
 
 

@@ -113,24 +113,25 @@ class Segmenter:
         n, d = Z.shape
         names = list(SEGMENT_MODELS)
         params = np.array([n_params(DEGREE, v) for v in SEGMENT_MODELS.values()]) * d
-        allowed = slowdown_candidates(self.t_, Z, self.noise_std_)
+        # Only windows between candidate boundaries can be segments: their costs alone are computed,
+        # and the partition runs over the candidates (index u is sample P[u]).
+        P = np.flatnonzero(slowdown_candidates(self.t_, Z, self.noise_std_))
         sigma, cuts = self.noise_std_, None
-        sse = window_costs(Z)  # of the data as it is; each noise level rescales them
+        sse = window_costs(Z, candidates=P)  # of the data as it is; each noise level rescales them
         for _ in range(20):
             C, choice = select_models(sse, Z.shape, scale=sigma)
-            C[~allowed, :] = np.inf
-            C[:, ~allowed] = np.inf
             new_cuts, _ = optimal_partition(C, np.log(n))
-            edges = np.concatenate([[0], new_cuts, [n]])
-            k = params[[choice[a, b] for a, b in zip(edges[:-1], edges[1:])]]
-            rss = sum(C[a, b] for a, b in zip(edges[:-1], edges[1:])) - float(k.sum()) * np.log(n)
+            ends = np.concatenate([[0], new_cuts, [len(P) - 1]])
+            k = params[[choice[a, b] for a, b in zip(ends[:-1], ends[1:])]]
+            rss = sum(C[a, b] for a, b in zip(ends[:-1], ends[1:])) - float(k.sum()) * np.log(n)
             residual = sigma * np.sqrt(max(rss, 0.0) / max(n * d - k.sum(), 1))
-            if cuts is not None and np.array_equal(cuts, new_cuts):
+            if cuts is not None and np.array_equal(cuts, P[new_cuts]):
                 break
-            cuts = new_cuts
+            cuts = P[new_cuts]
             sigma = max(sigma, residual)
         self.residual_std_ = float(sigma)
-        self.segment_models_ = [names[choice[a, b]] for a, b in zip(edges[:-1], edges[1:])]
+        self.segment_models_ = [names[choice[a, b]] for a, b in zip(ends[:-1], ends[1:])]
+        edges = P[ends]
         self.n_components_ = len(edges) - 1
         return cuts
 

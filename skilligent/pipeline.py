@@ -18,6 +18,7 @@ from affordance.learning import AffordanceLearner
 from affordance.magnitudes import two_log_groups
 from affordance.tuples import TupleSet
 from affordance.variables import Variable
+from motion.dmp import DMP
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
 from skilligent.clearance import learn_clearance
@@ -232,8 +233,12 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
     say(f"segmenting {len(demos)} demonstrations and fitting the primitives")
     # The gripper command is the last motion channel; a grasp closes the hand in one primitive.
     # Each primitive also learns the grasp point's path, which the arm follows (skilligent.agent, "Motion").
-    library = MotionLibrary(whole_ramps=[len(JOINTS)]).fit([(d.t, motion_channels(d)) for d in demos],
-                                                            paths=[d.block(EE) for d in demos])
+    # The tea primitives keep the similarity map for moved goals: with the least-deformation blend
+    # (the DMP default) the committed models served 108 against 114 of 120 development episodes,
+    # losing moved-cup trials (docs/design.md, "New goals and starts").
+    reach = DMP(goal_scaling="similarity")
+    library = MotionLibrary(dmp=reach, path_dmp=reach, whole_ramps=[len(JOINTS)]).fit(
+        [(d.t, motion_channels(d)) for d in demos], paths=[d.block(EE) for d in demos])
     say(f"{len(library.primitives_)} primitives; clustering the effects and learning the affordances")
     variables, _, levels = entity_variables(demos, seed, library.segments_)
     sets = []

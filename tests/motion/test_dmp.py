@@ -3,7 +3,9 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy.integrate import solve_ivp
 
-from motion.dmp import DMP, DMPStepper
+from motion.datasets import lasa_demos, lasa_names
+from motion.dmp import DMP, DMPStepper, least_deformation_weight, shape_transform
+from motion.metrics import goal_offset_deviation
 from motion.phase import phase
 
 
@@ -250,3 +252,47 @@ def test_the_stepper_caches_change_nothing_when_the_goal_moves():
     for _ in range(60):
         y = unmoved.step(0.01)[0]
     assert np.all(x > y)  # the moved goal did pull
+
+
+def lasa_dmps(step=8):
+    """Every LASA demonstration (30 shapes x 7), decimated to 125 samples, with its fitted DMP."""
+    for name in lasa_names():
+        for t, X in lasa_demos(name):
+            t, X = t[::step], X[::step]
+            yield name, t, X, DMP().fit(t, X)
+
+
+def deviation(dmp, t, X, change):
+    tt, xx, _ = dmp.rollout(t[-1] / (len(t) - 1), goal=X[-1] + change)
+    return goal_offset_deviation(t, X, change, tt, xx)
+
+
+def test_a_moved_goal_keeps_curved_shapes_where_they_were_shown():
+    # Issue floor: goal moved by 20 % of the range, every demonstration within 10 % of the range
+    # of the demonstration with the goal offset blended in. The similarity transform alone swings
+    # shapes whose start-goal line is short against their extent (Leaf_1, BendedLine) by over half.
+    worst, worst_similar = 0.0, 0.0
+    directions = [np.array([np.cos(a), np.sin(a)]) for a in np.arange(4) * np.pi / 2 + np.pi / 4]
+    for name, t, X, dmp in lasa_dmps():
+        extent = np.max(X.max(axis=0) - X.min(axis=0))
+        for u in directions:
+            worst = max(worst, deviation(dmp, t, X, 0.2 * extent * u))
+        if name in ("Leaf_1", "BendedLine"):
+            similar = DMP(goal_scaling="similarity").fit(t, X)
+            worst_similar = max(worst_similar, deviation(similar, t, X, 0.2 * extent * directions[0]))
+    assert worst <= 0.10
+    assert worst_similar > 0.25
+
+
+def test_blend_scales_a_reach_and_keeps_a_loop():
+    t = np.linspace(0, 1, 51)
+    reach = DMP().fit(t, np.stack([min_jerk(t), 0.1 * np.sin(np.pi * min_jerk(t))], axis=1))
+    r = min_jerk(t)
+    loop = DMP().fit(t, np.stack([np.sin(2 * np.pi * r) + 0.1 * r, 1 - np.cos(2 * np.pi * r)], axis=1))
+    for dmp, goal, expected in ((reach, [0.2, 0.5], 1.0), (loop, [0.1, 0.2], 0.0)):
+        S = shape_transform(dmp.start_, dmp.goal_, dmp.start_, np.array(goal), dmp.extent_)
+        lam = least_deformation_weight(*dmp.profile(), S, np.array(goal) - dmp.goal_)
+        assert abs(lam - expected) < 0.15, (lam, expected)
+    # The map follows the goal continuously (the stepper re-maps a moving goal every step).
+    maps = [loop.transform_for(loop.start_, np.array([0.1 + e, 0.2])) for e in (0.0, 1e-6)]
+    assert np.abs(maps[0] - maps[1]).max() < 1e-4

@@ -1,3 +1,5 @@
+import re
+
 import numpy as np
 import pytest
 import yaml
@@ -125,7 +127,7 @@ def test_a_broken_path_file_names_the_file(tmp_path):
     lib = MotionLibrary().fit(demos, paths=[X[:, :3] for _, X in demos])
     save_library(tmp_path / "lib", lib)
     bad = tmp_path / "lib" / "primitives" / f"{lib.primitives_[1].name}.path.yaml"
-    bad.write_text(bad.read_text().replace("goal_scaling: similarity", "goal_scaling: sideways"))
+    bad.write_text(re.sub(r"goal_scaling: \w+", "goal_scaling: sideways", bad.read_text()))
     with pytest.raises(ModelFileError, match=r"path\.yaml.*goal_scaling"):
         load_library(tmp_path / "lib")
 
