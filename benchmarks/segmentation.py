@@ -4,9 +4,12 @@
 20 seeds each, in four kinds: motions of equal (1 s) or varied (0.6-1.4 s) durations, resting
 between motions or blending through the via points without stopping. Methods: the default
 (piecewise BIC), the paper's GMM with one EM start and with 5, and the zero-velocity baseline.
-Prints one JSON object as its last line.
+Also: the default's time against the length (synthetic, 14 to 120 motions: 350 to 3000 samples),
+and F1 on simulator recordings of a rhythmic phase (``sim.stirring``: reach, 12-20 back-and-forth
+strokes, withdraw, 125 Hz; the two marked phase boundaries, tolerance 5 % of the recording), on the
+measured joints and on the measured grasp-point pose. Prints one JSON object as its last line.
 
-    python benchmarks/segmentation.py [--seeds 20] [--methods default_piecewise ...]
+    python benchmarks/segmentation.py [--seeds 20] [--methods default_piecewise ...] [--stirring 5]
 """
 from __future__ import annotations
 
@@ -36,6 +39,7 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=20)
     parser.add_argument("--methods", nargs="+", choices=list(METHODS), default=list(METHODS),
                         help="the methods to run (default: all)")
+    parser.add_argument("--stirring", type=int, default=5, help="stirring recordings (0: none)")
     args = parser.parse_args()
     methods = {name: METHODS[name] for name in args.methods}
     results = {}
@@ -65,8 +69,51 @@ def main() -> None:
                 }
                 line = "  ".join(f"{n} {v['f1']:.3f}" for n, v in results[key].items())
                 print(f"{key:32s} {line}", flush=True)
-    print(json.dumps({"benchmark": "segmentation", "seeds": args.seeds, "tolerance_samples": 2, "results": results,
-                      "boundaries_sha256": {name: d.hexdigest()[:16] for name, d in digests.items()}}))
+    summary = {"benchmark": "segmentation", "seeds": args.seeds, "tolerance_samples": 2, "results": results,
+               "boundaries_sha256": {name: d.hexdigest()[:16] for name, d in digests.items()}}
+    if "default_piecewise" in methods:
+        summary["default_time_by_length"] = time_by_length()
+    if args.stirring:
+        summary["stirring"] = stirring(methods, args.stirring)
+    print(json.dumps(summary))
+
+
+def time_by_length(repeats: int = 3) -> dict:
+    """Median seconds of the default method against the length (synthetic, noise 0.005)."""
+    out = {}
+    for n_motions in (14, 28, 56, 120):
+        t, X, _ = motion_sequence(n_motions=n_motions, noise=0.005, seed=1)
+        times = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            Segmenter().fit(t, X)
+            times.append(time.perf_counter() - start)
+        out[str(len(t))] = float(np.median(times))
+        print(f"default, {len(t):5d} samples: {out[str(len(t))]:.3f} s", flush=True)
+    return out
+
+
+def stirring(methods: dict, n: int) -> dict:
+    """F1 (tolerance 5 % of the recording) on ``n`` stirring recordings, joints and pose."""
+    from sim.stirring import record_stirring
+
+    recordings = [record_stirring(seed) for seed in range(n)]
+    out = {}
+    for channel in ("q", "pose"):
+        for name, fn in methods.items():
+            f1s, counts, times = [], [], []
+            for seed, r in enumerate(recordings):
+                start = time.perf_counter()
+                found = fn(r.t, getattr(r, channel), seed)
+                times.append(time.perf_counter() - start)
+                f1s.append(boundary_f1(found, r.boundaries, int(0.05 * len(r.t)))[0])
+                counts.append(len(found))
+            out[f"{channel}_{name}"] = {"f1": float(np.mean(f1s)), "boundaries_found_median": float(np.median(counts)),
+                                        "samples_median": float(np.median([len(r.t) for r in recordings])),
+                                        "seconds_median": float(np.median(times))}
+            print(f"stirring, {channel:4s} {name:20s} F1 {np.mean(f1s):.2f} ({np.median(counts):.0f} boundaries "
+                  f"for 2, {np.median(times):.2f} s)", flush=True)
+    return out
 
 
 if __name__ == "__main__":

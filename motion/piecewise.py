@@ -94,6 +94,24 @@ def _moment_map(length: int, degree: int, vanishing: tuple[int, ...]) -> np.ndar
     return T
 
 
+_MAPS: dict[tuple[int, tuple[int, ...]], np.ndarray] = {}
+
+
+def _moment_maps(top: int, degree: int, vanishing: tuple[int, ...]) -> np.ndarray:
+    """:func:`_moment_map` of every length up to ``top``, shape (>= top + 1, degree + 1, n_params),
+    NaN below the shortest window the model has (index = length). Grown as longer data come."""
+    have = _MAPS.get((degree, vanishing))
+    if have is None or len(have) <= top:
+        p = n_params(degree, vanishing)
+        size = max(top + 1, 2 * (0 if have is None else len(have)))
+        out = np.full((size, degree + 1, p), np.nan)
+        for L in range(max(degree + 2, p + 1), size):
+            out[L] = _moment_map(L, degree, vanishing)
+        out.setflags(write=False)
+        _MAPS[(degree, vanishing)] = have = out
+    return have
+
+
 def candidate_costs(Y: np.ndarray, candidates: np.ndarray, min_length: int, degree: int = DEGREE,
                     models: tuple[tuple[int, ...], ...] = ((),)) -> np.ndarray:
     """Residual sum of squares of the best fit of each segment model on every window between two
@@ -120,22 +138,42 @@ def candidate_costs(Y: np.ndarray, candidates: np.ndarray, min_length: int, degr
     P = np.asarray(candidates, dtype=int)
     Y = Y - Y.mean(axis=0)  # as in segment_costs: the constant is in every model
     sq = np.concatenate([[0.0], np.cumsum(np.sum(Y**2, axis=1))])
-    powers = np.arange(n, dtype=float)[:, None] ** np.arange(degree + 1)  # (n, degree + 1)
+    e = np.arange(degree + 1)
+    powers = np.arange(n + 1, dtype=float)[:, None] ** e  # (n + 1, degree + 1)
+    maps = [_moment_maps(n, degree, v) for v in models]
     C = np.full((len(models), len(P), len(P)), np.inf)
-    for u, a in enumerate(P[:-1]):
-        later = np.flatnonzero(P[u + 1:] - a >= min_length) + u + 1
-        if len(later) == 0:
-            continue
-        lengths = P[later] - a
-        top = int(lengths[-1])
-        # Power moments about the window's own start, M_e(L) = sum_{m < L} m^e Y[a + m]: local
-        # coordinates keep the sums free of the cancellation a global prefix sum would have.
-        moments = np.cumsum(powers[:top, :, None] * Y[a:a + top, None, :], axis=0)[lengths - 1]
-        energy = sq[a + lengths] - sq[a]
-        for k, vanishing in enumerate(models):
-            T = np.stack([_moment_map(int(L), degree, vanishing) for L in lengths])
-            proj = np.einsum("kep,ked->kpd", T, moments)
-            C[k, u, later] = np.maximum(energy - np.sum(proj**2, axis=(1, 2)), 0.0)
+    # Candidates come in runs of neighbours (a slow-down and the samples beside it): one cumulative
+    # sum of power moments per run's first sample, M_e(j) = sum_{i < j} (i - c)^e Y[c + i]. A window
+    # [a, b) starting delta = a - c later has moments sum_e' binom(e, e') (-delta)^(e - e') of the
+    # difference M(b - c) - M(delta); local coordinates keep the sums free of the cancellation a
+    # global prefix sum would have.
+    binom = np.array([[comb(i, j) for j in e] for i in e], dtype=float)
+    u = 0
+    while u < len(P) - 1:
+        c = P[u]
+        run = u + 1
+        while run < len(P) - 1 and P[run] - c <= degree:
+            run += 1
+        top = int(P[-1] - c)
+        M = np.zeros((top + 1, degree + 1, d))
+        np.cumsum(powers[:top, :, None] * Y[c:c + top, None, :], axis=0, out=M[1:])
+        for a_idx in range(u, run):
+            a = P[a_idx]
+            later = np.flatnonzero(P[a_idx + 1:] - a >= min_length) + a_idx + 1
+            if len(later) == 0:
+                continue
+            lengths = P[later] - a
+            delta = a - c
+            moments = M[lengths + delta] - M[delta]
+            if delta:
+                shift = binom * (-float(delta)) ** np.subtract.outer(e, e).clip(0)
+                shift = np.tril(shift)  # row e, column e': binom(e, e') (-delta)^(e - e')
+                moments = np.einsum("fe,ked->kfd", shift, moments)
+            energy = sq[a + lengths] - sq[a]
+            for k in range(len(models)):
+                proj = np.einsum("kep,ked->kpd", maps[k][lengths], moments)
+                C[k, a_idx, later] = np.maximum(energy - np.sum(proj**2, axis=(1, 2)), 0.0)
+        u = run
     return C
 
 

@@ -136,3 +136,18 @@ def test_boundary_f1():
     assert boundary_f1([10], [10, 30])[0] == pytest.approx(2 / 3)
     assert boundary_f1([], [])[0] == 1.0
     assert boundary_f1([5], [])[0] == 0.0
+
+
+def test_candidate_window_costs_equal_the_full_matrix():
+    from motion.piecewise import candidate_costs
+
+    rng = np.random.default_rng(4)
+    Y = np.cumsum(rng.normal(size=(140, 3)), axis=0) + 40.0  # far from zero: moments must stay exact
+    P = np.unique(np.concatenate([[0, 140], rng.choice(np.arange(1, 140), 40, replace=False)]))
+    for vanishing in ((), (1,), (1, 2)):
+        full = segment_costs(Y, 7, 5, vanishing)
+        C = candidate_costs(Y, P, 7, 5, (vanishing,))[0]
+        expected = full[np.ix_(P, P)]
+        finite = np.isfinite(expected)
+        assert np.array_equal(finite, np.isfinite(C))
+        assert np.allclose(C[finite], expected[finite], rtol=1e-7, atol=1e-7 * np.sum(Y**2) / 1e6)
