@@ -4,5 +4,7 @@ It knows nothing of pybullet: arrays in, primitives out, primitives in, arrays o
 """
 from motion.dmp import DMP, DMPStepper
 from motion.dmp_file import load_dmp, save_dmp
+from motion.rhythmic import RhythmicDMP
+from motion.rhythmic_file import load_rhythmic_dmp, save_rhythmic_dmp
 
-__all__ = ["DMP", "DMPStepper", "load_dmp", "save_dmp"]
+__all__ = ["DMP", "DMPStepper", "RhythmicDMP", "load_dmp", "save_dmp", "load_rhythmic_dmp", "save_rhythmic_dmp"]

@@ -28,11 +28,7 @@ def dmp_to_dict(dmp: DMP, name: str | None = None, dimensions: list[str] | None 
                 segment: dict[str, Any] | None = None) -> dict[str, Any]:
     """Plain mapping of a fitted DMP (lists and Python scalars only)."""
     dmp._check_fitted()
-    data: dict[str, Any] = {"format": FORMAT}
-    if name is not None:
-        data["name"] = str(name)
-    if dimensions is not None:
-        data["dimensions"] = [str(d) for d in dimensions]
+    data = write_meta(FORMAT, name, dimensions)
     data["parameters"] = {
         "n_basis": dmp.n_basis,
         "stiffness": float(dmp.stiffness),
@@ -91,6 +87,11 @@ def dmp_from_dict(data: Any, path: str | None = None, prefix: str = "") -> tuple
     dmp.extent_ = learned.number("extent", nonnegative=True)
     dmp.damping_ = dmp._damping()
     dmp.n_dims_, dmp.n_basis_ = n_dims, nb
+    return dmp, read_meta(top, n_dims)
+
+
+def read_meta(top: Fields, n_dims: int) -> dict[str, Any]:
+    """The optional ``name``, ``dimensions`` and ``segment`` of a primitive file, validated."""
     meta: dict[str, Any] = {"name": top.string("name") if top.has("name") else None}
     if top.has("dimensions"):
         dims = top.raw("dimensions")
@@ -101,7 +102,17 @@ def dmp_from_dict(data: Any, path: str | None = None, prefix: str = "") -> tuple
         if not isinstance(top.raw("segment"), dict):
             raise top.error("expected a mapping", "segment")
         meta["segment"] = top.raw("segment")
-    return dmp, meta
+    return meta
+
+
+def write_meta(fmt: str, name: str | None, dimensions: list[str] | None) -> dict[str, Any]:
+    """The head of a primitive file: its format and the optional name and dimension names."""
+    data: dict[str, Any] = {"format": fmt}
+    if name is not None:
+        data["name"] = str(name)
+    if dimensions is not None:
+        data["dimensions"] = [str(d) for d in dimensions]
+    return data
 
 
 def save_dmp(path: str | os.PathLike, dmp: DMP, **meta: Any) -> None:

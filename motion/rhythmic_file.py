@@ -1,0 +1,100 @@
+"""Rhythmic DMP files: YAML a person can read and edit, validated on load, round trip exact.
+
+Layout (``format: skilligent.rhythmic_dmp/1``)::
+
+    format: skilligent.rhythmic_dmp/1
+    name: stir                     # optional label
+    dimensions: [x, y, z]          # optional names of the n_dims coordinates
+    parameters: {n_basis, stiffness, damping, regularization}
+    learned: {period, anchor, start, start_velocity, harmonics, centers, width, weights}
+    segment: {...}                 # optional provenance
+
+The period is stored (tau = period / 2 pi follows). Floats are written with Python's shortest
+round-trip repr, so load(save(dmp)) is bit-exact.
+"""
+from __future__ import annotations
+
+import os
+from typing import Any
+
+import numpy as np
+
+from modelio import Fields, ModelFileError, read_mapping, write_mapping
+from motion.dmp_file import read_meta, write_meta
+from motion.rhythmic import RhythmicDMP
+
+FORMAT = "skilligent.rhythmic_dmp/1"
+
+
+def rhythmic_to_dict(dmp: RhythmicDMP, name: str | None = None, dimensions: list[str] | None = None,
+                     segment: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Plain mapping of a fitted rhythmic DMP (lists and Python scalars only)."""
+    dmp._check_fitted()
+    data = write_meta(FORMAT, name, dimensions)
+    data["parameters"] = {
+        "n_basis": dmp.n_basis,
+        "stiffness": float(dmp.stiffness),
+        "damping": None if dmp.damping is None else float(dmp.damping),
+        "regularization": None if dmp.regularization is None else float(dmp.regularization),
+    }
+    data["learned"] = {
+        "period": float(dmp.period_),
+        "anchor": dmp.anchor_.tolist(),
+        "start": dmp.start_.tolist(),
+        "start_velocity": dmp.start_velocity_.tolist(),
+        "harmonics": int(dmp.harmonics_),
+        "centers": dmp.centers_.tolist(),
+        "width": float(dmp.width_),
+        "weights": dmp.weights_.tolist(),
+    }
+    if segment is not None:
+        data["segment"] = segment
+    return data
+
+
+def rhythmic_from_dict(data: Any, path: str | None = None) -> tuple[RhythmicDMP, dict[str, Any]]:
+    """Rebuild a rhythmic DMP from :func:`rhythmic_to_dict` output; returns it and its metadata.
+
+    Raises
+    ------
+    ModelFileError
+        Naming ``path`` and the field, for anything missing, mistyped or inconsistent.
+    """
+    top = Fields(data, path).require_format(FORMAT)
+    p = top.sub("parameters")
+    dmp = RhythmicDMP(
+        n_basis=None if p.raw("n_basis", None) is None else p.integer("n_basis", minimum=2),
+        stiffness=p.number("stiffness", positive=True),
+        damping=None if p.raw("damping", None) is None else p.number("damping", positive=True),
+        regularization=None if p.raw("regularization", None) is None else p.number("regularization", nonnegative=True))
+    learned = top.sub("learned")
+    weights = learned.array("weights", (None, None))
+    n_dims, nb = weights.shape
+    if n_dims < 1 or nb < 2:
+        raise learned.error(f"needs at least 1 dimension and 2 basis functions, got shape {weights.shape}", "weights")
+    dmp.weights_ = weights
+    dmp.centers_ = learned.array("centers", (nb,))
+    dmp.width_ = learned.number("width", positive=True)
+    dmp.period_ = learned.number("period", positive=True)
+    dmp.tau_ = dmp.period_ / (2 * np.pi)
+    dmp.anchor_ = learned.array("anchor", (n_dims,))
+    dmp.start_ = learned.array("start", (n_dims,))
+    dmp.start_velocity_ = learned.array("start_velocity", (n_dims,))
+    dmp.harmonics_ = learned.integer("harmonics", minimum=1)
+    dmp.damping_ = dmp._damping()
+    dmp.n_dims_, dmp.n_basis_ = n_dims, nb
+    return dmp, read_meta(top, n_dims)
+
+
+def save_rhythmic_dmp(path: str | os.PathLike, dmp: RhythmicDMP, **meta: Any) -> None:
+    """Write a rhythmic DMP atomically to a YAML (or ``.json``) file."""
+    write_mapping(path, rhythmic_to_dict(dmp, **meta))
+
+
+def load_rhythmic_dmp(path: str | os.PathLike) -> RhythmicDMP:
+    """Read a rhythmic DMP file; raises :class:`modelio.ModelFileError` naming the file and field."""
+    return rhythmic_from_dict(read_mapping(path), str(path))[0]
+
+
+__all__ = ["FORMAT", "rhythmic_to_dict", "rhythmic_from_dict", "save_rhythmic_dmp", "load_rhythmic_dmp",
+           "ModelFileError"]
