@@ -2,7 +2,9 @@
 
 Most tests here hold a mechanism of the loop on the default models, ``models/tea_service``
 (learned from the single-order classic teacher); the tests at the end run
-``models/tea_service_mixed``, learned from demonstrations in both orders by the varied teacher."""
+``models/tea_service_mixed``, learned from demonstrations in both orders by the varied teacher.
+What the method claims (the tea served, a snatched teabag fetched again, a moved cup followed) is
+tested on models learned in the test, in test_method.py."""
 from pathlib import Path
 
 import numpy as np
@@ -121,43 +123,6 @@ def test_editing_a_model_file_changes_the_selection(tmp_path):
     path.write_text(yaml.safe_dump(data))
     after = _second_skill(tmp_path / "m")
     assert after[0] == before[0] and after[1] != before[1]
-
-
-def test_a_nominal_episode_serves_the_tea_and_stops(models):
-    from skilligent.evaluation import run_scenario, trial_scenario
-
-    # Trial 2: trial 0 is one of the nominal failures docs/results.md counts (the robot skips the
-    # descent over the cup and the teabag misses it).
-    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 2)
-    result, trace = run_scenario(models, scenario)
-    assert result.success and result.done, result.cause
-    assert trace.events[-1] == "" or "done" in " ".join(trace.events[-30:])
-    started = [p for _, _, p in trace.skills()]
-    assert all(a != b for a, b in zip(started, started[1:]))  # no immediate repeat
-    assert started[0] == "m00" and started[-1] == "m28"
-
-
-def test_a_snatched_teabag_is_fetched_again(models):
-    from skilligent.evaluation import trial_scenario
-
-    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "snatch_teabag.yaml"), 0)
-    scenario.time_limit = 14.0  # the robot yields while the person takes the teabag, and waits until they are done
-    world = scenario.world()
-    try:
-        trace = run_episode(Agent(models, world.ik, fk=world.fk), world, scenario)
-    finally:
-        world.close()
-    grab = next(k for k, e in enumerate(trace.events) if "hand grabs teabag" in e)
-    back = next(k for k, e in enumerate(trace.events) if "hand releases teabag" in e)
-    assert not any("preempt" in e for e in trace.events[:grab])
-    # The teabag was in the gripper when the person took it; once it is down again the robot
-    # starts the task over: the first step, then the grasp (the first primitive that closes the hand).
-    first = models.graph.graph["nominal"][0]
-    grasp = _gripper_changes(models, closing=True)[0]
-    started = [(k, option) for k, option in enumerate(trace.running) if "start " in trace.events[k]]
-    assert any(k <= grab for k, o in started if o.endswith(f"/{grasp}"))
-    again = [o for k, o in started if k > back]
-    assert again[0] == first and any(o.endswith(f"/{grasp}") for o in again), again
 
 
 def test_the_agent_senses_entity_pair_distances_from_tracked_positions(models):
