@@ -12,6 +12,7 @@ from scipy.signal import argrelmin
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
 from motion.piecewise import DEGREE, SEGMENT_MODELS, n_params, optimal_partition, select_models, window_costs
 from motion.reduction import AdaptivePCA
+from motion.rhythm import rhythmic_runs
 from motion.validation import check_trajectory
 
 METHODS = ("piecewise", "gmm")
@@ -32,6 +33,9 @@ class Segmenter:
         GMM covariances (``"gmm"`` only); the paper's are full.
     random_state : int or None
         Seed of k-means/EM (``"gmm"`` only); the piecewise method is deterministic.
+    rhythmic : bool
+        ``"piecewise"`` only: merge runs of pieces that repeat (a stir's strokes) into one rhythmic
+        segment (:mod:`motion.rhythm`). The kinematic pieces stay in ``pieces_``.
 
     Attributes
     ----------
@@ -49,7 +53,11 @@ class Segmenter:
         ``"piecewise"`` only: the noise level the partition was chosen with, the larger of the
         sensor noise and the pieces' residual (a fixed point, see ``_fit_piecewise``).
     segment_models_ : list of str
-        ``"piecewise"`` only: the model BIC chose for each segment ("rest" or "stop").
+        ``"piecewise"`` only: the model BIC chose for each kinematic piece ("rest" or "stop").
+    pieces_ : array of int
+        ``"piecewise"`` only: the kinematic pieces' boundaries, before rhythmic runs are merged.
+    segment_kinds_ : list of str
+        ``"piecewise"`` only: ``"discrete"`` or ``"rhythmic"`` for every segment.
     gmm_, bic_ : GaussianMixture, dict
         ``"gmm"`` only: the selected mixture and the BIC of every size tried.
     time_weights_, time_means_, time_vars_ : arrays, shape (n_components_,)
@@ -59,15 +67,16 @@ class Segmenter:
     """
 
     def __init__(self, method: str = "piecewise", n_init: int = 1, covariance_type: str = "full",
-                 random_state: int | None = 0):
+                 random_state: int | None = 0, rhythmic: bool = True):
         self.method = method
         self.n_init = n_init
         self.covariance_type = covariance_type
         self.random_state = random_state
+        self.rhythmic = rhythmic
 
     def get_params(self) -> dict:
         """The constructor's parameters (scikit-learn style), e.g. to build an unfitted copy."""
-        return {k: getattr(self, k) for k in ("method", "n_init", "covariance_type", "random_state")}
+        return {k: getattr(self, k) for k in ("method", "n_init", "covariance_type", "random_state", "rhythmic")}
 
     def fit(self, t: np.ndarray, X: np.ndarray) -> "Segmenter":
         """Segment one trajectory.
@@ -98,7 +107,7 @@ class Segmenter:
         # A numerical floor only, for noise-free synthetic data; real sensors are far above it.
         self.noise_std_ = max(np.sqrt(reduction.noise_var_), 1e-9 * float(np.std(Z)) + 1e-300)
         if self.method == "piecewise":
-            cuts = self._fit_piecewise(Z)
+            cuts = self._merge_rhythmic(Z, self._fit_piecewise(Z))
         else:
             cuts = self._fit_gmm(t, Z)
         self.boundaries_ = np.asarray(cuts, dtype=int)
@@ -134,6 +143,20 @@ class Segmenter:
         edges = P[ends]
         self.n_components_ = len(edges) - 1
         return cuts
+
+    def _merge_rhythmic(self, Z: np.ndarray, cuts: np.ndarray) -> np.ndarray:
+        """The pieces' boundaries with every rhythmic run's inner boundaries removed."""
+        self.pieces_ = np.asarray(cuts, dtype=int)
+        edges = np.concatenate([[0], self.pieces_, [len(Z) - 1]])
+        runs = rhythmic_runs(Z, edges) if self.rhythmic else []
+        inner = {k for first, end in runs for k in range(first + 1, end)}
+        kinds, k = [], 0
+        for first, end in sorted(runs) + [(len(edges) - 1, len(edges) - 1)]:
+            kinds += ["discrete"] * (first - k) + (["rhythmic"] if end > first else [])
+            k = end
+        self.segment_kinds_ = kinds
+        self.n_components_ = len(kinds)
+        return np.array([c for i, c in enumerate(self.pieces_, start=1) if i not in inner], dtype=int)
 
     def _fit_gmm(self, t: np.ndarray, Z: np.ndarray) -> np.ndarray:
         F = np.column_stack([t, Z])

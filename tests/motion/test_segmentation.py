@@ -151,3 +151,26 @@ def test_candidate_window_costs_equal_the_full_matrix():
         finite = np.isfinite(expected)
         assert np.array_equal(finite, np.isfinite(C))
         assert np.allclose(C[finite], expected[finite], rtol=1e-7, atol=1e-7 * np.sum(Y**2) / 1e6)
+
+
+def test_a_stir_is_one_rhythmic_segment_and_its_strokes_stay_available():
+    from motion.metrics import boundary_f1
+    from sim.stirring import record_stirring
+
+    r = record_stirring(4, strokes=10)
+    seg = Segmenter().fit(r.t, r.pose)
+    rhythmic = [k for k, kind in enumerate(seg.segment_kinds_) if kind == "rhythmic"]
+    assert len(rhythmic) == 1
+    a, b = seg.segments_[rhythmic[0]]
+    tolerance = 0.05 * len(r.t)  # the tolerance: 5 % of the demonstration
+    assert abs(a - r.boundaries[0]) <= tolerance and abs(b - r.boundaries[1]) <= tolerance
+    assert boundary_f1(seg.boundaries_, r.boundaries, int(tolerance))[0] >= 0.8
+    assert len(seg.pieces_) > 2 * r.strokes - 2  # the kinematic pieces still cut every stroke
+    assert np.array_equal(Segmenter(rhythmic=False).fit(r.t, r.pose).boundaries_, seg.pieces_)
+
+
+def test_motions_that_do_not_repeat_stay_discrete():
+    t, X, truth = motion_sequence(noise=0.005, seed=2)
+    seg = Segmenter().fit(t, X)
+    assert set(seg.segment_kinds_) == {"discrete"}
+    assert np.array_equal(seg.boundaries_, seg.pieces_)
