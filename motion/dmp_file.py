@@ -27,18 +27,10 @@ FORMAT = "skilligent.dmp/1"
 def dmp_to_dict(dmp: DMP, name: str | None = None, dimensions: list[str] | None = None,
                 segment: dict[str, Any] | None = None) -> dict[str, Any]:
     """Plain mapping of a fitted DMP (lists and Python scalars only)."""
-    dmp._check_fitted()
-    data = write_meta(FORMAT, name, dimensions)
-    data["parameters"] = {
-        "n_basis": dmp.n_basis,
-        "stiffness": float(dmp.stiffness),
-        "damping": None if dmp.damping is None else float(dmp.damping),
-        "alpha": float(dmp.alpha),
-        "fit_method": dmp.fit_method,
-        "regularization": None if dmp.regularization is None else float(dmp.regularization),
-        "goal_scaling": dmp.goal_scaling,
-        "alpha_goal": None if dmp.alpha_goal is None else float(dmp.alpha_goal),
-    }
+    data = primitive_head(FORMAT, dmp, name, dimensions)
+    data["parameters"].update(alpha=float(dmp.alpha), fit_method=dmp.fit_method,
+                              regularization=optional_float(dmp.regularization), goal_scaling=dmp.goal_scaling,
+                              alpha_goal=optional_float(dmp.alpha_goal))
     data["learned"] = {
         "tau": float(dmp.tau_),
         "start": dmp.start_.tolist(),
@@ -63,20 +55,13 @@ def dmp_from_dict(data: Any, path: str | None = None, prefix: str = "") -> tuple
     """
     top = Fields(data, path, prefix).require_format(FORMAT)
     p = top.sub("parameters")
-    n_basis = None if p.raw("n_basis", None) is None else p.integer("n_basis", minimum=2)
-    damping = None if p.raw("damping", None) is None else p.number("damping", positive=True)
     alpha_goal = None if p.raw("alpha_goal", None) is None else p.number("alpha_goal", positive=True)
-    dmp = DMP(n_basis=n_basis, stiffness=p.number("stiffness", positive=True), damping=damping,
-              alpha=p.number("alpha", positive=True), fit_method=p.string("fit_method", choices=FIT_METHODS),
-              regularization=(None if p.raw("regularization", None) is None
-                              else p.number("regularization", nonnegative=True)),
+    dmp = DMP(**read_shared_parameters(p), alpha=p.number("alpha", positive=True),
+              fit_method=p.string("fit_method", choices=FIT_METHODS),
               goal_scaling=p.string("goal_scaling", choices=GOAL_SCALINGS), alpha_goal=alpha_goal)
     learned = top.sub("learned")
-    weights = learned.array("weights", (None, None))
+    dmp.weights_ = weights = read_weights(learned)
     n_dims, nb = weights.shape
-    if n_dims < 1 or nb < 2:
-        raise learned.error(f"needs at least 1 dimension and 2 basis functions, got shape {weights.shape}", "weights")
-    dmp.weights_ = weights
     dmp.centers_ = learned.array("centers", (nb,))
     dmp.widths_ = learned.array("widths", (nb,))
     if np.any(dmp.widths_ <= 0):
@@ -105,13 +90,38 @@ def read_meta(top: Fields, n_dims: int) -> dict[str, Any]:
     return meta
 
 
-def write_meta(fmt: str, name: str | None, dimensions: list[str] | None) -> dict[str, Any]:
-    """The head of a primitive file: its format and the optional name and dimension names."""
+def read_shared_parameters(p: Fields) -> dict[str, Any]:
+    """The parameters both kinds of primitive have, validated."""
+    return {"n_basis": None if p.raw("n_basis", None) is None else p.integer("n_basis", minimum=2),
+            "stiffness": p.number("stiffness", positive=True),
+            "damping": None if p.raw("damping", None) is None else p.number("damping", positive=True),
+            "regularization": (None if p.raw("regularization", None) is None
+                               else p.number("regularization", nonnegative=True))}
+
+
+def read_weights(learned: Fields) -> np.ndarray:
+    """The weights, shape (n_dims, n_basis), at least one dimension and two basis functions."""
+    weights = learned.array("weights", (None, None))
+    if weights.shape[0] < 1 or weights.shape[1] < 2:
+        raise learned.error(f"needs at least 1 dimension and 2 basis functions, got shape {weights.shape}", "weights")
+    return weights
+
+
+def optional_float(value: Any) -> float | None:
+    return None if value is None else float(value)
+
+
+def primitive_head(fmt: str, dmp: Any, name: str | None, dimensions: list[str] | None) -> dict[str, Any]:
+    """The head of a primitive file (discrete or rhythmic): its format, the optional name and
+    dimension names, and the parameters both kinds have (n_basis, stiffness, damping)."""
+    dmp._check_fitted()
     data: dict[str, Any] = {"format": fmt}
     if name is not None:
         data["name"] = str(name)
     if dimensions is not None:
         data["dimensions"] = [str(d) for d in dimensions]
+    data["parameters"] = {"n_basis": dmp.n_basis, "stiffness": float(dmp.stiffness),
+                          "damping": optional_float(dmp.damping)}
     return data
 
 

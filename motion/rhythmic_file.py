@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from modelio import Fields, ModelFileError, read_mapping, write_mapping
-from motion.dmp_file import read_meta, write_meta
+from motion.dmp_file import optional_float, primitive_head, read_meta, read_shared_parameters, read_weights
 from motion.rhythmic import RhythmicDMP
 
 FORMAT = "skilligent.rhythmic_dmp/1"
@@ -29,14 +29,8 @@ FORMAT = "skilligent.rhythmic_dmp/1"
 def rhythmic_to_dict(dmp: RhythmicDMP, name: str | None = None, dimensions: list[str] | None = None,
                      segment: dict[str, Any] | None = None) -> dict[str, Any]:
     """Plain mapping of a fitted rhythmic DMP (lists and Python scalars only)."""
-    dmp._check_fitted()
-    data = write_meta(FORMAT, name, dimensions)
-    data["parameters"] = {
-        "n_basis": dmp.n_basis,
-        "stiffness": float(dmp.stiffness),
-        "damping": None if dmp.damping is None else float(dmp.damping),
-        "regularization": None if dmp.regularization is None else float(dmp.regularization),
-    }
+    data = primitive_head(FORMAT, dmp, name, dimensions)
+    data["parameters"]["regularization"] = optional_float(dmp.regularization)
     data["learned"] = {
         "period": float(dmp.period_),
         "anchor": dmp.anchor_.tolist(),
@@ -62,17 +56,10 @@ def rhythmic_from_dict(data: Any, path: str | None = None) -> tuple[RhythmicDMP,
     """
     top = Fields(data, path).require_format(FORMAT)
     p = top.sub("parameters")
-    dmp = RhythmicDMP(
-        n_basis=None if p.raw("n_basis", None) is None else p.integer("n_basis", minimum=2),
-        stiffness=p.number("stiffness", positive=True),
-        damping=None if p.raw("damping", None) is None else p.number("damping", positive=True),
-        regularization=None if p.raw("regularization", None) is None else p.number("regularization", nonnegative=True))
+    dmp = RhythmicDMP(**read_shared_parameters(p))
     learned = top.sub("learned")
-    weights = learned.array("weights", (None, None))
+    dmp.weights_ = weights = read_weights(learned)
     n_dims, nb = weights.shape
-    if n_dims < 1 or nb < 2:
-        raise learned.error(f"needs at least 1 dimension and 2 basis functions, got shape {weights.shape}", "weights")
-    dmp.weights_ = weights
     dmp.centers_ = learned.array("centers", (nb,))
     dmp.width_ = learned.number("width", positive=True)
     dmp.period_ = learned.number("period", positive=True)
