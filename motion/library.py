@@ -36,6 +36,7 @@ from motion.dmp import DMP
 from motion.dtw import dtw_distance, dtw_path
 from motion.kinds import misfits, nearest_reference, same_motion, same_order
 from motion.ramps import keep_ramps_whole
+from motion.rhythmic import RhythmicDMP
 from motion.segmentation import Segmenter
 
 
@@ -46,8 +47,9 @@ class Primitive:
     Attributes
     ----------
     name : str
-    dmp : DMP
-        Over the motion channels (joints and gripper).
+    dmp : DMP or RhythmicDMP
+        Over the motion channels (joints and gripper); a rhythmic segment (a stir) gives a
+        :class:`motion.rhythmic.RhythmicDMP`.
     source : dict
         Provenance: ``demo`` (index or id), ``start`` and ``end`` sample of the segment.
     path : DMP or None
@@ -55,9 +57,9 @@ class Primitive:
     """
 
     name: str
-    dmp: DMP
+    dmp: DMP | RhythmicDMP
     source: dict[str, Any] = field(default_factory=dict)
-    path: DMP | None = None
+    path: DMP | RhythmicDMP | None = None
 
     def reproduction(self, dt: float) -> np.ndarray:
         """Nominal reproduction sampled every ``dt`` seconds, shape (n_steps + 1, n_dims)."""
@@ -90,6 +92,9 @@ class MotionLibrary:
         Index of the demo the primitives were learned from.
     segments_ : list of arrays, shape (n_segments, 2)
         Segments of every demo (first and last sample).
+    segment_kinds_ : list of lists of str
+        ``"discrete"`` or ``"rhythmic"`` for every segment the segmenter found in every demo; a
+        representative's rhythmic segment is learned as a :class:`motion.rhythmic.RhythmicDMP`.
     labels_ : list of arrays of int
         Primitive index of every segment of every demo.
     distances_ : list of arrays of float
@@ -134,7 +139,10 @@ class MotionLibrary:
         if paths is not None:
             if len(paths) != len(demos) or any(np.shape(P)[0] != len(t) for P, (t, _) in zip(paths, demos)):
                 raise ValueError("paths must give one array per demo, one row per sample")
-        self.segments_ = [self._own_segments(t, X) for t, X in demos]
+        fits = [_unfitted(self.segmenter, Segmenter).fit(t, X) for t, X in demos]
+        self.segments_ = [self._whole(f.segments_, X) for f, (_, X) in zip(fits, demos)]
+        # What the segmenter found each segment to be; a rhythmic one becomes a rhythmic primitive.
+        self.segment_kinds_ = [list(getattr(f, "segment_kinds_", ["discrete"] * len(f.segments_))) for f in fits]
         if self.labelling == "kinds":
             return self._fit_kinds(demos, paths)
         counts = np.array([len(s) for s in self.segments_])
@@ -265,11 +273,14 @@ class MotionLibrary:
         """Fit one primitive per segment of demo ``rep``; returns their indices in ``primitives_``."""
         t, X = demos[rep]
         first = len(self.primitives_)
-        for a, b in segments:
-            dmp = _unfitted(self.dmp, DMP).fit(t[a:b + 1] - t[a], X[a:b + 1])
+        kinds = self.segment_kinds_[rep] if len(self.segment_kinds_[rep]) == len(segments) else []
+        for k, (a, b) in enumerate(segments):
+            rhythmic = k < len(kinds) and kinds[k] == "rhythmic"
+            fit = (lambda tt, XX: RhythmicDMP().fit(tt, XX)) if rhythmic else None
+            dmp = (fit or _unfitted(self.dmp, DMP).fit)(t[a:b + 1] - t[a], X[a:b + 1])
             path = None
             if paths is not None:
-                path = _unfitted(self.path_dmp, DMP).fit(t[a:b + 1] - t[a], np.asarray(paths[rep])[a:b + 1])
+                path = (fit or _unfitted(self.path_dmp, DMP).fit)(t[a:b + 1] - t[a], np.asarray(paths[rep])[a:b + 1])
             self.primitives_.append(Primitive(f"m{len(self.primitives_):02d}", dmp,
                                               {"demo": rep, "start": int(a), "end": int(b)}, path))
         return list(range(first, len(self.primitives_)))

@@ -23,8 +23,8 @@ from typing import Any, Sequence
 import numpy as np
 
 from modelio import Fields, ModelFileError, read_fields, write_mapping
-from motion.dmp_file import dmp_to_dict, load_dmp_with_meta
 from motion.library import MotionLibrary, Primitive
+from motion.rhythmic_file import load_primitive_with_meta, primitive_to_dict
 
 FORMAT = "skilligent.motion-library/1"
 
@@ -36,13 +36,13 @@ def save_library(folder: str | os.PathLike, library: MotionLibrary, dimensions: 
     entries = []
     for prim in library.primitives_:
         rel = f"primitives/{prim.name}.yaml"
-        write_mapping(folder / rel, dmp_to_dict(prim.dmp, name=prim.name,
-                                                dimensions=list(dimensions) if dimensions else None,
-                                                segment=prim.source))
+        write_mapping(folder / rel, primitive_to_dict(prim.dmp, name=prim.name,
+                                                      dimensions=list(dimensions) if dimensions else None,
+                                                      segment=prim.source))
         entry = {"name": prim.name, "file": rel}
         if prim.path is not None:
             entry["path"] = f"primitives/{prim.name}.path.yaml"
-            write_mapping(folder / entry["path"], dmp_to_dict(
+            write_mapping(folder / entry["path"], primitive_to_dict(
                 prim.path, name=prim.name, dimensions=list(path_dimensions) if path_dimensions else None,
                 segment=prim.source))
         entries.append(entry)
@@ -91,8 +91,8 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
         if name in seen:
             raise f.error(f"duplicate primitive name {name!r}", "name")
         seen.add(name)
-        dmp, meta = load_dmp_with_meta(folder / rel)
-        path = load_dmp_with_meta(folder / f.string("path"))[0] if f.has("path") else None
+        dmp, meta = load_primitive_with_meta(folder / rel)
+        path = load_primitive_with_meta(folder / f.string("path"))[0] if f.has("path") else None
         lib.primitives_.append(Primitive(name, dmp, meta.get("segment", {}), path))
     dims = {p.dmp.n_dims_ for p in lib.primitives_}
     if len(dims) != 1:

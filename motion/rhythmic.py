@@ -142,6 +142,8 @@ class RhythmicDMP:
         Harmonics of the mean cycle (BIC).
     start_, start_velocity_ : arrays, shape (n_dims,)
         Where and how fast the demonstration began (the default start of a rollout).
+    duration_ : float
+        Length of the demonstration, seconds (the default length of a rollout).
     damping_ : float
     n_dims_, n_basis_ : int
     """
@@ -197,6 +199,7 @@ class RhythmicDMP:
                                                          self.regularization))
         self.centers_, self.width_ = centers, width
         self.tau_, self.period_ = float(tau), float(period)
+        self.duration_ = float(t[-1])
         self.anchor_ = anchor
         self.harmonics_ = harmonics
         self.start_ = X[0].copy()
@@ -209,15 +212,17 @@ class RhythmicDMP:
         """Forcing term at phases ``phi``, shape (n_samples, n_dims)."""
         return periodic_features(np.asarray(phi, dtype=float), self.centers_, self.width_) @ self.weights_.T
 
-    def rollout(self, dt: float, duration: float, tau: float | None = None, x0: np.ndarray | None = None,
+    def rollout(self, dt: float, duration: float | None = None, tau: float | None = None, x0: np.ndarray | None = None,
                 xd0: np.ndarray | None = None, anchor: np.ndarray | None = None,
                 amplitude: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Open-loop reproduction.
 
         Parameters
         ----------
-        dt, duration : float
-            Step and length, seconds.
+        dt : float
+            Step, seconds.
+        duration : float, optional
+            Length, seconds; the demonstration's by default.
         tau : float, optional
             Tempo: one period lasts ``2 pi tau``; the demonstration's by default.
         x0, xd0 : arrays, shape (n_dims,), optional
@@ -234,6 +239,7 @@ class RhythmicDMP:
         """
         self._check_fitted()
         tau = self.tau_ if tau is None else float(tau)
+        duration = self.duration_ if duration is None else float(duration)
         if not (dt > 0 and tau > 0 and duration > 0):
             raise ValueError(f"dt, tau and duration must be positive, got {dt}, {tau}, {duration}")
         x0 = self.start_ if x0 is None else self._vector(x0, "x0")

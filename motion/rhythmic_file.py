@@ -6,7 +6,7 @@ Layout (``format: skilligent.rhythmic_dmp/1``)::
     name: stir                     # optional label
     dimensions: [x, y, z]          # optional names of the n_dims coordinates
     parameters: {n_basis, stiffness, damping, regularization}
-    learned: {period, anchor, start, start_velocity, harmonics, centers, width, weights}
+    learned: {period, duration, anchor, start, start_velocity, harmonics, centers, width, weights}
     segment: {...}                 # optional provenance
 
 The period is stored (tau = period / 2 pi follows). Floats are written with Python's shortest
@@ -20,7 +20,9 @@ from typing import Any
 import numpy as np
 
 from modelio import Fields, ModelFileError, read_mapping, write_mapping
-from motion.dmp_file import optional_float, primitive_head, read_meta, read_shared_parameters, read_weights
+from motion.dmp import DMP
+from motion.dmp_file import (dmp_from_dict, dmp_to_dict, optional_float, primitive_head, read_meta,
+                            read_shared_parameters, read_weights)
 from motion.rhythmic import RhythmicDMP
 
 FORMAT = "skilligent.rhythmic_dmp/1"
@@ -33,6 +35,7 @@ def rhythmic_to_dict(dmp: RhythmicDMP, name: str | None = None, dimensions: list
     data["parameters"]["regularization"] = optional_float(dmp.regularization)
     data["learned"] = {
         "period": float(dmp.period_),
+        "duration": float(dmp.duration_),
         "anchor": dmp.anchor_.tolist(),
         "start": dmp.start_.tolist(),
         "start_velocity": dmp.start_velocity_.tolist(),
@@ -64,6 +67,7 @@ def rhythmic_from_dict(data: Any, path: str | None = None) -> tuple[RhythmicDMP,
     dmp.width_ = learned.number("width", positive=True)
     dmp.period_ = learned.number("period", positive=True)
     dmp.tau_ = dmp.period_ / (2 * np.pi)
+    dmp.duration_ = learned.number("duration", positive=True)
     dmp.anchor_ = learned.array("anchor", (n_dims,))
     dmp.start_ = learned.array("start", (n_dims,))
     dmp.start_velocity_ = learned.array("start_velocity", (n_dims,))
@@ -84,4 +88,17 @@ def load_rhythmic_dmp(path: str | os.PathLike) -> RhythmicDMP:
 
 
 __all__ = ["FORMAT", "rhythmic_to_dict", "rhythmic_from_dict", "save_rhythmic_dmp", "load_rhythmic_dmp",
-           "ModelFileError"]
+           "primitive_to_dict", "load_primitive_with_meta", "ModelFileError"]
+
+
+def primitive_to_dict(dmp: DMP | RhythmicDMP, **meta: Any) -> dict[str, Any]:
+    """The file mapping of either kind of primitive."""
+    return rhythmic_to_dict(dmp, **meta) if isinstance(dmp, RhythmicDMP) else dmp_to_dict(dmp, **meta)
+
+
+def load_primitive_with_meta(path: str | os.PathLike) -> tuple[DMP | RhythmicDMP, dict[str, Any]]:
+    """Read a discrete or rhythmic primitive file, by its ``format``, and its metadata."""
+    data = read_mapping(path)
+    if isinstance(data, dict) and data.get("format") == FORMAT:
+        return rhythmic_from_dict(data, str(path))
+    return dmp_from_dict(data, str(path))

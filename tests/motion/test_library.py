@@ -5,6 +5,7 @@ import pytest
 import yaml
 
 from modelio import ModelFileError
+from motion.dmp import DMP
 from motion.dtw import dtw_distance
 from motion.library import MotionLibrary
 from motion.library_file import load_library, save_library
@@ -145,3 +146,18 @@ def test_library_segments_must_be_sample_indices(tmp_path):
         (folder / "library.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
         with pytest.raises(ModelFileError, match="segments"):
             load_library(folder)
+
+
+def test_a_rhythmic_segment_becomes_a_rhythmic_primitive_and_survives_its_file(tmp_path):
+    from motion.rhythmic import RhythmicDMP
+    from sim.stirring import record_stirring
+
+    demos = [(r.t, r.pose[:, :3]) for r in (record_stirring(4, strokes=8), record_stirring(3, strokes=8))]
+    lib = MotionLibrary().fit(demos)
+    kinds = [type(p.dmp) for p in lib.primitives_]
+    assert RhythmicDMP in kinds and DMP in kinds  # the stir beside the reach and the withdrawal
+    save_library(tmp_path / "lib", lib)
+    again = load_library(tmp_path / "lib")
+    assert [type(p.dmp) for p in again.primitives_] == kinds
+    for p, q in zip(lib.primitives_, again.primitives_):
+        assert np.array_equal(p.reproduction(0.02), q.reproduction(0.02))
