@@ -170,10 +170,14 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     files = top.sub("files")
     library = load_library(folder / Path(files.string("library")).parent)
     rels = files.raw("affordances")
-    if not isinstance(rels, list) or not rels:
-        raise files.error("expected a non-empty list of affordance files", "affordances")
+    if not isinstance(rels, list) or not rels or not all(isinstance(r, str) and r for r in rels):
+        raise files.error("expected a non-empty list of affordance file names", "affordances")
     affordances = [load_affordance(folder / rel) for rel in rels]
-    names = [v["name"] for v in top.raw("variables")]
+    variables = top.raw("variables")
+    if not isinstance(variables, list) or not all(isinstance(v, dict) and isinstance(v.get("name"), str)
+                                                  for v in variables):
+        raise top.error("expected a list of variables, each with a name", "variables")
+    names = [v["name"] for v in variables]
     for rel, aff in zip(rels, affordances):
         if [v.name for v in aff.variables] != names:
             raise ModelFileError("its variables differ from the manifest's", str(folder / rel), "variables")

@@ -192,3 +192,42 @@ def test_demo_csv_cells(tmp_path_factory):
         _check(load_demo, folder / "d.yaml")
 
     run()
+
+
+def test_model_folder_manifests(tmp_path_factory):
+    """The model folder's manifest.yaml mutated in place, every other file as committed."""
+    import shutil
+
+    from skilligent.model_folder import load_model_folder
+
+    folder = tmp_path_factory.mktemp("fuzzmodels") / "tea_service"
+    shutil.copytree(MODELS, folder)
+    _fuzz_text((MODELS / "manifest.yaml").read_text(), folder / "manifest.yaml",
+               lambda p: load_model_folder(p.parent), 25)
+
+
+def test_rhythmic_dmp_files(tmp_path_factory):
+    import numpy as np
+
+    from motion.rhythmic import RhythmicDMP
+    from motion.rhythmic_file import load_rhythmic_dmp, save_rhythmic_dmp
+
+    t = np.arange(0, 3, 0.01)
+    source = tmp_path_factory.mktemp("rhythmic") / "stir.yaml"
+    save_rhythmic_dmp(source, RhythmicDMP().fit(t, np.column_stack([np.sin(4 * t), np.cos(4 * t)])), name="stir")
+    _fuzz_yaml(source, load_rhythmic_dmp, tmp_path_factory, 80)
+
+
+def test_a_manifest_whose_affordance_list_holds_no_file_name_names_the_field(tmp_path):
+    # Found by the fuzzing above: a null in files.affordances raised TypeError.
+    import shutil
+
+    from skilligent.model_folder import load_model_folder
+
+    folder = tmp_path / "tea_service"
+    shutil.copytree(MODELS, folder)
+    data = yaml.safe_load((folder / "manifest.yaml").read_text())
+    data["files"]["affordances"][3] = None
+    (folder / "manifest.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
+    with pytest.raises(ModelFileError, match=r"manifest\\.yaml.*affordances"):
+        load_model_folder(folder)
