@@ -229,5 +229,5 @@ def test_a_manifest_whose_affordance_list_holds_no_file_name_names_the_field(tmp
     data = yaml.safe_load((folder / "manifest.yaml").read_text())
     data["files"]["affordances"][3] = None
     (folder / "manifest.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
-    with pytest.raises(ModelFileError, match=r"manifest\\.yaml.*affordances"):
+    with pytest.raises(ModelFileError, match=r"manifest\.yaml.*affordances"):
         load_model_folder(folder)
