@@ -7,7 +7,8 @@ between motions or blending through the via points without stopping. Methods: th
 Also: the default's time against the length (synthetic, 14 to 120 motions: 350 to 3000 samples),
 and F1 on simulator recordings of a rhythmic phase (``sim.stirring``: reach, 12-20 back-and-forth
 strokes, withdraw, 125 Hz; the two marked phase boundaries, tolerance 5 % of the recording), on the
-measured joints and on the measured grasp-point pose. Prints one JSON object as its last line.
+measured joints, on the measured grasp-point pose, and on that pose with the default motion-capture
+noise (1 mm per axis, ``pose_mocap``). Prints one JSON object as its last line.
 
     python benchmarks/segmentation.py [--seeds 20] [--methods default_piecewise ...] [--stirring 5]
 """
@@ -97,21 +98,24 @@ def stirring(methods: dict, n: int) -> dict:
     """F1 (tolerance 5 % of the recording) on ``n`` stirring recordings, joints and pose."""
     from sim.stirring import record_stirring
 
-    recordings = [record_stirring(seed) for seed in range(n)]
+    from sim.noise import SensorModel
+
+    perfect = [record_stirring(seed) for seed in range(n)]
+    mocap = [record_stirring(seed, position_std=SensorModel().position_std) for seed in range(n)]
     out = {}
-    for channel in ("q", "pose"):
+    for channel, recordings, field in (("q", perfect, "q"), ("pose", perfect, "pose"), ("pose_mocap", mocap, "pose")):
         for name, fn in methods.items():
             f1s, counts, times = [], [], []
             for seed, r in enumerate(recordings):
                 start = time.perf_counter()
-                found = fn(r.t, getattr(r, channel), seed)
+                found = fn(r.t, getattr(r, field), seed)
                 times.append(time.perf_counter() - start)
                 f1s.append(boundary_f1(found, r.boundaries, int(0.05 * len(r.t)))[0])
                 counts.append(len(found))
             out[f"{channel}_{name}"] = {"f1": float(np.mean(f1s)), "boundaries_found_median": float(np.median(counts)),
                                         "samples_median": float(np.median([len(r.t) for r in recordings])),
                                         "seconds_median": float(np.median(times))}
-            print(f"stirring, {channel:4s} {name:20s} F1 {np.mean(f1s):.2f} ({np.median(counts):.0f} boundaries "
+            print(f"stirring, {channel:10s} {name:20s} F1 {np.mean(f1s):.2f} ({np.median(counts):.0f} boundaries "
                   f"for 2, {np.median(times):.2f} s)", flush=True)
     return out
 

@@ -5,6 +5,8 @@ share the adaptive PCA of :mod:`motion.reduction`; neither has a window, thresho
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 from scipy.interpolate import splev, splrep
 from scipy.signal import argrelmin
@@ -188,7 +190,11 @@ def slowdown_candidates(t: np.ndarray, Z: np.ndarray, noise: float) -> np.ndarra
     ends always allowed).
     """
     n = len(t)
-    V = np.column_stack([splev(t, splrep(t, Z[:, j], k=3, s=n * noise**2), der=1) for j in range(Z.shape[1])])
+    with warnings.catch_warnings():
+        # FITPACK warns when its knot iterations stop short of the smoothing condition (a coordinate
+        # noisier than the pooled estimate); the spline it returns is still the smoothest it found.
+        warnings.filterwarnings("ignore", message="The maximal number of iterations", category=RuntimeWarning)
+        V = np.column_stack([splev(t, splrep(t, Z[:, j], k=3, s=n * noise**2), der=1) for j in range(Z.shape[1])])
     speed = np.linalg.norm(V, axis=1)
     minima = argrelmin(speed, order=1)[0]
     allowed = np.zeros(n + 1, dtype=bool)

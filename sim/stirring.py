@@ -89,7 +89,7 @@ def stirring_path(rng: np.random.Generator, centre: np.ndarray, home: np.ndarray
     return np.vstack(pieces), stir_begin, stir_end
 
 
-def record_stirring(seed: int, strokes: int | None = None) -> StirringRecording:
+def record_stirring(seed: int, strokes: int | None = None, position_std: float = 0.0) -> StirringRecording:
     """Run the stirring task in the simulator and record the arm's joints at ``RATE_HZ``.
 
     Parameters
@@ -99,6 +99,9 @@ def record_stirring(seed: int, strokes: int | None = None) -> StirringRecording:
         recording.
     strokes : int, optional
         Back-and-forth strokes; drawn in [12, 20] by default.
+    position_std : float
+        Gaussian noise per axis on the recorded grasp-point position, metres (a motion-capture
+        marker's, e.g. ``sim.noise.SensorModel().position_std``, 1 mm); 0 records the physics' own.
     """
     rng = np.random.default_rng([seed, 7])
     strokes = int(rng.integers(12, 21)) if strokes is None else int(strokes)
@@ -128,6 +131,8 @@ def record_stirring(seed: int, strokes: int | None = None) -> StirringRecording:
             world.command(q)
             world.step()
     data = np.array(samples)
+    if position_std > 0:
+        data[:, 7:10] += np.random.default_rng([seed, 8]).normal(0.0, position_std, (len(data), 3))
     per_sample = PHYSICS_HZ // SAMPLE_HZ // decimate
     t = np.arange(len(data)) / RATE_HZ
     return StirringRecording(t, data[:, :7], data[:, 7:], np.array([begin, end]) * per_sample, strokes)
