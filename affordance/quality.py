@@ -4,7 +4,8 @@
   :class:`affordance.inference.AffordanceEvaluator` with ``effects=True``): for every held-out
   tuple and every option of the tuple's primitive, the predicted probability against whether the
   tuple's post-configuration met that option's postcondition and effect; a reliability diagram
-  and the expected calibration error (the bins' gaps weighted by their counts).
+  and the expected calibration error (the bins' gaps weighted by their counts). Beside it, the
+  same after an isotonic map fitted out of fold on the training tuples (:func:`recalibrated`).
 - **Hidden sensor nodes**: with every discrete reading (contact, weight) removed from the
   pre-configuration, the option that best explains the transition is found from the rest
   (:class:`affordance.recognition.TransitionLikelihood`), and each removed reading's hidden node is
@@ -66,9 +67,9 @@ def precondition_log_density(aff: Affordance, z: np.ndarray) -> float:
     return out
 
 
-def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bins: int = 10,
-                mixture: bool = False) -> dict:
-    """Reliability diagram and expected calibration error of P(effect | Z, a) on ``indices``.
+def predictions(affordances: Sequence[Affordance], tuples: TupleSet, indices,
+                mixture: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """P(effect | Z, a) of every option of each tuple's primitive, and whether the tuple met it.
     ``mixture``: the candidate that weighs each option by P(cluster | Z, a) among the options of
     its primitive, proportional to the cluster's count times P(Z | cluster) (docs/design.md)."""
     ev = AffordanceEvaluator(affordances, effects=True)
@@ -86,7 +87,11 @@ def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bi
             k, action = ev.options[row]
             p.append(w * mhat[row])
             hit.append(meets(affordances[k], action, tuples.Z[i], tuples.Y[i]))
-    p, hit = np.asarray(p), np.asarray(hit, dtype=float)
+    return np.asarray(p, dtype=float), np.asarray(hit, dtype=float)
+
+
+def reliability(p: np.ndarray, hit: np.ndarray, bins: int = 10) -> dict:
+    """Reliability diagram and expected calibration error of probabilities ``p`` against outcomes."""
     edges = np.linspace(0.0, 1.0, bins + 1)
     which = np.clip(np.digitize(p, edges[1:-1]), 0, bins - 1)
     diagram, ece = [], 0.0
@@ -99,6 +104,36 @@ def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bi
                             "predicted": round(mean_p, 4), "observed": round(freq, 4)})
     return {"pairs": int(len(p)), "ece": round(float(ece), 4), "diagram": diagram,
             "base_rate": round(float(hit.mean()), 4) if len(hit) else 0.0}
+
+
+def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bins: int = 10,
+                mixture: bool = False) -> dict:
+    """Reliability diagram and expected calibration error of P(effect | Z, a) on ``indices``."""
+    return reliability(*predictions(affordances, tuples, indices, mixture), bins)
+
+
+def recalibrated(learn, tuples: TupleSet, train, groups, test, bins: int = 10) -> dict:
+    """The calibration of P(effect | Z, a) after an isotonic map fitted out of fold: for each group
+    of training tuples (a placement), affordances learned from the other groups predict it, the
+    map (scikit-learn's ``IsotonicRegression``) is fitted to those out-of-fold predictions and
+    applied to the held-out tuples' predictions by the affordances learned from every training
+    group. ``learn(TupleSet) -> affordances``; ``groups`` gives each training tuple's group."""
+    from sklearn.isotonic import IsotonicRegression
+
+    train, groups = np.asarray(train), np.asarray(groups)
+    p_fold, hit_fold = [], []
+    for g in np.unique(groups):
+        inside = train[groups == g]
+        affs = learn(tuples.subset(train[groups != g]))
+        p, hit = predictions(affs, tuples, inside)
+        p_fold.append(p)
+        hit_fold.append(hit)
+    iso = IsotonicRegression(y_min=0.0, y_max=1.0, out_of_bounds="clip").fit(np.concatenate(p_fold),
+                                                                              np.concatenate(hit_fold))
+    p, hit = predictions(learn(tuples.subset(train)), tuples, test)
+    out = reliability(iso.predict(p), hit, bins)
+    out["fold_pairs"] = int(sum(len(x) for x in p_fold))
+    return out
 
 
 def hidden_nodes(affordances: Sequence[Affordance], tuples: TupleSet, indices) -> dict:

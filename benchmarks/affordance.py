@@ -28,7 +28,7 @@ from affordance.evaluation import (evidence_for, held_out_recognition, held_out_
                                    precondition_ceiling)
 from affordance.inference import AffordanceEvaluator  # noqa: E402
 from affordance.learning import AffordanceLearner  # noqa: E402
-from affordance.quality import calibration, effect_prediction, hidden_nodes  # noqa: E402
+from affordance.quality import calibration, effect_prediction, hidden_nodes, recalibrated  # noqa: E402
 from affordance.structure import ACTION, node_name  # noqa: E402
 from affordance.synthetic import tea_service_tuples  # noqa: E402
 
@@ -209,6 +209,11 @@ def main() -> None:
     hidden = hidden_nodes(affs, tuples, test)
     result["quality"] = {
         "calibration": cal, "calibration_mixture_candidate": calibration(affs, tuples, test, mixture=True),
+        # An isotonic map fitted on out-of-fold predictions (each training placement predicted
+        # by affordances learned from the others): a candidate, the agent does not use it.
+        "calibration_isotonic_candidate": recalibrated(
+            lambda ts: AffordanceLearner(dead_band_factor=args.dead_band_factor).fit(ts).affordances_,
+            tuples, train, config[train], test),
         "hidden_nodes": hidden,
         "effect_prediction": effect_prediction(affs, tuples, test, train, learner.clustering_.bands_),
         "floors": {"ece_at_most_0.05": cal["ece"] <= 0.05,

@@ -2,7 +2,7 @@
 import numpy as np
 
 from affordance.effects import effect_signs, pattern_string
-from affordance.quality import calibration, effect_prediction, hidden_nodes, meets
+from affordance.quality import calibration, effect_prediction, hidden_nodes, meets, recalibrated
 
 
 def test_a_training_tuple_meets_its_own_clusters_effect_and_not_a_siblings(tea):
@@ -36,6 +36,18 @@ def test_calibration_bins_every_pair_once_and_its_error_is_the_weighted_gap(tea)
     assert mixed["pairs"] == cal["pairs"]  # the same pairs, each option's probability weighed among its siblings
     assert sum(b["count"] * b["predicted"] for b in mixed["diagram"]) < sum(b["count"] * b["predicted"]
                                                                            for b in cal["diagram"])
+
+
+def test_an_isotonic_map_fitted_out_of_fold_calibrates_the_held_out_tuples(tea):
+    from affordance.learning import AffordanceLearner
+    from affordance.synthetic import tea_service_tuples
+
+    tuples, train, test, learner = tea
+    _, config = tea_service_tuples(10, 5, seed=0)
+    raw = calibration(learner.affordances_, tuples, test)
+    iso = recalibrated(lambda ts: AffordanceLearner().fit(ts).affordances_, tuples, train, config[train], test)
+    assert iso["pairs"] == raw["pairs"] and iso["fold_pairs"] > iso["pairs"]
+    assert iso["ece"] < 0.6 * raw["ece"]  # 0.057 against 0.133 on these tuples
 
 
 def test_hidden_nodes_name_the_removed_readings_and_effects_beat_nothing(tea):
