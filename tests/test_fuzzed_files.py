@@ -2,8 +2,10 @@
 NaN, a negative or huge number, a list emptied, the text cut short. A loader either loads the
 file or raises ``ModelFileError`` naming the file; it never raises anything else.
 
-(Whether a mutated file that loads is the same model is not checked here: some mutations are
-harmless, such as dropping an optional key; the loaders' own tests pin their fields.)
+Where a loader has a writer (DMPs, rhythmic DMPs, affordances), a file whose value was replaced
+and that still loads must also load *faithfully*: written back, the model is the mutated file, so
+no value was silently cast, clipped or ignored. (Dropped keys are not checked so: an optional key
+dropped loads its default.)
 """
 from __future__ import annotations
 
@@ -58,13 +60,27 @@ def mutations(draw, data):
     return path, draw(st.sampled_from(BAD_VALUES)), draw(st.booleans())
 
 
-def _fuzz_yaml(source: Path, loader, tmp_path_factory, examples: int):
+def _fuzz_yaml(source: Path, loader, tmp_path_factory, examples: int, dump=None):
     """A hypothesis test of ``loader`` over mutations of ``source`` (a YAML mapping)."""
-    _fuzz_text(source.read_text(), tmp_path_factory.mktemp("fuzz") / source.name, loader, examples)
+    _fuzz_text(source.read_text(), tmp_path_factory.mktemp("fuzz") / source.name, loader, examples, dump)
 
 
-def _fuzz_text(text: str, target: Path, loader, examples: int):
-    """Write mutations of the YAML ``text`` to ``target`` and load each with ``loader``."""
+def _same(a, b) -> bool:
+    """Equal as a model file says it: numbers by value (an int and its float alike, NaN unequal)."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is b
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        return float(a) == float(b)
+    return a == b
+
+
+def _fuzz_text(text: str, target: Path, loader, examples: int, dump=None):
+    """Write mutations of the YAML ``text`` to ``target`` and load each with ``loader``; with
+    ``dump`` (model -> mapping), a replaced value that loads must write back as the mutated file."""
     original = yaml.safe_load(text)
 
     # No shrinking: a failure is reported as drawn (shrinking a YAML mutation took minutes).
@@ -80,6 +96,14 @@ def _fuzz_text(text: str, target: Path, loader, examples: int):
             path, value, delete = mutation
             _mutate(data, path, value, delete)
             target.write_text(yaml.safe_dump(data, sort_keys=False))
+            if dump is not None and not delete:
+                try:
+                    model = loader(target)
+                except ModelFileError:
+                    pass
+                else:
+                    assert _same(dump(model), yaml.safe_load(target.read_text())), f"{path} = {value!r} loaded unfaithfully"
+                    return
         _check(loader, target)
 
     run()
@@ -93,9 +117,9 @@ def test_scenario_files(tmp_path_factory):
 
 
 def test_affordance_files(tmp_path_factory):
-    from affordance.files import load_affordance
+    from affordance.files import affordance_to_dict, load_affordance
 
-    _fuzz_yaml(MODELS / "affordances" / "aff13.yaml", load_affordance, tmp_path_factory, 120)
+    _fuzz_yaml(MODELS / "affordances" / "aff13.yaml", load_affordance, tmp_path_factory, 120, affordance_to_dict)
 
 
 def test_skill_files(tmp_path_factory):
@@ -106,9 +130,14 @@ def test_skill_files(tmp_path_factory):
 
 
 def test_dmp_files(tmp_path_factory):
-    from motion.dmp_file import load_dmp
+    from motion.dmp_file import dmp_from_dict, dmp_to_dict, load_dmp_with_meta
 
-    _fuzz_yaml(MODELS / "library" / "primitives" / "m13.yaml", load_dmp, tmp_path_factory, 120)
+    def dump(loaded):
+        dmp, meta = loaded
+        return dmp_to_dict(dmp, **meta)
+
+    _fuzz_yaml(MODELS / "library" / "primitives" / "m13.yaml", load_dmp_with_meta, tmp_path_factory, 120, dump)
+    assert dmp_from_dict  # the loader the file functions share
 
 
 def test_graph_yaml_files(tmp_path_factory):
@@ -215,7 +244,14 @@ def test_rhythmic_dmp_files(tmp_path_factory):
     t = np.arange(0, 3, 0.01)
     source = tmp_path_factory.mktemp("rhythmic") / "stir.yaml"
     save_rhythmic_dmp(source, RhythmicDMP().fit(t, np.column_stack([np.sin(4 * t), np.cos(4 * t)])), name="stir")
-    _fuzz_yaml(source, load_rhythmic_dmp, tmp_path_factory, 80)
+    from motion.rhythmic_file import rhythmic_from_dict, rhythmic_to_dict
+    from modelio import read_mapping
+
+    def load(p):
+        return rhythmic_from_dict(read_mapping(p), str(p))
+
+    _fuzz_yaml(source, load, tmp_path_factory, 80, lambda loaded: rhythmic_to_dict(loaded[0], **loaded[1]))
+    assert load_rhythmic_dmp
 
 
 def test_a_manifest_whose_affordance_list_holds_no_file_name_names_the_field(tmp_path):
