@@ -152,10 +152,15 @@ def test_a_rhythmic_segment_becomes_a_rhythmic_primitive_and_survives_its_file(t
     from motion.rhythmic import RhythmicDMP
     from sim.stirring import record_stirring
 
-    demos = [(r.t, r.pose[:, :3]) for r in (record_stirring(4, strokes=8), record_stirring(3, strokes=8))]
-    lib = MotionLibrary().fit(demos)
+    recordings = [record_stirring(4, strokes=8), record_stirring(3, strokes=14)]
+    lib = MotionLibrary().fit([(r.t, r.pose[:, :3]) for r in recordings])
     kinds = [type(p.dmp) for p in lib.primitives_]
     assert RhythmicDMP in kinds and DMP in kinds  # the stir beside the reach and the withdrawal
+    # Each demo's stir, whatever its number of strokes, is labelled with the rhythmic primitive.
+    for k, r in enumerate(recordings):
+        stir = [seg for seg, name in zip(lib.segments_[k], lib.segment_names(k))
+                if isinstance(next(p.dmp for p in lib.primitives_ if p.name == name), RhythmicDMP)]
+        assert len(stir) == 1 and np.abs(stir[0] - r.boundaries).max() <= 0.05 * len(r.t)
     save_library(tmp_path / "lib", lib)
     again = load_library(tmp_path / "lib")
     assert [type(p.dmp) for p in again.primitives_] == kinds
