@@ -38,7 +38,9 @@ def twin_ratios(W: np.ndarray) -> np.ndarray:
         D[i, max(0, i - SPAN + 1):i + SPAN] = np.inf  # a window overlaps its neighbours
     spread = np.linalg.norm(W - W.mean(axis=1, keepdims=True), axis=(1, 2))
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.log(D.min(axis=1) / np.maximum(spread, 1e-300))
+        ratio = np.log(D.min(axis=1) / spread)
+    # A window that does not move is no stroke, however alike two stillnesses are.
+    return np.where(spread > 0, ratio, np.inf)
 
 
 def rhythmic_runs(Z: np.ndarray, edges: np.ndarray) -> list[tuple[int, int]]:

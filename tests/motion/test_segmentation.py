@@ -174,3 +174,12 @@ def test_motions_that_do_not_repeat_stay_discrete():
     seg = Segmenter().fit(t, X)
     assert set(seg.segment_kinds_) == {"discrete"}
     assert np.array_equal(seg.boundaries_, seg.pieces_)
+
+
+def test_still_stretches_that_look_alike_are_no_rhythm():
+    from motion.rhythm import rhythmic_runs
+
+    Z = np.zeros((200, 2))
+    edges = np.arange(0, 200, 20)
+    edges[-1] = 199
+    assert rhythmic_runs(Z, edges) == []
