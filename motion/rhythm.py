@@ -14,6 +14,7 @@ ten points of a window only need to resolve one stroke's shape.
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial.distance import cdist
 
 SPAN = 2  # pieces per window: a stroke there and back
 POINTS = 10  # samples per resampled window
@@ -33,7 +34,7 @@ def window_descriptors(Z: np.ndarray, edges: np.ndarray) -> np.ndarray:
 def twin_ratios(W: np.ndarray) -> np.ndarray:
     """log(distance to the nearest non-overlapping window / the window's own spread), shape (n,)."""
     flat = W.reshape(len(W), -1)
-    D = np.linalg.norm(flat[:, None] - flat[None], axis=2)
+    D = cdist(flat, flat)  # (n, n), without an (n, n, points x dims) intermediate
     for i in range(len(W)):
         D[i, max(0, i - SPAN + 1):i + SPAN] = np.inf  # a window overlaps its neighbours
     spread = np.linalg.norm(W - W.mean(axis=1, keepdims=True), axis=(1, 2))
