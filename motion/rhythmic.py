@@ -226,7 +226,8 @@ class RhythmicDMP:
         tau : float, optional
             Tempo: one period lasts ``2 pi tau``; the demonstration's by default.
         x0, xd0 : arrays, shape (n_dims,), optional
-            Start and its velocity; the demonstration's by default.
+            Start and its velocity; by default the demonstration's, moved with the anchor and
+            scaled with the amplitude and tempo (the modulated cycle's own start).
         anchor : array, shape (n_dims,), optional
             Centre of the oscillation; the demonstration's by default.
         amplitude : float
@@ -242,14 +243,17 @@ class RhythmicDMP:
         duration = self.duration_ if duration is None else float(duration)
         if not (dt > 0 and tau > 0 and duration > 0):
             raise ValueError(f"dt, tau and duration must be positive, got {dt}, {tau}, {duration}")
-        x0 = self.start_ if x0 is None else self._vector(x0, "x0")
-        xd0 = self.start_velocity_ if xd0 is None else self._vector(xd0, "xd0")
         g = self.anchor_ if anchor is None else self._vector(anchor, "anchor")
+        r = float(amplitude)
+        # By default the motion starts where the modulated cycle starts: the demonstrated start
+        # moved with the anchor and scaled about it, at the demonstrated velocity scaled by the
+        # amplitude and the tempo, so no transient precedes the cycle.
+        x0 = g + r * (self.start_ - self.anchor_) if x0 is None else self._vector(x0, "x0")
+        xd0 = r * (self.tau_ / tau) * self.start_velocity_ if xd0 is None else self._vector(xd0, "xd0")
         n_steps = max(1, int(round(duration / dt)))
         K = float(self.stiffness)
         phi = input_times(n_steps, dt) / tau
-        u = K * g + K * float(amplitude) * self.forcing(phi)
-        # The anchor and amplitude change the cycle about its centre: the demonstrated start maps along.
+        u = K * g + K * r * self.forcing(phi)
         x, v = linear_rollout(u, x0, tau * xd0, K, self.damping_, tau, dt)
         return np.arange(n_steps + 1) * dt, x, v / tau
 

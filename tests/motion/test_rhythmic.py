@@ -38,6 +38,9 @@ def test_anchor_amplitude_and_tempo_modulate_the_cycle():
     steady = (tt >= 2.0) & (tt < 2.0 + 7 * T)  # whole periods
     assert np.allclose(xx[steady].mean(axis=0), [1.0, 3.0], atol=0.02)
     assert np.allclose(np.ptp(xx[steady], axis=0), 2 * np.ptp(cycle(tt[steady]), axis=0), rtol=0.02)
+    # It starts on the modulated cycle: the first period is the cycle moved and scaled already.
+    modulated = np.array([1.0, 3.0]) + 2.0 * (cycle(tt) - dmp.anchor_)
+    assert np.abs(xx[tt < T] - modulated[tt < T]).max() < 0.03 * np.ptp(modulated, axis=0).max()
     tt, xx, _ = dmp.rollout(0.001, 8.0, tau=2 * dmp.tau_)  # half the tempo: twice the period
     assert abs(estimate_period(tt[2000:], xx[2000:]) - 2 * T) < 1e-3
 
