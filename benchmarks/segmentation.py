@@ -29,6 +29,7 @@ from motion.synthetic import motion_sequence
 
 METHODS = {
     "default_piecewise": lambda t, X, seed: Segmenter().fit(t, X).boundaries_,
+    "piecewise_per_coordinate_noise": lambda t, X, seed: Segmenter(speed_noise="per_coordinate").fit(t, X).boundaries_,
     "paper_gmm_1_start": lambda t, X, seed: Segmenter("gmm", n_init=1, random_state=seed).fit(t, X).boundaries_,
     "paper_gmm_5_starts": lambda t, X, seed: Segmenter("gmm", n_init=5, random_state=seed).fit(t, X).boundaries_,
     "zero_velocity": lambda t, X, seed: zero_velocity_boundaries(t, X),

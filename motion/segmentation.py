@@ -13,11 +13,12 @@ from scipy.signal import argrelmin
 
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
 from motion.piecewise import DEGREE, SEGMENT_MODELS, n_params, optimal_partition, select_models, window_costs
-from motion.reduction import AdaptivePCA
+from motion.reduction import AdaptivePCA, noise_std
 from motion.rhythm import rhythmic_runs
 from motion.validation import check_trajectory
 
 METHODS = ("piecewise", "gmm")
+SPEED_NOISE = ("pooled", "per_coordinate")
 
 
 class Segmenter:
@@ -38,6 +39,13 @@ class Segmenter:
     rhythmic : bool
         ``"piecewise"`` only: merge runs of pieces that repeat (a stir's strokes) into one rhythmic
         segment (:mod:`motion.rhythm`). The kinematic pieces stay in ``pieces_``.
+    speed_noise : {"pooled", "per_coordinate"}
+        ``"piecewise"`` only: the noise each coordinate's speed spline is smoothed by. ``"pooled"``
+        (default) is the median over the channels, right when they are alike (joints); with
+        channels of unlike noise (a noisy position beside a noiseless orientation) it is that of the
+        quietest, and the spline chases the others' noise (31 s instead of 0.5 s for a 3400-sample
+        pose with motion-capture noise). ``"per_coordinate"`` takes each coordinate's own, never
+        below the pooled one (docs/design.md, decisions).
 
     Attributes
     ----------
@@ -69,16 +77,18 @@ class Segmenter:
     """
 
     def __init__(self, method: str = "piecewise", n_init: int = 1, covariance_type: str = "full",
-                 random_state: int | None = 0, rhythmic: bool = True):
+                 random_state: int | None = 0, rhythmic: bool = True, speed_noise: str = "pooled"):
         self.method = method
         self.n_init = n_init
         self.covariance_type = covariance_type
         self.random_state = random_state
         self.rhythmic = rhythmic
+        self.speed_noise = speed_noise
 
     def get_params(self) -> dict:
         """The constructor's parameters (scikit-learn style), e.g. to build an unfitted copy."""
-        return {k: getattr(self, k) for k in ("method", "n_init", "covariance_type", "random_state", "rhythmic")}
+        return {k: getattr(self, k) for k in ("method", "n_init", "covariance_type", "random_state", "rhythmic",
+                                              "speed_noise")}
 
     def fit(self, t: np.ndarray, X: np.ndarray) -> "Segmenter":
         """Segment one trajectory.
@@ -96,6 +106,8 @@ class Segmenter:
         """
         if self.method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {self.method!r}")
+        if self.speed_noise not in SPEED_NOISE:
+            raise ValueError(f"speed_noise must be one of {SPEED_NOISE}, got {self.speed_noise!r}")
         t, X = _check(t, X)
         self.t_ = t
         # The GMM's parameter count grows with the square of the dimension: at 100 % of the mass BIC
@@ -126,7 +138,10 @@ class Segmenter:
         params = np.array([n_params(DEGREE, v) for v in SEGMENT_MODELS.values()]) * d
         # Only windows between candidate boundaries can be segments: their costs alone are computed,
         # and the partition runs over the candidates (index u is sample P[u]).
-        P = np.flatnonzero(slowdown_candidates(self.t_, Z, self.noise_std_))
+        noise = self.noise_std_
+        if self.speed_noise == "per_coordinate":
+            noise = np.maximum(noise, noise_std(Z))
+        P = np.flatnonzero(slowdown_candidates(self.t_, Z, noise))
         sigma, cuts = self.noise_std_, None
         sse = window_costs(Z, candidates=P)  # of the data as it is; each noise level rescales them
         for _ in range(20):
@@ -179,7 +194,7 @@ class Segmenter:
         return f"Segmenter(method={self.method!r})"
 
 
-def slowdown_candidates(t: np.ndarray, Z: np.ndarray, noise: float) -> np.ndarray:
+def slowdown_candidates(t: np.ndarray, Z: np.ndarray, noise) -> np.ndarray:
     """Where a boundary may lie: the local minima of the speed, and the samples next to them.
 
     A person's motions meet where the hand slows down most, at a stop or at a via point; inside a
@@ -194,7 +209,8 @@ def slowdown_candidates(t: np.ndarray, Z: np.ndarray, noise: float) -> np.ndarra
         # FITPACK warns when its knot iterations stop short of the smoothing condition (a coordinate
         # noisier than the pooled estimate); the spline it returns is still the smoothest it found.
         warnings.filterwarnings("ignore", message="The maximal number of iterations", category=RuntimeWarning)
-        V = np.column_stack([splev(t, splrep(t, Z[:, j], k=3, s=n * noise**2), der=1) for j in range(Z.shape[1])])
+        sigma = np.broadcast_to(np.asarray(noise, dtype=float), (Z.shape[1],))  # one, or one per coordinate
+        V = np.column_stack([splev(t, splrep(t, Z[:, j], k=3, s=n * sigma[j] ** 2), der=1) for j in range(Z.shape[1])])
     speed = np.linalg.norm(V, axis=1)
     minima = argrelmin(speed, order=1)[0]
     allowed = np.zeros(n + 1, dtype=bool)

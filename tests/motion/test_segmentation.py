@@ -183,3 +183,11 @@ def test_still_stretches_that_look_alike_are_no_rhythm():
     edges = np.arange(0, 200, 20)
     edges[-1] = 199
     assert rhythmic_runs(Z, edges) == []
+
+
+def test_per_coordinate_speed_noise_is_an_option_and_checked():
+    t, X, truth = motion_sequence(noise=0.005, seed=3)
+    seg = Segmenter(speed_noise="per_coordinate").fit(t, X)
+    assert boundary_f1(seg.boundaries_, truth)[0] >= 0.95  # alike channels: as good as pooled
+    with pytest.raises(ValueError, match="speed_noise"):
+        Segmenter(speed_noise="loud").fit(t, X)
