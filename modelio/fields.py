@@ -102,6 +102,8 @@ class Fields:
     def array(self, key: str, shape: tuple[int | None, ...] | None = None, default: Any = ...) -> np.ndarray:
         """A finite float array; ``None`` in ``shape`` leaves that axis free."""
         value = self.raw(key, default)
+        if _holds_bool(value):  # numpy would read true as 1.0: a silent cast
+            raise self.error("expected a (nested) list of numbers, got true/false in it", key)
         try:
             arr = np.asarray(value, dtype=float)
         except (TypeError, ValueError):
@@ -113,3 +115,10 @@ class Fields:
         if not np.all(np.isfinite(arr)):
             raise self.error("contains a non-finite value", key)
         return arr
+
+
+def _holds_bool(value: Any) -> bool:
+    """Whether a value, or anything in its nested lists, is a boolean."""
+    if isinstance(value, (bool, np.bool_)):
+        return True
+    return isinstance(value, (list, tuple)) and any(_holds_bool(v) for v in value)

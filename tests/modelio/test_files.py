@@ -71,3 +71,14 @@ def test_written_files_are_readable_like_any_other(tmp_path):
         assert default_mode(directory=True) == 0o755
     finally:
         os.umask(old)
+
+
+def test_an_array_with_true_in_it_is_refused_not_read_as_one():
+    # Found by the fuzzed DMP files: weights [.., true, ..] loaded as 1.0.
+    import pytest
+
+    from modelio import Fields, ModelFileError
+
+    with pytest.raises(ModelFileError, match="weights.*true/false"):
+        Fields({"weights": [[0.5, True]]}, "m.yaml").array("weights", (None, None))
+    assert Fields({"weights": [[0.5, 1]]}, "m.yaml").array("weights").tolist() == [[0.5, 1.0]]
