@@ -2,8 +2,9 @@
 
 The other closed-loop tests hold mechanisms on the committed models; these check that what the
 project claims of the method (the tea is served, a snatched teabag is fetched again, a moved cup is
-followed) holds for models nobody chose: ten demonstrations of demo seed 21 (one per placement),
-learned here, run on development placements."""
+followed, the cup taken from under the pouring kettle filled where it is put) holds for models
+nobody chose: ten demonstrations of demo seed 21 (one per placement), learned here, run on
+development placements."""
 from pathlib import Path
 
 import pytest
@@ -49,13 +50,18 @@ def test_models_learned_from_ten_demonstrations_serve_the_tea_and_stop(learned):
         assert all(a != b for a, b in zip(started, started[1:]))  # no immediate repeat
 
 
-def test_a_snatched_teabag_is_fetched_again(learned):
+def fetched_again(learned, scenario: str) -> None:
+    """Every trial serves the tea, and after the person lets go of the teabag a grasp starts again."""
     grasps = closing_primitives(learned)
-    for result, trace in trials(learned, "snatch_teabag"):
+    for result, trace in trials(learned, scenario):
         assert result.success, result.cause
         back = next(k for k, e in enumerate(trace.events) if "hand releases teabag" in e)
         again = [o for k, o in enumerate(trace.running) if k > back and "start " in trace.events[k]]
         assert any(o.split("/")[-1] in grasps for o in again), again
+
+
+def test_a_snatched_teabag_is_fetched_again(learned):
+    fetched_again(learned, "snatch_teabag")
 
 
 def test_a_moved_cup_is_followed(learned):
@@ -64,3 +70,14 @@ def test_a_moved_cup_is_followed(learned):
         assert result.success, result.cause
         set_down = next(k for k, e in enumerate(trace.events) if "hand releases cup" in e)
         assert any("start " in e for e in trace.events[set_down:])  # skills ran after the move
+
+
+def test_the_cup_taken_from_under_the_pouring_kettle_is_followed_and_filled(learned):
+    # Success means the water went into the cup where the person put it, not onto the table.
+    for result, trace in trials(learned, "move_cup_while_pouring"):
+        assert result.success, result.cause
+        assert any("yield " in e for e in trace.events)  # the pour gave way while the cup left
+
+
+def test_a_teabag_snatched_while_lifted_is_fetched_again(learned):
+    fetched_again(learned, "snatch_while_lifting")
