@@ -207,7 +207,6 @@ class DMP:
         self.extent_ = float(np.linalg.norm(X.max(axis=0) - X.min(axis=0)))
         self.damping_ = D
         self.n_dims_, self.n_basis_ = X.shape[1], n_basis
-        self._profile = None
         return self
 
     # ------------------------------------------------------------------ reproduction
@@ -232,17 +231,20 @@ class DMP:
     def profile(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """What :func:`least_deformation_weight` needs, on ``PROFILE_SAMPLES`` samples of [0, tau]:
         the reproduction minus its start, shape (n, n_dims), the response to a unit goal shift and
-        the minimum-jerk ramp, shape (n,). Computed once per fitted DMP (two rollouts)."""
+        the minimum-jerk ramp, shape (n,). Computed once per set of weights (two rollouts): a refit
+        or a copy given other weights (the agent's spring) computes its own."""
         self._check_fitted()
-        if getattr(self, "_profile", None) is None:
+        cached = getattr(self, "_profile", None)
+        if cached is None or cached[0] is not self.weights_:
             n_steps = PROFILE_SAMPLES - 1
             dt = self.tau_ / n_steps
             _, x, _ = self.rollout(dt)
             s = phase(input_times(n_steps, dt), self.tau_, self.alpha)
             K = float(self.stiffness)
             r, _ = linear_rollout(K * (1.0 - s)[:, None], np.zeros(1), np.zeros(1), K, self.damping_, self.tau_, dt)
-            self._profile = (x - self.start_, r[:, 0], min_jerk_blend(np.linspace(0.0, 1.0, PROFILE_SAMPLES)))
-        return self._profile
+            cached = self._profile = (self.weights_, (x - self.start_, r[:, 0],
+                                                      min_jerk_blend(np.linspace(0.0, 1.0, PROFILE_SAMPLES))))
+        return cached[1]
 
     def _fit_forcing(self, t, X, centers, widths, tau, K, D) -> np.ndarray:
         """Weights from forcing-term targets (paper eq. 8-9): LWR per basis, or ridge over all."""

@@ -296,3 +296,16 @@ def test_blend_scales_a_reach_and_keeps_a_loop():
     # The map follows the goal continuously (the stepper re-maps a moving goal every step).
     maps = [loop.transform_for(loop.start_, np.array([0.1 + e, 0.2])) for e in (0.0, 1e-6)]
     assert np.abs(maps[0] - maps[1]).max() < 1e-4
+
+
+def test_the_blend_profile_follows_the_weights_of_a_copy():
+    # The agent's spring is a copy with its forcing zeroed: it must not reuse the original's path.
+    import copy
+
+    t = np.linspace(0, 1, 51)
+    dmp = DMP().fit(t, np.stack([np.sin(2 * np.pi * min_jerk(t)), 1 - np.cos(2 * np.pi * min_jerk(t))], axis=1))
+    before = dmp.profile()[0].copy()
+    spring = copy.copy(dmp)
+    spring.weights_ = np.zeros_like(dmp.weights_)
+    assert np.abs(spring.profile()[0] - before).max() > 0.1  # its own (forcing-free) reproduction
+    assert np.array_equal(dmp.profile()[0], before)
