@@ -273,14 +273,13 @@ class MotionLibrary:
         """Fit one primitive per segment of demo ``rep``; returns their indices in ``primitives_``."""
         t, X = demos[rep]
         first = len(self.primitives_)
-        kinds = self.segment_kinds_[rep] if len(self.segment_kinds_[rep]) == len(segments) else []
-        for k, (a, b) in enumerate(segments):
-            rhythmic = k < len(kinds) and kinds[k] == "rhythmic"
-            fit = (lambda tt, XX: RhythmicDMP().fit(tt, XX)) if rhythmic else None
-            dmp = (fit or _unfitted(self.dmp, DMP).fit)(t[a:b + 1] - t[a], X[a:b + 1])
-            path = None
-            if paths is not None:
-                path = (fit or _unfitted(self.path_dmp, DMP).fit)(t[a:b + 1] - t[a], np.asarray(paths[rep])[a:b + 1])
+        # ``segments`` are the representative's own (keep_ramps_whole keeps their number), so the
+        # segmenter's kinds line up with them; a rhythmic one is a periodic primitive.
+        for (a, b), kind in zip(segments, self.segment_kinds_[rep]):
+            proto, path_proto = (RhythmicDMP(), RhythmicDMP()) if kind == "rhythmic" else (self.dmp, self.path_dmp)
+            seg_t = t[a:b + 1] - t[a]
+            dmp = _unfitted(proto, DMP).fit(seg_t, X[a:b + 1])
+            path = None if paths is None else _unfitted(path_proto, DMP).fit(seg_t, np.asarray(paths[rep])[a:b + 1])
             self.primitives_.append(Primitive(f"m{len(self.primitives_):02d}", dmp,
                                               {"demo": rep, "start": int(a), "end": int(b)}, path))
         return list(range(first, len(self.primitives_)))

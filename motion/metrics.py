@@ -45,9 +45,10 @@ def goal_offset_deviation(t: np.ndarray, X: np.ndarray, change: np.ndarray, tt: 
     xx : array, shape (n_steps, n_dims)
         The motion towards ``X[-1] + change``.
     """
+    from motion.dmp import min_jerk_blend
+
     tau = float(t[-1] - t[0])
-    u = np.clip(np.asarray(tt, dtype=float) / tau, 0.0, 1.0)
-    ramp = u**3 * (10.0 - 15.0 * u + 6.0 * u**2)
+    ramp = min_jerk_blend(np.asarray(tt, dtype=float) / tau)
     demo = np.stack([np.interp(tt, t - t[0], X[:, j]) for j in range(X.shape[1])], axis=1)
     reference = demo + ramp[:, None] * change
     extent = float(np.max(X.max(axis=0) - X.min(axis=0)))

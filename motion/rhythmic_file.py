@@ -87,10 +87,6 @@ def load_rhythmic_dmp(path: str | os.PathLike) -> RhythmicDMP:
     return rhythmic_from_dict(read_mapping(path), str(path))[0]
 
 
-__all__ = ["FORMAT", "rhythmic_to_dict", "rhythmic_from_dict", "save_rhythmic_dmp", "load_rhythmic_dmp",
-           "primitive_to_dict", "load_primitive_with_meta", "ModelFileError"]
-
-
 def primitive_to_dict(dmp: DMP | RhythmicDMP, **meta: Any) -> dict[str, Any]:
     """The file mapping of either kind of primitive."""
     return rhythmic_to_dict(dmp, **meta) if isinstance(dmp, RhythmicDMP) else dmp_to_dict(dmp, **meta)
@@ -102,3 +98,7 @@ def load_primitive_with_meta(path: str | os.PathLike) -> tuple[DMP | RhythmicDMP
     if isinstance(data, dict) and data.get("format") == FORMAT:
         return rhythmic_from_dict(data, str(path))
     return dmp_from_dict(data, str(path))
+
+
+__all__ = ["FORMAT", "rhythmic_to_dict", "rhythmic_from_dict", "save_rhythmic_dmp", "load_rhythmic_dmp",
+           "primitive_to_dict", "load_primitive_with_meta", "ModelFileError"]

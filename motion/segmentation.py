@@ -157,8 +157,6 @@ class Segmenter:
             sigma = max(sigma, residual)
         self.residual_std_ = float(sigma)
         self.segment_models_ = [names[choice[a, b]] for a, b in zip(ends[:-1], ends[1:])]
-        edges = P[ends]
-        self.n_components_ = len(edges) - 1
         return cuts
 
     def _merge_rhythmic(self, Z: np.ndarray, cuts: np.ndarray) -> np.ndarray:
