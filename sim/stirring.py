@@ -46,6 +46,9 @@ class StirringRecording:
 
 
 def _min_jerk(u: np.ndarray) -> np.ndarray:
+    # The time law of sim.paths.min_jerk written in another order: kept, because the recordings
+    # (and the figures measured on them) are bit for bit these; with that helper's rounding the
+    # five benchmark recordings segment differently (docs/results.md, "A rhythmic phase").
     u = np.clip(u, 0.0, 1.0)
     return u**3 * (10.0 - 15.0 * u + 6.0 * u**2)
 
@@ -90,7 +93,8 @@ def stirring_path(rng: np.random.Generator, centre: np.ndarray, home: np.ndarray
 
 
 def record_stirring(seed: int, strokes: int | None = None, position_std: float = 0.0) -> StirringRecording:
-    """Run the stirring task in the simulator and record the arm's joints at ``RATE_HZ``.
+    """Run the stirring task in the simulator and record the arm's joints and grasp-point pose at
+    ``RATE_HZ``.
 
     Parameters
     ----------
