@@ -112,12 +112,13 @@ def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bi
     return reliability(*predictions(affordances, tuples, indices, mixture), bins)
 
 
-def recalibrated(learn, tuples: TupleSet, train, groups, test, bins: int = 10) -> dict:
+def recalibrated(affordances: Sequence[Affordance], learn, tuples: TupleSet, train, groups, test,
+                 bins: int = 10) -> dict:
     """The calibration of P(effect | Z, a) after an isotonic map fitted out of fold: for each group
     of training tuples (a placement), affordances learned from the other groups predict it, the
     map (scikit-learn's ``IsotonicRegression``) is fitted to those out-of-fold predictions and
-    applied to the held-out tuples' predictions by the affordances learned from every training
-    group. ``learn(TupleSet) -> affordances``; ``groups`` gives each training tuple's group."""
+    applied to the held-out tuples' predictions by ``affordances`` (learned from every training
+    group). ``learn(TupleSet) -> affordances``; ``groups`` gives each training tuple's group."""
     from sklearn.isotonic import IsotonicRegression
 
     train, groups = np.asarray(train), np.asarray(groups)
@@ -130,7 +131,7 @@ def recalibrated(learn, tuples: TupleSet, train, groups, test, bins: int = 10) -
         hit_fold.append(hit)
     iso = IsotonicRegression(y_min=0.0, y_max=1.0, out_of_bounds="clip").fit(np.concatenate(p_fold),
                                                                               np.concatenate(hit_fold))
-    p, hit = predictions(learn(tuples.subset(train)), tuples, test)
+    p, hit = predictions(affordances, tuples, test)
     out = reliability(iso.predict(p), hit, bins)
     out["fold_pairs"] = int(sum(len(x) for x in p_fold))
     return out

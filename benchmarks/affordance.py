@@ -212,7 +212,7 @@ def main() -> None:
         # An isotonic map fitted on out-of-fold predictions (each training placement predicted
         # by affordances learned from the others): a candidate, the agent does not use it.
         "calibration_isotonic_candidate": recalibrated(
-            lambda ts: AffordanceLearner(dead_band_factor=args.dead_band_factor).fit(ts).affordances_,
+            affs, lambda ts: AffordanceLearner(dead_band_factor=args.dead_band_factor).fit(ts).affordances_,
             tuples, train, config[train], test),
         "hidden_nodes": hidden,
         "effect_prediction": effect_prediction(affs, tuples, test, train, learner.clustering_.bands_),

@@ -15,6 +15,7 @@ fraction of the range (``motion.metrics.goal_offset_deviation``), per goal scali
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import platform
 import time
@@ -111,7 +112,11 @@ def lasa_goal_changes(have_mp: bool, share: float = 0.2, n_directions: int = 8) 
     for name in lasa_names():
         for t, X in lasa_demos(name):
             extent = float(np.max(X.max(axis=0) - X.min(axis=0)))
-            dmps = {mode: DMP(goal_scaling=mode).fit(t, X) for mode in GOAL_SCALINGS}
+            # The goal scaling is used only when the goal moves: one fit serves every scaling.
+            fitted = DMP().fit(t, X)
+            dmps = {mode: copy.copy(fitted) for mode in GOAL_SCALINGS}
+            for mode, dmp in dmps.items():
+                dmp.goal_scaling = mode
             for mode, dmp in dmps.items():
                 devs = []
                 for u in directions:

@@ -130,14 +130,10 @@ def test_skill_files(tmp_path_factory):
 
 
 def test_dmp_files(tmp_path_factory):
-    from motion.dmp_file import dmp_from_dict, dmp_to_dict, load_dmp_with_meta
+    from motion.dmp_file import dmp_to_dict, load_dmp_with_meta
 
-    def dump(loaded):
-        dmp, meta = loaded
-        return dmp_to_dict(dmp, **meta)
-
-    _fuzz_yaml(MODELS / "library" / "primitives" / "m13.yaml", load_dmp_with_meta, tmp_path_factory, 120, dump)
-    assert dmp_from_dict  # the loader the file functions share
+    _fuzz_yaml(MODELS / "library" / "primitives" / "m13.yaml", load_dmp_with_meta, tmp_path_factory, 120,
+               lambda loaded: dmp_to_dict(loaded[0], **loaded[1]))
 
 
 def test_graph_yaml_files(tmp_path_factory):
@@ -238,20 +234,15 @@ def test_model_folder_manifests(tmp_path_factory):
 def test_rhythmic_dmp_files(tmp_path_factory):
     import numpy as np
 
+    from modelio import read_mapping
     from motion.rhythmic import RhythmicDMP
-    from motion.rhythmic_file import load_rhythmic_dmp, save_rhythmic_dmp
+    from motion.rhythmic_file import rhythmic_from_dict, rhythmic_to_dict, save_rhythmic_dmp
 
     t = np.arange(0, 3, 0.01)
     source = tmp_path_factory.mktemp("rhythmic") / "stir.yaml"
     save_rhythmic_dmp(source, RhythmicDMP().fit(t, np.column_stack([np.sin(4 * t), np.cos(4 * t)])), name="stir")
-    from motion.rhythmic_file import rhythmic_from_dict, rhythmic_to_dict
-    from modelio import read_mapping
-
-    def load(p):
-        return rhythmic_from_dict(read_mapping(p), str(p))
-
-    _fuzz_yaml(source, load, tmp_path_factory, 80, lambda loaded: rhythmic_to_dict(loaded[0], **loaded[1]))
-    assert load_rhythmic_dmp
+    _fuzz_yaml(source, lambda p: rhythmic_from_dict(read_mapping(p), str(p)), tmp_path_factory, 80,
+               lambda loaded: rhythmic_to_dict(loaded[0], **loaded[1]))
 
 
 def test_a_manifest_whose_affordance_list_holds_no_file_name_names_the_field(tmp_path):

@@ -45,7 +45,8 @@ def test_an_isotonic_map_fitted_out_of_fold_calibrates_the_held_out_tuples(tea):
     tuples, train, test, learner = tea
     _, config = tea_service_tuples(10, 5, seed=0)
     raw = calibration(learner.affordances_, tuples, test)
-    iso = recalibrated(lambda ts: AffordanceLearner().fit(ts).affordances_, tuples, train, config[train], test)
+    iso = recalibrated(learner.affordances_, lambda ts: AffordanceLearner().fit(ts).affordances_, tuples, train,
+                       config[train], test)
     assert iso["pairs"] == raw["pairs"] and iso["fold_pairs"] > iso["pairs"]
     assert iso["ece"] < 0.6 * raw["ece"]  # 0.057 against 0.133 on these tuples
 
