@@ -97,9 +97,8 @@ def time_by_length(repeats: int = 3) -> dict:
 
 def stirring(methods: dict, n: int) -> dict:
     """F1 (tolerance 5 % of the recording) on ``n`` stirring recordings, joints and pose."""
-    from sim.stirring import record_stirring
-
     from sim.noise import SensorModel
+    from sim.stirring import record_stirring
 
     perfect = [record_stirring(seed) for seed in range(n)]
     mocap = [record_stirring(seed, position_std=SensorModel().position_std) for seed in range(n)]
