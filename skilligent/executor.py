@@ -143,7 +143,10 @@ class PoolExecutor(Executor):
                 if broken:  # the items still running failed with the pool: each runs again alone
                     again.extend(i for i, _ in running.values())
                     running.clear()
-                    pool.shutdown(wait=True)  # its workers are reaped: their exit codes are known
+                    # The broken pool's survivors are stopped, not waited for: shutdown(wait=True)
+                    # can wait forever on a survivor blocked on the pool's queue (seen once on CI).
+                    # The dead worker's exit code is read from its process handle all the same.
+                    _stop(pool)
                     for i in twice:
                         finished(i, Failed(f"worker died twice ({_death(workers)})"))
                     pool = self._pool()
