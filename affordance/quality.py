@@ -5,7 +5,8 @@
   tuple and every option of the tuple's primitive, the predicted probability against whether the
   tuple's post-configuration met that option's postcondition and effect; a reliability diagram
   and the expected calibration error (the bins' gaps weighted by their counts). Beside it, the
-  same after an isotonic map fitted out of fold on the training tuples (:func:`recalibrated`).
+  same after the isotonic map the learning pipeline fits out of fold on the training tuples
+  (:mod:`affordance.calibration`, :func:`recalibrated`).
 - **Hidden sensor nodes**: with every discrete reading (contact, weight) removed from the
   pre-configuration, the option that best explains the transition is found from the rest
   (:class:`affordance.recognition.TransitionLikelihood`), and each removed reading's hidden node is
@@ -22,6 +23,7 @@ from typing import Sequence
 
 import numpy as np
 
+from affordance.calibration import ProbabilityCalibration, recording_folds
 from affordance.effects import effect_signs, pattern_signs, pattern_string
 from affordance.evaluation import evidence_for
 from affordance.inference import AffordanceEvaluator
@@ -112,28 +114,41 @@ def calibration(affordances: Sequence[Affordance], tuples: TupleSet, indices, bi
     return reliability(*predictions(affordances, tuples, indices, mixture), bins)
 
 
-def recalibrated(affordances: Sequence[Affordance], learn, tuples: TupleSet, train, groups, test,
-                 bins: int = 10) -> dict:
-    """The calibration of P(effect | Z, a) after an isotonic map fitted out of fold: for each group
-    of training tuples (a placement), affordances learned from the other groups predict it, the
-    map (scikit-learn's ``IsotonicRegression``) is fitted to those out-of-fold predictions and
-    applied to the held-out tuples' predictions by ``affordances`` (learned from every training
-    group). ``learn(TupleSet) -> affordances``; ``groups`` gives each training tuple's group."""
-    from sklearn.isotonic import IsotonicRegression
-
-    train, groups = np.asarray(train), np.asarray(groups)
-    p_fold, hit_fold = [], []
+def out_of_fold_predictions(learn, tuples: TupleSet, indices, groups) -> tuple[np.ndarray, np.ndarray]:
+    """P(effect | Z, a) of every option of each tuple's primitive, each group of ``indices``
+    predicted by affordances learned from the other groups, and whether the tuple met it.
+    ``learn(TupleSet) -> affordances`` (none: that group is left out); ``groups`` gives each of
+    ``indices`` its group."""
+    indices, groups = np.asarray(indices), np.asarray(groups)
+    p, hit = [np.zeros(0)], [np.zeros(0)]
+    if len(np.unique(groups)) < 2:
+        return p[0], hit[0]
     for g in np.unique(groups):
-        inside = train[groups == g]
-        affs = learn(tuples.subset(train[groups != g]))
-        p, hit = predictions(affs, tuples, inside)
-        p_fold.append(p)
-        hit_fold.append(hit)
-    iso = IsotonicRegression(y_min=0.0, y_max=1.0, out_of_bounds="clip").fit(np.concatenate(p_fold),
-                                                                              np.concatenate(hit_fold))
+        affordances = learn(tuples.subset(indices[groups != g]))
+        if not affordances:
+            continue
+        pg, hg = predictions(affordances, tuples, indices[groups == g])
+        p.append(pg)
+        hit.append(hg)
+    return np.concatenate(p), np.concatenate(hit)
+
+
+def fitted_calibration(learn, tuples: TupleSet, indices, recording, folds: int = 5) -> ProbabilityCalibration:
+    """The calibration map fitted as the learning pipeline fits it: the tuples ``indices`` in folds of
+    consecutive recordings (``recording`` gives each its recording's index), each fold predicted by
+    affordances learned from the others."""
+    groups = recording_folds(recording, folds)
+    p, met = out_of_fold_predictions(learn, tuples, indices, groups)
+    return ProbabilityCalibration().fit(p, met, folds=len(np.unique(groups)))
+
+
+def recalibrated(affordances: Sequence[Affordance], calibration: ProbabilityCalibration, tuples: TupleSet,
+                 test, bins: int = 10) -> dict:
+    """The calibration of P(effect | Z, a) on ``test`` after ``calibration``'s map (fitted, as the
+    learning pipeline fits it, to out-of-fold predictions on the training tuples)."""
     p, hit = predictions(affordances, tuples, test)
-    out = reliability(iso.predict(p), hit, bins)
-    out["fold_pairs"] = int(sum(len(x) for x in p_fold))
+    out = reliability(calibration.transform(p), hit, bins)
+    out["fold_pairs"] = int(calibration.pairs_)
     return out
 
 

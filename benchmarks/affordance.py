@@ -28,9 +28,9 @@ from affordance.evaluation import (evidence_for, held_out_recognition, held_out_
                                    precondition_ceiling)
 from affordance.inference import AffordanceEvaluator  # noqa: E402
 from affordance.learning import AffordanceLearner  # noqa: E402
-from affordance.quality import calibration, effect_prediction, hidden_nodes, recalibrated  # noqa: E402
 from affordance.structure import ACTION, node_name  # noqa: E402
-from affordance.synthetic import tea_service_tuples  # noqa: E402
+from affordance.synthetic import PRIMITIVES, tea_service_tuples  # noqa: E402
+from skilligent.held_out import affordance_quality, first_held_out, held_out_tuples  # noqa: E402
 
 warnings.filterwarnings("ignore", category=FutureWarning)
 BINS = 5
@@ -125,31 +125,6 @@ def _discrete_evidence(aff, tuples, i, missing, post):
     return ev
 
 
-def pipeline_tuples(folder):
-    """Tuples of every demo: primitives learned from the placements 0-6 only, the held-out demos'
-    segments labelled by that library (as a robot would label new recordings)."""
-    from sim.demo_format import load_demo_folder
-    from skilligent.pipeline import entity_values, learn_models, motion_channels
-    from affordance.tuples import TupleSet
-
-    demos = load_demo_folder(folder)
-    config = [int(d.id.split("_c")[1][:2]) for d in demos]
-    train = [d for d, c in zip(demos, config) if c < 7]
-    models = learn_models(train)
-    sets, cfg = [], []
-    for d, c in zip(demos, config):
-        if c < 7:
-            k = train.index(d)
-            segs, names = models.library.segments_[k], models.library.segment_names(k)
-        else:
-            segs, labels = models.library.segment_like(d.t, motion_channels(d))
-            names = [models.library.primitives_[i].name for i in labels]
-        values = entity_values(d, models.variables, models.levels)
-        sets.append(TupleSet.from_segments(models.variables, values, segs, names))
-        cfg += [c] * len(segs)
-    return TupleSet.concatenate(sets), np.array(cfg)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--calls", type=int, default=2000)
@@ -159,12 +134,14 @@ def main() -> None:
                         help="effect dead band in sensor sigmas (how finely tuples cluster)")
     args = parser.parse_args()
     if args.demos:
-        tuples, config = pipeline_tuples(args.demos)
+        tuples, config, recording = held_out_tuples(args.demos)
         source = f"simulator demos in {args.demos} through the learning pipeline"
     else:
         tuples, config = tea_service_tuples(10, 5, seed=0)
+        recording = np.arange(len(tuples)) // len(PRIMITIVES)  # 14 tuples per tea service, in order
         source = "synthetic tea service (affordance/synthetic.py)"
-    train, test = np.flatnonzero(config < 7), np.flatnonzero(config >= 7)
+    first = first_held_out(config)
+    train, test = np.flatnonzero(config < first), np.flatnonzero(config >= first)
     learner = AffordanceLearner(dead_band_factor=args.dead_band_factor).fit(tuples.subset(train))
     evaluator = AffordanceEvaluator(learner.affordances_, effects=True)  # the query the agent asks
     missing = ("teabag_contact", "cup_contact", "kettle_contact", "hand_contact")
@@ -204,21 +181,7 @@ def main() -> None:
     }
     # Affordance quality on the held-out tuples (affordance/quality.py), with the floors of the
     # paper's experiments: calibration error at most 0.05, hidden nodes at least 0.95 per variable.
-    affs = learner.affordances_
-    cal = calibration(affs, tuples, test)
-    hidden = hidden_nodes(affs, tuples, test)
-    result["quality"] = {
-        "calibration": cal, "calibration_mixture_candidate": calibration(affs, tuples, test, mixture=True),
-        # An isotonic map fitted on out-of-fold predictions (each training placement predicted
-        # by affordances learned from the others): a candidate, the agent does not use it.
-        "calibration_isotonic_candidate": recalibrated(
-            affs, lambda ts: AffordanceLearner(dead_band_factor=args.dead_band_factor).fit(ts).affordances_,
-            tuples, train, config[train], test),
-        "hidden_nodes": hidden,
-        "effect_prediction": effect_prediction(affs, tuples, test, train, learner.clustering_.bands_),
-        "floors": {"ece_at_most_0.05": cal["ece"] <= 0.05,
-                   "hidden_nodes_at_least_0.95": all(h["accuracy"] >= 0.95 for h in hidden.values())},
-    }
+    result["quality"] = affordance_quality(tuples, config, recording, args.dead_band_factor)
     aff = max(learner.affordances_, key=lambda a: a.cluster["count"])
     rows = list(test[:20])
     try:

@@ -100,7 +100,7 @@ from skilligent.skills import Skill
 DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
-RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp")
+RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "calibrated")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp")
 
@@ -229,7 +229,9 @@ class Agent:
         ``DEFAULT_RULES``): ``order`` (the
         demonstrated successor unless something is ``margin`` times more probable), ``no_repeat``,
         ``hand_state``, ``preemption`` (a running skill that lost what it must keep gives way) and
-        ``replanning`` (after a pre-emption, a clearly better option takes over). With none, the
+        ``replanning`` (after a pre-emption, a clearly better option takes over), ``yield``,
+        ``turn_grasp`` and ``calibrated`` (the action probabilities through the models'
+        calibration map, :mod:`affordance.calibration`, before MVP). With none, the
         option of highest m starts whenever the robot is idle and every skill runs to completion.
     mvp : {"recursion", "source"}
         How motivation flows from the active option (:class:`graphs.MotivationOperator`).
@@ -248,6 +250,8 @@ class Agent:
                  hand: HandGeometry | None = None):
         self.rules = frozenset(rule_set(rules))
         self.hand = hand
+        # The action probabilities through the models' calibration map (affordance.calibration).
+        self._calibration = getattr(models, "calibration", None) if "calibrated" in self.rules else None
         self._yaw = 0.0  # the running skill's turn of the hand about the vertical (see "Grasp yaw")
         self.models = models
         self.ik, self.fk = ik, fk
@@ -340,6 +344,8 @@ class Agent:
         where = self._seen
         P = ev.evaluator.variable_probabilities(evidence)
         mhat = np.prod(P, axis=1)
+        if self._calibration is not None:  # the order is kept, the motivations' ratios change
+            mhat = self._calibration.transform(mhat)
         tags = [events] if events else []
         if self.running is not None and self.running.retreat:
             # Back where the yielded skill started: decide again once the intervention is over.

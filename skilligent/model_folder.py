@@ -5,6 +5,7 @@ MODELS/
   manifest.yaml            # versions, seed, hash of the demos, variables, weight levels, agents, files
   library/                 # motion library: library.yaml + primitives/*.yaml (DMPs)
   affordances/affNN.yaml   # one hybrid BN per effect cluster
+  calibration.yaml         # the action probability's monotone calibration map (affordance.calibration)
   graph.graphml, graph.yaml, graph.dot   # motivation graph over options "affNN/mKK"
   table.txt                # the clusters, like the paper's Table I
   skills.yaml              # per primitive: goal frame and offset, orientation, gripper, duration,
@@ -20,6 +21,7 @@ from pathlib import Path
 import networkx as nx
 
 import skilligent
+from affordance.calibration_file import save_calibration
 from affordance.files import save_affordance, variable_to_dict
 from graphs import learn_motivation_graph
 from graphs.files import to_dot, write_graphml, write_yaml
@@ -60,6 +62,8 @@ def _write_files(out: Path, models: LearnedModels, demos, seed: int) -> None:
                  demo_ids=[d.id for d in demos], path_dimensions=EE)
     for aff in models.learner.affordances_:
         save_affordance(out / "affordances" / f"{aff.name}.yaml", aff)
+    if models.calibration is not None:
+        save_calibration(out / "calibration.yaml", models.calibration)
     graph = motivation_graph(models)
     write_graphml(out / "graph.graphml", graph)
     write_yaml(out / "graph.yaml", graph)
@@ -90,7 +94,8 @@ def _write_files(out: Path, models: LearnedModels, demos, seed: int) -> None:
         "files": {"library": "library/library.yaml",
                   "affordances": sorted(f"affordances/{a.name}.yaml" for a in models.learner.affordances_),
                   "graph": "graph.graphml", "table": "table.txt",
-                  "skills": "skills.yaml"},
+                  "skills": "skills.yaml",
+                  **({"calibration": "calibration.yaml"} if models.calibration is not None else {})},
         "summary": {"primitives": len(models.library.primitives_), "tuples": len(models.tuples),
                     "affordances": len(models.learner.affordances_),
                     "label_purity": round(float(models.learner.clustering_.purity_), 4),
@@ -108,6 +113,7 @@ class ModelFolder:
     affordances: list
     graph: nx.DiGraph
     skills: dict
+    calibration: object = None  # affordance.calibration.ProbabilityCalibration; None in older folders
 
     @property
     def gripper_scale(self) -> float:
@@ -204,4 +210,9 @@ def load_model_folder(folder: str | Path) -> ModelFolder:
     missing = sorted({p.name for p in library.primitives_} - set(skills))
     if missing:
         raise ModelFileError(f"no skill for primitives {missing[:5]}", str(folder / files.string("skills")), "skills")
-    return ModelFolder(top.data, library, affordances, graph, skills)
+    calibration = None
+    if files.has("calibration"):
+        from affordance.calibration_file import load_calibration
+
+        calibration = load_calibration(folder / files.string("calibration"))
+    return ModelFolder(top.data, library, affordances, graph, skills, calibration)

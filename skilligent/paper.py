@@ -11,7 +11,9 @@ Steps, each resumable (its output in the campaign folder is reused, never redone
 5. Fig. 9(b): the paper's four motivation-graph types (:mod:`skilligent.graph_types`, written into
    the first seed's model folder, ``graphs/``), in a normal and an abnormal situation;
 6. Fig. 9(a): models from subsets of the first seed's demos (``DIR/models/train_nNN_sK``, learned in
-   step 2's jobs), the whole task and the approach to the teabag alone (:mod:`skilligent.training_curve`).
+   step 2's jobs), the whole task and the approach to the teabag alone (:mod:`skilligent.training_curve`);
+7. affordance quality per demo seed on its held-out placements (``DIR/quality_seed_K.json``,
+   :mod:`skilligent.held_out`): calibration, hidden sensor nodes, effect prediction.
 
 Episodes are appended to ``DIR/episodes.jsonl`` as they finish, keyed by everything that defines
 them, so an interrupted campaign reruns only what did not finish. :mod:`skilligent.paper_report`
@@ -63,6 +65,7 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
     train_plans = training_curve.plans(campaign, out, seed_plans[0])
     learn_into([*seed_plans, *train_plans.values()], executor, say, progress_for("model sets"))
     tables = _tables(seed_plans)
+    quality = _quality(campaign, out, executor, say, progress_for("quality"))
     cache = EpisodeCache(out / "episodes.jsonl")
     models = {seed: str(out / "models" / f"seed_{seed}") for seed in campaign.demo_seeds}
     first = models[campaign.demo_seeds[0]]
@@ -90,9 +93,45 @@ def run_campaign(campaign: Campaign, out: str | Path, executor: Executor,
         "decay": {str(d): summarise([cache.get(j) for j in dec if j.decay == d]) for d in campaign.decays},
         "graphs": {t: summarise([cache.get(j) for j in gra if j.graph == graph_files[t]]) for t in campaign.graph_types},
         "training": training_curve.curve(campaign, train_plans, task, approach, missing, cache.get),
+        "quality": quality,
     }
     atomic_write_text(out / "results.json", json.dumps(results, indent=1) + "\n")
     return results
+
+
+def _quality(campaign: Campaign, out: Path, executor: Executor, say, progress) -> dict[str, dict]:
+    """Every demo seed's affordance quality on its held-out placements (computed once, kept in
+    ``DIR/quality_seed_K.json``); demos that cannot give it record why."""
+    path = {s: out / f"quality_seed_{s}.json" for s in campaign.demo_seeds}
+    todo = [s for s in campaign.demo_seeds if not path[s].exists()]
+    if todo:
+        say(f"affordance quality on held-out placements, {len(todo)} demo seed{'s' if len(todo) > 1 else ''}")
+        done = []
+
+        def keep(job, result) -> None:
+            if isinstance(result, Failed):
+                raise RuntimeError(f"affordance quality of demo seed {job[0]}: {result.cause}")
+            atomic_write_text(path[job[0]], json.dumps(result, indent=1) + "\n")
+            done.append(job[0])
+            if progress:
+                progress(len(done), len(todo))
+
+        executor.map(quality_job, [(s, pack([out / "demos" / f"seed_{s}"])) for s in todo], None, keep)
+    return {str(s): json.loads(path[s].read_text()) for s in campaign.demo_seeds}
+
+
+def quality_job(context, job: tuple[int, dict]) -> dict:
+    """A worker's affordance quality: ``job`` is (demo seed, its demo folder as a bundle)."""
+    import tempfile
+
+    from skilligent.held_out import affordance_quality, held_out_tuples
+
+    with tempfile.TemporaryDirectory(prefix="skilligent-quality-") as tmp:
+        folder = Path(next(iter(unpack(job[1], Path(tmp) / "demos").values())))
+        try:
+            return affordance_quality(*held_out_tuples(folder))
+        except ValueError as err:  # one placement only, or too few demos to learn from
+            return {"error": str(err)}
 
 
 class EpisodeCache:

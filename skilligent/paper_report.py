@@ -25,14 +25,14 @@ def write_report(out: str | Path) -> Path:
                                         for key, label in TRAINING}, "demonstrations learned from",
                                        out / "training.png"),
                "graphs": _plot_bars({f"{t}, {n}": s for t, per in results.get("graphs", {}).items()
-                                     for n, s in per.items()}, out / "graphs.png")}
+                                     for n, s in per.items()}, out / "graphs.png"),
+               "quality": _plot_reliability(results.get("quality", {}), out / "reliability.png")}
     lines = [f"# {results['campaign']['name']}", ""]
     if results["campaign"].get("quick"):
         lines += ["**Quick campaign** (`--quick`): a smoke run of every step, too small to be a result.", ""]
     lines += _table_one(results) + _perturbations(results, figures["perturbations"]) + _decay(results, figures["decay"])
     lines += _graphs(results, figures["graphs"]) + _training(results, figures["training"])
-    lines += ["## Not in this report", "",
-              "The affordance-quality criteria: `python benchmarks/affordance.py --demos DIR` (docs/results.md).", ""]
+    lines += _quality(results, figures["quality"])
     path = out / "report.md"
     atomic_write_text(path, "\n".join(lines))
     return path
@@ -118,6 +118,58 @@ def _training(results: dict, figure: str | None) -> list[str]:
     for n, point in curve.items():
         lines.append(f"| {n} | {len(point['subsets'])} | " + " | ".join(_rate(point[k]) for k, _ in TRAINING) + " |")
     return lines + ([""] + ([f"![success against the number of demonstrations]({figure})", ""] if figure else []))
+
+
+QUALITY_FLOORS = {"ece": 0.05, "hidden_nodes": 0.95}
+
+
+def _quality(results: dict, figure: str | None) -> list[str]:
+    quality = results.get("quality", {})
+    if not quality:
+        return []
+    lines = ["## Affordance quality on held-out placements (every demo seed)", "",
+             "Learned from the first 70 % of a seed's placements, judged on the demonstrations of the others. "
+             "Calibration: expected calibration error of the action probability P(effect | Z, a), raw and through "
+             "the map learning writes (`calibration.yaml`). Hidden nodes: contact and weight removed from the "
+             "evidence, the most probable state of each one's hidden node against the sensor's reading (the lowest "
+             "variable's accuracy). Effect prediction: the most probable option's effect pattern against the "
+             "observed one, beside each primitive's most common pattern.", "",
+             "| demo seed | held-out tuples | ECE, raw | ECE, calibrated | hidden nodes, lowest | effect prediction "
+             "| majority baseline |", "| --- | --- | --- | --- | --- | --- | --- |"]
+    for seed, q in quality.items():
+        if "error" in q:
+            lines.append(f"| {seed} | not measured: {q['error']} | | | | | |")
+            continue
+        low = min(q["hidden_nodes"].items(), key=lambda kv: kv[1]["accuracy"])
+        e = q["effect_prediction"]
+        lines.append(f"| {seed} | {q['held_out_tuples']} | {q['calibration']['ece']:.3f} | "
+                     f"{q['calibration_isotonic']['ece']:.3f} | {low[1]['accuracy']:.3f} ({low[0]}) | "
+                     f"{e['accuracy']:.3f} | {e['majority_baseline']:.3f} |")
+    lines += ["", f"Floors: ECE at most {QUALITY_FLOORS['ece']}, hidden nodes at least {QUALITY_FLOORS['hidden_nodes']} "
+              "per variable.", ""]
+    return lines + ([f"![reliability diagrams]({figure})", ""] if figure else [])
+
+
+def _plot_reliability(quality: dict, path: Path) -> str | None:
+    """Reliability diagrams of every demo seed: observed frequency against predicted probability,
+    raw and calibrated."""
+    plt = _pyplot()
+    measured = {s: q for s, q in quality.items() if "error" not in q}
+    if plt is None or not measured:
+        return None
+    fig, axes = plt.subplots(1, 2, figsize=(9, 4), sharey=True)
+    for ax, key, title in zip(axes, ("calibration", "calibration_isotonic"), ("raw", "calibrated")):
+        ax.plot([0, 1], [0, 1], color="0.6", lw=1, ls="--")
+        for seed, q in measured.items():
+            d = q[key]["diagram"]
+            ax.plot([b["predicted"] for b in d], [b["observed"] for b in d], marker="o", label=f"seed {seed}")
+        ax.set_title(f"P(effect | Z, a), {title}")
+        ax.set_xlabel("predicted")
+        ax.set_xlim(0, 1)
+        ax.set_ylim(0, 1.02)
+    axes[0].set_ylabel("observed frequency")
+    axes[1].legend(fontsize=8)
+    return _save(plt, fig, path)
 
 
 def _pyplot():

@@ -14,8 +14,10 @@ from typing import Callable
 import numpy as np
 from sklearn.mixture import GaussianMixture
 
+from affordance.calibration import ProbabilityCalibration
 from affordance.learning import AffordanceLearner
 from affordance.magnitudes import two_log_groups
+from affordance.quality import fitted_calibration
 from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from motion.dmp import DMP
@@ -27,6 +29,8 @@ from skilligent.relations import distance, entity_pairs, pair_name
 from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
+# Folds of consecutive demos for the calibration map: the usual five of cross-validation.
+CALIBRATION_FOLDS = 5
 # A load below this is "not carried": the sensor's resolution, not a tuning knob.
 WEIGHT_RESOLUTION_KG = 0.005
 
@@ -225,6 +229,7 @@ class LearnedModels:
     sequences: list[list[str]]
     skills: dict[str, Skill]
     agents: list[str] = field(default_factory=list)  # entities that move of their own accord
+    calibration: ProbabilityCalibration | None = None  # of the action probability, learned out of fold
 
 
 def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = None) -> LearnedModels:
@@ -248,6 +253,8 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
     tuples = TupleSet.concatenate(sets)
     # A motion appears at most once per demo: with fewer than three demos, ask for all of them.
     learner = AffordanceLearner(min_support=min(3, len(demos)), seed=seed).fit(tuples)
+    demo = np.concatenate([np.full(len(s), k) for k, s in enumerate(sets)])
+    calibration = fit_calibration(learner, tuples, np.arange(len(tuples)), demo)
     say(f"{len(learner.affordances_)} affordances; learning the skills and the motivation graph")
     # Skills per primitive, and per option (affordance, primitive) from its own members: "descend
     # over the cup" ends at another height with the kettle in hand than with the teabag.
@@ -273,7 +280,22 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
         sequences.append([i for i in ids[start:start + len(s)] if i is not None])
         start += len(s)
     return LearnedModels(library, variables, levels, tuples, learner, learner.clustering_.labels_, sequences, skills,
-                         agents)
+                         agents, calibration)
+
+
+def fit_calibration(learner: AffordanceLearner, tuples: TupleSet, indices, recording) -> ProbabilityCalibration:
+    """The action probability's calibration map (affordance.calibration) from the tuples ``indices``:
+    every fold of consecutive recordings (``recording``: each tuple's demo index) is predicted by
+    affordances learned, with ``learner``'s settings, from the other folds."""
+    settings = {k: getattr(learner, k) for k in ("smoothing", "coverage", "dead_band_factor", "min_support", "seed")}
+
+    def learn(ts: TupleSet) -> list:
+        try:
+            return AffordanceLearner(**settings).fit(ts).affordances_
+        except ValueError:  # the other folds hold no cluster with enough tuples: nothing to predict with
+            return []
+
+    return fitted_calibration(learn, tuples, indices, recording, CALIBRATION_FOLDS)
 
 
 def summary_json(models: LearnedModels) -> str:

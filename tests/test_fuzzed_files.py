@@ -122,6 +122,12 @@ def test_affordance_files(tmp_path_factory):
     _fuzz_yaml(MODELS / "affordances" / "aff13.yaml", load_affordance, tmp_path_factory, 120, affordance_to_dict)
 
 
+def test_calibration_files(tmp_path_factory):
+    from affordance.calibration_file import calibration_to_dict, load_calibration
+
+    _fuzz_yaml(MODELS / "calibration.yaml", load_calibration, tmp_path_factory, 60, calibration_to_dict)
+
+
 def test_skill_files(tmp_path_factory):
     from skilligent.skills import load_skills
 

@@ -79,6 +79,7 @@ files:
   graph: graph.graphml
   table: table.txt
   skills: skills.yaml
+  calibration: calibration.yaml
 summary:
   primitives: 29
   tuples: 1450

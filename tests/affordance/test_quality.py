@@ -2,7 +2,8 @@
 import numpy as np
 
 from affordance.effects import effect_signs, pattern_string
-from affordance.quality import calibration, effect_prediction, hidden_nodes, meets, recalibrated
+from affordance.quality import (calibration, effect_prediction, hidden_nodes, meets, out_of_fold_predictions,
+                               recalibrated)
 
 
 def test_a_training_tuple_meets_its_own_clusters_effect_and_not_a_siblings(tea):
@@ -39,16 +40,32 @@ def test_calibration_bins_every_pair_once_and_its_error_is_the_weighted_gap(tea)
 
 
 def test_an_isotonic_map_fitted_out_of_fold_calibrates_the_held_out_tuples(tea):
+    from affordance.calibration import ProbabilityCalibration
     from affordance.learning import AffordanceLearner
     from affordance.synthetic import tea_service_tuples
 
     tuples, train, test, learner = tea
     _, config = tea_service_tuples(10, 5, seed=0)
     raw = calibration(learner.affordances_, tuples, test)
-    iso = recalibrated(learner.affordances_, lambda ts: AffordanceLearner().fit(ts).affordances_, tuples, train,
-                       config[train], test)
-    assert iso["pairs"] == raw["pairs"] and iso["fold_pairs"] > iso["pairs"]
+    p, hit = out_of_fold_predictions(lambda ts: AffordanceLearner().fit(ts).affordances_, tuples, train, config[train])
+    assert len(p) == len(hit) > len(train)  # every option of each tuple's primitive, each tuple once
+    cal = ProbabilityCalibration().fit(p, hit)
+    assert not cal.identity and np.all(np.diff(cal.transform(np.linspace(0, 1, 101))) >= 0)
+    iso = recalibrated(learner.affordances_, cal, tuples, test)
+    assert iso["pairs"] == raw["pairs"] and iso["fold_pairs"] == len(p)
     assert iso["ece"] < 0.6 * raw["ece"]  # 0.057 against 0.133 on these tuples
+    # One group alone has nothing to be predicted out of fold from.
+    assert len(out_of_fold_predictions(None, tuples, train, np.zeros(len(train)))[0]) == 0
+
+
+def test_a_calibration_with_too_few_pairs_or_one_outcome_is_the_identity():
+    from affordance.calibration import ProbabilityCalibration
+
+    assert ProbabilityCalibration().fit(np.full(50, 0.7), np.ones(50)).identity
+    assert ProbabilityCalibration().fit([0.2, 0.9], [0, 1]).identity
+    cal = ProbabilityCalibration(min_pairs=2).fit([0.2, 0.4, 0.9, 0.95], [0, 1, 0, 1])
+    # The middle pair breaks the order and is pooled; linear between knots, the end values outside.
+    assert np.allclose(cal.transform([0.0, 0.3, 0.6, 1.0]), [0.0, 0.25, 0.5, 1.0])
 
 
 def test_hidden_nodes_name_the_removed_readings_and_effects_beat_nothing(tea):

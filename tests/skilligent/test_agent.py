@@ -310,6 +310,23 @@ def test_each_rule_switches_off_alone(models):
         Agent(models, world.ik, rules=["order", "hysteresis"])
 
 
+def test_the_calibrated_rule_passes_the_action_probabilities_through_the_models_map(models):
+    """Off by default; on, MVP sees the calibrated probabilities, in the raw ones' order."""
+    world, agent, scenario = _episode(models, 0.2)
+    on = Agent(models, world.ik, unavailable=scenario.unavailable_sensors, fk=world.fk,
+               rules=[*agent.rules, "calibrated"])
+    run_episode(on, world, scenario)
+    world.close()
+    world, agent, scenario = _episode(models, 0.2)
+    run_episode(agent, world, scenario)
+    world.close()
+    raw, calibrated = np.asarray(agent.trace.mhat[0]), np.asarray(on.trace.mhat[0])
+    assert "calibrated" not in agent.rules and not models.calibration.identity
+    assert np.allclose(calibrated, models.calibration.transform(raw)) and not np.allclose(calibrated, raw)
+    order = np.argsort(raw)
+    assert np.all(np.diff(calibrated[order]) >= 0)
+
+
 def test_without_pre_emption_a_skill_whose_teabag_is_snatched_runs_to_its_end(models):
     """The rule is what reacts mid-skill: with it off the carry runs on with an empty hand."""
     from skilligent.agent import RULES

@@ -40,7 +40,13 @@ def test_the_quick_campaign_writes_every_table_and_figure(quick):
         assert point["approach"]["trials"] == campaign.training_subsets * campaign.training_trials
         chosen = next(iter(point["demos"].values()))
         assert chosen == "all" or len(chosen) == int(n)
-    for name in ("report.md", "perturbations.png", "decay.png", "graphs.png", "training.png", "episodes.jsonl"):
+    # Affordance quality: the quick demos' 2 placements, one learns and one is held out.
+    q = results["quality"][str(campaign.demo_seeds[0])]
+    assert q["first_held_out_placement"] == 1 and q["held_out_tuples"] > 0
+    assert q["calibration"]["pairs"] == q["calibration_isotonic"]["pairs"] > 0
+    assert set(q["hidden_nodes"]) and all(0 <= h["accuracy"] <= 1 for h in q["hidden_nodes"].values())
+    for name in ("report.md", "perturbations.png", "decay.png", "graphs.png", "training.png", "reliability.png",
+                 "episodes.jsonl", "quality_seed_0.json"):
         assert (quick / name).stat().st_size > 0
 
 
@@ -52,6 +58,9 @@ def test_the_report_shows_the_json_numbers(quick):
         assert row and (int(row[1]), int(row[2])) == (s["successes"], s["trials"])
     t = next(iter(results["table1"].values()))
     assert f"| {t['tuples']} | {t['clusters']} | {t['affordances']} |" in report
+    for seed, q in results["quality"].items():
+        assert (f"| {seed} | {q['held_out_tuples']} | {q['calibration']['ece']:.3f} | "
+                f"{q['calibration_isotonic']['ece']:.3f} |") in report
 
 
 def test_a_rerun_resumes_and_plot_only_rebuilds(quick):

@@ -108,6 +108,9 @@ def test_model_folder_loads_back_and_is_cross_checked(tmp_path, two_demos):
     assert len(folder.affordances) == len(models.learner.affordances_)
     assert set(folder.graph.nodes) <= {f"{a.name}/{act}" for a in folder.affordances for act in a.actions}
     assert len(folder.library.primitives_) == len(models.library.primitives_)
+    # The calibration map, fitted out of fold on the demos, comes back as written.
+    assert folder.calibration.pairs_ == models.calibration.pairs_
+    assert np.array_equal(folder.calibration.knots_, models.calibration.knots_)
     broken = nx.DiGraph(folder.graph)
     broken.add_edge("aff_missing", next(iter(broken.nodes)), weight=1.0, count=1)
     write_graphml(tmp_path / "graph.graphml", broken)
