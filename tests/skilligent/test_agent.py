@@ -137,37 +137,16 @@ def test_the_agent_senses_entity_pair_distances_from_tracked_positions(models):
         world.close()
 
 
-def test_a_skill_that_lets_go_is_not_pre_empted_by_the_contact_it_lets_go(models):
-    from skilligent.evaluation import trial_scenario
-
-    # Nominal trial 12: the kettle's contact ends a tick before the set-down skill does. Without
-    # the efference copy the release was pre-empted, the clearance moves were skipped and the open
-    # hand dragged the kettle (docs/results.md).
-    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 12)
-    scenario.time_limit = 21.0
-    world = scenario.world()
-    try:
-        from skilligent.agent import RULES
-
-        agent = Agent(models, world.ik, fk=world.fk, rules=RULES)  # with pre-emption (off by default)
-        trace = run_episode(agent, world, scenario)
-    finally:
-        world.close()
-    assert not any("preempt" in e for e in trace.events)
-    started = [p for _, _, p in trace.skills()]
-    names = [p.name for p in models.library.primitives_]
-    # The kettle's release: the second primitive that opens the hand; the clearance moves follow.
-    release = _gripper_changes(models, closing=False)[1]
-    k, r = started.index(release), names.index(release)
-    assert started[k:k + 3] == names[r:r + 3], started
-
-
 def test_an_open_hand_rules_out_the_skills_that_start_holding_something(models):
     world, agent, _ = _episode(models, 1.0)
     world.close()
     starts = {p.name: p.dmp.start_[-1] for p in models.library.primitives_}
     closed = {name for name, g in starts.items() if g < agent._half_open}
-    assert {"m03", "m25"} <= closed and "m00" not in closed  # carrying the teabag, handing the cup over
+    # Those that start holding something: the move on from every grasp (carrying the teabag, ...),
+    # never the first approach.
+    names = [p.name for p in models.library.primitives_]
+    after_grasps = {names[names.index(g) + 1] for g in _gripper_changes(models, closing=True)}
+    assert after_grasps <= closed and names[0] not in closed
     agent._x = np.concatenate([np.zeros(7), [max(starts.values())]])  # commanded open
     ruled_out = {agent.decider.primitives[r] for r in np.flatnonzero(agent._hand_rules_out())}
     assert ruled_out == closed
@@ -175,33 +154,11 @@ def test_an_open_hand_rules_out_the_skills_that_start_holding_something(models):
     assert not agent._hand_rules_out().any()
 
 
-def test_without_contact_sensors_the_open_hand_grasps_the_cup_before_handing_it_over(models):
-    from skilligent.evaluation import trial_scenario
-
-    # Limited perception, seed 1, trial 11: the kettle was set down 14 cm from the cup (the
-    # demonstrations put it 17-27 cm away), so the cup grasp's context distances are out of range;
-    # without contact and weight, "at the cup, open" reads like "at the cup, holding it" and the
-    # open hand went on to the hand-over (m25) without the cup (docs/results.md).
-    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "limited_perception.yaml"), 11, seed=1)
-    world = scenario.world()
-    try:
-        agent = Agent(models, world.ik, unavailable=scenario.unavailable_sensors, fk=world.fk)
-        trace = run_episode(agent, world, scenario)
-    finally:
-        world.close()
-    started = [p for _, _, p in trace.skills()]
-    names = [p.name for p in models.library.primitives_]
-    grasp = _gripper_changes(models, closing=True)[-1]
-    after = [k for k, p in enumerate(started) if names.index(p) > names.index(grasp)]
-    assert grasp in started and after and started.index(grasp) < after[0], started
-    assert agent.done
-
-
 def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     world, agent, _ = _episode(models, 1.0)
     world.close()
     n = len(agent.names)
-    assert agent.names[agent.decider.start] == models.graph.graph.get("nominal", [None])[0] == "aff00/m00"
+    assert agent.names[agent.decider.start] == models.graph.graph.get("nominal", [None])[0]
     robust = np.full(n, 1e-12)
     # The approach to the cup: in the nominal order, the step before the last one that closes the hand.
     closes = set(_gripper_changes(models, closing=True))
@@ -233,38 +190,6 @@ def test_successors_that_look_alike_are_told_apart_by_the_demonstrated_order(mod
     # A reading that rules the frequent one out still does: the evidence outweighs the counts.
     robust[often] = 0.5 * fewest / most / 2
     assert agent._next(robust, robust, active) == rare
-
-
-def _kettle_near_cup(models, scenario, fk: bool) -> tuple[bool, float]:
-    """Run ``scenario``: whether the kettle touched the cup, and the nearest the kettle's handle
-    came to the cup's axis horizontally, m."""
-    world = scenario.world()
-    touched, nearest = [False], [np.inf]
-
-    def watch(w):
-        touched[0] = touched[0] or bool(p.getContactPoints(w.bodies["kettle"], w.bodies["cup"], physicsClientId=w.cid))
-        nearest[0] = min(nearest[0], float(np.linalg.norm((w.grasp_point("kettle") - w.grasp_point("cup"))[:2])))
-
-    try:
-        world.sample_hooks.append(watch)
-        run_episode(Agent(models, world.ik, fk=world.fk if fk else None), world, scenario)
-    finally:
-        world.close()
-    return touched[0], nearest[0]
-
-
-def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(models):
-    from skilligent.evaluation import trial_scenario
-
-    # Seed 0, trial 7: the person sets the cup down 6 cm nearer the kettle than any demo did.
-    # Carried along its joint DMP the kettle's body lands on the cup's rim; along the grasp
-    # point's path (lift, travel, come down from above) it keeps clear and arrives.
-    scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "move_cup.yaml"), 7, 0)
-    scenario.time_limit = 17.0  # the robot yields while the person moves the cup
-    touched, nearest = _kettle_near_cup(models, scenario, fk=True)
-    assert not touched and nearest < 0.12  # at the pouring place beside the cup (demos: 11 cm)
-    touched, _ = _kettle_near_cup(models, scenario, fk=False)
-    assert touched
 
 
 def test_a_skill_with_a_path_puts_the_grasp_point_on_it(models):

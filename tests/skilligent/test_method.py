@@ -1,10 +1,11 @@
 """Properties of the method, on models learned in the test from ten new demonstrations.
 
-The other closed-loop tests hold mechanisms on the committed models; these check that what the
-project claims of the method (the tea is served, a snatched teabag is fetched again, a moved cup is
-followed, the cup taken from under the pouring kettle filled where it is put) holds for models
-nobody chose: ten demonstrations of demo seed 21 (one per placement), learned here, run on
-development placements."""
+What the project claims of the method (the tea is served, a snatched teabag is fetched again, a
+moved cup is followed, the cup taken from under the pouring kettle filled where it is put, nothing
+pre-empted without a cause, the hand's state read without contact sensors, the carried kettle kept
+clear of a cup set down near it) is checked on models nobody chose: ten demonstrations of demo seed
+21 (one per placement), learned here, run on development placements or on a placement written
+here. test_agent.py holds the loop's mechanisms on the committed models."""
 from pathlib import Path
 
 import pytest
@@ -81,3 +82,65 @@ def test_the_cup_taken_from_under_the_pouring_kettle_is_followed_and_filled(lear
 
 def test_a_teabag_snatched_while_lifted_is_fetched_again(learned):
     fetched_again(learned, "snatch_while_lifting")
+
+
+def test_with_pre_emption_on_and_nobody_intervening_nothing_is_pre_empted(learned):
+    # A skill that opens the hand loses the contact it lets go of by its own command: that is no
+    # surprise (the efference copy). Without it a release was pre-empted, the moves clear of the
+    # kettle were skipped and the open hand dragged it.
+    from skilligent.agent import RULES
+
+    for k in TRIALS:
+        scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), k, seed=3)
+        result, trace = run_scenario(learned, scenario, rules=RULES)
+        assert result.success, result.cause
+        assert not any("preempt" in e for e in trace.events)
+
+
+def test_without_contact_and_weight_the_cup_is_grasped_before_it_is_handed_over(learned):
+    # Without contact and weight, "at the cup, open" and "at the cup, holding it" read alike from
+    # distances; the hand's own state rules out the hand-over with an open hand.
+    names = [p.name for p in learned.library.primitives_]
+    grasps = [n for n in names if n in closing_primitives(learned)]
+    for result, trace in trials(learned, "limited_perception"):
+        assert result.success and result.done, result.cause
+        started = [p for _, _, p in trace.skills()]
+        later = [k for k, p in enumerate(started) if names.index(p) > names.index(grasps[-1])]
+        assert grasps[-1] in started and later and started.index(grasps[-1]) < later[0], started
+
+
+def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(learned):
+    # The person sets the cup down 15 cm from the kettle, nearer than any demonstration put it
+    # (17-27 cm). Carried along its joint DMP the kettle's body strikes the cup; along the grasp
+    # point's path (lift, travel, come down from above) it keeps clear and arrives beside it.
+    import numpy as np
+    import pybullet as p
+
+    from skilligent.agent import Agent, run_episode
+
+    scenario = load_scenario(ROOT / "sim" / "scenarios" / "move_cup.yaml")
+    scenario.placement = {"teabag": [0.412, -0.237], "cup": [0.553, 0.045], "kettle": [0.493, 0.218],
+                          "hand": [0.732, -0.038, 0.239]}
+    scenario.events[0].params["to"] = [0.583, 0.095]
+    scenario.time_limit = 17.0  # past the kettle's arrival
+
+    def run(fk: bool) -> tuple[bool, float]:
+        world = scenario.world()
+        touched, nearest = [False], [np.inf]
+
+        def watch(w):
+            touched[0] = touched[0] or bool(p.getContactPoints(w.bodies["kettle"], w.bodies["cup"],
+                                                               physicsClientId=w.cid))
+            nearest[0] = min(nearest[0], float(np.linalg.norm((w.grasp_point("kettle") - w.grasp_point("cup"))[:2])))
+
+        try:
+            world.sample_hooks.append(watch)
+            run_episode(Agent(learned, world.ik, fk=world.fk if fk else None), world, scenario)
+        finally:
+            world.close()
+        return touched[0], nearest[0]
+
+    touched, nearest = run(fk=True)
+    assert not touched and nearest < 0.12  # at the pouring place beside the cup (demos: 11 cm)
+    touched, _ = run(fk=False)
+    assert touched
