@@ -13,7 +13,7 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-from modelio import write_mapping
+from modelio import replace_folder, write_mapping
 from modelio.bundle import read_tree, write_tree
 from sim.demo_format import save_demo
 from sim.physics import physics_settings
@@ -61,13 +61,13 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
     :mod:`skilligent.executor`); None records them here, one after the other.
 
     Demo ``k`` of configuration ``c`` is seeded by (seed, c, k) alone, so the files do not depend on
-    the number of workers or the order they finish in.
+    the number of workers or the order they finish in. The folder is written whole or not at all:
+    an earlier folder at ``out`` is replaced at the end, and an interruption leaves it as it was.
     """
     orders = list(orders)
     if not orders or any(o not in ORDERS for o in orders) or style not in STYLES:
         raise ValueError(f"orders must be among {ORDERS} and style one of {STYLES}, got {orders}, {style!r}")
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     placements = make_placements(configs, seed)
     settings = physics_settings(physics)
     noisy = None if sensors is None or sensors.is_perfect else sensors.as_dict()
@@ -79,30 +79,35 @@ def generate_demos(out: str | os.PathLike, configs: int = 10, per_config: int = 
                          demo_order(demo_seed, orders), style, noisy))
     results, lost = {}, {}
 
-    def keep(job, result) -> None:
-        if not isinstance(result, tuple):  # the executor's record of a recording it could not run
-            lost[job[0]] = getattr(result, "cause", str(result))
-            return
-        demo_id, pred, files = result
-        write_tree(out, files)
-        results[demo_id] = pred
-        if progress:
-            progress(len(results) + len(lost), len(jobs))
+    def record_into(folder: Path) -> None:
+        def keep(job, result) -> None:
+            if not isinstance(result, tuple):  # the executor's record of a recording it could not run
+                lost[job[0]] = getattr(result, "cause", str(result))
+                return
+            demo_id, pred, files = result
+            write_tree(folder, files)
+            results[demo_id] = pred
+            if progress:
+                progress(len(results) + len(lost), len(jobs))
 
-    if executor is None:
-        for job in jobs:
-            keep(job, record_job(None, job))
-    else:
-        executor.map(record_job, jobs, None, keep)
-    index = {
-        "format": "skilligent.demo-index/1",
-        "seed": seed,
-        "teacher": {"orders": orders, "style": style},
-        **({"sensors": noisy} if noisy else {}),
-        "configs": [{"id": f"c{c:02d}", "placement": p.as_dict()} for c, p in enumerate(placements)],
-        "demos": [{"id": j[0], "config": f"c{int(j[0][6:8]):02d}"} for j in jobs if j[0] in results],
-        **({"lost": lost} if lost else {}),
-    }
-    write_mapping(out / "index.yaml", index)
+        if executor is None:
+            for job in jobs:
+                keep(job, record_job(None, job))
+        else:
+            executor.map(record_job, jobs, None, keep)
+        index = {
+            "format": "skilligent.demo-index/1",
+            "seed": seed,
+            "teacher": {"orders": orders, "style": style},
+            **({"sensors": noisy} if noisy else {}),
+            "configs": [{"id": f"c{c:02d}", "placement": p.as_dict()} for c, p in enumerate(placements)],
+            "demos": [{"id": j[0], "config": f"c{int(j[0][6:8]):02d}"} for j in jobs if j[0] in results],
+            **({"lost": lost} if lost else {}),
+        }
+        write_mapping(folder / "index.yaml", index)
+
+    # Whole or not at all (an interruption leaves an earlier folder as it was, never old and new
+    # demos mixed under the old index).
+    replace_folder(out, record_into)
     complete = sum(1 for p in results.values() if p["complete"])
     return {"demos": len(jobs), "complete": complete, "lost": lost, "out": str(out)}

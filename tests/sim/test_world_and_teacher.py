@@ -139,3 +139,23 @@ def test_a_demo_set_mixes_its_orders_by_each_demo_s_seed():
     assert 70 < drawn.count("water_first") < 130
     assert drawn == [demo_order(s, orders) for s in range(200)]  # the seed alone decides
     assert {demo_order(s, ("water_first",)) for s in range(20)} == {"water_first"}
+
+
+def test_an_interrupted_demo_set_leaves_the_earlier_folder_as_it_was(tmp_path):
+    import pytest
+
+    from sim.generate import generate_demos
+
+    out = tmp_path / "demos"
+    out.mkdir()
+    (out / "index.yaml").write_text("format: skilligent.demo-index/1\n")
+    before = sorted(p.name for p in out.iterdir())
+
+    def interrupt(done, total):
+        raise KeyboardInterrupt  # Ctrl-C once the first demo is written
+
+    with pytest.raises(KeyboardInterrupt):
+        generate_demos(out, configs=1, per_config=2, seed=0, progress=interrupt)
+    assert sorted(p.name for p in out.iterdir()) == before
+    assert (out / "index.yaml").read_text() == "format: skilligent.demo-index/1\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["demos"]  # no temporary folder left behind
