@@ -89,6 +89,7 @@ def affordance_quality(tuples: TupleSet, placement: np.ndarray, recording: np.nd
         "calibration_mixture_candidate": calibration(affs, tuples, test, mixture=True),
         "hidden_nodes": hidden,
         "effect_prediction": effect_prediction(affs, tuples, test, train, learner.clustering_.bands_),
+        "floor_values": dict(FLOORS),
         "floors": {"ece_at_most_0.05": raw["ece"] <= FLOORS["ece"],
                    "calibrated_ece_at_most_0.05": calibrated["ece"] <= FLOORS["ece"],
                    "hidden_nodes_at_least_0.95": all(h["accuracy"] >= FLOORS["hidden_nodes"] for h in hidden.values())},

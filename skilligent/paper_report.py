@@ -120,9 +120,6 @@ def _training(results: dict, figure: str | None) -> list[str]:
     return lines + ([""] + ([f"![success against the number of demonstrations]({figure})", ""] if figure else []))
 
 
-QUALITY_FLOORS = {"ece": 0.05, "hidden_nodes": 0.95}
-
-
 def _quality(results: dict, figure: str | None) -> list[str]:
     quality = results.get("quality", {})
     if not quality:
@@ -145,8 +142,10 @@ def _quality(results: dict, figure: str | None) -> list[str]:
         lines.append(f"| {seed} | {q['held_out_tuples']} | {q['calibration']['ece']:.3f} | "
                      f"{q['calibration_isotonic']['ece']:.3f} | {low[1]['accuracy']:.3f} ({low[0]}) | "
                      f"{e['accuracy']:.3f} | {e['majority_baseline']:.3f} |")
-    lines += ["", f"Floors: ECE at most {QUALITY_FLOORS['ece']}, hidden nodes at least {QUALITY_FLOORS['hidden_nodes']} "
-              "per variable.", ""]
+    floors = next((q["floor_values"] for q in quality.values() if "floor_values" in q), None)
+    if floors:
+        lines += ["", f"Floors: ECE at most {floors['ece']}, hidden nodes at least {floors['hidden_nodes']} "
+                  "per variable.", ""]
     return lines + ([f"![reliability diagrams]({figure})", ""] if figure else [])
 
 
