@@ -86,3 +86,16 @@ def test_a_bad_campaign_names_the_field(tmp_path):
         with pytest.raises(ModelFileError, match=re.escape(field)):
             load_campaign(path)
     assert main(["paper", "--out", str(tmp_path / "none"), "--plot-only"]) == 2
+
+
+def test_the_committed_report_is_its_json_rebuilt(tmp_path):
+    """docs/paper holds the full campaign's report: rebuilt from its results.json alone it is the same text."""
+    import shutil
+
+    committed = ROOT / "docs" / "paper"
+    shutil.copy(committed / "results.json", tmp_path / "results.json")
+    assert main(["paper", "--out", str(tmp_path), "--plot-only"]) == 0
+    assert (tmp_path / "report.md").read_text() == (committed / "report.md").read_text()
+    results = json.loads((committed / "results.json").read_text())
+    assert results["campaign"]["quick"] is False
+    assert sum(s["trials"] for s in results["perturbations_pooled"].values()) == 3000
