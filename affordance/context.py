@@ -9,11 +9,13 @@ means the action's outcome is not there (a teabag knocked out of the cup); outsi
 second kind, only that the placement is new (``AffordanceEvaluator``'s ``outlier`` forgives
 those alone).
 
-Per cluster, action and distance: the spread of the post-values relative to that distance's
-spread over all tuples. A distance the action fixes has a spread of a few percent, one the
-placement sets of tens of percent; the split between the groups is read from the data
-(:func:`affordance.magnitudes.log_two_means_split`: a mixture's posterior crossing fell into the
-tail of one-placement actions, whose spreads are thousandths).
+Per cluster, action and distance: the spread of the post-values relative to the spread of that
+distance in the situations before the actions (every tuple's pre-configuration: what placements
+and earlier steps give it). A distance the action fixes has a spread of a few percent, one the
+placement sets of tens of percent; the split is the lower edge of the group of largest spreads,
+read from the data (:func:`affordance.magnitudes.largest_group_edge`: as many groups as BIC finds,
+so the spreads of a hand holding an object, thousandths, form a group of their own and do not drag
+the split into the fixed relations, as a two-means split did on four of five demonstration sets).
 """
 from __future__ import annotations
 
@@ -21,16 +23,19 @@ from typing import Sequence
 
 import numpy as np
 
-from affordance.magnitudes import log_two_means_split
+from affordance.magnitudes import largest_group_edge
 from affordance.tuples import TupleSet
 
 
 def spread_ratios(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3
                   ) -> list[dict[str, np.ndarray]]:
     """Per cluster, per action of at least ``min_support`` tuples: the std of its post-values over
-    the std of all values, per continuous variable, shape (n_continuous,)."""
+    the std of every tuple's pre-value, per continuous variable, shape (n_continuous,)."""
     cont = [j for j, v in enumerate(tuples.variables) if not v.discrete]
-    overall = np.array([np.std(np.concatenate([tuples.Z[:, j], tuples.Y[:, j]])) for j in cont])
+    # The pre-values only: with the post-values in, the fixed values of one action (the teabag in
+    # the cup) widen the spread another action leaves as the placement had it, and its ratio falls
+    # from about 1 towards the fixed ones.
+    overall = np.array([np.std(tuples.Z[:, j]) for j in cont])
     labels = np.asarray(tuples.labels)
     out = []
     for m in members:
@@ -51,6 +56,6 @@ def fixed_distances(tuples: TupleSet, members: Sequence[np.ndarray], min_support
     cont = [v.name for v in tuples.variables if not v.discrete]
     ratios = spread_ratios(tuples, members, min_support)
     every = np.concatenate([r for per in ratios for r in per.values()] or [np.zeros(0)])
-    split = log_two_means_split(every, 0.0, seed)
+    split = largest_group_edge(every, 0.0, seed)
     return [{a: [n for n, r in zip(cont, row) if split is not None and r < split] for a, row in per.items()}
             for per in ratios]

@@ -5,7 +5,7 @@ import pytest
 from affordance.context import fixed_distances
 from affordance.files import affordance_from_dict, affordance_to_dict
 from affordance.learning import AffordanceLearner
-from affordance.magnitudes import log_two_means_split
+from affordance.magnitudes import largest_group_edge
 from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from modelio import ModelFileError
@@ -38,14 +38,16 @@ def test_an_action_fixes_the_distances_it_sets_the_same_way_every_time():
     assert fixed_distances(tuples.subset(grasp), [grasp]) == [{"grasp": []}]
 
 
-def test_the_two_means_split_ignores_a_tail_of_tiny_spreads():
+def test_the_large_groups_edge_is_not_dragged_by_a_tail_of_tiny_spreads():
+    # Like the tea-service spreads: a fifth of them a hand holding an object (thousandths), the fixed
+    # relations at a few percent, the placement-set ones at tens of percent, the two overlapping.
     rng = np.random.default_rng(3)
-    small, large = 10 ** rng.normal(-1.3, 0.15, 60), 10 ** rng.normal(-0.4, 0.2, 200)
-    tail = 10 ** rng.uniform(-4, -2, 12)  # one-placement actions
-    split = log_two_means_split(np.concatenate([small, large, tail]))
-    assert small.max() * 0.5 < split < large.min() * 2 and split > 0.03
-    assert log_two_means_split(10 ** rng.normal(-1, 0.2, 100)) is None  # one group
-    assert log_two_means_split([0.1, 0.5]) is None  # too few
+    small, large = 10 ** rng.normal(-1.25, 0.12, 150), 10 ** rng.normal(-0.45, 0.2, 300)
+    tail = 10 ** rng.normal(-2.4, 0.3, 120)
+    edge = largest_group_edge(np.concatenate([small, large, tail]))
+    assert np.mean(small < edge) > 0.9 and np.mean(large > edge) > 0.9 and np.all(tail < edge)
+    assert largest_group_edge(10 ** rng.normal(-1, 0.2, 100)) is None  # one group
+    assert largest_group_edge([0.1, 0.5]) is None  # too few
 
 
 def test_fixed_is_validated_on_load():

@@ -11,9 +11,10 @@ cluster:
   primitives: {m00: 45, m21: 10, m20: 5}
   fixed:
     m00: [teabag_distance]
-    m21: [cup_distance, kettle_distance, cup_kettle_distance]
-    m20: [kettle_distance, hand_distance, teabag_cup_distance, cup_kettle_distance, cup_hand_distance,
-      kettle_hand_distance]
+    m21: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
+    m20: [cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance, cup_kettle_distance,
+      cup_hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

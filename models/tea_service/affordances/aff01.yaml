@@ -10,7 +10,8 @@ cluster:
   count: 10
   primitives: {m01: 10}
   fixed:
-    m01: [teabag_distance, cup_distance, teabag_cup_distance]
+    m01: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

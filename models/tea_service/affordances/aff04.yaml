@@ -10,8 +10,8 @@ cluster:
   count: 60
   primitives: {m04: 50, m03: 9, m26: 1}
   fixed:
-    m04: [teabag_distance, cup_distance]
-    m03: [teabag_distance]
+    m04: [teabag_distance, cup_distance, teabag_cup_distance]
+    m03: [teabag_distance, kettle_distance, teabag_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

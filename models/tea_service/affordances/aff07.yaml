@@ -10,7 +10,7 @@ cluster:
   count: 50
   primitives: {m07: 50}
   fixed:
-    m07: [teabag_cup_distance]
+    m07: [kettle_distance, teabag_cup_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

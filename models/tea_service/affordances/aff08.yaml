@@ -10,7 +10,7 @@ cluster:
   count: 13
   primitives: {m08: 11, m21: 2}
   fixed:
-    m08: [kettle_distance]
+    m08: [kettle_distance, teabag_cup_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

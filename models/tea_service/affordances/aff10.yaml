@@ -10,8 +10,8 @@ cluster:
   count: 12
   primitives: {m10: 8, m06: 4}
   fixed:
-    m10: [kettle_distance, teabag_cup_distance]
-    m06: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance]
+    m10: [cup_distance, kettle_distance, teabag_cup_distance]
+    m06: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

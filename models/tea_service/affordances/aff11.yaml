@@ -10,8 +10,9 @@ cluster:
   count: 65
   primitives: {m11: 50, m16: 15}
   fixed:
-    m11: [kettle_distance, teabag_cup_distance]
-    m16: [cup_distance, kettle_distance, teabag_cup_distance]
+    m11: [cup_distance, kettle_distance, teabag_cup_distance]
+    m16: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -11,9 +11,12 @@ cluster:
   primitives: {m22: 49, m12: 39, m17: 34, m24: 11, m01: 1}
   fixed:
     m12: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
-    m17: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
-    m22: [cup_distance, kettle_distance]
-    m24: [cup_distance, kettle_distance, cup_kettle_distance]
+    m17: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
+    m22: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
+    m24: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -10,8 +10,10 @@ cluster:
   count: 68
   primitives: {m21: 38, m16: 30}
   fixed:
-    m16: [cup_distance, kettle_distance, teabag_cup_distance]
-    m21: [cup_distance, kettle_distance]
+    m16: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
+    m21: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

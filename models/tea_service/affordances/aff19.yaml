@@ -10,7 +10,7 @@ cluster:
   count: 41
   primitives: {m20: 41}
   fixed:
-    m20: [kettle_distance, teabag_cup_distance]
+    m20: [cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

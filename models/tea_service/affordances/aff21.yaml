@@ -10,7 +10,8 @@ cluster:
   count: 39
   primitives: {m24: 39}
   fixed:
-    m24: [cup_distance, kettle_distance]
+    m24: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -10,8 +10,8 @@ cluster:
   count: 54
   primitives: {m26: 45, m03: 9}
   fixed:
-    m26: [teabag_distance, cup_distance, hand_distance, cup_hand_distance]
-    m03: [teabag_distance]
+    m26: [teabag_distance, cup_distance, hand_distance, teabag_cup_distance, cup_hand_distance]
+    m03: [teabag_distance, kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

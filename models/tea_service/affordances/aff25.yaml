@@ -10,7 +10,7 @@ cluster:
   count: 50
   primitives: {m28: 50}
   fixed:
-    m28: [cup_distance, hand_distance, cup_hand_distance]
+    m28: [cup_distance, hand_distance, teabag_cup_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

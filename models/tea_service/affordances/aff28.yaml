@@ -10,7 +10,7 @@ cluster:
   count: 7
   primitives: {m10: 7}
   fixed:
-    m10: [kettle_distance]
+    m10: [cup_distance, kettle_distance, teabag_cup_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -11,7 +11,7 @@ cluster:
   primitives: {m03: 5, m26: 4}
   fixed:
     m03: [teabag_distance]
-    m26: [cup_distance, hand_distance, cup_hand_distance]
+    m26: [teabag_distance, cup_distance, hand_distance, teabag_cup_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

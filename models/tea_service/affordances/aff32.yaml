@@ -10,7 +10,8 @@ cluster:
   count: 10
   primitives: {m23: 10}
   fixed:
-    m23: [cup_distance, kettle_distance, cup_kettle_distance]
+    m23: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -11,8 +11,8 @@ cluster:
   primitives: {m01: 39, m17: 3}
   fixed:
     m01: [teabag_distance]
-    m17: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
-      cup_kettle_distance]
+    m17: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -10,9 +10,11 @@ cluster:
   count: 25
   primitives: {m17: 10, m12: 10, m16: 5}
   fixed:
-    m17: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
+    m17: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      cup_kettle_distance]
     m12: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
-    m16: [cup_distance, kettle_distance, hand_distance, cup_hand_distance, kettle_hand_distance]
+    m16: [cup_distance, kettle_distance, hand_distance, teabag_cup_distance, cup_kettle_distance, cup_hand_distance,
+      kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

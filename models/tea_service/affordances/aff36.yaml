@@ -10,7 +10,7 @@ cluster:
   count: 34
   primitives: {m19: 34}
   fixed:
-    m19: [cup_distance, kettle_distance, teabag_cup_distance]
+    m19: [cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -10,8 +10,9 @@ cluster:
   count: 11
   primitives: {m14: 6, m13: 5}
   fixed:
-    m14: [cup_distance, kettle_distance, teabag_cup_distance]
-    m13: [cup_distance, kettle_distance, hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
+    m14: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
+    m13: [cup_distance, kettle_distance, hand_distance, teabag_cup_distance, cup_kettle_distance, cup_hand_distance,
+      kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

@@ -10,7 +10,7 @@ cluster:
   count: 3
   primitives: {m18: 3}
   fixed:
-    m18: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance]
+    m18: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact

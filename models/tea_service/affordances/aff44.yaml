@@ -10,7 +10,7 @@ cluster:
   count: 4
   primitives: {m05: 4}
   fixed:
-    m05: [cup_distance, teabag_cup_distance]
+    m05: [cup_distance, teabag_cup_distance, teabag_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.002241168301703248}
 - name: teabag_contact
