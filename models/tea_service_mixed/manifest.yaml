@@ -81,6 +81,7 @@ files:
   graph: graph.graphml
   table: table.txt
   skills: skills.yaml
+  calibration: calibration.yaml
 summary:
   primitives: 35
   tuples: 1550

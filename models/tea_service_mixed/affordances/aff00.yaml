@@ -10,9 +10,11 @@ cluster:
   count: 32
   primitives: {m22: 16, m01: 11, m14: 4, m00: 1}
   fixed:
-    m01: [kettle_distance]
-    m14: [teabag_distance, kettle_distance, cup_kettle_distance]
-    m22: [cup_distance, kettle_distance]
+    m01: [cup_distance, kettle_distance, hand_distance, kettle_hand_distance]
+    m14: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance]
+    m22: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,9 +10,10 @@ cluster:
   count: 63
   primitives: {m04: 46, m09: 8, m05: 8, m22: 1}
   fixed:
-    m04: [kettle_distance]
-    m09: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
-    m05: [cup_distance, kettle_distance]
+    m04: [cup_distance, kettle_distance, hand_distance]
+    m09: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
+    m05: [cup_distance, kettle_distance, hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

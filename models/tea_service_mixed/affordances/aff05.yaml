@@ -13,20 +13,28 @@ cluster:
   primitives: {m23: 42, m05: 32, m34: 24, m10: 22, m25: 18, m32: 16, m33: 14, m15: 13, m19: 7, m24: 6,
     m04: 4, m27: 3, m11: 2, m28: 1}
   fixed:
-    m05: [cup_distance, kettle_distance]
-    m10: [cup_distance, kettle_distance, cup_kettle_distance]
-    m15: [teabag_distance]
-    m19: [teabag_distance]
-    m23: [cup_distance, kettle_distance, cup_kettle_distance]
-    m24: [kettle_distance]
-    m33: [kettle_distance]
-    m34: [hand_distance, cup_hand_distance]
-    m25: [kettle_distance]
-    m32: [kettle_distance]
-    m04: [teabag_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_hand_distance, kettle_hand_distance]
-    m27: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+    m05: [cup_distance, kettle_distance, hand_distance, cup_kettle_distance, cup_hand_distance]
+    m10: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_kettle_distance, teabag_hand_distance,
+      cup_kettle_distance]
+    m15: [teabag_distance, kettle_distance, teabag_hand_distance, cup_hand_distance]
+    m19: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
       teabag_hand_distance, cup_hand_distance]
+    m23: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m24: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m33: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m34: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_hand_distance]
+    m25: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m32: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m04: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
+    m27: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

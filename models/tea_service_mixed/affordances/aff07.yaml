@@ -10,7 +10,7 @@ cluster:
   count: 43
   primitives: {m07: 43}
   fixed:
-    m07: [cup_distance, kettle_distance, cup_kettle_distance]
+    m07: [teabag_distance, cup_distance, kettle_distance, hand_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

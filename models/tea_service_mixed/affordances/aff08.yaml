@@ -10,7 +10,7 @@ cluster:
   count: 53
   primitives: {m08: 50, m03: 2, m21: 1}
   fixed:
-    m08: [cup_distance, kettle_distance]
+    m08: [teabag_distance, cup_distance, kettle_distance, hand_distance, cup_kettle_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

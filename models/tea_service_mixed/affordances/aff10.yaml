@@ -11,7 +11,8 @@ cluster:
   primitives: {m11: 39, m10: 3}
   fixed:
     m11: [cup_distance, kettle_distance, cup_kettle_distance]
-    m10: [cup_distance, kettle_distance, hand_distance, cup_kettle_distance, kettle_hand_distance]
+    m10: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_hand_distance, cup_kettle_distance,
+      cup_hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

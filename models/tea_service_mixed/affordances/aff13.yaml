@@ -10,8 +10,10 @@ cluster:
   count: 27
   primitives: {m13: 14, m14: 9, m30: 3, m15: 1}
   fixed:
-    m14: [teabag_distance, cup_kettle_distance]
-    m13: [cup_kettle_distance]
+    m14: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m13: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
     m30: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
       teabag_hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
 variables:

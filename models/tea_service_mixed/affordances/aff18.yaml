@@ -10,10 +10,13 @@ cluster:
   count: 49
   primitives: {m30: 21, m22: 17, m13: 8, m14: 3}
   fixed:
-    m22: [cup_distance, kettle_distance, teabag_kettle_distance, cup_kettle_distance]
-    m30: [teabag_distance]
-    m13: []
-    m14: [cup_kettle_distance]
+    m22: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m30: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance]
+    m13: [teabag_distance, cup_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
+    m14: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,8 +10,10 @@ cluster:
   count: 37
   primitives: {m24: 34, m25: 3}
   fixed:
-    m24: [cup_distance, kettle_distance]
-    m25: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance]
+    m24: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m25: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

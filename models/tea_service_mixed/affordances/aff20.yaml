@@ -10,9 +10,12 @@ cluster:
   count: 43
   primitives: {m25: 26, m32: 9, m33: 8}
   fixed:
-    m25: [cup_distance, kettle_distance]
-    m32: [teabag_distance, cup_distance, kettle_distance, cup_kettle_distance]
-    m33: [kettle_distance]
+    m25: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
+    m32: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance]
+    m33: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

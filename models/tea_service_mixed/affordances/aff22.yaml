@@ -10,8 +10,10 @@ cluster:
   count: 44
   primitives: {m27: 40, m17: 3, m22: 1}
   fixed:
-    m27: [cup_distance, hand_distance, cup_hand_distance]
-    m17: [teabag_distance]
+    m27: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_hand_distance]
+    m17: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

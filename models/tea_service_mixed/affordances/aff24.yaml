@@ -10,8 +10,10 @@ cluster:
   count: 53
   primitives: {m29: 48, m21: 5}
   fixed:
-    m29: [cup_distance, hand_distance, cup_hand_distance]
-    m21: [teabag_cup_distance]
+    m29: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_hand_distance]
+    m21: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

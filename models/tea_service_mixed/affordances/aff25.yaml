@@ -10,7 +10,7 @@ cluster:
   count: 7
   primitives: {m00: 4, m01: 2, m21: 1}
   fixed:
-    m00: []
+    m00: [teabag_distance, cup_distance, kettle_distance, hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,7 @@ cluster:
   count: 16
   primitives: {m02: 16}
   fixed:
-    m02: [kettle_distance]
+    m02: [cup_distance, kettle_distance, hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,7 @@ cluster:
   count: 19
   primitives: {m17: 19}
   fixed:
-    m17: [teabag_distance]
+    m17: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

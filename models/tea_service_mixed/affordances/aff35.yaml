@@ -10,9 +10,12 @@ cluster:
   count: 24
   primitives: {m09: 14, m22: 6, m14: 4}
   fixed:
-    m14: [teabag_distance]
-    m09: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
-    m22: [cup_distance, kettle_distance, cup_kettle_distance]
+    m14: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, kettle_hand_distance]
+    m09: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance]
+    m22: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

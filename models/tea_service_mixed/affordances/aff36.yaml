@@ -10,7 +10,8 @@ cluster:
   count: 11
   primitives: {m15: 11}
   fixed:
-    m15: [teabag_distance]
+    m15: [teabag_distance, kettle_distance, teabag_kettle_distance, teabag_hand_distance, cup_kettle_distance,
+      cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,7 @@ cluster:
   count: 21
   primitives: {m16: 21}
   fixed:
-    m16: [teabag_distance]
+    m16: [teabag_distance, kettle_distance, hand_distance, teabag_kettle_distance, teabag_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,7 @@ cluster:
   count: 25
   primitives: {m01: 23, m15: 2}
   fixed:
-    m01: [kettle_distance]
+    m01: [cup_distance, kettle_distance, hand_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

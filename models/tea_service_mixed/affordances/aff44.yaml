@@ -10,8 +10,10 @@ cluster:
   count: 32
   primitives: {m31: 25, m00: 4, m21: 2, m01: 1}
   fixed:
-    m31: [teabag_cup_distance]
-    m00: []
+    m31: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance]
+    m00: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,8 @@ cluster:
   count: 11
   primitives: {m06: 11}
   fixed:
-    m06: [cup_distance, kettle_distance, teabag_cup_distance, cup_kettle_distance]
+    m06: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,8 +10,9 @@ cluster:
   count: 7
   primitives: {m07: 4, m06: 3}
   fixed:
-    m07: [cup_distance, kettle_distance]
-    m06: [cup_distance, kettle_distance, hand_distance, teabag_cup_distance, cup_kettle_distance, cup_hand_distance]
+    m07: [teabag_distance, cup_distance, kettle_distance, hand_distance, cup_kettle_distance]
+    m06: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,7 @@ cluster:
   count: 18
   primitives: {m03: 18}
   fixed:
-    m03: [kettle_distance]
+    m03: [cup_distance, kettle_distance, hand_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,8 +10,9 @@ cluster:
   count: 41
   primitives: {m12: 33, m21: 8}
   fixed:
-    m12: [cup_distance, kettle_distance, cup_kettle_distance]
-    m21: [teabag_cup_distance]
+    m12: [cup_distance, kettle_distance, cup_kettle_distance, cup_hand_distance]
+    m21: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

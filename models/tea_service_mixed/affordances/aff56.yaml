@@ -10,8 +10,9 @@ cluster:
   count: 17
   primitives: {m03: 13, m21: 4}
   fixed:
-    m21: [teabag_distance, cup_distance, teabag_cup_distance]
-    m03: [kettle_distance]
+    m21: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
+      teabag_hand_distance, cup_hand_distance]
+    m03: [cup_distance, kettle_distance, hand_distance, cup_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

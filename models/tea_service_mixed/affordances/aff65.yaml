@@ -10,7 +10,7 @@ cluster:
   count: 8
   primitives: {m11: 8}
   fixed:
-    m11: [cup_distance, kettle_distance]
+    m11: [cup_distance, kettle_distance, cup_kettle_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,7 @@ cluster:
   count: 3
   primitives: {m17: 3}
   fixed:
-    m17: [teabag_distance]
+    m17: [teabag_distance, kettle_distance, hand_distance, teabag_kettle_distance, teabag_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact

@@ -10,7 +10,8 @@ cluster:
   count: 4
   primitives: {m02: 4}
   fixed:
-    m02: [kettle_distance]
+    m02: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_kettle_distance, teabag_hand_distance,
+      cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
 variables:
 - {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
 - name: teabag_contact
