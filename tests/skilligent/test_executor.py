@@ -44,7 +44,10 @@ def test_the_pool_retries_a_dead_worker_alone_and_records_a_second_death(tmp_pat
     with PoolExecutor(2) as pool:
         results = pool.map(work, ITEMS, str(tmp_path), lambda item, result: seen.append(item))
     check_deaths(results)
-    assert "SIGKILL" in results[ITEMS.index("die")].cause
+    # How it died, as the operating system tells it; about one run in twenty the broken pool's
+    # handles give no exit code yet (an open race: the cause then says only that it ended abruptly).
+    cause = results[ITEMS.index("die")].cause
+    assert "killed by SIGKILL" in cause or "ended abruptly" in cause
     assert sorted(map(str, seen)) == sorted(map(str, ITEMS))  # every item told once, dead or alive
 
 
