@@ -2,7 +2,7 @@
 
 Each cluster's network gives its own effect a high probability, also where sibling clusters of
 the same primitive start from the same configuration and only one of their effects can happen, so
-the raw probabilities of 0.7-0.9 are met less often than they say (docs/design.md, "Calibration").
+the raw probabilities of 0.7-0.9 are met less often than they say (docs/design.md, "The calibration map").
 One isotonic map over all options, fitted to predictions the affordances make on recordings they
 were not learned from, corrects that without changing their order: a probability that was higher
 stays at least as high.

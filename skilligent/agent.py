@@ -252,6 +252,9 @@ class Agent:
         self.hand = hand
         # The action probabilities through the models' calibration map (affordance.calibration).
         self._calibration = getattr(models, "calibration", None) if "calibrated" in self.rules else None
+        if "calibrated" in self.rules and self._calibration is None:
+            # Otherwise an ablation labelled "calibrated" would run on the raw probabilities.
+            raise ValueError("the rule 'calibrated' needs models with a calibration map (calibration.yaml)")
         self._yaw = 0.0  # the running skill's turn of the hand about the vertical (see "Grasp yaw")
         self.models = models
         self.ik, self.fk = ik, fk

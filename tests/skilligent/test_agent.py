@@ -250,6 +250,10 @@ def test_the_calibrated_rule_passes_the_action_probabilities_through_the_models_
     assert np.allclose(calibrated, models.calibration.transform(raw)) and not np.allclose(calibrated, raw)
     order = np.argsort(raw)
     assert np.all(np.diff(calibrated[order]) >= 0)
+    from dataclasses import replace
+
+    with pytest.raises(ValueError, match="calibration map"):  # a folder written before the map
+        Agent(replace(models, calibration=None), world.ik, rules=["calibrated"])
 
 
 def test_without_pre_emption_a_skill_whose_teabag_is_snatched_runs_to_its_end(models):
