@@ -172,6 +172,27 @@ class AffordanceEvaluator:
         values, observed = parse_evidence(self.variables, evidence, self._index)
         return self._per_variable(values, observed, outlier)
 
+    def placement_robust(self, evidence: Mapping[str, Any], outlier: float) -> np.ndarray:
+        """Action probability of every option, shape (n_options,), robust to a new placement.
+
+        With probability ``outlier`` the placement is one the affordance was not learned on; then
+        every observed distance the option's demonstrations did not fix says nothing at once (its
+        missing-reading answer), while the fixed distances and the discrete readings count as
+        always. One event for the whole placement, not one per reading: a teabag knocked to a new
+        spot moves four distances out of range together, and the per-reading mixture of
+        :meth:`variable_probabilities` would price that as four independent surprises (1e-12).
+        """
+        if not 0.0 <= outlier < 1.0:
+            raise ValueError(f"outlier must be in [0, 1), got {outlier}")
+        values, observed = parse_evidence(self.variables, evidence, self._index)
+        P = self._per_variable(values, observed)
+        cont = P[:, self._cont]
+        forgiven = observed[self._cont] & self._forgive
+        held = np.prod(P[:, self._disc], axis=1) * np.prod(np.where(forgiven, 1.0, cont), axis=1)
+        learned = np.prod(np.where(forgiven, cont, 1.0), axis=1)
+        novel = np.prod(np.where(forgiven, self._p_miss, 1.0), axis=1)
+        return held * ((1.0 - outlier) * learned + outlier * novel)
+
     def _per_variable(self, values: np.ndarray, observed: np.ndarray, outlier: float = 0.0) -> np.ndarray:
         out = np.empty((len(self.options), len(self.variables)))
         if self._disc:

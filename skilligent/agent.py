@@ -37,17 +37,19 @@ Choices (docs/design.md, "Skill inference"):
 * Order: after a skill, a successor of its option in the graph is chosen if its mhat is within
   ``margin`` (10x) of the most motivated option's, both in a lenient view: postconditions widened
   to tolerance intervals (:mod:`affordance.tolerance`; an interval estimated from 35 tuples covers
-  fewer new placements than it covers of its own tuples), and robust to one reading outside an
-  option's learned range (``OUTLIER``; an unseen placement often puts the successor a millimetre
-  outside). Among several successors, the one of highest robust probability times the count of
-  its edge (the transition prior: with the weight unseen, pouring on and tilting back look
-  alike). The demonstrated order is left only when the situation clearly says so (a person did
-  the next step). When no option is motivated at all (every m exactly zero: an effect interval
-  that misses a postcondition gives exactly 0, which is routine once a person has intervened),
-  the successor is weighed against the task's first step (the start of the graph's most frequent
-  path): continue the demonstrated order or start over. MVP's forward flow alone lets an option
-  two steps ahead win whenever it is a little more probable, and skipping a clearance move (lift
-  after letting go) drags the open hand through the kettle.
+  fewer new placements than it covers of its own tuples), and robust to a placement outside an
+  option's learned ranges (``OUTLIER``; an unseen placement often puts the successor a millimetre
+  outside): one surprise per placement, whatever the number of the option's unfixed distances it
+  puts out of range (``outliers="placement"``, :meth:`AffordanceEvaluator.placement_robust`), or
+  one per reading (``"reading"``, the earlier view). Among several successors, the one of highest
+  robust probability times the count of its edge (the transition prior: with the weight unseen,
+  pouring on and tilting back look alike). The demonstrated order is left only when the situation
+  clearly says so (a person did the next step). When no option is motivated at all (every m exactly
+  zero: an effect interval that misses a postcondition gives exactly 0, which is routine once a
+  person has intervened), the successor is weighed against the task's first step (the start of the
+  graph's most frequent path): continue the demonstrated order or start over. MVP's forward flow
+  alone lets an option two steps ahead win whenever it is a little more probable, and skipping a
+  clearance move (lift after letting go) drags the open hand through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive, or
   the one before it, are not candidates (in the aligned demonstrations every primitive occurs
   once per service; A, B, A, B is a loop, not a task). A DMP run again from its own goal does
@@ -108,6 +110,7 @@ DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp")
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
 YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yields (one bad reading is not enough)
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
+OUTLIER_MODES = ("placement", "reading")  # one event per placement, or one per reading (see "Order")
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
 
 
@@ -242,12 +245,17 @@ class Agent:
         The hand's and the entities' sizes, for ``turn_grasp`` (:mod:`skilligent.grasp_yaw`): the
         open hand going down to a turnable object turns a quarter when that clears a neighbour
         the demonstrated yaw would strike. Without it the rule does nothing.
+    outliers : {"placement", "reading"}
+        The order rule's view of distances outside an option's learned ranges (see "Order").
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
                  unavailable: Iterable[str] = (), fk: Callable | None = None,
                  rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion", plan: Sequence[str] | None = None,
-                 hand: HandGeometry | None = None):
+                 hand: HandGeometry | None = None, outliers: str = "placement"):
+        if outliers not in OUTLIER_MODES:
+            raise ValueError(f"outliers must be one of {OUTLIER_MODES}, got {outliers!r}")
+        self.outliers = outliers
         self.rules = frozenset(rule_set(rules))
         self.hand = hand
         # The action probabilities through the models' calibration map (affordance.calibration).
@@ -396,7 +404,8 @@ class Agent:
             elif self.running is None:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
-                robust = np.prod(self._lenient.variable_probabilities(evidence, OUTLIER), axis=1)
+                robust = (self._lenient.placement_robust(evidence, OUTLIER) if self.outliers == "placement"
+                          else np.prod(self._lenient.variable_probabilities(evidence, OUTLIER), axis=1))
                 # Re-rank without the primitives that just ended (see "No immediate repeat") and
                 # those the hand's state rules out (see "Hand state").
                 excluded = self._unavailable_now()

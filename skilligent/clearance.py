@@ -153,10 +153,13 @@ class Watch:
 
     def carried(self, positions: Mapping[str, np.ndarray], ee: np.ndarray) -> set[str]:
         """The robot's own load: entities at the grasp point (within the allowed change of it) or
-        that moved with it since the start (their offset from it changed by less than the allowed
-        change while they moved by more; a kettle turning in the grip may do either)."""
+        that moved with it since the start (their distance from it changed by less than the allowed
+        change while both moved by more). The distance, not the world-frame offset: the hand turns
+        as it carries, and the offset turns with it (by 2 cm in a carry of 18 cm, development seed
+        5: the kettle was not the robot's load, and the carry's retreat ran after it)."""
         threshold = self.threshold
         ee = np.asarray(ee, dtype=float)
+        moved = float(distance(ee, self.ee)) > threshold
         out = set()
         for e, p0 in self.positions.items():
             p = positions.get(e)
@@ -164,7 +167,8 @@ class Watch:
                 continue
             if float(distance(p, ee)) < threshold:
                 out.add(e)
-            elif float(distance(p, p0)) > threshold and float(distance(np.asarray(p) - ee, p0 - self.ee)) < threshold:
+            elif (moved and float(distance(p, p0)) > threshold
+                  and abs(float(distance(p, ee)) - float(distance(p0, self.ee))) < threshold):
                 out.add(e)
         return out
 

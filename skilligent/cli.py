@@ -72,6 +72,9 @@ def main(argv: list[str] | None = None) -> int:
                                                 "(GraphML, YAML, or a letter graph: models/tea_service/graphs/)")
     ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
                     help="motivation from the active option: the paper's recursion (default) or the source variant")
+    ev.add_argument("--outliers", choices=["placement", "reading"], default="placement",
+                    help="distances outside an option's learned range: one surprise per placement (default) or "
+                         "one per reading")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
     tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")
     tea.add_argument("--models", default="data/models", help="model folder to learn into")
@@ -265,7 +268,7 @@ def _checked_scenarios(paths) -> list:
 
 def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, progress, json_path, decay: float = 0.5,
               rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random",
-              graph: str = "") -> dict:
+              graph: str = "", outliers: str = "placement") -> dict:
     """Run and report an evaluation on ``executor``. The JSON at ``json_path`` holds only what the
     seeds fix (the same bytes on any executor and number of workers); the wall-clock times go beside
     it, into ``<name>.timing.json``."""
@@ -282,7 +285,8 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
     interrupted = False
     try:
         results = evaluate(models, paths, trials, seed, progress=progress, decay=decay, rules=rules, mvp=mvp,
-                           sensors=sensors, placements=placements, graph=graph, executor=executor)
+                           sensors=sensors, placements=placements, graph=graph, executor=executor,
+                           outliers=outliers)
     except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
         results, interrupted = stop.results, True
         print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
@@ -292,7 +296,8 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
     print(table(summary))
     episodes, wall_times = split_timing(results)
     report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
-              "mvp": mvp, "sensors": sensors, "placements": placements, "graph": graph, "interrupted": interrupted,
+              "mvp": mvp, "sensors": sensors, "placements": placements, "graph": graph, "outliers": outliers,
+              "interrupted": interrupted,
               "summary": summary, "episodes": episodes}
     timing = {"executor": where, "wall_s": round(wall, 1), "episodes_per_min": round(60 * len(results) / wall, 2),
               "episode_wall_s": [round(t, 3) for t in wall_times]}
@@ -317,7 +322,7 @@ def _eval(args) -> int:
     paths = _checked_scenarios(_scenario_paths(args.scenarios))
     with _executor(args) as executor:
         report = _evaluate(args.models, paths, args.trials, seed, executor, _progress(args), args.json, args.decay, rules,
-                           args.mvp, args.sensors, args.placements, args.graph)
+                           args.mvp, args.sensors, args.placements, args.graph, args.outliers)
     return 130 if report["interrupted"] else 0
 
 

@@ -102,10 +102,10 @@ def hand_geometry() -> HandGeometry:
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
                  trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
                  mvp: str = "recursion", sensors: str = "models", plan: Sequence[str] = (),
-                 reach: str = "") -> tuple[EpisodeResult, Trace]:
+                 reach: str = "", outliers: str = "placement") -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given).
-    ``decay``, ``rules`` and ``mvp`` are the agent's (:class:`skilligent.agent.Agent`); ``sensors``
-    the base sensors the scenario's conditions apply to (:func:`base_sensors`). With a ``plan``
+    ``decay``, ``rules``, ``mvp`` and ``outliers`` are the agent's (:class:`skilligent.agent.Agent`);
+    ``sensors`` the base sensors the scenario's conditions apply to (:func:`base_sensors`). With a ``plan``
     (option ids), those skills run alone, in order, with no inference, and the episode succeeds if
     the teacher's grasp begun where the last one ended takes hold of ``reach``
     (:func:`sim.predicates.teabag_graspable`; the teabag is the one entity judged so)."""
@@ -120,7 +120,7 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
         world.sample_hooks.append(watch)
     try:
         agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors, fk=world.fk, rules=rules,
-                      mvp=mvp, plan=list(plan) if plan else None, hand=hand_geometry())
+                      mvp=mvp, plan=list(plan) if plan else None, hand=hand_geometry(), outliers=outliers)
         trace = run_episode(agent, world, scenario, recorder)
         pred = predicates(world)
         if plan:
@@ -177,6 +177,7 @@ class Job:
     graph: str = ""  # another motivation graph file for the models ("": their own)
     plan: tuple[str, ...] = ()  # options to execute alone, with no inference (:func:`run_scenario`)
     reach: str = ""  # the entity the plan must reach
+    outliers: str = "placement"  # the agent's view of readings outside the learned ranges
 
     def files(self) -> list[str]:
         return [self.models_dir, self.scenario_path, *([self.graph] if self.graph else [])]
@@ -201,18 +202,18 @@ def _job(bundle: dict, job: Job) -> dict:
     scenario = trial_scenario(load_scenario(local.scenario_path), job.trial, job.seed, job.placements)
     result, _ = run_scenario(_models(local), scenario, Path(job.scenario_path).stem, job.trial,
                              decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors, plan=job.plan,
-                             reach=job.reach)
+                             reach=job.reach, outliers=job.outliers)
     return {**result.as_dict(), "seed": job.seed}
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
              mvp: str = "recursion", sensors: str = "models", placements: str = "random", graph: str = "",
-             executor: Executor | None = None) -> list[dict]:
+             executor: Executor | None = None, outliers: str = "placement") -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
     independent sets of placements), on ``executor`` (:mod:`skilligent.executor`; by default a
-    local pool of ``workers`` processes, every core if None); ``decay``, ``rules`` and ``mvp`` are
-    the agent's, ``sensors`` the base of the scenarios' sensor conditions (:func:`base_sensors`),
+    local pool of ``workers`` processes, every core if None); ``decay``, ``rules``, ``mvp`` and
+    ``outliers`` are the agent's, ``sensors`` the base of the scenarios' sensor conditions (:func:`base_sensors`),
     ``placements`` how trials place the entities (:func:`trial_scenario`), ``graph`` a motivation
     graph file used instead of the models' own (:meth:`ModelFolder.with_graph`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
@@ -221,7 +222,8 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
     _one_of("placements", placements, PLACEMENTS)
     if graph:  # a bad graph file is reported before any worker starts
         load_model_folder(models_dir).with_graph(graph)
-    jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements, str(graph)) for s in seeds
+    jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements, str(graph),
+                outliers=outliers) for s in seeds
             for p in scenario_paths for k in range(trials)]
     if executor is not None:
         return run_jobs(jobs, executor, progress)

@@ -52,3 +52,37 @@ def test_an_outlier_rate_outside_0_1_is_an_error(tea, bad):
     tuples, _, test, learner = tea
     with pytest.raises(ValueError, match="outlier"):
         AffordanceEvaluator(learner.affordances_).variable_probabilities(_evidence(tuples, test[0]), bad)
+
+
+def test_a_new_placement_is_one_surprise_not_one_per_reading(tea):
+    tuples, _, test, learner = tea
+    ev = AffordanceEvaluator(learner.affordances_, effects=True)
+    cont = [j for j, v in enumerate(tuples.variables) if not v.discrete]
+    disc = [j for j, v in enumerate(tuples.variables) if v.discrete]
+    for shift in (0.0, 5.0):
+        evidence = _evidence(tuples, test[0], shift=shift)
+        plain = ev.variable_probabilities(evidence)
+        assert np.allclose(ev.placement_robust(evidence, 0.0), np.prod(plain, axis=1), rtol=1e-12, atol=0)
+        missing = ev.variable_probabilities({v.name: None for v in tuples.variables})
+        f = ev._forgive
+        kept = np.prod(plain[:, disc], axis=1) * np.prod(np.where(f, 1.0, plain[:, cont]), axis=1)
+        expected = kept * (0.999 * np.prod(np.where(f, plain[:, cont], 1.0), axis=1)
+                           + 1e-3 * np.prod(np.where(f, missing[:, cont], 1.0), axis=1))
+        robust = ev.placement_robust(evidence, 1e-3)
+        assert np.allclose(robust, expected, rtol=1e-12, atol=0)
+        assert np.all((robust >= 0) & (robust <= 1))
+    # Every distance 5 m off: an option whose forgiven distances are all out is bounded below by
+    # one outlier's share (per reading it would be 1e-3 to the power of their number).
+    out = f.sum(axis=1) >= 2
+    assert out.any()
+    per_reading = np.prod(ev.variable_probabilities(evidence, 1e-3), axis=1)
+    floor = 1e-3 * kept * np.prod(np.where(f, missing[:, cont], 1.0), axis=1)
+    assert np.all(robust >= floor * (1 - 1e-12))
+    assert np.any(robust[out] > 10 * per_reading[out])
+
+
+@pytest.mark.parametrize("bad", [-0.1, 1.0])
+def test_a_placement_outlier_rate_outside_0_1_is_an_error(tea, bad):
+    tuples, _, test, learner = tea
+    with pytest.raises(ValueError, match="outlier"):
+        AffordanceEvaluator(learner.affordances_).placement_robust(_evidence(tuples, test[0]), bad)

@@ -233,6 +233,8 @@ def test_each_rule_switches_off_alone(models):
     assert Agent(models, world.ik, rules=[r for r in RULES if r != "order"])._next(m, m, active) == best
     with pytest.raises(ValueError, match="unknown rules"):
         Agent(models, world.ik, rules=["order", "hysteresis"])
+    with pytest.raises(ValueError, match="outliers"):
+        Agent(models, world.ik, outliers="per_variable")
 
 
 def test_the_calibrated_rule_passes_the_action_probabilities_through_the_models_map(models):

@@ -93,6 +93,22 @@ def test_what_moves_with_the_grasp_point_is_the_robots_own_doing():
     assert watch.broken(carried, ee) == []
 
 
+def test_a_load_that_turns_with_the_hand_is_still_the_robots():
+    """The hand yaws as it carries: the load's world-frame offset turns, its distance does not."""
+    watch, pos = _watch()
+    ee0 = np.array([0.5, 0.1, 0.25])
+    offset = np.array([0.0, 0.012, -0.011])
+    start = {**pos, "kettle": ee0 + offset}
+    watch = Watch({"cup_hand_distance": 0.005}, PAIRS, start, ee=ee0, agents=["hand"])
+    ee = ee0 + np.array([0.03, -0.18, -0.02])
+    turned = np.array([-offset[1], -offset[0], offset[2]])  # a quarter turn about the vertical
+    now = {**start, "kettle": ee + turned}
+    assert np.linalg.norm(turned - offset) > 0.015  # more than three times the allowed change
+    assert watch.carried(now, ee) == {"kettle"}
+    # The same kettle moved by someone else while the hand stays: not the robot's load.
+    assert "kettle" not in watch.carried({**start, "kettle": start["kettle"] + [0.0, 0.1, 0.0]}, ee0)
+
+
 def test_clear_once_the_intruder_is_back_and_nothing_moves():
     watch, pos = _watch()
     ee = np.array([0.5, 0.1, 0.25])
