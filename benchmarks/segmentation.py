@@ -11,6 +11,10 @@ measured joints, on the measured grasp-point pose, and on that pose with the def
 noise (1 mm per axis, ``pose_mocap``). Prints one JSON object as its last line.
 
     python benchmarks/segmentation.py [--seeds 20] [--methods default_piecewise ...] [--stirring 5]
+        [--stirring-seed 1000]
+
+The stirring recordings' seeds start at ``--stirring-seed``: 1000 and above for figures (seeds
+0-9 are for development, and the segmenter's choices were made on them).
 """
 from __future__ import annotations
 
@@ -42,6 +46,8 @@ def main() -> None:
     parser.add_argument("--methods", nargs="+", choices=list(METHODS), default=list(METHODS),
                         help="the methods to run (default: all)")
     parser.add_argument("--stirring", type=int, default=5, help="stirring recordings (0: none)")
+    parser.add_argument("--stirring-seed", type=int, default=1000,
+                        help="seed of the first stirring recording (0-9: development; 1000 and above: report)")
     args = parser.parse_args()
     methods = {name: METHODS[name] for name in args.methods}
     results = {}
@@ -76,7 +82,7 @@ def main() -> None:
     if "default_piecewise" in methods:
         summary["default_time_by_length"] = time_by_length()
     if args.stirring:
-        summary["stirring"] = stirring(methods, args.stirring)
+        summary["stirring"] = stirring(methods, args.stirring, args.stirring_seed)
     print(json.dumps(summary))
 
 
@@ -95,24 +101,28 @@ def time_by_length(repeats: int = 3) -> dict:
     return out
 
 
-def stirring(methods: dict, n: int) -> dict:
-    """F1 (tolerance 5 % of the recording) on ``n`` stirring recordings, joints and pose."""
+def stirring(methods: dict, n: int, first: int = 1000) -> dict:
+    """F1 (tolerance 5 % of the recording) on ``n`` stirring recordings from seed ``first`` on,
+    joints and pose."""
     from sim.noise import SensorModel
     from sim.stirring import record_stirring
 
-    perfect = [record_stirring(seed) for seed in range(n)]
-    mocap = [record_stirring(seed, position_std=SensorModel().position_std) for seed in range(n)]
+    seeds = range(first, first + n)
+    perfect = [record_stirring(seed) for seed in seeds]
+    mocap = [record_stirring(seed, position_std=SensorModel().position_std) for seed in seeds]
     out = {}
     for channel, recordings, field in (("q", perfect, "q"), ("pose", perfect, "pose"), ("pose_mocap", mocap, "pose")):
         for name, fn in methods.items():
             f1s, counts, times = [], [], []
-            for seed, r in enumerate(recordings):
+            for seed, r in zip(seeds, recordings):
                 start = time.perf_counter()
                 found = fn(r.t, getattr(r, field), seed)
                 times.append(time.perf_counter() - start)
                 f1s.append(boundary_f1(found, r.boundaries, int(0.05 * len(r.t)))[0])
                 counts.append(len(found))
-            out[f"{channel}_{name}"] = {"f1": float(np.mean(f1s)), "boundaries_found_median": float(np.median(counts)),
+            out[f"{channel}_{name}"] = {"f1": float(np.mean(f1s)), "f1_per_recording": [round(f, 3) for f in f1s],
+                                        "seeds": [seeds[0], seeds[-1]],
+                                        "boundaries_found_median": float(np.median(counts)),
                                         "samples_median": float(np.median([len(r.t) for r in recordings])),
                                         "seconds_median": float(np.median(times))}
             print(f"stirring, {channel:10s} {name:20s} F1 {np.mean(f1s):.2f} ({np.median(counts):.0f} boundaries "

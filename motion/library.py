@@ -143,6 +143,7 @@ class MotionLibrary:
         self.segments_ = [self._whole(f.segments_, X) for f, (_, X) in zip(fits, demos)]
         # What the segmenter found each segment to be; a rhythmic one becomes a rhythmic primitive.
         self.segment_kinds_ = [list(getattr(f, "segment_kinds_", ["discrete"] * len(f.segments_))) for f in fits]
+        self._stirs = [_rhythmic_spans(f) for f in fits]
         if self.labelling == "kinds":
             return self._fit_kinds(demos, paths)
         counts = np.array([len(s) for s in self.segments_])
@@ -159,7 +160,7 @@ class MotionLibrary:
         for k, ((t, X), segs) in enumerate(zip(demos, self.segments_)):
             if self.labelling == "align":
                 if k != self.representative_:
-                    self.segments_[k] = self._whole(self._transfer(t, X, segs), X)
+                    self.segments_[k] = self._whole(self._transfer(t, X, segs, stirs=self._stirs[k]), X)
                 labels, dists = self._aligned_labels(t, X, self.segments_[k])
             else:
                 labels, dists = self.assign(t, X, segs)
@@ -175,12 +176,13 @@ class MotionLibrary:
         segments : array, shape (n_segments, 2)
         labels : array of int, shape (n_segments,)
         """
-        own = self._own_segments(t, X)
+        fit = _unfitted(self.segmenter, Segmenter).fit(t, X)
+        own, stirs = self._whole(fit.segments_, X), _rhythmic_spans(fit)
         if self.labelling == "kinds":
             seq = self.kinds_[int(np.argmin(self._kind_costs(t, X)))]
-            return self._whole(self._transfer(t, X, own, seq), X), np.asarray(seq)
+            return self._whole(self._transfer(t, X, own, seq, stirs), X), np.asarray(seq)
         if self.labelling == "align":
-            segs = self._whole(self._transfer(t, X, own), X)
+            segs = self._whole(self._transfer(t, X, own, stirs=stirs), X)
             return segs, self._aligned_labels(t, X, segs)[0]
         return own, self.assign(t, X, own)[0]
 
@@ -266,7 +268,8 @@ class MotionLibrary:
         self.segments_ = []
         for k, (t, X) in enumerate(demos):
             seq = self.kinds_[self.kind_of_demo_[k]]
-            self.segments_.append(own[k] if k in reps else self._whole(self._transfer(t, X, own[k], seq), X))
+            self.segments_.append(own[k] if k in reps else
+                                  self._whole(self._transfer(t, X, own[k], seq, self._stirs[k]), X))
         self.labels_ = [np.asarray(self.kinds_[j]) for j in self.kind_of_demo_]
 
     def _learn_primitives(self, demos, paths, rep: int, segments: np.ndarray) -> list[int]:
@@ -337,9 +340,6 @@ class MotionLibrary:
         self.labels_ = [np.array([into.get(p, p) for p in labs]) for labs in self.labels_]
         self._drop_unused_primitives()
 
-    def _own_segments(self, t: np.ndarray, X: np.ndarray) -> np.ndarray:
-        return self._whole(_unfitted(self.segmenter, Segmenter).fit(t, X).segments_, X)
-
     def _whole(self, segments: np.ndarray, X: np.ndarray) -> np.ndarray:
         return keep_ramps_whole(segments, X, self.whole_ramps)
 
@@ -365,11 +365,15 @@ class MotionLibrary:
             n += len(x)
         return np.vstack(parts), np.array(starts)
 
-    def _transfer(self, t: np.ndarray, X: np.ndarray, own: np.ndarray, sequence: Sequence[int] | None = None) -> np.ndarray:
+    def _transfer(self, t: np.ndarray, X: np.ndarray, own: np.ndarray, sequence: Sequence[int] | None = None,
+                  stirs: Sequence[tuple[int, int]] = ()) -> np.ndarray:
         """The representative's segments carried onto ``X`` along the DTW path between ``X`` and the
         task template (of the kind whose primitive ``sequence`` it is; see the module docstring); a
         carried boundary moves to the demo's own nearest boundary when that is within a quarter of
-        the shorter neighbouring segment (at least two samples)."""
+        the shorter neighbouring segment (at least two samples). A rhythmic primitive's segment is
+        the demo's own rhythmic segment (``stirs``, (first, last) samples) that overlaps it most:
+        strokes are not aligned one to one (a stir of 14 strokes against a template of 8 ended
+        after 10)."""
         R, starts = self.template(float(np.median(np.diff(t))), sequence)
         scale = np.maximum(np.std(R, axis=0), 1e-12)  # channels commensurate, as for the segmenter
         path = dtw_path(R / scale, np.asarray(X) / scale)
@@ -386,6 +390,16 @@ class MotionLibrary:
                     b = nearest
             bounds.append(int(np.clip(b, bounds[-1] + 1, n - 1 - (len(starts) - k))))
         bounds.append(n - 1)
+        order = list(range(len(self.primitives_))) if sequence is None else list(sequence)
+        for k, p in enumerate(order):
+            if stirs and isinstance(self.primitives_[p].dmp, RhythmicDMP):
+                overlap = [min(b, bounds[k + 1]) - max(a, bounds[k]) for a, b in stirs]
+                if max(overlap) > 0:
+                    a, b = stirs[int(np.argmax(overlap))]
+                    if bounds[k - 1] < a if k > 0 else a == 0:
+                        bounds[k] = a
+                    if b < bounds[k + 2] if k + 2 < len(bounds) else b == n - 1:
+                        bounds[k + 1] = b
         return np.array([[a, b] for a, b in zip(bounds[:-1], bounds[1:])], dtype=int)
 
     def assign(self, t: np.ndarray, X: np.ndarray, segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -443,3 +457,9 @@ def _segment_distances(X: np.ndarray, segments, labels, refs: list[np.ndarray]) 
 def _unfitted(proto, default):
     """A fresh estimator with the prototype's parameters (or the default one)."""
     return default() if proto is None else type(proto)(**proto.get_params())
+
+
+def _rhythmic_spans(fit) -> list[tuple[int, int]]:
+    """(first, last) sample of every segment the fitted segmenter found rhythmic."""
+    kinds = getattr(fit, "segment_kinds_", None) or ["discrete"] * len(fit.segments_)
+    return [(int(a), int(b)) for (a, b), kind in zip(fit.segments_, kinds) if kind == "rhythmic"]

@@ -12,7 +12,8 @@ from scipy.interpolate import splev, splrep
 from scipy.signal import argrelmin
 
 from motion.gmm_segmentation import crossing_times, fit_gmm_by_bic, time_marginals, time_responsibilities
-from motion.piecewise import DEGREE, SEGMENT_MODELS, n_params, optimal_partition, select_models, window_costs
+from motion.piecewise import (DEGREE, SEGMENT_MODELS, n_params, optimal_partition, select_models, window_basis,
+                              window_costs)
 from motion.reduction import AdaptivePCA, noise_std
 from motion.rhythm import rhythmic_runs
 from motion.validation import check_trajectory
@@ -121,7 +122,7 @@ class Segmenter:
         # A numerical floor only, for noise-free synthetic data; real sensors are far above it.
         self.noise_std_ = max(np.sqrt(reduction.noise_var_), 1e-9 * float(np.std(Z)) + 1e-300)
         if self.method == "piecewise":
-            cuts = self._merge_rhythmic(Z, self._fit_piecewise(Z))
+            cuts = self._merge_rhythmic(Z, self._still_ends(Z, self._fit_piecewise(Z)))
         else:
             cuts = self._fit_gmm(t, Z)
         self.boundaries_ = np.asarray(cuts, dtype=int)
@@ -157,6 +158,21 @@ class Segmenter:
             sigma = max(sigma, residual)
         self.residual_std_ = float(sigma)
         self.segment_models_ = [names[choice[a, b]] for a, b in zip(ends[:-1], ends[1:])]
+        return cuts
+
+    def _still_ends(self, Z: np.ndarray, cuts: np.ndarray) -> np.ndarray:
+        """``cuts`` without the boundary of a first or last piece in which nothing moves: the
+        recording's own standing still before the motion begins or after it ends, no phase of it
+        (the stirring recordings start 80 ms before the arm does, and that onset was a cut). Still
+        means that standing at one point explains the piece at least as well, by the partition's
+        own BIC and noise level, as any of its motion models."""
+        cuts = np.asarray(cuts, dtype=int)
+        models = list(self.segment_models_)
+        if len(cuts) and _is_still(Z[:cuts[0] + 1], self.residual_std_, len(Z)):
+            cuts, models = cuts[1:], models[1:]
+        if len(cuts) and _is_still(Z[cuts[-1]:], self.residual_std_, len(Z)):
+            cuts, models = cuts[:-1], models[:-1]
+        self.segment_models_ = models
         return cuts
 
     def _merge_rhythmic(self, Z: np.ndarray, cuts: np.ndarray) -> np.ndarray:
@@ -224,3 +240,22 @@ def _check(t: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     if np.max(np.abs(dt - np.median(dt))) > 0.1 * np.median(dt):
         raise ValueError("sample times must be uniformly spaced (resample first); jitter over 10 % found")
     return t, X
+
+
+def _is_still(Y: np.ndarray, sigma: float, n: int) -> bool:
+    """Whether one point explains the piece ``Y`` (m, d) at least as well by BIC (noise ``sigma``,
+    penalty log ``n`` per coefficient, as the partition) as every segment model."""
+    m, d = Y.shape
+    if m < 2:
+        return False
+
+    def bic(rss: float, k: int) -> float:
+        return rss / sigma**2 + k * d * np.log(n)
+
+    still = bic(float(np.sum((Y - Y.mean(axis=0)) ** 2)), 1)
+    total = float(np.sum(Y ** 2))
+    for vanishing in SEGMENT_MODELS.values():
+        Q = window_basis(m, DEGREE, vanishing)
+        if bic(total - float(np.sum((Q.T @ Y) ** 2)), n_params(DEGREE, vanishing)) < still:
+            return False
+    return True

@@ -191,3 +191,23 @@ def test_per_coordinate_speed_noise_is_an_option_and_checked():
     assert boundary_f1(seg.boundaries_, truth)[0] >= 0.95  # alike channels: as good as pooled
     with pytest.raises(ValueError, match="speed_noise"):
         Segmenter(speed_noise="loud").fit(t, X)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_standing_still_before_and_after_the_motion_is_no_segment(seed):
+    """A recording that starts and ends at rest: the onset and the stop are no boundaries, the
+    motions' own boundaries are found as without the rests."""
+    t, X, truth = motion_sequence(n_motions=6, noise=0.005, seed=seed)
+    rng = np.random.default_rng(seed)
+    lead, tail = 12, 15
+    still = np.vstack([X[0] + rng.normal(0, 0.005, (lead, X.shape[1])), X,
+                       X[-1] + rng.normal(0, 0.005, (tail, X.shape[1]))])
+    t2 = np.arange(len(still)) * (t[1] - t[0])
+    seg = Segmenter().fit(t2, still)
+    assert boundary_f1(seg.boundaries_, truth + lead)[0] >= 0.95
+    assert seg.boundaries_.min() > lead + 3 and seg.boundaries_.max() < len(X) + lead - 3
+    assert len(seg.segment_models_) == len(seg.boundaries_) + 1
+    # A first piece that does move stays a segment of its own.
+    moving = Segmenter().fit(t, X)
+    assert np.array_equal(moving.boundaries_, Segmenter().fit(t, X).boundaries_)
+    assert boundary_f1(moving.boundaries_, truth)[0] >= 0.95
