@@ -156,7 +156,9 @@ class Watch:
         that moved with it since the start (their distance from it changed by less than the allowed
         change while both moved by more). The distance, not the world-frame offset: the hand turns
         as it carries, and the offset turns with it (by 2 cm in a carry of 18 cm, development seed
-        5: the kettle was not the robot's load, and the carry's retreat ran after it)."""
+        5: the kettle was not the robot's load, and the carry's retreat ran after it). An agent
+        (the person's hand) moves of its own accord and is never taken for the load by that test:
+        its distance may stay while it comes to the cup under a pouring kettle."""
         threshold = self.threshold
         ee = np.asarray(ee, dtype=float)
         moved = float(distance(ee, self.ee)) > threshold
@@ -167,7 +169,7 @@ class Watch:
                 continue
             if float(distance(p, ee)) < threshold:
                 out.add(e)
-            elif (moved and float(distance(p, p0)) > threshold
+            elif (moved and e not in self.agents and float(distance(p, p0)) > threshold
                   and abs(float(distance(p, ee)) - float(distance(p0, self.ee))) < threshold):
                 out.add(e)
         return out

@@ -107,6 +107,9 @@ def test_a_load_that_turns_with_the_hand_is_still_the_robots():
     assert watch.carried(now, ee) == {"kettle"}
     # The same kettle moved by someone else while the hand stays: not the robot's load.
     assert "kettle" not in watch.carried({**start, "kettle": start["kettle"] + [0.0, 0.1, 0.0]}, ee0)
+    # The person's hand keeping its distance while both move is the person's own doing.
+    hand = ee + np.linalg.norm(start["hand"] - ee0) * np.array([0.0, 0.0, 1.0])
+    assert "hand" not in watch.carried({**now, "hand": hand}, ee)
 
 
 def test_clear_once_the_intruder_is_back_and_nothing_moves():
