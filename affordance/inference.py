@@ -167,8 +167,7 @@ class AffordanceEvaluator:
         the option's demonstrations fixed (``cluster["fixed"]``, :mod:`affordance.context`) are
         not forgiven: outside their interval the action's outcome is not there.
         """
-        if not 0.0 <= outlier < 1.0:
-            raise ValueError(f"outlier must be in [0, 1), got {outlier}")
+        _check_outlier(outlier)
         values, observed = parse_evidence(self.variables, evidence, self._index)
         return self._per_variable(values, observed, outlier)
 
@@ -182,8 +181,7 @@ class AffordanceEvaluator:
         spot moves four distances out of range together, and the per-reading mixture of
         :meth:`variable_probabilities` would price that as four independent surprises (1e-12).
         """
-        if not 0.0 <= outlier < 1.0:
-            raise ValueError(f"outlier must be in [0, 1), got {outlier}")
+        _check_outlier(outlier)
         values, observed = parse_evidence(self.variables, evidence, self._index)
         P = self._per_variable(values, observed)
         cont = P[:, self._cont]
@@ -250,3 +248,8 @@ def action_probability(affordance: Affordance, evidence: Mapping[str, Any], acti
     if act not in affordance.actions:
         raise ValueError(f"affordance {affordance.name!r} has no action {act!r}; it has {list(affordance.actions)}")
     return float(evaluator.evaluate(evidence)[affordance.actions.index(act)])
+
+
+def _check_outlier(outlier: float) -> None:
+    if not 0.0 <= outlier < 1.0:
+        raise ValueError(f"outlier must be in [0, 1), got {outlier}")

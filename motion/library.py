@@ -390,17 +390,30 @@ class MotionLibrary:
                     b = nearest
             bounds.append(int(np.clip(b, bounds[-1] + 1, n - 1 - (len(starts) - k))))
         bounds.append(n - 1)
-        order = list(range(len(self.primitives_))) if sequence is None else list(sequence)
-        for k, p in enumerate(order):
-            if stirs and isinstance(self.primitives_[p].dmp, RhythmicDMP):
-                overlap = [min(b, bounds[k + 1]) - max(a, bounds[k]) for a, b in stirs]
-                if max(overlap) > 0:
-                    a, b = stirs[int(np.argmax(overlap))]
-                    if bounds[k - 1] < a if k > 0 else a == 0:
-                        bounds[k] = a
-                    if b < bounds[k + 2] if k + 2 < len(bounds) else b == n - 1:
-                        bounds[k + 1] = b
+        if stirs:
+            self._take_stirs_whole(bounds, sequence, stirs)
         return np.array([[a, b] for a, b in zip(bounds[:-1], bounds[1:])], dtype=int)
+
+    def _take_stirs_whole(self, bounds: list[int], sequence: Sequence[int] | None,
+                          stirs: Sequence[tuple[int, int]]) -> None:
+        """Set, in place, the ``bounds`` of every rhythmic primitive's segment to the demo's own
+        rhythmic segment that overlaps it most (see :meth:`_transfer`), where the neighbours' bounds
+        leave room; the first bound stays at the first sample and the last at the last."""
+        order = range(len(self.primitives_)) if sequence is None else sequence
+        last = len(bounds) - 1
+        for k, p in enumerate(order):
+            if not isinstance(self.primitives_[p].dmp, RhythmicDMP):
+                continue
+            overlap = [min(b, bounds[k + 1]) - max(a, bounds[k]) for a, b in stirs]
+            if max(overlap) <= 0:
+                continue
+            a, b = stirs[int(np.argmax(overlap))]
+            start_fits = a == bounds[0] if k == 0 else a > bounds[k - 1]
+            end_fits = b == bounds[last] if k + 1 == last else b < bounds[k + 2]
+            if start_fits:
+                bounds[k] = a
+            if end_fits:
+                bounds[k + 1] = b
 
     def assign(self, t: np.ndarray, X: np.ndarray, segments: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Label segments with the nearest primitive by DTW to its nominal reproduction.

@@ -207,7 +207,7 @@ def test_standing_still_before_and_after_the_motion_is_no_segment(seed):
     assert boundary_f1(seg.boundaries_, truth + lead)[0] >= 0.95
     assert seg.boundaries_.min() > lead + 3 and seg.boundaries_.max() < len(X) + lead - 3
     assert len(seg.segment_models_) == len(seg.boundaries_) + 1
-    # A first piece that does move stays a segment of its own.
+    # A first and a last piece that do move stay segments of their own.
     moving = Segmenter().fit(t, X)
-    assert np.array_equal(moving.boundaries_, Segmenter().fit(t, X).boundaries_)
+    assert abs(moving.boundaries_[0] - truth[0]) <= 2 and abs(moving.boundaries_[-1] - truth[-1]) <= 2
     assert boundary_f1(moving.boundaries_, truth)[0] >= 0.95

@@ -95,7 +95,7 @@ def test_what_moves_with_the_grasp_point_is_the_robots_own_doing():
 
 def test_a_load_that_turns_with_the_hand_is_still_the_robots():
     """The hand yaws as it carries: the load's world-frame offset turns, its distance does not."""
-    watch, pos = _watch()
+    _, pos = _watch()
     ee0 = np.array([0.5, 0.1, 0.25])
     offset = np.array([0.0, 0.012, -0.011])
     start = {**pos, "kettle": ee0 + offset}
