@@ -7,6 +7,19 @@ because 200 N beats the friction of a 40 N grasp, not because anything is telepo
 Each intervention is a list of phases; a phase moves the palm with minimum-jerk timing to a target
 that may be re-evaluated every step (to catch a teabag the robot is carrying), then grabs or
 releases. After the last phase the hand returns to where it rests.
+
+The person gives way (``Intervention.gives_way``, the default): a kinematic palm would shove
+whatever is in its path with unbounded force, so each physics step the palm's move is shortened
+to keep ``CLEARANCE`` from the arm and from the objects it is not acting on (pybullet's closest
+points), it steps back from one that comes at it (the kettle swung past a hand waiting at the cup), what
+it holds keeps clear the same way (but not of what rests in it, the teabag in the cup), and a
+phase ends only when the palm is at its target: a person slows and stops at an obstacle instead
+of pushing through it. Moving around an obstacle comes from the same rule: the part of a move
+towards the obstacle is taken away and the rest, along its surface, is kept, while the path
+moves on. A person held up for ``PATIENCE`` goes on through for the rest of that move: the robot
+yields to a near hand, so a hand that waited for the arm forever would wait for a robot that
+waits for it. The arm is no obstacle while the
+person takes something out of its grip (the snatch and the knock, until the release).
 """
 from __future__ import annotations
 
@@ -20,6 +33,10 @@ from sim import bodies
 from sim.paths import min_jerk
 
 GRIP_FORCE = 200.0  # N, the person's grip
+CLEARANCE = 0.005  # m, how near the giving-way palm comes to what it must not touch
+LAG = 0.01  # m, how near the palm must be to a phase's target for the phase to end
+PATIENCE = 1.0  # s a person waits, held up, before going on through (the robot may be waiting too)
+MAX_SPEED = 2.0  # m/s, the palm's speed back to its path after giving way (above any scripted move)
 
 
 @dataclass
@@ -31,6 +48,7 @@ class Phase:
     target: Callable[[object, np.ndarray], np.ndarray]
     then: str | None = None  # "grab" or "release"
     hold: bool = False  # the person waits there (a stay), rather than moves: no speed scales it
+    at_grip: bool = False  # the palm works at the robot's grip: the arm is no obstacle
 
 
 @dataclass
@@ -43,10 +61,14 @@ class Intervention:
     started_at: float | None = None
     done: bool = False
     log: list[dict] = field(default_factory=list)
+    gives_way: bool = True  # slow and stop at obstacles (module docstring), or push through
     _phase: int = 0
     _phase_t: float = 0.0
     _start_pos: np.ndarray | None = None
     _constraint: int | None = None
+    _waited: float = 0.0  # s held up in this phase (see PATIENCE)
+    _gave_way_in: int = -1
+    _resting_on_held: set = field(default_factory=set)
 
     def start(self, world) -> None:
         self.started_at = world.t
@@ -58,21 +80,49 @@ class Intervention:
         if self.started_at is None or self.done:
             return
         phase = self.phases[self._phase]
-        self._phase_t += 1.0 / world.physics_hz
+        self._phase_t = min(self._phase_t + 1.0 / world.physics_hz, phase.duration)
         s = float(min_jerk(np.array([self._phase_t / phase.duration]))[0])
-        pos = self._start_pos + (phase.target(world, self._start_pos) - self._start_pos) * s
+        pos = path = self._start_pos + (phase.target(world, self._start_pos) - self._start_pos) * s
+        if self.gives_way:
+            here = world.pose("hand")[0]
+            move = intended = _limit(path - here, MAX_SPEED / world.physics_hz)  # no jumps back to a path left behind
+            pos = here + move
+            if self._waited <= PATIENCE:
+                obstacles = self._obstacles(world, phase)
+                move = give_way(world, move, obstacles)
+                if self._constraint is not None:  # what the palm holds keeps clear too
+                    held = [uid for uid in obstacles if uid not in self._resting_on_held]
+                    move = give_way(world, move, held, mover=world.bodies[self.entity])
+                pos = here + move
+                held_up = np.linalg.norm(pos - (here + intended)) > 1e-6
+                if held_up and self._gave_way_in != self._phase:
+                    self._gave_way_in = self._phase  # logged once a phase: a held-up palm is held up for many steps
+                    self.log.append({"event": "hand gives way", "t": round(world.t, 3)})
+                # Waiting is the time held up away from the path; past PATIENCE the person goes on.
+                lagging = held_up and np.linalg.norm(pos - path) > LAG
+                self._waited = self._waited + 1.0 / world.physics_hz if lagging else 0.0
+                if self._waited > PATIENCE:
+                    self.log.append({"event": "hand pushes through", "t": round(world.t, 3)})
         p.resetBasePositionAndOrientation(world.bodies["hand"], pos.tolist(), [0, 0, 0, 1], physicsClientId=world.cid)
-        if self._phase_t >= phase.duration:
+        # A held-up palm lags its path and catches up, around the obstacle where it can; a phase ends
+        # only where it was going (the grab is where the person meant to take hold).
+        if self._phase_t >= phase.duration and np.linalg.norm(pos - path) <= LAG:
             if phase.then == "grab":
                 self._grab(world)
             elif phase.then == "release":
                 self._release(world)
             self._phase += 1
-            self._phase_t = 0.0
+            self._phase_t, self._waited = 0.0, 0.0
             self._start_pos = pos
             if self._phase == len(self.phases):
                 self.done = True
                 self.log.append({"event": f"{self.kind} finished", "t": round(world.t, 3)})
+
+    def _obstacles(self, world, phase: Phase) -> list[int]:
+        """What the palm keeps clear of: the arm, and every object but the one it acts on."""
+        skip = {"hand", self.entity}
+        uids = [uid for name, uid in world.bodies.items() if name not in skip]
+        return uids if phase.at_grip else [world.robot, *uids]
 
     def _grab(self, world) -> None:
         hand_pos, _ = world.pose("hand")
@@ -84,6 +134,8 @@ class Intervention:
                                               [0, 0, 0], rel[0], childFrameOrientation=rel[1],
                                               physicsClientId=world.cid)
         p.changeConstraint(self._constraint, maxForce=GRIP_FORCE, physicsClientId=world.cid)
+        # What touches it as it is taken (the teabag in the cup) goes with it, not in its way.
+        self._resting_on_held = {pt[2] for pt in p.getContactPoints(bodyA=obj, physicsClientId=world.cid)}
         self.log.append({"event": f"hand grabs {self.entity}", "t": round(world.t, 3)})
 
     def _release(self, world) -> None:
@@ -91,6 +143,44 @@ class Intervention:
             p.removeConstraint(self._constraint, physicsClientId=world.cid)
             self._constraint = None
         self.log.append({"event": f"hand releases {self.entity}", "t": round(world.t, 3)})
+
+
+def _limit(move: np.ndarray, longest: float) -> np.ndarray:
+    norm = float(np.linalg.norm(move))
+    return move if norm <= longest else move * (longest / norm)
+
+
+def give_way(world, move: np.ndarray, obstacles: list[int], mover: int | None = None) -> np.ndarray:
+    """The palm's move, changed so that ``mover`` (the palm, or what it holds) ends ``CLEARANCE``
+    or more from every obstacle.
+
+    Parameters
+    ----------
+    world : sim.world.TeaWorld
+    move : ndarray, shape (3,)
+        The move the person intends this physics step (world frame, m).
+    obstacles : list of int
+        pybullet body ids to keep clear of.
+    mover : int, optional
+        The body that moves with the palm and must keep clear (default: the palm).
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        The move with its part towards each near obstacle cut to the gap that is left, or turned
+        into a step back where the obstacle is already nearer than ``CLEARANCE``. One pass over the
+        closest points, linearised at the palm's present pose: at 240 Hz a step is millimetres.
+    """
+    mover = world.bodies["hand"] if mover is None else mover
+    reach = CLEARANCE + float(np.linalg.norm(move)) + 0.002
+    for uid in obstacles:
+        for point in p.getClosestPoints(mover, uid, reach, physicsClientId=world.cid):
+            away = np.asarray(point[7], dtype=float)  # normal on the obstacle, towards the palm
+            gap = point[8] - CLEARANCE
+            along = float(move @ away)
+            if along < -gap:
+                move = move + (-gap - along) * away
+    return move
 
 
 def _above(entity: str, height: float) -> Callable:
@@ -124,7 +214,8 @@ TEABAG_SIDE = bodies.TEABAG_HALF[0] + bodies.HAND_HALF[0] + 0.003
 
 def _take_teabag(approach: float, grab: float, away: float) -> list[Phase]:
     """The palm to ``away`` in front of the teabag (which may be moving), then to its side, and grab."""
-    return [Phase(approach, _beside("teabag", TEABAG_SIDE + away)), Phase(grab, _beside("teabag", TEABAG_SIDE), then="grab")]
+    return [Phase(approach, _beside("teabag", TEABAG_SIDE + away), at_grip=True),
+            Phase(grab, _beside("teabag", TEABAG_SIDE), then="grab", at_grip=True)]
 
 
 def snatch_teabag(world, put_xy) -> Intervention:
@@ -133,7 +224,7 @@ def snatch_teabag(world, put_xy) -> Intervention:
     put = np.array([put_xy[0] + TEABAG_SIDE, put_xy[1], bodies.TEABAG_HALF[2] + 0.012])
     return Intervention("snatch_teabag", "teabag", [
         *_take_teabag(0.8, 0.3, 0.04),
-        Phase(0.5, _by([0.12, 0.0, 0.03])),
+        Phase(0.5, _by([0.12, 0.0, 0.03]), at_grip=True),
         Phase(0.7, _fixed(put + np.array([0, 0, 0.08]))),
         Phase(0.4, _fixed(put), then="release"),
         Phase(0.4, _fixed(put + np.array([0.05, 0, 0.08]))),
@@ -148,7 +239,7 @@ def knock_teabag(world, put_xy) -> Intervention:
     drop = np.array([put_xy[0] + TEABAG_SIDE, put_xy[1], bodies.TEABAG_HALF[2] + 0.03])
     return Intervention("knock_teabag", "teabag", [
         *_take_teabag(0.5, 0.15, 0.03),
-        Phase(0.4, _fixed(drop), then="release"),
+        Phase(0.4, _fixed(drop), then="release", at_grip=True),
         Phase(0.3, _by([0.06, 0.0, 0.06])),
         Phase(0.8, _fixed(rest)),
     ])

@@ -20,7 +20,9 @@ Trials (:func:`skilligent.evaluation.trial_scenario`) draw new placements; an ev
 destination (``put``, ``to``) moves with the entity it acts on unless ``frame`` says otherwise:
 another entity (``frame: cup``: "7 cm in front of the cup") or ``table`` (an absolute position).
 Entities listed in ``fixed`` keep the file's position in every trial. Every event may set the
-person's ``speed`` (default 1: each of the hand's moves takes 1/speed as long).
+person's ``speed`` (default 1: each of the hand's moves takes 1/speed as long) and whether the
+person ``gives_way`` (default true: the hand slows and stops short of the arm and of the objects
+it does not act on, :mod:`sim.perturbations`; false: it moves in straight lines through them).
 
 Triggers (:mod:`sim.triggers`) are a time, a moment drawn per trial (``{time_between: [a, b]}``),
 or a condition on the physics, when it first holds (``{while: pouring}``) or first stops holding
@@ -140,6 +142,7 @@ class ScenarioDriver:
         for phase in iv.phases:  # a quicker or slower person: every move takes 1/speed as long
             if not phase.hold:
                 phase.duration /= speed
+        iv.gives_way = event.params.get("gives_way", True)
         return iv
 
     def _intervention(self, world, event: Event) -> perturbations.Intervention:
@@ -159,7 +162,7 @@ class ScenarioDriver:
 
 
 KEYS = ("format", "name", "placement", "fixed", "time_limit", "unavailable_sensors", "sensors", "events")
-EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay", "frame", "speed")
+EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay", "frame", "speed", "gives_way")
 # The entity an event's destination moves with by default, and the frames it may name instead.
 TARGET_FRAME = {"put": "teabag", "to": "cup"}
 FRAMES = ("teabag", "cup", "kettle", "table")
@@ -192,6 +195,8 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
             params["stay"] = f.number("stay", 1.0, positive=True)
         if f.has("speed"):
             params["speed"] = f.number("speed", positive=True)
+        if f.has("gives_way"):
+            params["gives_way"] = f.boolean("gives_way")
         if f.has("frame"):
             if not any(key in params for key in TARGET_FRAME):
                 raise f.error("only an event with a destination (put, to) has a frame", "frame")

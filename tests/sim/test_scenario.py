@@ -162,3 +162,20 @@ def test_the_persons_speed_scales_every_move_but_not_a_stay():
     assert [p.duration for p in quick.phases if p.hold] == [1.5]
     with pytest.raises(ModelFileError, match="speed"):
         scenario_from_dict({**data, "events": [{**data["events"][0], "speed": 0}]})
+
+
+def test_whether_the_person_gives_way_is_read_and_refused_naming_the_field():
+    from types import SimpleNamespace
+
+    from sim.scenario import ScenarioDriver, scenario_from_dict
+
+    data = {"format": "skilligent.scenario/1", "name": "x", "time_limit": 10.0,
+            "placement": {"teabag": [0.44, -0.26], "cup": [0.53, 0.0], "kettle": [0.46, 0.25], "hand": [0.72, 0.0, 0.2]},
+            "events": [{"type": "reach_cup", "trigger": {"time": 1.0}},
+                       {"type": "reach_cup", "trigger": {"time": 1.0}, "gives_way": False}]}
+    scenario = scenario_from_dict(data)
+    world = SimpleNamespace(placement=SimpleNamespace(hand=(0.72, 0.0, 0.2)))
+    driver = ScenarioDriver(scenario, world)
+    assert [driver._make(world, ev).gives_way for ev in scenario.events] == [True, False]
+    with pytest.raises(ModelFileError, match=r"events\[0\]\.gives_way"):
+        scenario_from_dict({**data, "events": [{**data["events"][0], "gives_way": "maybe"}]})
