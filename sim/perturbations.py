@@ -89,11 +89,13 @@ class Intervention:
             pos = here + move
             if self._waited <= PATIENCE:
                 obstacles = self._obstacles(world, phase)
+                if self._constraint is not None:  # what rests on the held object moves with it
+                    obstacles = [uid for uid in obstacles if uid not in self._resting_on_held]
                 move = give_way(world, move, obstacles)
                 if self._constraint is not None:  # what the palm holds keeps clear too
-                    held = [uid for uid in obstacles if uid not in self._resting_on_held]
-                    move = give_way(world, move, held, mover=world.bodies[self.entity])
-                pos = here + move
+                    move = give_way(world, move, obstacles, mover=world.bodies[self.entity])
+                # Never faster than the person moves: a step back is no leap.
+                pos = here + _limit(move, MAX_SPEED / world.physics_hz)
                 held_up = np.linalg.norm(pos - (here + intended)) > 1e-6
                 if held_up and self._gave_way_in != self._phase:
                     self._gave_way_in = self._phase  # logged once a phase: a held-up palm is held up for many steps
