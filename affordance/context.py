@@ -49,13 +49,65 @@ def spread_ratios(tuples: TupleSet, members: Sequence[np.ndarray], min_support: 
     return out
 
 
+def fixed_split(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3,
+                seed: int = 0) -> float | None:
+    """The spread ratio below which a distance is fixed: the lower edge of the largest ratios'
+    group, or None when the ratios form no two groups."""
+    ratios = spread_ratios(tuples, members, min_support)
+    every = np.concatenate([r for per in ratios for r in per.values()] or [np.zeros(0)])
+    return largest_group_edge(every, 0.0, seed)
+
+
 def fixed_distances(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3,
                     seed: int = 0) -> list[dict[str, list[str]]]:
     """Per cluster, action -> the continuous variables its demonstrations fix (in the group of
     small spreads), in variable order; every list is empty when the spreads form no two groups."""
+    return distances_below(tuples, members, fixed_split(tuples, members, min_support, seed), min_support)
+
+
+def distances_below(tuples: TupleSet, members: Sequence[np.ndarray], split: float | None,
+                    min_support: int = 3) -> list[dict[str, list[str]]]:
+    """:func:`fixed_distances` for a split already found."""
     cont = [v.name for v in tuples.variables if not v.discrete]
-    ratios = spread_ratios(tuples, members, min_support)
-    every = np.concatenate([r for per in ratios for r in per.values()] or [np.zeros(0)])
-    split = largest_group_edge(every, 0.0, seed)
     return [{a: [n for n, r in zip(cont, row) if split is not None and r < split] for a, row in per.items()}
-            for per in ratios]
+            for per in spread_ratios(tuples, members, min_support)]
+
+
+def anchored_relations(tuples: TupleSet, members: Sequence[np.ndarray], split: float | None,
+                       min_support: int = 3) -> list[dict[str, dict[str, float]]]:
+    """Per cluster, action -> relation (entity-pair distance) -> its anchored regression weight.
+
+    A relation the action *keeps* (its change, root mean square over the action's tuples, is
+    within ``split`` of the distance's spread over all pre-values, the scale on which
+    :func:`fixed_distances` calls a post-value fixed) is anchored at w = 1: the action leaves it
+    where it was. One the action *sets* (fixed, and not kept) is anchored at w = 0: it ends there
+    wherever it began. Why: the data fit w only over the starts they show. A teabag released into
+    the cup settles by a few millimetres, the deeper ones less, so approaching the kettle fits
+    w = 0.38 over 6 mm of in-cup starts; a teabag knocked 8.9 cm from the cup then extrapolates to
+    a post-value at the edge of "in the cup" (P = 0.17) and the robot goes on to the kettle. The
+    anchors are what the action does to the two entities, which the fit cannot tell apart inside
+    so narrow a range. Relations that are neither (the placement moves them and the action moves
+    them too) keep the fitted weight. Empty when ``split`` is None."""
+    rel = [j for j, v in enumerate(tuples.variables) if not v.discrete and not v.effect]
+    overall = np.array([np.std(tuples.Z[:, j]) for j in rel])
+    labels = np.asarray(tuples.labels)
+    out = []
+    for m in members:
+        m = np.asarray(m, dtype=int)
+        per = {}
+        for action in dict.fromkeys(labels[m]):
+            rows = m[labels[m] == action]
+            if split is None or len(rows) < min_support:
+                continue
+            change = np.sqrt(np.mean((tuples.Y[np.ix_(rows, rel)] - tuples.Z[np.ix_(rows, rel)]) ** 2, axis=0))
+            spread = np.std(tuples.Y[np.ix_(rows, rel)], axis=0, ddof=1)
+            scale = np.maximum(overall, 1e-12)
+            anchors = {}
+            for k, j in enumerate(rel):
+                if change[k] / scale[k] < split:
+                    anchors[tuples.variables[j].name] = 1.0
+                elif spread[k] / scale[k] < split:
+                    anchors[tuples.variables[j].name] = 0.0
+            per[str(action)] = anchors
+        out.append(per)
+    return out

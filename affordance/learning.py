@@ -14,7 +14,7 @@ from scipy.special import ndtri
 
 from affordance.cpds import (ConditionalLinearGaussianCPD, GaussianCPD, LinearGaussianCPD, TableCPD,
                              VariableCPDs)
-from affordance.context import fixed_distances
+from affordance.context import anchored_relations, distances_below, fixed_split
 from affordance.effects import EffectClustering
 from affordance.model import Affordance
 from affordance.tuples import TupleSet
@@ -69,6 +69,9 @@ class AffordanceLearner:
     fixed_ : list of dict
         Per cluster, action -> the distances its demonstrations fix (:mod:`affordance.context`),
         also in each affordance's ``cluster["fixed"]``.
+    anchors_ : list of dict
+        Per cluster, action -> relation -> its anchored regression weight, 1 (kept) or 0 (set)
+        (:func:`affordance.context.anchored_relations`); the others are fitted.
     """
 
     def __init__(self, smoothing: float = 1.0, coverage: float = 0.95, dead_band_factor: float = 3.0,
@@ -85,7 +88,10 @@ class AffordanceLearner:
         if not (self.smoothing > 0 and 0 < self.coverage < 1):
             raise ValueError("smoothing must be positive and coverage in (0, 1)")
         self.clustering_ = EffectClustering(self.dead_band_factor).fit(tuples)
-        self.fixed_ = fixed_distances(tuples, self.clustering_.members_, self.min_support, self.seed)
+        members = self.clustering_.members_
+        split = fixed_split(tuples, members, self.min_support, self.seed)
+        self.fixed_ = distances_below(tuples, members, split, self.min_support)
+        self.anchors_ = anchored_relations(tuples, members, split, self.min_support)
         self.affordances_, self.clusters_ = [], []
         for k, members in enumerate(self.clustering_.members_):
             counts = Counter(tuples.labels[i] for i in members)
@@ -97,7 +103,7 @@ class AffordanceLearner:
                 {"pattern": self.clustering_.patterns_[k], "bands": [float(b) for b in self.clustering_.bands_],
                  "count": int(len(members)),
                  "primitives": dict(self.clustering_.label_counts_[k].most_common()),
-                 "fixed": self.fixed_[k]}))
+                 "fixed": self.fixed_[k]}, self.anchors_[k]))
             self.clusters_.append(k)
         if not self.affordances_:
             raise ValueError(f"no effect cluster has {self.min_support} tuples of one primitive")
@@ -110,8 +116,10 @@ class AffordanceLearner:
         except ValueError:
             return None
 
-    def learn_cluster(self, tuples: TupleSet, name: str, cluster: dict) -> Affordance:
-        """One affordance from the tuples of one cluster."""
+    def learn_cluster(self, tuples: TupleSet, name: str, cluster: dict,
+                      anchors: dict[str, dict[str, float]] | None = None) -> Affordance:
+        """One affordance from the tuples of one cluster; ``anchors``: action -> variable -> the
+        regression weight it is anchored at (:func:`affordance.context.anchored_relations`)."""
         counts = Counter(tuples.labels)
         actions = tuple(sorted(counts))
         action = counts.most_common(1)[0][0]
@@ -128,7 +136,8 @@ class AffordanceLearner:
             if var.discrete:
                 cpds[var.name] = self._discrete(var, z, y, a_index, len(actions))
             else:
-                cpds[var.name] = self._continuous(var, z, y, a_index, len(actions), quantile)
+                fixed_w = [(anchors or {}).get(a, {}).get(var.name) for a in actions]
+                cpds[var.name] = self._continuous(var, z, y, a_index, len(actions), quantile, fixed_w)
         return Affordance(name, list(tuples.variables), actions, TableCPD(prior / prior.sum()), action, cpds, cluster)
 
     def _discrete(self, var: Variable, z, y, a_index, n_actions) -> VariableCPDs:
@@ -151,14 +160,16 @@ class AffordanceLearner:
         targets = [int(var.states[np.bincount(yi[a_index == a], minlength=k).argmax()]) for a in range(n_actions)]
         return VariableCPDs(TableCPD(pre / pre.sum()), TableCPD(sensor), TableCPD(post), targets)
 
-    def _continuous(self, var: Variable, z, y, a_index, n_actions, quantile: float) -> VariableCPDs:
+    def _continuous(self, var: Variable, z, y, a_index, n_actions, quantile: float,
+                    anchors: list[float | None] | None = None) -> VariableCPDs:
         noise = max(var.noise, _STD_FLOOR)
         d = y - z
         pooled = float(np.var(d, ddof=1)) if len(d) > 1 else 0.0
         bias, std, weight = np.empty(n_actions), np.empty(n_actions), np.ones(n_actions)
         for a in range(n_actions):
             za, ya = z[a_index == a], y[a_index == a]
-            weight[a] = regression_weight(za, ya, noise)
+            anchor = None if anchors is None else anchors[a]
+            weight[a] = regression_weight(za, ya, noise) if anchor is None else anchor
             res = ya - weight[a] * za
             bias[a] = res.mean()
             var_a = float(np.var(res, ddof=1)) if len(res) > 1 else pooled

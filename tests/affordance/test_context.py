@@ -4,7 +4,7 @@ import pytest
 
 from affordance.context import fixed_distances
 from affordance.files import affordance_from_dict, affordance_to_dict
-from affordance.learning import AffordanceLearner
+from affordance.learning import AffordanceLearner, regression_weight
 from affordance.magnitudes import largest_group_edge
 from affordance.tuples import TupleSet
 from affordance.variables import Variable
@@ -57,3 +57,34 @@ def test_fixed_is_validated_on_load():
     for bad in ({"nope": []}, {aff.action: ["contact"]}, {aff.action: "r0_distance"}):
         with pytest.raises(ModelFileError, match="cluster.fixed"):
             affordance_from_dict({**data, "cluster": {**data["cluster"], "fixed": bad}})
+
+
+def test_relations_an_action_keeps_or_sets_are_anchored_and_the_others_fitted():
+    """'settle' leaves r0 where it was but pulls it a little towards the middle over a narrow range
+    of starts (a teabag settling in the cup): the fit says w = 0.38, the anchor says kept (1), so
+    that a start far outside that range stays far outside. 'put' sets r0-r3 (0) and moves r4 to
+    a new random place (neither: fitted)."""
+    rng = np.random.default_rng(1)
+    base = _tuples()
+    n = 40
+    Z = rng.uniform(0.1, 0.4, (n, 8))
+    Z[:, 0] = rng.uniform(0.025, 0.045, n)
+    Y = Z + rng.normal(0, 1e-3, (n, 8))
+    Y[:, 0] = 0.035 + 0.38 * (Z[:, 0] - 0.035) + rng.normal(0, 2e-4, n)
+    put = np.flatnonzero(np.asarray(base.labels) == "put")
+    base.Y[put, 1 + 4] = rng.uniform(0.1, 0.4, len(put))  # r4 (column 0 is the contact)
+    tuples = TupleSet(base.variables, np.vstack([base.Z, np.column_stack([np.zeros(n), Z])]),
+                      np.vstack([base.Y, np.column_stack([np.zeros(n), Y])]), list(base.labels) + ["settle"] * n)
+    learner = AffordanceLearner().fit(tuples)
+    by_action = {aff.action: (aff, anchors) for aff, anchors in
+                 zip(learner.affordances_, [learner.anchors_[k] for k in learner.clusters_])}
+    settle, anchors = by_action["settle"]
+    assert anchors["settle"] == dict.fromkeys(NAMES, 1.0)
+    assert settle.cpds["r0_distance"].post.weight[0] == 1.0
+    assert regression_weight(Z[:, 0], Y[:, 0], 1e-3) == pytest.approx(0.38, abs=0.05)  # what the fit alone gives
+    assert abs(settle.cpds["r0_distance"].post.bias[0]) < 2e-3  # a start of 0.09 predicts about 0.09, not 0.056
+    put_aff, put_anchors = by_action["put"]
+    assert put_anchors["put"] == {**dict.fromkeys(NAMES[:4], 0.0), **dict.fromkeys(NAMES[5:], 1.0)}
+    assert NAMES[4] not in put_anchors["put"]  # moved somewhere new: fitted
+    assert put_aff.cpds["r0_distance"].post.weight[0] == 0.0
+    assert by_action["grasp"][1]["grasp"] == dict.fromkeys(NAMES, 1.0)

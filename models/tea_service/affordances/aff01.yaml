@@ -229,41 +229,41 @@ cpds:
     pre: {mean: 0.19973935876401225, std: 0.00421175130979126}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999999842081638, bias: 3.0911681520029434e-09, std: 0.0001}
+      m01: {weight: 1.0, bias: -6.308307765046095e-11, std: 0.0001}
     postcondition:
       m01: [0.18716817909153446, 0.21231053831032395]
   teabag_kettle_distance:
     pre: {mean: 0.43596555218023897, std: 0.012849980420282972}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999999562909121, bias: 1.1535418370511863e-08, std: 0.0001}
+      m01: {weight: 1.0, bias: -7.520238265446011e-09, std: 0.0001}
     postcondition:
       m01: [0.39762073935339154, 0.47431034996661]
   teabag_hand_distance:
     pre: {mean: 0.37868601115555417, std: 0.009544095921514348}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999999827368845, bias: 6.380999634236772e-09, std: 0.0001}
+      m01: {weight: 1.0, bias: -1.563007168137176e-10, std: 0.0001}
     postcondition:
       m01: [0.35020538273966034, 0.4071666392588466]
   cup_kettle_distance:
     pre: {mean: 0.24303402546084624, std: 0.010033426104519549}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999999822380714, bias: 9.80224712510136e-10, std: 0.0001}
+      m01: {weight: 1.0, bias: -3.3365282980923893e-09, std: 0.0001}
     postcondition:
       m01: [0.21309333536239233, 0.2729747088862435]
   cup_hand_distance:
     pre: {mean: 0.2742592507481669, std: 0.009501895286792161}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999999999999999, bias: 5.551115123125783e-17, std: 0.0001}
+      m01: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
       m01: [0.2459045394641788, 0.302613962032155]
   kettle_hand_distance:
     pre: {mean: 0.36342405365224245, std: 0.014581100300831018}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999999975942379, bias: 1.3329113035531748e-08, std: 0.0001}
+      m01: {weight: 1.0, bias: 1.2454801190386888e-08, std: 0.0001}
     postcondition:
       m01: [0.3199138290620454, 0.40693430315204177]

@@ -242,14 +242,14 @@ cpds:
     pre: {mean: 0.3006739097220452, std: 0.03420607267047015}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m08: {weight: 0.999029439218665, bias: 0.0003191644854437388, std: 0.0001}
+      m08: {weight: 1.0, bias: 2.7342180696882607e-05, std: 0.0001}
     postcondition:
       m08: [0.19873054994302236, 0.40267195386246174]
   cup_kettle_distance:
     pre: {mean: 0.2512932315775685, std: 0.021735506664471663}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m08: {weight: 0.9999813437356749, bias: 3.604965636147287e-06, std: 0.0001}
+      m08: {weight: 1.0, bias: -1.0832273152653036e-06, std: 0.0001}
     postcondition:
       m08: [0.18643509535800534, 0.3161492013425012]
   cup_hand_distance:

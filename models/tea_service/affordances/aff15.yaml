@@ -228,7 +228,7 @@ cpds:
     pre: {mean: 0.037914924548196755, std: 0.0045977934858928305}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 0.9984654932405312, bias: 6.543123679946188e-05, std: 0.0001}
+      m15: {weight: 1.0, bias: 7.250528795506306e-06, std: 0.0001}
     postcondition:
       m15: [0.02422024632876139, 0.05162410382522312]
   teabag_kettle_distance:

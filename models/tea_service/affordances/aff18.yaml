@@ -257,7 +257,7 @@ cpds:
     pre: {mean: 0.2857637918549665, std: 0.017622066207401445}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 0.99999776108119, bias: 4.999160437314798e-07, std: 0.0001}
+      m19: {weight: 1.0, bias: -1.3988588507332644e-07, std: 0.0001}
     postcondition:
       m19: [0.23317963145741133, 0.3383476724807514]
   kettle_hand_distance:

@@ -228,7 +228,7 @@ cpds:
     pre: {mean: 0.2462938145751976, std: 0.060977088617795334}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m03: {weight: 0.9664074371758493, bias: 0.020246575963089052, std: 0.002763164209195483}
+      m03: {weight: 1.0, bias: 0.011972935523772009, std: 0.003439610947633044}
     postcondition:
       m03: [0.08223295724721288, 0.4343005429507263]
   teabag_kettle_distance:
@@ -256,7 +256,7 @@ cpds:
     pre: {mean: 0.266943588360121, std: 0.027570894617869792}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m03: {weight: 0.9999999999999999, bias: 4.794144879063176e-17, std: 0.0001}
+      m03: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
       m03: [0.1846729902545965, 0.3492141864656455]
   kettle_hand_distance:

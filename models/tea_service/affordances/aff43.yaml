@@ -228,7 +228,7 @@ cpds:
     pre: {mean: 0.038628753004242726, std: 0.00455855177534359}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m09: {weight: 0.9852006270566471, bias: 0.0006028303426463306, std: 0.0001}
+      m09: {weight: 1.0, bias: 3.1149020599880094e-05, std: 0.0001}
     postcondition:
       m09: [0.025254787209103735, 0.05206501684058147]
   teabag_kettle_distance:

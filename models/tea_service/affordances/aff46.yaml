@@ -228,7 +228,7 @@ cpds:
     pre: {mean: 0.03706414112820669, std: 0.004492826719683506}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 0.9998493215809443, bias: 2.042117131102663e-05, std: 0.0001}
+      m13: {weight: 1.0, bias: 1.4836405122171068e-05, std: 0.0001}
     postcondition:
       m13: [0.023670901772256385, 0.050487053294401334]
   teabag_kettle_distance:
@@ -256,7 +256,7 @@ cpds:
     pre: {mean: 0.24935716937428282, std: 0.04242678980067622}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 0.9998585946681778, bias: 2.987574811226662e-05, std: 0.0001}
+      m13: {weight: 1.0, bias: -5.384685165339686e-06, std: 0.0001}
     postcondition:
       m13: [0.12277007953781491, 0.3759334898404201]
   kettle_hand_distance:

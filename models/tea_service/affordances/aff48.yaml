@@ -235,14 +235,14 @@ cpds:
     pre: {mean: 0.2395857451123513, std: 0.011507154736815564}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 0.9993216907589597, bias: 0.00015208673701812975, std: 0.0001}
+      m20: {weight: 1.0, bias: -1.0426487913099691e-05, std: 0.0001}
     postcondition:
       m20: [0.2052605374483807, 0.2738900998004957]
   teabag_hand_distance:
     pre: {mean: 0.26480157521851794, std: 0.035353721016328395}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 0.9998000692111555, bias: 4.202937192823719e-05, std: 0.0001}
+      m20: {weight: 1.0, bias: -1.091261589246384e-05, std: 0.0001}
     postcondition:
       m20: [0.15931772443344067, 0.37026360077181025]
   cup_kettle_distance:

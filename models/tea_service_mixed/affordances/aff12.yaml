@@ -231,28 +231,28 @@ cpds:
     pre: {mean: 0.04955551195504702, std: 0.04524926978453535}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 0.9997213798780835, bias: 3.071885483416775e-05, std: 0.0001}
+      m13: {weight: 1.0, bias: 1.691169205161793e-05, std: 0.0001}
     postcondition:
       m13: [-0.0854119478000035, 0.18455679509420075]
   teabag_kettle_distance:
     pre: {mean: 0.2501535229453733, std: 0.05442644224564601}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 0.9999491777188838, bias: 8.17970232024299e-06, std: 0.0001}
+      m13: {weight: 1.0, bias: -4.5336703450941e-06, std: 0.0001}
     postcondition:
       m13: [0.08775139300570695, 0.4125465855443495]
   teabag_hand_distance:
     pre: {mean: 0.261021267625418, std: 0.04930380682023644}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 0.999954615717291, bias: 7.928050298336894e-06, std: 0.0001}
+      m13: {weight: 1.0, bias: -3.918212704621023e-06, std: 0.0001}
     postcondition:
       m13: [0.11390382053959583, 0.40813087828583106]
   cup_kettle_distance:
     pre: {mean: 0.22837788167096273, std: 0.0017705244509573271}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 0.9999764299554164, bias: 6.95144329028452e-06, std: 0.0001}
+      m13: {weight: 1.0, bias: 1.5685664373811987e-06, std: 0.0001}
     postcondition:
       m13: [0.2230879893409026, 0.23367091113389768]
   cup_hand_distance:

@@ -230,28 +230,28 @@ cpds:
     pre: {mean: 0.2571466915576033, std: 0.07231031122514076}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m00: {weight: 0.9999978924835853, bias: -1.0954412962359272e-05, std: 0.0001}
+      m00: {weight: 1.0, bias: -1.1496353835814543e-05, std: 0.0001}
     postcondition:
       m00: [0.04136538949055535, 0.4729050009169795]
   teabag_kettle_distance:
     pre: {mean: 0.4987301605209845, std: 0.08748081634145}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m00: {weight: 0.9999889645293394, bias: -6.7657568311729754e-06, std: 0.0001}
+      m00: {weight: 1.0, bias: -1.2269478885190699e-05, std: 0.0001}
     postcondition:
       m00: [0.2376825810472099, 0.759753201036989]
   teabag_hand_distance:
     pre: {mean: 0.4245670857774583, std: 0.06366465395232956}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m00: {weight: 0.9999691468937757, bias: 4.928736429737901e-06, std: 0.0001}
+      m00: {weight: 1.0, bias: -8.170476967106488e-06, std: 0.0001}
     postcondition:
       m00: [0.2345926613112758, 0.6145251692897066]
   cup_kettle_distance:
     pre: {mean: 0.2667945298852722, std: 0.04597217570768436}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m00: {weight: 0.9999998442653896, bias: 1.3792393889489052e-07, std: 0.0001}
+      m00: {weight: 1.0, bias: 9.637479671253946e-08, std: 0.0001}
     postcondition:
       m00: [0.12961583951527478, 0.403973413004863]
   cup_hand_distance:
@@ -265,6 +265,6 @@ cpds:
     pre: {mean: 0.36315463961788796, std: 0.02326223513363518}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m00: {weight: 0.9999937334937075, bias: 1.4506910721856503e-06, std: 0.0001}
+      m00: {weight: 1.0, bias: -8.250197621323396e-07, std: 0.0001}
     postcondition:
       m00: [0.29374035788372965, 0.43256727131252215]

@@ -231,7 +231,7 @@ cpds:
     pre: {mean: 0.2461052935960317, std: 0.06917161264919869}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 0.9999999961362265, bias: 1.5568068475771664e-09, std: 0.0001}
+      m15: {weight: 1.0, bias: 6.059117324037027e-10, std: 0.0001}
     postcondition:
       m15: [0.03970073182478562, 0.4525098565791013]
   teabag_kettle_distance:
@@ -252,7 +252,7 @@ cpds:
     pre: {mean: 0.23137571178596453, std: 0.01891706572042381}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 0.9999998802895165, bias: 2.420609697280489e-08, std: 0.0001}
+      m15: {weight: 1.0, bias: -3.4920013597899476e-09, std: 0.0001}
     postcondition:
       m15: [0.17492742634632746, 0.2878239902415989]
   cup_hand_distance:

@@ -230,7 +230,7 @@ cpds:
     pre: {mean: 0.15891003772907505, std: 0.13575684501519913}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999818919988952, bias: -6.516928068022381e-06, std: 0.0001}
+      m01: {weight: 1.0, bias: -9.394471206783113e-06, std: 0.0001}
     postcondition:
       m01: [-0.2461832351080727, 0.5639845216238091]
   teabag_kettle_distance:
@@ -251,14 +251,14 @@ cpds:
     pre: {mean: 0.2570470145908356, std: 0.04796577835916131}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999122614978359, bias: 1.9404886169043378e-05, std: 0.0001}
+      m01: {weight: 1.0, bias: -3.148033876926545e-06, std: 0.0001}
     postcondition:
       m01: [0.11392882388025027, 0.40015890923366704]
   cup_hand_distance:
     pre: {mean: 0.25134776702313294, std: 0.028715345347966447}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m01: {weight: 0.9999471340900095, bias: 1.486361349529706e-05, std: 0.0001}
+      m01: {weight: 1.0, bias: 1.5758850675325848e-06, std: 0.0001}
     postcondition:
       m01: [0.16566831473271798, 0.3370303710836829]
   kettle_hand_distance:

@@ -245,7 +245,7 @@ cpds:
     pre: {mean: 0.45264526017139495, std: 0.02833740912414099}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 0.999999999317819, bias: 3.6439007367050635e-10, std: 0.0001}
+      m15: {weight: 1.0, bias: 5.560409077620676e-11, std: 0.0001}
     postcondition:
       m15: [0.36808743902581, 0.5372030814281883]
   cup_kettle_distance:
