@@ -36,16 +36,18 @@ def spread_ratios(tuples: TupleSet, members: Sequence[np.ndarray], min_support: 
     # the cup) widen the spread another action leaves as the placement had it, and its ratio falls
     # from about 1 towards the fixed ones.
     overall = np.array([np.std(tuples.Z[:, j]) for j in cont])
+    return [{a: np.std(tuples.Y[rows][:, cont], axis=0, ddof=1) / np.maximum(overall, 1e-12) for a, rows in per.items()}
+            for per in action_rows(tuples, members, min_support)]
+
+
+def action_rows(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3) -> list[dict[str, np.ndarray]]:
+    """Per cluster, action -> the rows of its tuples, for the actions with at least ``min_support``."""
     labels = np.asarray(tuples.labels)
     out = []
     for m in members:
         m = np.asarray(m, dtype=int)
-        ratios = {}
-        for action in dict.fromkeys(labels[m]):
-            rows = m[labels[m] == action]
-            if len(rows) >= min_support:
-                ratios[str(action)] = np.std(tuples.Y[rows][:, cont], axis=0, ddof=1) / np.maximum(overall, 1e-12)
-        out.append(ratios)
+        rows = {str(a): m[labels[m] == a] for a in dict.fromkeys(labels[m])}
+        out.append({a: r for a, r in rows.items() if len(r) >= min_support})
     return out
 
 
@@ -89,25 +91,17 @@ def anchored_relations(tuples: TupleSet, members: Sequence[np.ndarray], split: f
     so narrow a range. Relations that are neither (the placement moves them and the action moves
     them too) keep the fitted weight. Empty when ``split`` is None."""
     rel = [j for j, v in enumerate(tuples.variables) if not v.discrete and not v.effect]
-    overall = np.array([np.std(tuples.Z[:, j]) for j in rel])
-    labels = np.asarray(tuples.labels)
+    scale = np.maximum([np.std(tuples.Z[:, j]) for j in rel], 1e-12)
     out = []
-    for m in members:
-        m = np.asarray(m, dtype=int)
-        per = {}
-        for action in dict.fromkeys(labels[m]):
-            rows = m[labels[m] == action]
-            if split is None or len(rows) < min_support:
+    for per in action_rows(tuples, members, min_support):
+        anchored = {}
+        for action, rows in per.items():
+            if split is None:
                 continue
-            change = np.sqrt(np.mean((tuples.Y[np.ix_(rows, rel)] - tuples.Z[np.ix_(rows, rel)]) ** 2, axis=0))
-            spread = np.std(tuples.Y[np.ix_(rows, rel)], axis=0, ddof=1)
-            scale = np.maximum(overall, 1e-12)
-            anchors = {}
-            for k, j in enumerate(rel):
-                if change[k] / scale[k] < split:
-                    anchors[tuples.variables[j].name] = 1.0
-                elif spread[k] / scale[k] < split:
-                    anchors[tuples.variables[j].name] = 0.0
-            per[str(action)] = anchors
-        out.append(per)
+            Z, Y = tuples.Z[np.ix_(rows, rel)], tuples.Y[np.ix_(rows, rel)]
+            kept = np.sqrt(np.mean((Y - Z) ** 2, axis=0)) / scale < split
+            fixed = np.std(Y, axis=0, ddof=1) / scale < split
+            anchored[action] = {tuples.variables[j].name: 1.0 if k else 0.0
+                                for j, k, f in zip(rel, kept, fixed) if k or f}
+        out.append(anchored)
     return out
