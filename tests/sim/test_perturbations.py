@@ -117,3 +117,32 @@ def test_what_the_palm_holds_keeps_clear_too_but_not_of_what_rests_in_it(world):
                                       [0, 0, 0, 1], physicsClientId=world.cid)  # the kettle's body 3 mm from the cup
     move = give_way(world, np.array([0.0, 0.004, 0.0]), [kettle], mover=cup)
     assert move[1] == pytest.approx(-(CLEARANCE - 0.003), abs=5e-4)  # the held cup steps back from the kettle
+
+
+def test_a_palm_holding_the_cup_does_not_flee_a_teabag_that_rests_in_it(world, monkeypatch):
+    """What rests in the held cup moves with it: neither the palm nor the cup steps back from it
+    (stepping back from a teabag on the rim, the palm lifted the cup and the teabag with it, and
+    climbed away)."""
+    cup_pos = world.pose("cup")[0]
+    p.resetBasePositionAndOrientation(world.bodies["teabag"], (cup_pos + [0, 0, 0.03]).tolist(), [0, 0, 0, 1],
+                                      physicsClientId=world.cid)
+    for _ in range(240):
+        p.stepSimulation(physicsClientId=world.cid)
+    seen = []
+    real = perturbations.give_way
+
+    def recording(w, move, obstacles, mover=None):
+        seen.append(obstacles)
+        return real(w, move, obstacles, mover)
+
+    monkeypatch.setattr(perturbations, "give_way", recording)
+    iv = perturbations.move_cup(world, (0.5, 0.1))
+    put_hand(world, iv.phases[1].target(world, None))
+    iv.start(world)
+    iv._phase, iv._phase_t = 1, iv.phases[1].duration
+    iv.step(world)  # the grab
+    seen.clear()
+    iv.step(world)
+    teabag = world.bodies["teabag"]
+    assert seen and all(teabag not in obstacles for obstacles in seen)
+    assert any(world.bodies["kettle"] in obstacles for obstacles in seen)
