@@ -51,11 +51,9 @@ def action_rows(tuples: TupleSet, members: Sequence[np.ndarray], min_support: in
     return out
 
 
-def fixed_split(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3,
-                seed: int = 0) -> float | None:
-    """The spread ratio below which a distance is fixed: the lower edge of the largest ratios'
-    group, or None when the ratios form no two groups."""
-    ratios = spread_ratios(tuples, members, min_support)
+def fixed_split(ratios: list[dict[str, np.ndarray]], seed: int = 0) -> float | None:
+    """The spread ratio below which a distance is fixed, from :func:`spread_ratios`: the lower
+    edge of the largest ratios' group, or None when the ratios form no two groups."""
     every = np.concatenate([r for per in ratios for r in per.values()] or [np.zeros(0)])
     return largest_group_edge(every, 0.0, seed)
 
@@ -64,15 +62,16 @@ def fixed_distances(tuples: TupleSet, members: Sequence[np.ndarray], min_support
                     seed: int = 0) -> list[dict[str, list[str]]]:
     """Per cluster, action -> the continuous variables its demonstrations fix (in the group of
     small spreads), in variable order; every list is empty when the spreads form no two groups."""
-    return distances_below(tuples, members, fixed_split(tuples, members, min_support, seed), min_support)
+    ratios = spread_ratios(tuples, members, min_support)
+    return distances_below(tuples, ratios, fixed_split(ratios, seed))
 
 
-def distances_below(tuples: TupleSet, members: Sequence[np.ndarray], split: float | None,
-                    min_support: int = 3) -> list[dict[str, list[str]]]:
-    """:func:`fixed_distances` for a split already found."""
+def distances_below(tuples: TupleSet, ratios: list[dict[str, np.ndarray]], split: float | None
+                    ) -> list[dict[str, list[str]]]:
+    """:func:`fixed_distances` for ratios and a split already found."""
     cont = [v.name for v in tuples.variables if not v.discrete]
     return [{a: [n for n, r in zip(cont, row) if split is not None and r < split] for a, row in per.items()}
-            for per in spread_ratios(tuples, members, min_support)]
+            for per in ratios]
 
 
 def anchored_relations(tuples: TupleSet, members: Sequence[np.ndarray], split: float | None,
@@ -90,14 +89,14 @@ def anchored_relations(tuples: TupleSet, members: Sequence[np.ndarray], split: f
     anchors are what the action does to the two entities, which the fit cannot tell apart inside
     so narrow a range. Relations that are neither (the placement moves them and the action moves
     them too) keep the fitted weight. Empty when ``split`` is None."""
+    if split is None:
+        return [{} for _ in members]
     rel = [j for j, v in enumerate(tuples.variables) if not v.discrete and not v.effect]
     scale = np.maximum([np.std(tuples.Z[:, j]) for j in rel], 1e-12)
     out = []
     for per in action_rows(tuples, members, min_support):
         anchored = {}
         for action, rows in per.items():
-            if split is None:
-                continue
             Z, Y = tuples.Z[np.ix_(rows, rel)], tuples.Y[np.ix_(rows, rel)]
             kept = np.sqrt(np.mean((Y - Z) ** 2, axis=0)) / scale < split
             fixed = np.std(Y, axis=0, ddof=1) / scale < split

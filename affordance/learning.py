@@ -14,7 +14,7 @@ from scipy.special import ndtri
 
 from affordance.cpds import (ConditionalLinearGaussianCPD, GaussianCPD, LinearGaussianCPD, TableCPD,
                              VariableCPDs)
-from affordance.context import anchored_relations, distances_below, fixed_split
+from affordance.context import anchored_relations, distances_below, fixed_split, spread_ratios
 from affordance.effects import EffectClustering
 from affordance.model import Affordance
 from affordance.tuples import TupleSet
@@ -89,8 +89,9 @@ class AffordanceLearner:
             raise ValueError("smoothing must be positive and coverage in (0, 1)")
         self.clustering_ = EffectClustering(self.dead_band_factor).fit(tuples)
         members = self.clustering_.members_
-        split = fixed_split(tuples, members, self.min_support, self.seed)
-        self.fixed_ = distances_below(tuples, members, split, self.min_support)
+        ratios = spread_ratios(tuples, members, self.min_support)
+        split = fixed_split(ratios, self.seed)
+        self.fixed_ = distances_below(tuples, ratios, split)
         self.anchors_ = anchored_relations(tuples, members, split, self.min_support)
         self.affordances_, self.clusters_ = [], []
         for k, members in enumerate(self.clustering_.members_):

@@ -11,15 +11,15 @@ releases. After the last phase the hand returns to where it rests.
 The person gives way (``Intervention.gives_way``, the default): a kinematic palm would shove
 whatever is in its path with unbounded force, so each physics step the palm's move is shortened
 to keep ``CLEARANCE`` from the arm and from the objects it is not acting on (pybullet's closest
-points), it steps back from one that comes at it (the kettle swung past a hand waiting at the cup), what
-it holds keeps clear the same way (but not of what rests in it, the teabag in the cup), and a
+points), it steps back from one that comes at it (the kettle swung past a hand waiting at the
+cup), what it holds keeps clear the same way (but not of what rests in it, the teabag in the cup), and a
 phase ends only when the palm is at its target: a person slows and stops at an obstacle instead
 of pushing through it. Moving around an obstacle comes from the same rule: the part of a move
 towards the obstacle is taken away and the rest, along its surface, is kept, while the path
 moves on. A person held up for ``PATIENCE`` goes on through for the rest of that move: the robot
 yields to a near hand, so a hand that waited for the arm forever would wait for a robot that
-waits for it. The arm is no obstacle while the
-person takes something out of its grip (the snatch and the knock, until the release).
+waits for it. The arm is no obstacle while the person takes something out of its grip (the
+snatch and the knock, until the release).
 """
 from __future__ import annotations
 
