@@ -1,0 +1,44 @@
+"""The same numbers on every x86-64 machine: which CPU kernels numpy and its BLAS may pick.
+
+NumPy's OpenBLAS picks its kernels for the CPU it finds (Haswell, SkylakeX, Zen, ...), and the
+kernels sum in different orders: the last bits of a dot product differ from one machine to the
+next. The teacher, the learner and the closed loop all multiply small matrices, and a closed loop
+amplifies a last-bit difference into another trajectory: the same seed gave other demonstrations
+on an AMD machine than on the Intel one the committed models were learned on (docs/design.md,
+"Numbers that do not depend on the machine"). So every process the project starts fixes the kernel
+before NumPy is first imported: OpenBLAS's Haswell kernels (AVX2 and FMA, on every x86-64 server
+since about 2015), and NumPy's own loops at most at the same level (its AVX-512 loops off). A
+machine without AVX2 and FMA, or not x86-64, keeps its defaults. A variable already set wins.
+
+No NumPy import here: this runs first, from ``skilligent/__init__.py`` and from the test suite's
+conftest, and is inherited by every worker process through the environment.
+"""
+from __future__ import annotations
+
+import os
+import platform
+import sys
+
+BLAS_KERNEL = "Haswell"
+NUMPY_FEATURES_OFF = "X86_V4 AVX512_ICL AVX512_SPR"  # numpy >= 2.4 names its AVX-512 levels so
+
+
+def _cpu_flags() -> set[str]:
+    try:
+        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as f:
+            for line in f:
+                if line.startswith("flags"):
+                    return set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return set()
+
+
+def pin_kernels() -> bool:
+    """Fix the BLAS kernel and NumPy's SIMD level in this process's environment; True if they now
+    apply (False where the machine cannot run them, or NumPy was imported before this ran)."""
+    if platform.machine() not in ("x86_64", "AMD64") or not {"avx2", "fma"} <= _cpu_flags():
+        return False
+    os.environ.setdefault("OPENBLAS_CORETYPE", BLAS_KERNEL)
+    os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", NUMPY_FEATURES_OFF)
+    return "numpy" not in sys.modules

@@ -1,0 +1,30 @@
+"""The CPU kernels are fixed before NumPy is imported, in the tests and in what the CLI starts."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+from skilligent.numerics import BLAS_KERNEL, _cpu_flags
+
+
+pinned = pytest.mark.skipif(not {"avx2", "fma"} <= _cpu_flags(), reason="this CPU keeps its own kernels")
+
+
+@pinned
+def test_this_process_runs_the_kernel_its_environment_names():
+    """The conftest pinned it before NumPy's first import (a variable set by hand wins)."""
+    import numpy as np  # noqa: F401  (loads the BLAS)
+    from threadpoolctl import threadpool_info
+
+    kernels = {d.get("architecture") for d in threadpool_info() if d.get("internal_api") == "openblas"}
+    assert kernels == {os.environ["OPENBLAS_CORETYPE"]}
+
+
+@pinned
+def test_importing_the_package_first_pins_the_kernels_of_a_fresh_process():
+    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES")}
+    code = ("import skilligent, numpy, os; from threadpoolctl import threadpool_info; "
+            "print(os.environ['OPENBLAS_CORETYPE'], [d.get('architecture') for d in threadpool_info()])")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout
+    assert out.split()[0] == BLAS_KERNEL and BLAS_KERNEL in out.split(" ", 1)[1]
