@@ -13,6 +13,10 @@ import yaml
 from modelio.errors import ModelFileError
 from modelio.fields import Fields
 
+# libyaml's safe loader where PyYAML was built with it (its wheels are): the same documents and
+# the same guarantee (plain data, no code run), parsed about ten times faster than in Python.
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 def default_mode(directory: bool = False) -> int:
     """The permissions a file (0666) or folder (0777) gets when created the usual way, under the
@@ -91,7 +95,7 @@ def read_mapping(path: str | os.PathLike) -> dict[str, Any]:
     except OSError as exc:
         raise ModelFileError(f"cannot read: {exc.strerror or exc}", str(path)) from exc
     try:
-        data = json.loads(text) if path.suffix.lower() == ".json" else yaml.safe_load(text)
+        data = json.loads(text) if path.suffix.lower() == ".json" else yaml.load(text, Loader=SAFE_LOADER)
     except (yaml.YAMLError, json.JSONDecodeError) as exc:
         raise ModelFileError(f"not valid {'JSON' if path.suffix.lower() == '.json' else 'YAML'}: {exc}", str(path)) from exc
     if not isinstance(data, dict):
