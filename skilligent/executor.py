@@ -16,13 +16,17 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
+import threading
 from collections import deque
+from contextlib import contextmanager
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
 OnResult = Callable[[Any, Any], None]  # (item, result), as each item finishes
+POLL = 0.2  # s: how often the pool's wait looks for a Ctrl-C (see _ctrl_c_between_waits)
 CLUSTER_EXTRA = "pip install -e '.[cluster]'"
 
 
@@ -115,12 +119,18 @@ class PoolExecutor(Executor):
     name = "pool"
 
     def _run(self, fn, items, context, finished) -> None:
+        with _ctrl_c_between_waits() as interrupted:
+            self._run_pool(fn, items, context, finished, interrupted)
+
+    def _run_pool(self, fn, items, context, finished, interrupted: Callable[[], bool]) -> None:
         todo = deque(range(len(items)))
         again: deque[int] = deque()  # items whose worker died once: each runs alone
         pool = self._pool()
         running: dict = {}
         try:
             while todo or again or running:
+                if interrupted():
+                    raise KeyboardInterrupt
                 if again:
                     if not running:
                         i = again.popleft()
@@ -131,7 +141,7 @@ class PoolExecutor(Executor):
                         running[pool.submit(fn, context, items[i])] = (i, False)
                 # The workers as they are now: once the pool breaks, it forgets them.
                 workers = list(getattr(pool, "_processes", {}).values())  # the pool keeps no public handle
-                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                done, _ = wait(running, timeout=POLL, return_when=FIRST_COMPLETED)
                 broken, twice = False, []
                 for future in done:
                     i, alone = running.pop(future)
@@ -149,16 +159,38 @@ class PoolExecutor(Executor):
                     _stop(pool)
                     for i in twice:
                         finished(i, Failed(f"worker died twice ({_death(workers)})"))
+                    if interrupted():  # a Ctrl-C at the terminal reaches the workers too
+                        raise KeyboardInterrupt
                     pool = self._pool()
         except BaseException:
             _stop(pool)
             raise
         pool.shutdown(wait=True)
+        if interrupted():  # pressed after the last wait: still a Ctrl-C
+            raise KeyboardInterrupt
 
     def _pool(self) -> ProcessPoolExecutor:
         # Spawned, not forked: a fork of a process whose OpenMP (scikit-learn's k-means, BLAS) has
         # already run hangs in the child's first parallel region; a spawned worker starts clean.
         return ProcessPoolExecutor(max_workers=self.workers, mp_context=multiprocessing.get_context("spawn"))
+
+
+@contextmanager
+def _ctrl_c_between_waits():
+    """Ctrl-C, while the block runs in the main thread, sets a flag that the block reads between
+    waits (yielded: a function that tells whether it is set), instead of raising wherever the main
+    thread is. Raised inside ``concurrent.futures.wait``, a KeyboardInterrupt can leave a future's
+    lock held; the pool's manager thread then blocks on it and the interpreter's exit waits for
+    that thread forever (seen on CI: all threads parked, exit code never returned)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield lambda: False
+        return
+    flag = threading.Event()
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: flag.set())
+    try:
+        yield flag.is_set
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _death(workers) -> str:
