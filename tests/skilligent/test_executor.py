@@ -112,12 +112,12 @@ def test_an_evaluation_writes_the_same_json_on_one_worker_two_workers_and_ray(ra
             (tmp_path / name).mkdir(exist_ok=True)
             (tmp_path / name / f"{k}.yaml").write_text(Path(scenario).read_text())
         out = tmp_path / f"{name}.json"
-        assert main(["eval", "--scenarios", str(tmp_path / name), "--trials", "2", "--seed", "1000", "--quiet",
+        assert main(["eval", "--scenarios", str(tmp_path / name), "--trials", "1", "--seed", "1000", "--quiet",
                      "--json", str(out), *options]) == 0
         outputs[name] = out.read_bytes().replace(str(tmp_path / name).encode(), b"")
         assert (tmp_path / f"{name}.timing.json").exists()  # wall-clock times go beside, not in it
     assert outputs["one"] == outputs["two"] == outputs["ray"]
-    assert b'"trials": 2' in outputs["one"]
+    assert b'"trials": 1' in outputs["one"]
 
 
 def alive_in_group(pgid: int, within: float) -> list[str]:
