@@ -71,6 +71,14 @@ Choices (docs/design.md, "Skill inference"):
   from the graph as if the skill before had just completed (the yielded skill is usually chosen
   again, from its start). A skill that was started by a pre-emption, or first, goes back to its
   recorded start.
+* Rise first (rule ``rise_first``): an empty-hand skill (demonstrated with the hand open from
+  start to end) whose demonstrations came down onto their goal (the approach to the teabag, from
+  above) and that starts below that line of
+  approach (after a lift yielded to a snatch, 6 cm over the table beside where the person puts
+  the teabag) first rises straight up until its goal lies below the hand at the demonstrated
+  angle of descent (at most as high above the goal as the demonstrations began), then runs from
+  there. Started low, the path's similarity map turns the descent sideways: the open fingers
+  then travel along the table at the pre-grasp height and push or tip the teabag over.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -102,7 +110,8 @@ from skilligent.skills import Skill
 DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
-RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "calibrated")
+RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
+         "calibrated")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp")
 
@@ -112,6 +121,7 @@ YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yield
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
 OUTLIER_MODES = ("placement", "reading")  # one event per placement, or one per reading (see "Order")
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
+RISE_MIN = 0.01  # m: a rise smaller than this is left out (see "Rise first")
 
 
 def rule_set(rules: Iterable[str]) -> tuple[str, ...]:
@@ -190,6 +200,7 @@ class RunningSkill:
         self.fixed = False  # its goal does not follow an entity
         self.carried: set[str] = set()  # what the robot held when it yielded (a retreat does not follow it)
         self.floor = 0.0  # the grasp point's height when it yielded (a retreat does not go lower)
+        self.rising = False  # the rise before its skill (see "Rise first"): the skill starts when it ends
 
     @property
     def finished(self) -> bool:
@@ -364,6 +375,11 @@ class Agent:
             if clear and self.running.finished:
                 tags.append(f"clear {self.running.option_id}")
                 self.running = None
+        elif self.running is not None and self.running.rising and self.running.finished:
+            rise = self.running
+            tags.append(f"risen {rise.option_id}")
+            self._start(rise.option, ee, where, gripper, rise=False)
+            self.running.previous, self.running.preempting = rise.previous, rise.preempting
         elif self.running is not None and self.running.finished:
             run = self.running
             tags.append(f"complete {run.option_id}")
@@ -537,9 +553,10 @@ class Agent:
             return 0.0  # the hand does not arrive open: it brings something or holds on
         return clearing_yaw(frame, point, skill.orientation, positions, self.hand)
 
-    def _start(self, row: int, ee: np.ndarray, positions, gripper: float | None) -> None:
+    def _start(self, row: int, ee: np.ndarray, positions, gripper: float | None, rise: bool = True) -> None:
         """Start option ``row``'s skill from the current state; ``gripper`` is the measured finger
-        opening (a skill commanding wider lets go on purpose, see "Pre-emption")."""
+        opening (a skill commanding wider lets go on purpose, see "Pre-emption"). With ``rise``,
+        an open hand below the skill's line of approach rises first (see "Rise first")."""
         name, action = self.decider.affordance_of[row], self.decider.primitives[row]
         skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
@@ -547,6 +564,22 @@ class Agent:
         self._yaw = self._turn_for(skill, point, positions)
         prim = self.primitives[action]
         path = prim.path if self.fk is not None else None
+        raised = None
+        # An empty-hand move (demonstrated open from start to end): whatever the hand is commanded
+        # now (closed on nothing after a snatch), it holds nothing it could knock about by rising.
+        empty = min(prim.dmp.start_[-1], prim.dmp.goal_[-1]) >= self._half_open
+        if rise and path is not None and "rise_first" in self.rules and empty:
+            raised = rise_point(path.start_, path.goal_, np.asarray(ee, dtype=float), point)
+        if raised is not None:
+            # Straight up at the skill's own pace: its demonstrated speed along its path.
+            length = float(np.linalg.norm(path.goal_ - path.start_))
+            duration = max(0.5, skill.duration * float(raised[2] - ee[2]) / max(length, 1e-9))
+            up = RunningSkill(name, action, row, skill, spring(prim.dmp), self._x, self._xd, self._goal(skill, raised),
+                              np.asarray(ee, dtype=float), spring(path), self._path_v, raised, duration=duration)
+            up.origin, up.fixed, up.rising = raised, True, True
+            self._broken_streak = 0
+            self.running = up
+            return
         run = RunningSkill(name, action, row, skill, prim.dmp, self._x, self._xd, self._goal(skill, point),
                            np.asarray(ee, dtype=float), path, self._path_v, point)
         run.origin = point  # the goal point, to tell when the entity has really moved
@@ -661,6 +694,23 @@ def _known(option: str, names: Sequence[str]) -> str:
     if option not in names:
         raise ValueError(f"plan: unknown option {option!r} (the models have {len(names)} options)")
     return option
+
+
+def rise_point(start: np.ndarray, goal: np.ndarray, ee: np.ndarray, point: np.ndarray) -> np.ndarray | None:
+    """Where the hand at ``ee`` (3,) rises to before a path demonstrated from ``start`` to ``goal``
+    (3,) runs to ``point`` (3,) (see "Rise first"): straight up until ``point`` lies below at the
+    demonstrated angle of descent, at most as high above it as the demonstration began. None when
+    the demonstration did not come down, or the rise would be under ``RISE_MIN``."""
+    shown = np.asarray(goal, dtype=float) - np.asarray(start, dtype=float)
+    drop = -float(shown[2])
+    if drop <= 0.0:
+        return None
+    across = float(np.linalg.norm(point[:2] - ee[:2]))
+    slope = drop / max(float(np.linalg.norm(shown[:2])), 1e-9)
+    height = float(point[2]) + min(across * slope, drop)
+    if height < float(ee[2]) + RISE_MIN:
+        return None
+    return np.array([ee[0], ee[1], height])
 
 
 def spring(dmp):

@@ -99,6 +99,18 @@ def test_a_teabag_snatched_while_lifted_is_served(learned):
         assert result.success, result.cause
 
 
+def test_with_rise_first_the_open_hand_rises_before_it_goes_back_for_the_teabag_and_serves(learned):
+    """The rule that mends the expected failure above (off by default: docs/results.md)."""
+    from skilligent.agent import DEFAULT_RULES
+
+    for k in TRIALS:
+        scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "snatch_while_lifting.yaml"), k, seed=3)
+        result, trace = run_scenario(learned, scenario, rules=[*DEFAULT_RULES, "rise_first"])
+        assert result.success, result.cause
+        back = next(k for k, e in enumerate(trace.events) if "hand releases teabag" in e)
+        assert any(e.startswith("risen ") or "; risen " in e for e in trace.events[back:])
+
+
 def test_with_pre_emption_on_and_nobody_intervening_nothing_is_pre_empted(learned):
     # A skill that opens the hand loses the contact it lets go of by its own command: that is no
     # surprise (the efference copy). Without it a release was pre-empted, the moves clear of the
