@@ -17,7 +17,7 @@ $(STAMP): $(BIN)/python pyproject.toml
 
 test: $(STAMP)
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest --durations=15
 
 demo: $(STAMP)
 	$(BIN)/skilligent tea-service --trials 10

@@ -56,12 +56,11 @@ def test_models_learned_from_ten_demonstrations_serve_the_tea_and_stop(learned):
         assert all(a != b for a, b in zip(started, started[1:]))  # no immediate repeat
 
 
-def fetched_again(learned, scenario: str, served: bool = True) -> None:
-    """After the person lets go of the teabag a grasp starts again, and (``served``) every trial
-    serves the tea."""
+def fetched_again(learned, scenario: str) -> None:
+    """Every trial serves the tea, and after the person lets go of the teabag a grasp starts again."""
     grasps = closing_primitives(learned)
     for result, trace in trials(learned, scenario):
-        assert result.success or not served, result.cause
+        assert result.success, result.cause
         back = next(k for k, e in enumerate(trace.events) if "hand releases teabag" in e)
         again = [o for k, o in enumerate(trace.running) if k > back and "start " in trace.events[k]]
         assert any(o.split("/")[-1] in grasps for o in again), again
@@ -87,26 +86,13 @@ def test_the_cup_taken_from_under_the_pouring_kettle_is_followed_and_filled(lear
 
 
 def test_a_teabag_snatched_while_lifted_is_fetched_again(learned):
-    fetched_again(learned, "snatch_while_lifting", served=False)
+    fetched_again(learned, "snatch_while_lifting")
 
 
-@pytest.mark.xfail(strict=False, reason=(
-    "known failure (docs/results.md, 'The machine'): the approach to the teabag the person put "
-    "down starts from the low pose where the lift yielded, moves along the fingers' axis at the "
-    "pre-grasp height and knocks the teabag over; grasped on its side it lands on the cup's rim"))
-def test_a_teabag_snatched_while_lifted_is_served(learned):
-    for result, _ in trials(learned, "snatch_while_lifting"):
-        assert result.success, result.cause
-
-
-def test_with_rise_first_the_open_hand_rises_before_it_goes_back_for_the_teabag_and_serves(learned):
-    """The rule that mends the expected failure above (off by default: docs/results.md)."""
-    from skilligent.agent import DEFAULT_RULES
-
-    for k in TRIALS:
-        scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "snatch_while_lifting.yaml"), k, seed=3)
-        result, trace = run_scenario(learned, scenario, rules=[*DEFAULT_RULES, "rise_first"])
-        assert result.success, result.cause
+def test_after_a_snatch_while_lifting_the_open_hand_rises_before_it_goes_back(learned):
+    """Without the rise (rule ``rise_first``) the approach from the low pose where the lift
+    yielded pushed or tipped the teabag: 0 of these 3 served (docs/design.md, "Rise first")."""
+    for result, trace in trials(learned, "snatch_while_lifting"):
         back = next(k for k, e in enumerate(trace.events) if "hand releases teabag" in e)
         assert any(e.startswith("risen ") or "; risen " in e for e in trace.events[back:])
 
