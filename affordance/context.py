@@ -23,7 +23,7 @@ from typing import Sequence
 
 import numpy as np
 
-from affordance.magnitudes import largest_group_edge
+from affordance.magnitudes import largest_group_edge, log_std_resolution
 from affordance.tuples import TupleSet
 
 
@@ -51,11 +51,19 @@ def action_rows(tuples: TupleSet, members: Sequence[np.ndarray], min_support: in
     return out
 
 
-def fixed_split(ratios: list[dict[str, np.ndarray]], seed: int = 0) -> float | None:
+def fixed_split(ratios: list[dict[str, np.ndarray]], seed: int = 0, sizes: Sequence[int] = ()) -> float | None:
     """The spread ratio below which a distance is fixed, from :func:`spread_ratios`: the lower
-    edge of the largest ratios' group, or None when the ratios form no two groups."""
+    edge of the largest ratios' group, or None when the ratios form no two groups. ``sizes``, the
+    tuple count of every action the ratios were measured on, set how finely two ratios can be
+    told apart (the median count's :func:`log_std_resolution`); none given, no floor."""
     every = np.concatenate([r for per in ratios for r in per.values()] or [np.zeros(0)])
-    return largest_group_edge(every, 0.0, seed)
+    resolution = log_std_resolution(float(np.median(sizes))) if len(sizes) else 0.0
+    return largest_group_edge(every, 0.0, seed, resolution)
+
+
+def action_sizes(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3) -> list[int]:
+    """The tuple count of every action :func:`spread_ratios` measures, in its order."""
+    return [len(rows) for per in action_rows(tuples, members, min_support) for rows in per.values()]
 
 
 def fixed_distances(tuples: TupleSet, members: Sequence[np.ndarray], min_support: int = 3,
@@ -63,7 +71,7 @@ def fixed_distances(tuples: TupleSet, members: Sequence[np.ndarray], min_support
     """Per cluster, action -> the continuous variables its demonstrations fix (in the group of
     small spreads), in variable order; every list is empty when the spreads form no two groups."""
     ratios = spread_ratios(tuples, members, min_support)
-    return distances_below(tuples, ratios, fixed_split(ratios, seed))
+    return distances_below(tuples, ratios, fixed_split(ratios, seed, action_sizes(tuples, members, min_support)))
 
 
 def distances_below(tuples: TupleSet, ratios: list[dict[str, np.ndarray]], split: float | None

@@ -14,7 +14,7 @@ from scipy.special import ndtri
 
 from affordance.cpds import (ConditionalLinearGaussianCPD, GaussianCPD, LinearGaussianCPD, TableCPD,
                              VariableCPDs)
-from affordance.context import anchored_relations, distances_below, fixed_split, spread_ratios
+from affordance.context import action_sizes, anchored_relations, distances_below, fixed_split, spread_ratios
 from affordance.effects import EffectClustering
 from affordance.model import Affordance
 from affordance.tuples import TupleSet
@@ -90,7 +90,7 @@ class AffordanceLearner:
         self.clustering_ = EffectClustering(self.dead_band_factor).fit(tuples)
         members = self.clustering_.members_
         ratios = spread_ratios(tuples, members, self.min_support)
-        split = fixed_split(ratios, self.seed)
+        split = fixed_split(ratios, self.seed, action_sizes(tuples, members, self.min_support))
         self.fixed_ = distances_below(tuples, ratios, split)
         self.anchors_ = anchored_relations(tuples, members, split, self.min_support)
         self.affordances_, self.clusters_ = [], []

@@ -26,10 +26,20 @@ def two_log_groups(values: np.ndarray, floor: float = 0.0, seed: int = 0) -> Gau
     return two
 
 
-MAX_GROUPS = 6  # a bound on the search, not a choice: BIC picks 3-4 groups on the tea-service spreads
+MAX_GROUPS = 6  # a bound on the search, not a choice: BIC picks 3 groups on the tea-service spreads
 
 
-def largest_group_edge(values: np.ndarray, floor: float = 0.0, seed: int = 0) -> float | None:
+def log_std_resolution(n: float) -> float:
+    """Standard deviation of log10 of a sample standard deviation of ``n`` normal values, the
+    delta method's log10(e) / sqrt(2 (n - 1)): how finely spreads measured from ``n`` values can
+    be told apart on a log scale (0.06 for 30 values)."""
+    if n < 2:
+        raise ValueError(f"a spread needs at least two values, got {n}")
+    return float(np.log10(np.e) / np.sqrt(2.0 * (n - 1.0)))
+
+
+def largest_group_edge(values: np.ndarray, floor: float = 0.0, seed: int = 0,
+                       resolution: float = 0.0) -> float | None:
     """The lower edge of the group of largest ``values`` above ``floor``: Gaussian mixtures of 1 to
     ``MAX_GROUPS`` components on the logs (at most one per five values), the one of lowest BIC, and
     the highest point below the top component's mean where another component is more probable (on
@@ -37,12 +47,20 @@ def largest_group_edge(values: np.ndarray, floor: float = 0.0, seed: int = 0) ->
 
     A long tail of tiny values gets components of its own instead of widening the group next to the
     largest one, so the edge stays where the large group begins (an exact two-means split of the
-    logs fell into the middle group instead, on four of five demonstration sets)."""
+    logs fell into the middle group instead, on four of five demonstration sets).
+
+    ``resolution`` (log10 units, :func:`log_std_resolution` for spreads) is how finely the values
+    are measured: no group is narrower. Without it, values that agree by construction (similar
+    actions' spreads, within their sampling noise) formed spikes of a few hundredths that BIC paid
+    for, the large group split in two, and the edge fell into its middle depending on EM's start
+    (on demo seed 2: six groups and an edge of 0.34 against three and 0.15)."""
     x = np.abs(np.asarray(values, dtype=float))
     x = np.log10(x[x > floor]).reshape(-1, 1)
     if len(x) < 10:
         return None
-    fits = [GaussianMixture(k, random_state=seed).fit(x) for k in range(1, min(MAX_GROUPS, len(x) // 5) + 1)]
+    reg = max(float(resolution) ** 2, 1e-6)  # 1e-6: scikit-learn's own default
+    fits = [GaussianMixture(k, random_state=seed, reg_covar=reg).fit(x)
+            for k in range(1, min(MAX_GROUPS, len(x) // 5) + 1)]
     best = min(fits, key=lambda g: g.bic(x))
     if best.n_components == 1:
         return None

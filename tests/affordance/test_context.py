@@ -5,7 +5,7 @@ import pytest
 from affordance.context import fixed_distances
 from affordance.files import affordance_from_dict, affordance_to_dict
 from affordance.learning import AffordanceLearner, regression_weight
-from affordance.magnitudes import largest_group_edge
+from affordance.magnitudes import largest_group_edge, log_std_resolution
 from affordance.tuples import TupleSet
 from affordance.variables import Variable
 from modelio import ModelFileError
@@ -48,6 +48,30 @@ def test_the_large_groups_edge_is_not_dragged_by_a_tail_of_tiny_spreads():
     assert np.mean(small < edge) > 0.9 and np.mean(large > edge) > 0.9 and np.all(tail < edge)
     assert largest_group_edge(10 ** rng.normal(-1, 0.2, 100)) is None  # one group
     assert largest_group_edge([0.1, 0.5]) is None  # too few
+
+
+def test_spreads_that_agree_within_their_sampling_noise_do_not_split_the_large_group():
+    # Similar actions give the same spread up to sampling noise: two spikes of 30 values inside the
+    # placement-set group. Without the measurement's resolution BIC pays for them as groups of
+    # their own and the edge falls into the large group, as it did on a tea-service demo set.
+    rng = np.random.default_rng(3)
+    small, tail = 10 ** rng.normal(-1.25, 0.12, 150), 10 ** rng.normal(-2.4, 0.3, 120)
+    large = 10 ** rng.normal(-0.45, 0.2, 260)
+    low, high = 10 ** rng.normal(-0.9, 0.01, 30), 10 ** rng.normal(-0.62, 0.01, 30)
+    values = np.concatenate([small, tail, large, low, high])
+    assert largest_group_edge(values, seed=0) > 0.3  # the failure this guards against
+    for seed in range(4):
+        edge = largest_group_edge(values, seed=seed, resolution=log_std_resolution(30))
+        assert np.mean(small < edge) > 0.9 and np.mean(large > edge) > 0.9 and np.all(high > edge)
+
+
+def test_the_resolution_of_a_log_spread_is_its_sampling_spread():
+    rng = np.random.default_rng(0)
+    for n in (15, 30):
+        s = np.std(rng.normal(size=(20000, n)), axis=1, ddof=1)
+        assert np.std(np.log10(s)) == pytest.approx(log_std_resolution(n), rel=0.1)
+    with pytest.raises(ValueError, match="two values"):
+        log_std_resolution(1)
 
 
 def test_fixed_is_validated_on_load():
