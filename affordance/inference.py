@@ -182,6 +182,14 @@ class AffordanceEvaluator:
         :meth:`variable_probabilities` would price that as four independent surprises (1e-12).
         """
         _check_outlier(outlier)
+        held, learned, novel = self.placement_terms(evidence)
+        return held * ((1.0 - outlier) * learned + outlier * novel)
+
+    def placement_terms(self, evidence: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The three factors of :meth:`placement_robust`, each shape (n_options,): ``held``, what
+        counts whatever the placement (discrete readings, fixed distances); ``learned``, the
+        forgivable distances' answer on a placement the option knows; ``novel``, their answer on one
+        it does not (the missing-reading answer)."""
         values, observed = parse_evidence(self.variables, evidence, self._index)
         P = self._per_variable(values, observed)
         cont = P[:, self._cont]
@@ -189,7 +197,7 @@ class AffordanceEvaluator:
         held = np.prod(P[:, self._disc], axis=1) * np.prod(np.where(forgiven, 1.0, cont), axis=1)
         learned = np.prod(np.where(forgiven, cont, 1.0), axis=1)
         novel = np.prod(np.where(forgiven, self._p_miss, 1.0), axis=1)
-        return held * ((1.0 - outlier) * learned + outlier * novel)
+        return held, learned, novel
 
     def _per_variable(self, values: np.ndarray, observed: np.ndarray, outlier: float = 0.0) -> np.ndarray:
         out = np.empty((len(self.options), len(self.variables)))
@@ -253,3 +261,16 @@ def action_probability(affordance: Affordance, evidence: Mapping[str, Any], acti
 def _check_outlier(outlier: float) -> None:
     if not 0.0 <= outlier < 1.0:
         raise ValueError(f"outlier must be in [0, 1), got {outlier}")
+
+
+def novelty_posterior(held: np.ndarray, learned: np.ndarray, novel: np.ndarray, prior: float,
+                      weights: np.ndarray) -> float:
+    """P(the placement is new | the readings), from the ``prior`` and the options weighted by
+    ``weights`` (shape (n_options,), e.g. the transition counts of the steps that may come next):
+    the placement is one situation, new or known for every option at once, so the options' own
+    answers are evidence about it. ``prior`` when the weighted options say nothing (all zero)."""
+    w = np.asarray(weights, dtype=float)
+    known, new = float(np.sum(w * held * learned)), float(np.sum(w * held * novel))
+    if known + new <= 0.0:
+        return float(prior)
+    return prior * new / (prior * new + (1.0 - prior) * known)

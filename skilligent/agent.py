@@ -40,8 +40,10 @@ Choices (docs/design.md, "Skill inference"):
   fewer new placements than it covers of its own tuples), and robust to a placement outside an
   option's learned ranges (``OUTLIER``; an unseen placement often puts the successor a millimetre
   outside): one surprise per placement, whatever the number of the option's unfixed distances it
-  puts out of range (``outliers="placement"``, :meth:`AffordanceEvaluator.placement_robust`), or
-  one per reading (``"reading"``, the earlier view). Among several successors, the one of highest
+  puts out of range (``outliers="placement"``, :meth:`AffordanceEvaluator.placement_robust`), that
+  surprise's probability read from the demonstrated next steps (``"successors"``: whether the
+  placement is new is one question for all options, :func:`affordance.inference.novelty_posterior`),
+  or one per reading (``"reading"``, the earliest view). Among several successors, the one of highest
   robust probability times the count of its edge (the transition prior: with the weight unseen,
   pouring on and tilting back look alike). The demonstrated order is left only when the situation
   clearly says so (a person did the next step). When no option is motivated at all (every m exactly
@@ -97,7 +99,7 @@ from typing import Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from affordance.effects import pattern_signs
-from affordance.inference import AffordanceEvaluator
+from affordance.inference import AffordanceEvaluator, novelty_posterior
 from affordance.tolerance import with_tolerance_intervals
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
@@ -119,7 +121,8 @@ DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "ris
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
 YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yields (one bad reading is not enough)
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
-OUTLIER_MODES = ("placement", "reading")  # one event per placement, or one per reading (see "Order")
+# A new placement: one event; one event judged by the next steps; one per reading (see "Order").
+OUTLIER_MODES = ("placement", "successors", "reading")
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
 RISE_MIN = 0.01  # m: a rise smaller than this is left out (see "Rise first")
 
@@ -256,7 +259,7 @@ class Agent:
         The hand's and the entities' sizes, for ``turn_grasp`` (:mod:`skilligent.grasp_yaw`): the
         open hand going down to a turnable object turns a quarter when that clears a neighbour
         the demonstrated yaw would strike. Without it the rule does nothing.
-    outliers : {"placement", "reading"}
+    outliers : {"placement", "successors", "reading"}
         The order rule's view of distances outside an option's learned ranges (see "Order").
     """
 
@@ -420,8 +423,7 @@ class Agent:
             elif self.running is None:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
-                robust = (self._lenient.placement_robust(evidence, OUTLIER) if self.outliers == "placement"
-                          else np.prod(self._lenient.variable_probabilities(evidence, OUTLIER), axis=1))
+                robust = self._order_view(evidence, active)
                 # Re-rank without the primitives that just ended (see "No immediate repeat") and
                 # those the hand's state rules out (see "Hand state").
                 excluded = self._unavailable_now()
@@ -498,6 +500,22 @@ class Agent:
         if "no_repeat" in self.rules:
             out |= np.isin(self._uses, self._recent)
         return out
+
+    def _order_view(self, evidence: Mapping, active: str | None) -> np.ndarray:
+        """The order rule's action probabilities, shape (n_options,), robust to a placement outside
+        the learned ranges as ``outliers`` says (see "Order")."""
+        if self.outliers == "reading":
+            return np.prod(self._lenient.variable_probabilities(evidence, OUTLIER), axis=1)
+        held, learned, novel = self._lenient.placement_terms(evidence)
+        new = OUTLIER
+        if self.outliers == "successors":
+            # Whether the placement is new is one question for every option: the demonstrated next
+            # steps answer it, weighted by how often the demonstrations took them.
+            weights = np.zeros(len(self.names))
+            for r, count in self._successors.get(active, []):
+                weights[r] += count
+            new = novelty_posterior(held, learned, novel, OUTLIER, weights)
+        return held * ((1.0 - new) * learned + new * novel)
 
     def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
         """The most motivated option, unless a successor of ``active`` in the graph is within

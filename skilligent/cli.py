@@ -72,8 +72,9 @@ def main(argv: list[str] | None = None) -> int:
                                                 "(GraphML, YAML, or a letter graph: models/tea_service/graphs/)")
     ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
                     help="motivation from the active option: the paper's recursion (default) or the source variant")
-    ev.add_argument("--outliers", choices=["placement", "reading"], default="placement",
-                    help="distances outside an option's learned range: one surprise per placement (default) or "
+    ev.add_argument("--outliers", choices=["placement", "successors", "reading"], default="placement",
+                    help="distances outside an option's learned range: one surprise per placement (default), its "
+                         "probability read from the demonstrated next steps (successors), or "
                          "one per reading")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
     tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from affordance.inference import AffordanceEvaluator
+from affordance.inference import AffordanceEvaluator, novelty_posterior
 
 
 def _evidence(tuples, i, shift=0.0):
@@ -86,3 +86,33 @@ def test_a_placement_outlier_rate_outside_0_1_is_an_error(tea, bad):
     tuples, _, test, learner = tea
     with pytest.raises(ValueError, match="outlier"):
         AffordanceEvaluator(learner.affordances_).placement_robust(_evidence(tuples, test[0]), bad)
+
+
+def test_whether_the_placement_is_new_is_read_from_the_weighted_options():
+    held, prior = np.array([1.0, 1.0, 0.5]), 1e-3
+    learned, novel = np.array([0.0, 0.8, 0.0]), np.array([0.9, 0.9, 0.9])
+    # The likely next step knows the placement: it is known, nearly surely.
+    known = novelty_posterior(held, learned, novel, prior, np.array([0.0, 10.0, 0.0]))
+    assert known == pytest.approx(prior * 0.9 / (prior * 0.9 + (1 - prior) * 0.8))
+    # No next step knows it: it is new, whatever the prior.
+    assert novelty_posterior(held, learned, novel, prior, np.array([48.0, 0.0, 1.0])) == 1.0
+    # The knocked teabag: the main step (48 transitions) needs a new placement, a rare sibling
+    # (1 transition, 3 tuples, wide tolerance intervals) knows it. The rare sibling's knowledge is
+    # weighed by its transition share: the placement is new with probability ~ 0.1, not 1e-3.
+    post = novelty_posterior(np.array([1.0, 1.0]), np.array([0.0, 0.4]), np.array([0.9, 1.0]), prior,
+                             np.array([48.0, 1.0]))
+    assert 0.05 < post < 0.2
+    # Nothing weighed, or every weighed option ruled out by what counts regardless: the prior.
+    assert novelty_posterior(held, learned, novel, prior, np.zeros(3)) == prior
+    assert novelty_posterior(np.zeros(3), learned, novel, prior, np.ones(3)) == prior
+
+
+def test_the_placement_terms_make_the_robust_answer(tea):
+    tuples, _, test, learner = tea
+    ev = AffordanceEvaluator(learner.affordances_, effects=True)
+    for shift in (0.0, 5.0):
+        evidence = _evidence(tuples, test[0], shift=shift)
+        held, learned, novel = ev.placement_terms(evidence)
+        for eps in (0.0, 1e-3, 0.5):
+            assert np.allclose(ev.placement_robust(evidence, eps), held * ((1 - eps) * learned + eps * novel),
+                               rtol=1e-12, atol=0)

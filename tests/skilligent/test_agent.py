@@ -12,7 +12,8 @@ import pybullet as p
 import pytest
 
 from sim.scenario import load_scenario
-from skilligent.agent import Agent, run_episode
+from affordance.inference import novelty_posterior
+from skilligent.agent import OUTLIER, Agent, run_episode
 from skilligent.model_folder import load_model_folder
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -235,6 +236,38 @@ def test_each_rule_switches_off_alone(models):
         Agent(models, world.ik, rules=["order", "hysteresis"])
     with pytest.raises(ValueError, match="outliers"):
         Agent(models, world.ik, outliers="per_variable")
+
+
+def test_the_successors_view_asks_the_next_steps_whether_the_placement_is_new(models):
+    world, _, _ = _episode(models, 1.0)
+    try:
+        reading = world.read()
+        placement, judged = (Agent(models, world.ik, outliers=o) for o in ("placement", "successors"))
+    finally:
+        world.close()
+    evidence = placement.sense(dict(reading.entities), reading.positions)
+    # Every distance 0.3 m off: a placement none of the options knows.
+    far = {k: (v + 0.3 if k.endswith("distance") and v is not None else v) for k, v in evidence.items()}
+    active = next(a for a, s in judged._successors.items() if s)
+    for ev in (evidence, far):
+        held, learned, novel = placement._lenient.placement_terms(ev)
+        # Without a step before it, the view is the placement view's (the prior alone).
+        assert np.allclose(judged._order_view(ev, None), placement._order_view(ev, None), rtol=1e-12, atol=0)
+        w = np.zeros(len(judged.names))
+        for r, c in judged._successors[active]:
+            w[r] += c
+        new = novelty_posterior(held, learned, novel, OUTLIER, w)
+        assert np.allclose(judged._order_view(ev, active), held * ((1 - new) * learned + new * novel),
+                           rtol=1e-12, atol=0)
+    # An option afforded at the start but none of whose learned placements is 0.3 m off: as the
+    # only next step, it says the placement is new, and its answer is the novel one.
+    held, learned, novel = placement._lenient.placement_terms(far)
+    only = np.flatnonzero((held > 1e-6) & (learned < 1e-9))
+    assert len(only)
+    judged._successors["before"] = [(int(only[0]), 3.0)]
+    view = judged._order_view(far, "before")
+    assert view[only[0]] == pytest.approx(held[only[0]] * novel[only[0]], rel=1e-9)
+    assert view[only[0]] > 100 * placement._order_view(far, "before")[only[0]]
 
 
 def test_the_calibrated_rule_passes_the_action_probabilities_through_the_models_map(models):
