@@ -40,9 +40,11 @@ Choices (docs/design.md, "Skill inference"):
   fewer new placements than it covers of its own tuples), and robust to a placement outside an
   option's learned ranges (``OUTLIER``; an unseen placement often puts the successor a millimetre
   outside): one surprise per placement, whatever the number of the option's unfixed distances it
-  puts out of range (``outliers="placement"``, :meth:`AffordanceEvaluator.placement_robust`), that
-  surprise's probability read from the demonstrated next steps (``"successors"``: whether the
-  placement is new is one question for all options, :func:`affordance.inference.novelty_posterior`),
+  puts out of range (``outliers="placement"``: of fixed probability,
+  :meth:`AffordanceEvaluator.placement_robust`), that
+  surprise's probability read from the demonstrated next steps (``"successors"``, the default:
+  whether the placement is new is one question for all options,
+  :func:`affordance.inference.novelty_posterior`),
   or one per reading (``"reading"``, the earliest view). Among several successors, the one of highest
   robust probability times the count of its edge (the transition prior: with the weight unseen,
   pouring on and tilting back look alike). The demonstrated order is left only when the situation
@@ -123,6 +125,7 @@ YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yield
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
 # A new placement: one event; one event judged by the next steps; one per reading (see "Order").
 OUTLIER_MODES = ("placement", "successors", "reading")
+DEFAULT_OUTLIERS = "successors"  # chosen on development seeds 6 and 7 (docs/design.md)
 SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
 RISE_MIN = 0.01  # m: a rise smaller than this is left out (see "Rise first")
 
@@ -260,13 +263,14 @@ class Agent:
         open hand going down to a turnable object turns a quarter when that clears a neighbour
         the demonstrated yaw would strike. Without it the rule does nothing.
     outliers : {"placement", "successors", "reading"}
-        The order rule's view of distances outside an option's learned ranges (see "Order").
+        The order rule's view of distances outside an option's learned ranges (see "Order");
+        ``DEFAULT_OUTLIERS``, "successors", by default.
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
                  unavailable: Iterable[str] = (), fk: Callable | None = None,
                  rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion", plan: Sequence[str] | None = None,
-                 hand: HandGeometry | None = None, outliers: str = "placement"):
+                 hand: HandGeometry | None = None, outliers: str = DEFAULT_OUTLIERS):
         if outliers not in OUTLIER_MODES:
             raise ValueError(f"outliers must be one of {OUTLIER_MODES}, got {outliers!r}")
         self.outliers = outliers

@@ -72,10 +72,10 @@ def main(argv: list[str] | None = None) -> int:
                                                 "(GraphML, YAML, or a letter graph: models/tea_service/graphs/)")
     ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
                     help="motivation from the active option: the paper's recursion (default) or the source variant")
-    ev.add_argument("--outliers", choices=["placement", "successors", "reading"], default="placement",
-                    help="distances outside an option's learned range: one surprise per placement (default), its "
-                         "probability read from the demonstrated next steps (successors), or "
-                         "one per reading")
+    ev.add_argument("--outliers", choices=["placement", "successors", "reading"], default=None,
+                    help="distances outside an option's learned range: one surprise per placement whose probability "
+                         "the demonstrated next steps give (successors, the default), one of fixed probability "
+                         "(placement), or one per reading")
     tea = sub.add_parser("tea-service", help="the main job: demos, learning and evaluation, end to end")
     tea.add_argument("--demos", default="data/demos", help="demo folder (generated if it has no demos)")
     tea.add_argument("--models", default="data/models", help="model folder to learn into")
@@ -269,7 +269,7 @@ def _checked_scenarios(paths) -> list:
 
 def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, progress, json_path, decay: float = 0.5,
               rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random",
-              graph: str = "", outliers: str = "placement") -> dict:
+              graph: str = "", outliers: str | None = None) -> dict:
     """Run and report an evaluation on ``executor``. The JSON at ``json_path`` holds only what the
     seeds fix (the same bytes on any executor and number of workers); the wall-clock times go beside
     it, into ``<name>.timing.json``."""
@@ -278,10 +278,11 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
     from pathlib import Path
 
     from modelio import atomic_write_text
-    from skilligent.agent import DEFAULT_RULES, rule_set
+    from skilligent.agent import DEFAULT_OUTLIERS, DEFAULT_RULES, rule_set
     from skilligent.evaluation import Interrupted, evaluate, split_timing, summarise, table
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
+    outliers = DEFAULT_OUTLIERS if outliers is None else outliers
     start = time.perf_counter()
     interrupted = False
     try:

@@ -22,7 +22,7 @@ from sim.placements import WIDE, make_placements
 from sim.predicates import predicates, teabag_graspable
 from sim.robot_model import HAND_HALF_EXTENT
 from sim.scenario import TARGET_FRAME, Scenario, load_scenario
-from skilligent.agent import DEFAULT_RULES, Agent, Trace, rule_set, run_episode
+from skilligent.agent import DEFAULT_OUTLIERS, DEFAULT_RULES, Agent, Trace, rule_set, run_episode
 from skilligent.executor import Executor, Failed, Interrupted, make_executor
 from skilligent.grasp_yaw import HandGeometry
 from skilligent.model_folder import ModelFolder, load_model_folder
@@ -102,7 +102,7 @@ def hand_geometry() -> HandGeometry:
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
                  trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
                  mvp: str = "recursion", sensors: str = "models", plan: Sequence[str] = (),
-                 reach: str = "", outliers: str = "placement") -> tuple[EpisodeResult, Trace]:
+                 reach: str = "", outliers: str = DEFAULT_OUTLIERS) -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given).
     ``decay``, ``rules``, ``mvp`` and ``outliers`` are the agent's (:class:`skilligent.agent.Agent`);
     ``sensors`` the base sensors the scenario's conditions apply to (:func:`base_sensors`). With a ``plan``
@@ -177,7 +177,7 @@ class Job:
     graph: str = ""  # another motivation graph file for the models ("": their own)
     plan: tuple[str, ...] = ()  # options to execute alone, with no inference (:func:`run_scenario`)
     reach: str = ""  # the entity the plan must reach
-    outliers: str = "placement"  # the agent's view of readings outside the learned ranges
+    outliers: str = DEFAULT_OUTLIERS  # the agent's view of readings outside the learned ranges
 
     def files(self) -> list[str]:
         return [self.models_dir, self.scenario_path, *([self.graph] if self.graph else [])]
@@ -209,7 +209,7 @@ def _job(bundle: dict, job: Job) -> dict:
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
              mvp: str = "recursion", sensors: str = "models", placements: str = "random", graph: str = "",
-             executor: Executor | None = None, outliers: str = "placement") -> list[dict]:
+             executor: Executor | None = None, outliers: str = DEFAULT_OUTLIERS) -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
     independent sets of placements), on ``executor`` (:mod:`skilligent.executor`; by default a
     local pool of ``workers`` processes, every core if None); ``decay``, ``rules``, ``mvp`` and
