@@ -182,8 +182,7 @@ class AffordanceEvaluator:
         :meth:`variable_probabilities` would price that as four independent surprises (1e-12).
         """
         _check_outlier(outlier)
-        held, learned, novel = self.placement_terms(evidence)
-        return held * ((1.0 - outlier) * learned + outlier * novel)
+        return mix_placement(*self.placement_terms(evidence), outlier)
 
     def placement_terms(self, evidence: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The three factors of :meth:`placement_robust`, each shape (n_options,): ``held``, what
@@ -261,6 +260,13 @@ def action_probability(affordance: Affordance, evidence: Mapping[str, Any], acti
 def _check_outlier(outlier: float) -> None:
     if not 0.0 <= outlier < 1.0:
         raise ValueError(f"outlier must be in [0, 1), got {outlier}")
+
+
+def mix_placement(held: np.ndarray, learned: np.ndarray, novel: np.ndarray, new: float) -> np.ndarray:
+    """The action probabilities, shape (n_options,), when the placement is new with probability
+    ``new``: ``held`` always counts, the forgivable distances answer ``learned`` on a known
+    placement and ``novel`` on a new one (:meth:`AffordanceEvaluator.placement_terms`)."""
+    return held * ((1.0 - new) * learned + new * novel)
 
 
 def novelty_posterior(held: np.ndarray, learned: np.ndarray, novel: np.ndarray, prior: float,

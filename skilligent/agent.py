@@ -101,7 +101,7 @@ from typing import Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from affordance.effects import pattern_signs
-from affordance.inference import AffordanceEvaluator, novelty_posterior
+from affordance.inference import AffordanceEvaluator, mix_placement, novelty_posterior
 from affordance.tolerance import with_tolerance_intervals
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
@@ -519,7 +519,7 @@ class Agent:
             for r, count in self._successors.get(active, []):
                 weights[r] += count
             new = novelty_posterior(held, learned, novel, OUTLIER, weights)
-        return held * ((1.0 - new) * learned + new * novel)
+        return mix_placement(held, learned, novel, new)
 
     def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
         """The most motivated option, unless a successor of ``active`` in the graph is within
