@@ -24,7 +24,7 @@ from motion.phase import (BAND, basis_centers_widths, forcing_features, forcing_
                           gaussian_activations, phase)
 
 FIT_METHODS = ("trajectory", "ridge", "lwr")
-GOAL_SCALINGS = ("blend", "similarity", "none")
+GOAL_SCALINGS = ("blend", "similarity", "upright", "none")
 PROFILE_SAMPLES = 200  # samples of the reproduction the blend weight is computed on
 
 
@@ -64,6 +64,50 @@ def shape_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.nda
         W = np.outer(b, a) - np.outer(a, b)
         rot = np.eye(n) + W + (W @ W) / (1.0 + c)
     return (norm_new / norm_demo) * rot
+
+
+def upright_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.ndarray, goal: np.ndarray,
+                      demo_extent: float, demo_rise: float) -> np.ndarray:
+    """Matrix that maps the learned forcing term of a path in x y z (z up) onto a motion from
+    ``start`` to ``goal``, keeping the vertical upright.
+
+    The horizontal part is the similarity of the horizontal displacements (the turn about the
+    vertical and the ratio of their lengths); the vertical part is scaled by the ratio of the
+    vertical displacements, as the original DMP scales each dimension by its own ``g - x0``
+    (Ijspeert et al. 2013). Gravity breaks the rotational symmetry :func:`shape_transform`
+    assumes: it tilts a demonstrated "across, then down onto the goal" into "down, then across",
+    so a carried kettle restarted from above swings sideways into the cup beside its goal.
+    A part whose demonstrated displacement carries no direction stays as shown: the horizontal
+    when under 1 % of the extent, the vertical when under 1 % of it or under half the path's
+    vertical range (a rise and fall whose net height change is not its shape).
+
+    Parameters
+    ----------
+    demo_start, demo_goal, start, goal : arrays, shape (3,)
+    demo_extent : float
+        Diagonal of the demonstration's bounding box.
+    demo_rise : float
+        The demonstration's vertical range (highest minus lowest z).
+
+    Returns
+    -------
+    S : array, shape (3, 3)
+    """
+    d_demo, d_new = demo_goal - demo_start, goal - start
+    S = np.eye(3)
+    across = float(np.linalg.norm(d_demo[:2]))
+    if across > 0.01 * demo_extent:
+        across_new = float(np.linalg.norm(d_new[:2]))
+        if across_new == 0.0:
+            S[:2, :2] = 0.0
+        else:
+            a, b = d_demo[:2] / across, d_new[:2] / across_new
+            cos, sin = float(a @ b), float(a[0] * b[1] - a[1] * b[0])
+            S[:2, :2] = (across_new / across) * np.array([[cos, -sin], [sin, cos]])
+    drop = float(d_demo[2])
+    if abs(drop) > 0.01 * demo_extent and abs(drop) >= 0.5 * demo_rise:
+        S[2, 2] = float(d_new[2]) / drop
+    return S
 
 
 def min_jerk_blend(u: np.ndarray) -> np.ndarray:
@@ -133,9 +177,11 @@ class DMP:
     regularization : float or None
         Ridge penalty relative to the mean squared singular value of the design matrix; ``None``
         chooses it by generalised cross-validation.
-    goal_scaling : {"blend", "similarity", "none"}
+    goal_scaling : {"blend", "similarity", "upright", "none"}
         How the forcing term adapts to a new start or goal. ``"similarity"`` maps it by the
-        similarity transform of the displacement (:func:`shape_transform`); ``"none"`` is the
+        similarity transform of the displacement (:func:`shape_transform`); ``"upright"``, for a
+        path in x y z with z up, turns it about the vertical only and scales the horizontal and
+        the vertical apart (:func:`upright_transform`); ``"none"`` is the
         paper verbatim (the spring alone moves the shape); ``"blend"`` (default) mixes the two by
         the weight that keeps the motion closest to the demonstration with the offsets blended in
         (:func:`least_deformation_weight`): a reach is scaled and turned towards its new goal, a
@@ -191,6 +237,8 @@ class DMP:
         """
         t, X = check_trajectory(t, X, 4, "a demonstration")
         self._check_params()
+        if self.goal_scaling == "upright" and X.shape[1] != 3:
+            raise ValueError(f"goal_scaling='upright' is for paths in x y z, got {X.shape[1]} dimensions")
         tau = float(t[-1] - t[0])
         K, D = float(self.stiffness), self._damping()
         n_basis = self.n_basis or int(np.clip(np.ceil(20.0 * tau), 5, max(5, len(t) // 2)))
@@ -219,6 +267,12 @@ class DMP:
         """The forcing-term map for a motion from ``start`` to ``goal`` (``None`` means identity)."""
         if self.goal_scaling == "none":
             return None
+        if self.goal_scaling == "upright":
+            if not np.any(self.weights_) or np.array_equal(goal - start, self.goal_ - self.start_):
+                return None  # no forcing to map (a spring), or the demonstrated displacement
+            path = self.profile()[0]  # (its reproduction maps by the identity: no recursion)
+            return upright_transform(self.start_, self.goal_, start, goal, self.extent_,
+                                     float(path[:, 2].max() - path[:, 2].min()))
         S = shape_transform(self.start_, self.goal_, start, goal, self.extent_)
         if self.goal_scaling == "similarity":
             return S

@@ -62,6 +62,8 @@ def dmp_from_dict(data: Any, path: str | None = None, prefix: str = "") -> tuple
     learned = top.sub("learned")
     dmp.weights_ = weights = read_weights(learned)
     n_dims, nb = weights.shape
+    if dmp.goal_scaling == "upright" and n_dims != 3:
+        raise p.error(f"'upright' is for paths in x y z, the weights have {n_dims} dimensions", "goal_scaling")
     dmp.centers_ = learned.array("centers", (nb,))
     dmp.widths_ = learned.array("widths", (nb,))
     if np.any(dmp.widths_ <= 0):

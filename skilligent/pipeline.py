@@ -242,7 +242,9 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
     # (the DMP default) the committed models served 108 against 114 of 120 development episodes,
     # losing moved-cup trials (docs/design.md, "New goals and starts").
     reach = DMP(goal_scaling="similarity")
-    library = MotionLibrary(dmp=reach, path_dmp=reach, whole_ramps=[len(JOINTS)]).fit(
+    # The grasp point's path keeps the vertical upright: turned about it, scaled along it apart
+    # (docs/design.md, "Motion": a carry restarted from above swung into the cup by the similarity).
+    library = MotionLibrary(dmp=reach, path_dmp=DMP(goal_scaling="upright"), whole_ramps=[len(JOINTS)]).fit(
         [(d.t, motion_channels(d)) for d in demos], paths=[d.block(EE) for d in demos])
     say(f"{len(library.primitives_)} primitives; clustering the effects and learning the affordances")
     variables, _, levels = entity_variables(demos, seed, library.segments_)

@@ -4,7 +4,7 @@ from hypothesis import given, settings, strategies as st
 from scipy.integrate import solve_ivp
 
 from motion.datasets import lasa_demos, lasa_names
-from motion.dmp import DMP, DMPStepper, least_deformation_weight, shape_transform
+from motion.dmp import DMP, DMPStepper, least_deformation_weight, shape_transform, upright_transform
 from motion.metrics import goal_offset_deviation
 from motion.phase import phase
 
@@ -309,3 +309,52 @@ def test_the_blend_profile_follows_the_weights_of_a_copy():
     spring.weights_ = np.zeros_like(dmp.weights_)
     assert np.abs(spring.profile()[0] - before).max() > 0.1  # its own (forcing-free) reproduction
     assert np.array_equal(dmp.profile()[0], before)
+
+
+def across_then_down(n=69, T=1.36):
+    """A carry as the tea demos show it (metres, z up): across to beside the cup, then down."""
+    t = np.linspace(0, T, n)
+    across, down = min_jerk(np.clip(2 * t, 0, T)), min_jerk(np.clip(2 * t - T, 0, T))
+    start, goal = np.array([0.415, 0.203, 0.249]), np.array([0.490, 0.101, 0.186])
+    X = start + np.stack([across * (goal - start)[0], across * (goal - start)[1], down * (goal - start)[2]], axis=1)
+    return t, X
+
+
+def test_upright_sets_a_restarted_carry_down_from_above_where_the_similarity_swings_it_aside():
+    # The carry restarted after a yield, from higher up and at a quarter turn to the demonstrated
+    # line (the development trace of the cup moved during the kettle's carry): with the similarity
+    # the demonstrated descent is tilted into a sideways swing past the goal, towards the cup.
+    t, X = across_then_down()
+    start, goal = np.array([0.488, 0.240, 0.346]), np.array([0.560, 0.180, 0.186])
+    line = (goal - start)[:2] / np.linalg.norm((goal - start)[:2])
+
+    def past_the_goal(scaling):
+        _, x, _ = DMP(goal_scaling=scaling).fit(t, X).rollout(0.004, x0=start, goal=goal, duration=2.0)
+        beyond = (x[:, :2] - goal[:2]) @ line  # along the line from the start, past the goal
+        low = x[:, 2] < goal[2] + 0.5 * (start[2] - goal[2])
+        return float(beyond.max()), float(np.linalg.norm(x[low, :2] - goal[:2], axis=1).max())
+
+    overshoot, wide_low = past_the_goal("upright")
+    assert overshoot < 0.003 and wide_low < 0.01  # over the goal before it comes down
+    overshoot, wide_low = past_the_goal("similarity")
+    assert overshoot > 0.02 and wide_low > 0.02
+
+
+def test_upright_turns_about_the_vertical_and_scales_the_heights_apart():
+    s0, g0 = np.array([0.0, 0.0, 0.3]), np.array([0.2, 0.0, 0.1])
+    # The demonstrated displacement: the identity.
+    assert np.allclose(upright_transform(s0, g0, s0 + 1.0, g0 + 1.0, 0.3, 0.2), np.eye(3))
+    # A quarter turn, twice as far across, half the drop.
+    S = upright_transform(s0, g0, s0, np.array([0.0, 0.4, 0.2]), 0.3, 0.2)
+    assert np.allclose(S, [[0.0, -2.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, 0.5]])
+    # A rise and fall (the vertical range four times the net drop) keeps its vertical as shown;
+    # a straight lift keeps its horizontal as shown (no direction to turn).
+    assert upright_transform(s0, g0, s0, np.array([0.2, 0.0, 0.0]), 0.3, 0.8)[2, 2] == 1.0
+    lift = upright_transform(s0, s0 + [0, 0, 0.1], s0, s0 + [0.05, 0, 0.2], 0.1, 0.1)
+    assert np.allclose(lift, np.diag([1.0, 1.0, 2.0]))
+
+
+def test_upright_is_for_paths_in_three_dimensions():
+    t = np.linspace(0, 1, 21)
+    with pytest.raises(ValueError, match="x y z"):
+        DMP(goal_scaling="upright").fit(t, np.stack([t, t**2], axis=1))

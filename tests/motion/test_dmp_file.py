@@ -25,6 +25,20 @@ def test_round_trip_is_exact(tmp_path):
     assert np.array_equal(back.rollout(0.01)[1], dmp.rollout(0.01)[1])
 
 
+def test_an_upright_path_round_trips_and_a_file_naming_it_for_other_dimensions_is_refused(tmp_path):
+    t = np.linspace(0, 1.2, 31)
+    path = tmp_path / "carry.path.yaml"
+    save_dmp(path, DMP(goal_scaling="upright").fit(t, np.stack([t, np.sin(t), -t], axis=1)))
+    assert load_dmp(path).goal_scaling == "upright"
+    data = dmp_to_dict(fitted())
+    data["parameters"]["goal_scaling"] = "upright"
+    data["learned"]["weights"] = [row[:] for row in data["learned"]["weights"][:2]]
+    data["learned"]["start"], data["learned"]["goal"] = data["learned"]["start"][:2], data["learned"]["goal"][:2]
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ModelFileError, match=r"carry\.path\.yaml.*parameters\.goal_scaling"):
+        load_dmp(path)
+
+
 def test_json_round_trip(tmp_path):
     dmp = fitted()
     save_dmp(tmp_path / "reach.json", dmp)
