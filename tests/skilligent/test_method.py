@@ -125,7 +125,9 @@ def test_without_contact_and_weight_the_cup_is_grasped_before_it_is_handed_over(
 def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(learned):
     # The person sets the cup down 15 cm from the kettle, nearer than any demonstration put it
     # (17-27 cm). Carried along its joint DMP the kettle's body strikes the cup; along the grasp
-    # point's path (lift, travel, come down from above) it keeps clear and arrives beside it.
+    # point's path (lift, travel, come down from above) it keeps clear and arrives beside it,
+    # without swinging past the pouring place towards the cup on the way down (the similarity
+    # map of the path tilted its descent into a sideways swing: the hand came to 9.3 cm).
     import numpy as np
     import pybullet as p
 
@@ -144,7 +146,8 @@ def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(learned):
         def watch(w):
             touched[0] = touched[0] or bool(p.getContactPoints(w.bodies["kettle"], w.bodies["cup"],
                                                                physicsClientId=w.cid))
-            nearest[0] = min(nearest[0], float(np.linalg.norm((w.grasp_point("kettle") - w.grasp_point("cup"))[:2])))
+            if w.pose("kettle")[0][2] > 0.01:  # carried; the hand, for the kettle hangs off its centre
+                nearest[0] = min(nearest[0], float(np.linalg.norm((w.grasp_pose()[0] - w.grasp_point("cup"))[:2])))
 
         try:
             world.sample_hooks.append(watch)
@@ -154,6 +157,6 @@ def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(learned):
         return touched[0], nearest[0]
 
     touched, nearest = run(fk=True)
-    assert not touched and nearest < 0.12  # at the pouring place beside the cup (demos: 11 cm)
+    assert not touched and 0.10 < nearest < 0.12  # at the pouring place beside the cup (demos: 11 cm)
     touched, _ = run(fk=False)
     assert touched

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m00
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 2.000000000000001
   start: [0.4634285569190979, -6.137846503406763e-05, 0.40119490027427673]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m01
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.4400000000000004
   start: [0.49004125595092773, -0.19859592616558075, 0.041264958679676056]

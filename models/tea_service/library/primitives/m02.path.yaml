@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m02
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5600000000000005
   start: [0.4896019399166107, -0.1986510306596756, 0.022945288568735123]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m03
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.7200000000000006
   start: [0.48961886763572693, -0.1981210708618164, 0.021473608911037445]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m04
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.9200000000000008
   start: [0.4897245466709137, -0.19366005063056946, 0.14784228801727295]

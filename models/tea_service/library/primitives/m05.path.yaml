@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m05
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.3600000000000003
   start: [0.48696956038475037, -0.01135631650686264, 0.14988259971141815]

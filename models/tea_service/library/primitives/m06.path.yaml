@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m06
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5200000000000005
   start: [0.48708462715148926, -0.011212139390408993, 0.15095555782318115]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m07
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.9600000000000009
   start: [0.4866710901260376, -0.011103933677077293, 0.1812797337770462]

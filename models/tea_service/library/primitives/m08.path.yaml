@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m08
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.2800000000000011
   start: [0.410719096660614, 0.19800932705402374, 0.27493101358413696]

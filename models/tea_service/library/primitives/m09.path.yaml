@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m09
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.4399999999999942
   start: [0.413657546043396, 0.20019370317459106, 0.13842415809631348]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m10
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.359999999999971
   start: [0.41359370946884155, 0.20012058317661285, 0.1372976452112198]

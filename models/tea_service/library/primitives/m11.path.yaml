@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m11
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.2399999999999736
   start: [0.41541725397109985, 0.1975252777338028, 0.26231181621551514]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m12
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5199999999999889
   start: [0.4915114939212799, 0.09575239568948746, 0.18762606382369995]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m13
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 2.5199999999999463
   start: [0.4913245439529419, 0.09560943394899368, 0.18607988953590393]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m14
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.9199999999999804
   start: [0.4914427697658539, -0.027439849451184273, 0.25907498598098755]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m17
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.1599999999999966
   start: [0.4890749752521515, 0.20929601788520813, 0.1505574733018875]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m18
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.3999999999999915
   start: [0.48921287059783936, 0.20938976109027863, 0.1452597975730896]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m20
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.1999999999999744
   start: [0.4895034730434418, 0.20999185740947723, 0.19368068873882294]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m21
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.8799999999999812
   start: [0.4904883801937103, -0.013577613048255444, 0.20854520797729492]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m23
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.3999999999999915
   start: [0.489457368850708, -0.0101475166156888, 0.06139891967177391]

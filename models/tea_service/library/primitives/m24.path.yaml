@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m24
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.19999999999999574
   start: [0.4894742965698242, -0.010414264164865017, 0.061226796358823776]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m26
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5599999999999881
   start: [0.7078002691268921, -0.0026966941077262163, 0.35926318168640137]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m00
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.9600000000000002
   start: [0.4634208083152771, 3.2324926451110514e-06, 0.40124693512916565]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m01
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.320000000000001
   start: [0.4518580734729767, 0.2341720014810562, 0.31440818309783936]

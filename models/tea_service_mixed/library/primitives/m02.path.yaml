@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m02
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5200000000000005
   start: [0.42951101064682007, 0.21733631193637848, 0.1381324678659439]

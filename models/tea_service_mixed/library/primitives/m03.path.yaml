@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m03
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.3200000000000012
   start: [0.4292476773262024, 0.2172573208808899, 0.1371867060661316]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m04
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.3200000000000012
   start: [0.43091055750846863, 0.21654067933559418, 0.2378350794315338]

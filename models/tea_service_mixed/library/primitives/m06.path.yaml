@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m06
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 2.23999999999998
   start: [0.5401262044906616, 0.167998805642128, 0.18641223013401031]

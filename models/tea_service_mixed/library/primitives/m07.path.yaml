@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m07
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.0399999999999778
   start: [0.5401213765144348, 0.03988629952073097, 0.25846466422080994]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m08
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.6799999999999855
   start: [0.5397790670394897, 0.039801858365535736, 0.2606094479560852]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m09
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.1599999999999753
   start: [0.5395928025245667, 0.04294271022081375, 0.35812583565711975]

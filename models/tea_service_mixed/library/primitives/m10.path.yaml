@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m10
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.1599999999999966
   start: [0.5403298139572144, 0.2737980782985687, 0.14868411421775818]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m11
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.4399999999999906
   start: [0.5402533411979675, 0.27389681339263916, 0.14501865208148956]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m14
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.6799999999999855
   start: [0.4501747786998749, -0.2648913860321045, 0.18099746108055115]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m15
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.3599999999999923
   start: [0.4428175389766693, -0.2956344187259674, 0.042533356696367264]

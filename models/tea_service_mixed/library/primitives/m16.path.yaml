@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m16
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5599999999999881
   start: [0.4422301650047302, -0.2962421476840973, 0.023029537871479988]

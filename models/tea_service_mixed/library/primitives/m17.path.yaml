@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m17
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.7599999999999856
   start: [0.44258132576942444, -0.2964843213558197, 0.02152174524962902]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m18
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.7199999999999847
   start: [0.443726509809494, -0.2926355004310608, 0.1476888507604599]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m20
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.3199999999999932
   start: [0.5365988612174988, 0.051779620349407196, 0.152353897690773]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m21
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.079999999999977
   start: [0.5364702939987183, 0.051684752106666565, 0.15334326028823853]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m22
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.9999999999999787
   start: [0.5573298931121826, 0.06652780622243881, 0.20208564400672913]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m23
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5999999999999872
   start: [0.5405554175376892, 0.05444786325097084, 0.0613529272377491]

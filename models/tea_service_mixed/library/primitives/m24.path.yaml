@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m24
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5199999999999889
   start: [0.5406255125999451, 0.054498862475156784, 0.061307985335588455]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m25
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.27999999999999403
   start: [0.5408688187599182, 0.05442743003368378, 0.06131551414728165]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m26
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.1999999999999744
   start: [0.5411357879638672, 0.05428359657526016, 0.06537115573883057]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m27
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.799999999999983
   start: [0.7193359136581421, -0.02259989269077778, 0.32244282960891724]

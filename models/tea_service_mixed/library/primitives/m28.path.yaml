@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m28
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.5599999999999881
   start: [0.7221236824989319, -0.02341567911207676, 0.2644893229007721]

@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m29
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.7599999999999838
   start: [0.7189667224884033, -0.023423945531249046, 0.26440703868865967]

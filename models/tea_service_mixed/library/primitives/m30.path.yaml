@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m30
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 1.840000000000001
   start: [0.46350809931755066, -8.16644896985963e-05, 0.40119582414627075]

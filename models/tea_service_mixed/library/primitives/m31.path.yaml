@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m31
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.8800000000000008
   start: [0.5400055050849915, 0.05326613411307335, 0.1810797154903412]

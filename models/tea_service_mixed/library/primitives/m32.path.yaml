@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m32
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.3599999999999923
   start: [0.5997695922851562, 0.06090312451124191, 0.09647133201360703]

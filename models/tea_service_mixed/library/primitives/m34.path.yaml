@@ -2,7 +2,7 @@ format: skilligent.dmp/1
 name: m34
 dimensions: [ee_x, ee_y, ee_z]
 parameters: {n_basis: null, stiffness: 150.0, damping: null, alpha: 4.0, fit_method: trajectory, regularization: null,
-  goal_scaling: similarity, alpha_goal: null}
+  goal_scaling: upright, alpha_goal: null}
 learned:
   tau: 0.11999999999999744
   start: [0.7487480044364929, -0.024423224851489067, 0.2777343690395355]
