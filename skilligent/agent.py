@@ -282,6 +282,7 @@ class Agent:
             # Otherwise an ablation labelled "calibrated" would run on the raw probabilities.
             raise ValueError("the rule 'calibrated' needs models with a calibration map (calibration.yaml)")
         self._yaw = 0.0  # the running skill's turn of the hand about the vertical (see "Grasp yaw")
+        self._loaded: bool | None = None  # the arm feels a load (None: no weight read; see "Yield")
         self.models = models
         self.ik, self.fk = ik, fk
         self.margin, self.patience = margin, patience
@@ -367,6 +368,7 @@ class Agent:
             self.running.observe(np.asarray(q, dtype=float), gripper)
         ev = self.decider
         evidence = self.sense(readings, positions)
+        self._loaded = feels_load(evidence)
         # Goals follow the last seen position of an entity whose marker is hidden (sim.noise);
         # evidence and the yield's watch take a hidden one as missing.
         self._seen.update({e: np.asarray(x, dtype=float) for e, x in positions.items() if x is not None})
@@ -493,6 +495,11 @@ class Agent:
     def _hand_open(self) -> bool:
         """Whether the hand is commanded open (its own state: nothing the watch infers)."""
         return bool(self._x[-1] >= self._half_open)
+
+    def _hand_empty(self) -> bool:
+        """Whether the hand holds nothing: commanded open, or closed with no load on the arm (a
+        person took what it held). With no weight read, its command alone says."""
+        return self._hand_open() or self._loaded is False
 
     def _unavailable_now(self) -> np.ndarray:
         """Options that may not start after a skill completes, shape (n_options,): those of the
@@ -650,13 +657,15 @@ class Agent:
         what the person has just put there: a retreat backs off, it does not descend. An open
         hand never goes below ``floor`` either: its chain may end on an object it does not hold
         (the grasp of a teabag the person took and put back), and going down to it the hand
-        pushes the object along the table with the goal following it. A loaded hand may go back
-        down (from the pour to where it began).
+        pushes the object along the table with the goal following it. Nor does a closed hand the
+        arm feels no load in (a snatch took the teabag: closed on nothing it went down to the
+        teabag the person put down and pushed it towards the robot's base). A loaded hand may go
+        back down (from the pour to where it began).
         """
         point, _ = self._chain(run, positions, carried, floor)
-        # The hand's own state says it is empty (commanded open); what it holds by the watch's
-        # reckoning (``carried``) can miss a load held off its grasp point.
-        if point is not None and self._hand_open() and point[2] < floor:
+        # The hand's own state and load say it is empty; what it holds by the watch's reckoning
+        # (``carried``) can miss a load held off its grasp point.
+        if point is not None and self._hand_empty() and point[2] < floor:
             point = np.array([point[0], point[1], floor])
         return point
 
@@ -716,6 +725,13 @@ def _known(option: str, names: Sequence[str]) -> str:
     if option not in names:
         raise ValueError(f"plan: unknown option {option!r} (the models have {len(names)} options)")
     return option
+
+
+def feels_load(evidence: Mapping) -> bool | None:
+    """Whether any entity's weight reading is above its lowest level (the arm carries it); None
+    when no weight is read (limited perception, a dropout)."""
+    levels = [v for name, v in evidence.items() if name.endswith("_weight") and v is not None]
+    return None if not levels else any(v > 0 for v in levels)
 
 
 def rise_point(start: np.ndarray, goal: np.ndarray, ee: np.ndarray, point: np.ndarray) -> np.ndarray | None:

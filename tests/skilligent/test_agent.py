@@ -13,7 +13,7 @@ import pytest
 
 from sim.scenario import load_scenario
 from affordance.inference import novelty_posterior
-from skilligent.agent import OUTLIER, Agent, run_episode
+from skilligent.agent import OUTLIER, Agent, feels_load, run_episode
 from skilligent.model_folder import load_model_folder
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -153,6 +153,31 @@ def test_an_open_hand_rules_out_the_skills_that_start_holding_something(models):
     assert ruled_out == closed
     agent._x[-1] = min(starts.values())  # commanded closed: nothing is ruled out by the hand
     assert not agent._hand_rules_out().any()
+
+
+def test_a_closed_hand_the_arm_feels_no_load_in_backs_off_without_going_down(models):
+    # After a snatch the hand is closed on nothing. A retreat whose chain ends on the teabag the
+    # person put down must not take it down there: closed on nothing it pushed the teabag along
+    # the table towards the robot's base (development seed 7, the snatch).
+    from types import SimpleNamespace
+
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    assert feels_load({"teabag_weight": 0, "kettle_weight": None, "cup_distance": 0.2}) is False
+    assert feels_load({"teabag_weight": 1, "kettle_weight": 0}) is True
+    assert feels_load({"teabag_weight": None, "cup_distance": 0.2}) is None  # no weight read
+    grasp = SimpleNamespace(skill=SimpleNamespace(goal=SimpleNamespace(frame="teabag", goal=lambda o: o + [0, 0, 0.02])),
+                            previous=None, origin=None)
+    teabag, floor = {"teabag": np.array([0.40, 0.10, 0.015])}, 0.12
+    agent._x = np.concatenate([np.zeros(7), [0.0]])  # commanded closed
+    heights = {}
+    for loaded in (True, False, None):
+        agent._loaded = loaded
+        heights[loaded] = agent._chain_end(grasp, teabag, set(), floor)[2]
+    assert heights[False] == floor  # empty: keeps to the height it yielded at
+    assert heights[True] == heights[None] == 0.035  # a load, or no weight read and closed: goes down
+    agent._x[-1], agent._loaded = agent._half_open, None  # commanded open: empty by its command
+    assert agent._chain_end(grasp, teabag, set(), floor)[2] == floor
 
 
 def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
