@@ -31,6 +31,32 @@ def effect_signs(Z: np.ndarray, Y: np.ndarray, bands: np.ndarray) -> np.ndarray:
     return (np.sign(d) * (np.abs(d) > bands)).astype(int)
 
 
+def fits_patterns(patterns: np.ndarray, bands: np.ndarray, Z: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    """Which effect patterns one observed transition shows, readings possibly missing.
+
+    The transition's signs are taken as :func:`effect_signs` takes a training tuple's; a variable
+    missing before or after (NaN) fits every sign, since nothing says how it changed.
+
+    Parameters
+    ----------
+    patterns : array of int, shape (n_patterns, n_variables)
+        Signs -1, 0, +1 (:func:`pattern_signs`).
+    bands : array, shape (n_patterns, n_variables)
+        Each pattern's dead bands (those of the clustering it came from).
+    Z, Y : arrays, shape (n_variables,)
+        The readings before and after.
+
+    Returns
+    -------
+    fits : array of bool, shape (n_patterns,)
+    """
+    d = np.asarray(Y, dtype=float) - np.asarray(Z, dtype=float)
+    known = np.isfinite(d)
+    d = np.where(known, d, 0.0)
+    signs = np.sign(d) * (np.abs(d) > bands)
+    return np.all((signs == patterns) | ~known, axis=1)
+
+
 def pattern_string(signs: Sequence[int]) -> str:
     """An effect pattern as text, one of '-', '0', '+' per variable."""
     return "".join(SIGNS[int(s)] for s in signs)

@@ -83,6 +83,12 @@ Choices (docs/design.md, "Skill inference"):
   angle of descent (at most as high above the goal as the demonstrations began), then runs from
   there. Started low, the path's similarity map turns the descent sideways: the open fingers
   then travel along the table at the pre-grasp height and push or tip the teabag over.
+* Recognise (rule ``recognise``): a completed skill is the option of its primitive whose effect
+  pattern the skill's transition showed in contact and load, the clusters' own reading; the one
+  started if it fits or none does. The kettle grasp the load cell felt at once and the one it did
+  not are sibling options with different successors; going on from the one planned, the robot
+  skipped the lift that only the other is followed by and dragged the kettle to the cup. Done
+  takes both: a task ends where the planned and the seen option both ended demonstrations.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -100,7 +106,7 @@ from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from affordance.effects import pattern_signs
+from affordance.effects import fits_patterns, pattern_signs
 from affordance.inference import AffordanceEvaluator, mix_placement, novelty_posterior
 from affordance.tolerance import with_tolerance_intervals
 from modelio import atomic_write_text
@@ -115,9 +121,9 @@ DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
-         "calibrated")
+         "calibrated", "recognise")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
-DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first")
+DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise")
 
 
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
@@ -207,6 +213,7 @@ class RunningSkill:
         self.carried: set[str] = set()  # what the robot held when it yielded (a retreat does not follow it)
         self.floor = 0.0  # the grasp point's height when it yielded (a retreat does not go lower)
         self.rising = False  # the rise before its skill (see "Rise first"): the skill starts when it ends
+        self.pre: dict | None = None  # the evidence when it started (see "Recognise")
 
     @property
     def finished(self) -> bool:
@@ -302,6 +309,7 @@ class Agent:
         self._invariant = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool)
                                     for p in patterns]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
+        self._recognition = _Recognition(models.affordances, ev.options, [v.name for v in ev.variables if v.discrete])
         G, option_of = models.graph, self.decider.option_of_node
         # Done after an option at which the demonstrations ended at least as often as they went on.
         self._terminal = {option_of[n] for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
@@ -391,11 +399,17 @@ class Agent:
             self.running.previous, self.running.preempting = rise.previous, rise.preempting
         elif self.running is not None and self.running.finished:
             run = self.running
-            tags.append(f"complete {run.option_id}")
-            self._active = run.option_id
+            happened = run.option_id
+            if "recognise" in self.rules and run.pre is not None:
+                happened = self.names[self._recognition.happened(run.option, run.pre, evidence)]
+            tags.append(f"complete {run.option_id}" + (f" as {happened}" if happened != run.option_id else ""))
+            self._active = happened
             self._recent = (self._recent + [run.primitive])[-RECENT:]
             self._last_done = run
-            if (run.option_id in self._terminal) if self._plan is None else not self._plan:
+            # Done where the demonstrations ended, by both what was meant and what was seen: one
+            # tick's reading (a contact lost as the cup touches the table) must not end the task.
+            ended = run.option_id in self._terminal and happened in self._terminal
+            if ended if self._plan is None else not self._plan:
                 self.done = True
                 tags.append("done")
             self.running = None
@@ -461,6 +475,8 @@ class Agent:
                         self.running.preempting = True
                         tags.append(f"preempt {old} -> {self.running.option_id}")
                         self._streak = 0
+        if self.running is not None and self.running.pre is None:
+            self.running.pre = evidence  # the skill's pre-configuration (see "Recognise")
         q_command = None
         if self.running is not None:
             self._update_goal(where)
@@ -719,6 +735,49 @@ class Agent:
             run.stepper.goal_target = self._goal(run.skill, point)
             if run.path is not None:
                 run.path.goal_target = point
+
+
+class _Recognition:
+    """Which option of a primitive a completed skill turned out to be (rule ``recognise``).
+
+    Sibling options of one primitive are the effect clusters its demonstrations fell into (the
+    grasp of the kettle that the load cell felt at once, and the one it did not). The skill started
+    is the sibling the situation made most motivated; the one that happened is the sibling whose
+    effect pattern the transition from the skill's start to its end shows on ``variables``, read
+    as the training tuples were clustered (a missing reading fits any sign). MVP and the order
+    rule then go on from the node the robot is really at. The agent passes the discrete variables,
+    contact and load: what the robot holds. Distances change along any motion, and siblings that
+    differ only in one (the person's hand a little nearer at the end) are not different outcomes.
+    """
+
+    def __init__(self, affordances, options, variables: Sequence[str]):
+        self.variables = list(variables)
+        n, V = len(options), len(self.variables)
+        self.patterns = np.full((n, V), 9, dtype=int)  # 9: no pattern known, fits nothing
+        self.bands = np.zeros((n, V))
+        self.count = np.zeros(n)
+        self.action = np.array([action for _, action in options], dtype=object)
+        for row, (i, action) in enumerate(options):
+            aff = affordances[i]
+            pattern, bands = aff.cluster.get("pattern"), aff.cluster.get("bands")
+            names = [v.name for v in aff.variables]
+            if pattern and bands is not None and len(pattern) == len(names) == len(bands):
+                cols = [names.index(name) for name in self.variables]
+                self.patterns[row], self.bands[row] = pattern_signs(pattern)[cols], np.asarray(bands, dtype=float)[cols]
+            self.count[row] = aff.cluster.get("primitives", {}).get(action, aff.cluster.get("count", 0))
+
+    def vector(self, evidence: Mapping) -> np.ndarray:
+        """The evidence as readings in variable order, NaN where missing, shape (n_variables,)."""
+        return np.array([np.nan if evidence.get(name) is None else float(evidence[name]) for name in self.variables])
+
+    def happened(self, started: int, pre: Mapping, post: Mapping) -> int:
+        """The row of the option that happened: ``started`` if its pattern fits the transition (or
+        no sibling's does), else the most demonstrated sibling whose pattern fits."""
+        rows = np.flatnonzero(self.action == self.action[started])
+        fits = fits_patterns(self.patterns[rows], self.bands[rows], self.vector(pre), self.vector(post))
+        if not fits.any() or fits[np.flatnonzero(rows == started)[0]]:
+            return started
+        return int(rows[np.argmax(np.where(fits, self.count[rows], -1.0))])
 
 
 def _known(option: str, names: Sequence[str]) -> str:

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from affordance.effects import EffectClustering, cluster_count_curve, dead_bands, effect_signs
+from affordance.effects import EffectClustering, cluster_count_curve, dead_bands, effect_signs, fits_patterns, pattern_signs
 from affordance.tuples import TupleSet
 from affordance.variables import Variable, parse_evidence
 
@@ -81,3 +81,14 @@ def test_a_context_variable_never_forms_part_of_an_effect():
     tuples = TupleSet([VARS[0], context], Z, Y, ["a", "a"])
     # The two tuples moved the context variable in opposite directions: still one cluster.
     assert len(EffectClustering().fit(tuples).patterns_) == 1
+
+
+def test_an_observed_transition_fits_the_patterns_its_signs_show_with_missing_readings_fitting_any():
+    bands = np.tile(dead_bands(VARS), (3, 1))
+    patterns = np.array([pattern_signs(p) for p in ("+0", "++", "-+")])
+    # 0.05 is past the distance's band (0.042), 0.03 inside it: the clustering's own reading.
+    assert fits_patterns(patterns, bands, np.array([0.0, 0]), np.array([0.05, 1])).tolist() == [False, True, False]
+    assert fits_patterns(patterns, bands, np.array([0.0, 0]), np.array([0.03, 0])).tolist() == [False, False, False]
+    assert fits_patterns(patterns, bands, np.array([0.0, 1]), np.array([0.05, 1])).tolist() == [True, False, False]
+    # The contact unread after the move: every pattern with the distance's sign fits.
+    assert fits_patterns(patterns, bands, np.array([0.0, 0]), np.array([0.05, np.nan])).tolist() == [True, True, False]

@@ -263,6 +263,35 @@ def test_each_rule_switches_off_alone(models):
         Agent(models, world.ik, outliers="per_variable")
 
 
+def _transition(rec, row, signs):
+    """Readings before and after that show ``signs`` (n_variables,) by the bands of ``row``."""
+    pre, post = {}, {}
+    for name, sign, band in zip(rec.variables, signs, rec.bands[row]):
+        step = 1.0 if band == 0.5 else 2.0 * band if np.isfinite(band) else 0.0
+        pre[name], post[name] = (step, 0.0) if sign < 0 else (0.0, step * (sign > 0))
+    return pre, post
+
+
+def test_a_completed_skill_is_the_sibling_option_whose_effect_it_showed(models):
+    """Rule recognise: the option of a primitive that happened is the one whose effect pattern the
+    skill's transition shows; the started one when it fits, or when none does."""
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    rec = agent._recognition
+    by_primitive = {}
+    for r, prim in enumerate(agent.decider.primitives):
+        by_primitive.setdefault(prim, []).append(r)
+    a, b = next(rows[:2] for rows in by_primitive.values()
+                if len(rows) > 1 and not np.array_equal(rec.patterns[rows[0]], rec.patterns[rows[1]]))
+    pre, post = _transition(rec, b, rec.patterns[b])
+    assert rec.happened(a, pre, post) == b and rec.happened(b, pre, post) == b
+    # Unread after the skill, a variable fits any sign: with every reading gone the started option stands.
+    assert rec.happened(a, pre, {name: None for name in post}) == a
+    siblings = {tuple(rec.patterns[r]) for r in by_primitive[agent.decider.primitives[a]]}
+    odd = next(s for s in (np.where(np.isfinite(rec.bands[a]), v, 0) for v in (1, -1)) if tuple(s) not in siblings)
+    assert rec.happened(a, *_transition(rec, a, odd)) == a  # no sibling shows it: the started option stands
+
+
 def test_the_successors_view_asks_the_next_steps_whether_the_placement_is_new(models):
     world, _, _ = _episode(models, 1.0)
     try:
