@@ -753,7 +753,8 @@ class _Recognition:
     def __init__(self, affordances, options, variables: Sequence[str]):
         self.variables = list(variables)
         n, V = len(options), len(self.variables)
-        self.patterns = np.full((n, V), 9, dtype=int)  # 9: no pattern known, fits nothing
+        self.patterns = np.zeros((n, V), dtype=int)
+        self.known = np.zeros(n, dtype=bool)  # whether the option's cluster says its pattern (a hand-written one may not)
         self.bands = np.zeros((n, V))
         self.count = np.zeros(n)
         self.action = np.array([action for _, action in options], dtype=object)
@@ -764,6 +765,7 @@ class _Recognition:
             if pattern and bands is not None and len(pattern) == len(names) == len(bands):
                 cols = [names.index(name) for name in self.variables]
                 self.patterns[row], self.bands[row] = pattern_signs(pattern)[cols], np.asarray(bands, dtype=float)[cols]
+                self.known[row] = True
             self.count[row] = aff.cluster.get("primitives", {}).get(action, aff.cluster.get("count", 0))
 
     def vector(self, evidence: Mapping) -> np.ndarray:
@@ -774,7 +776,7 @@ class _Recognition:
         """The row of the option that happened: ``started`` if its pattern fits the transition (or
         no sibling's does), else the most demonstrated sibling whose pattern fits."""
         rows = np.flatnonzero(self.action == self.action[started])
-        fits = fits_patterns(self.patterns[rows], self.bands[rows], self.vector(pre), self.vector(post))
+        fits = fits_patterns(self.patterns[rows], self.bands[rows], self.vector(pre), self.vector(post)) & self.known[rows]
         if not fits.any() or fits[np.flatnonzero(rows == started)[0]]:
             return started
         return int(rows[np.argmax(np.where(fits, self.count[rows], -1.0))])
