@@ -50,10 +50,9 @@ def fits_patterns(patterns: np.ndarray, bands: np.ndarray, Z: np.ndarray, Y: np.
     -------
     fits : array of bool, shape (n_patterns,)
     """
-    d = np.asarray(Y, dtype=float) - np.asarray(Z, dtype=float)
-    known = np.isfinite(d)
-    d = np.where(known, d, 0.0)
-    signs = np.sign(d) * (np.abs(d) > bands)
+    Z, Y = np.asarray(Z, dtype=float), np.asarray(Y, dtype=float)
+    known = np.isfinite(Y - Z)
+    signs = effect_signs(np.where(known, Z, 0.0), np.where(known, Y, 0.0), bands)
     return np.all((signs == patterns) | ~known, axis=1)
 
 

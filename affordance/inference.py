@@ -126,7 +126,7 @@ class AffordanceEvaluator:
             aff = affordances[i]
             a = aff.actions.index(action)
             fixed = set((aff.cluster.get("fixed") or {}).get(action, ()))
-            signs = _effect_signs(aff) if effects else None
+            signs = cluster_effect(aff) if effects else None
             for col, j in enumerate(self._disc):
                 c = aff.cpds[self.variables[j].name]
                 y = self.variables[j].states.index(c.postcondition[a])
@@ -240,7 +240,7 @@ class AffordanceEvaluator:
         return values[first], [self.options[r][1] for r in first]
 
 
-def _effect_signs(aff: Affordance) -> tuple[np.ndarray, np.ndarray] | None:
+def cluster_effect(aff: Affordance) -> tuple[np.ndarray, np.ndarray] | None:
     """The cluster's effect pattern as signs (+1, -1, 0) and dead bands, or None if unknown."""
     pattern, bands = aff.cluster.get("pattern"), aff.cluster.get("bands")
     if not pattern or bands is None or len(pattern) != len(aff.variables) or len(bands) != len(aff.variables):

@@ -107,7 +107,7 @@ from typing import Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from affordance.effects import fits_patterns, pattern_signs
-from affordance.inference import AffordanceEvaluator, mix_placement, novelty_posterior
+from affordance.inference import AffordanceEvaluator, cluster_effect, mix_placement, novelty_posterior
 from affordance.tolerance import with_tolerance_intervals
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
@@ -760,11 +760,11 @@ class _Recognition:
         self.action = np.array([action for _, action in options], dtype=object)
         for row, (i, action) in enumerate(options):
             aff = affordances[i]
-            pattern, bands = aff.cluster.get("pattern"), aff.cluster.get("bands")
-            names = [v.name for v in aff.variables]
-            if pattern and bands is not None and len(pattern) == len(names) == len(bands):
+            effect = cluster_effect(aff)
+            if effect is not None:
+                names = [v.name for v in aff.variables]
                 cols = [names.index(name) for name in self.variables]
-                self.patterns[row], self.bands[row] = pattern_signs(pattern)[cols], np.asarray(bands, dtype=float)[cols]
+                self.patterns[row], self.bands[row] = effect[0][cols], effect[1][cols]
                 self.known[row] = True
             self.count[row] = aff.cluster.get("primitives", {}).get(action, aff.cluster.get("count", 0))
 
