@@ -121,7 +121,7 @@ DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
-         "calibrated", "recognise")
+         "calibrated", "recognise", "held_frame")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise")
 
@@ -214,6 +214,7 @@ class RunningSkill:
         self.floor = 0.0  # the grasp point's height when it yielded (a retreat does not go lower)
         self.rising = False  # the rise before its skill (see "Rise first"): the skill starts when it ends
         self.pre: dict | None = None  # the evidence when it started (see "Recognise")
+        self.shift = np.zeros(3)  # its goal's shift for how the object held sits in the hand (see "Held frame")
 
     @property
     def finished(self) -> bool:
@@ -337,6 +338,7 @@ class Agent:
         self._last_done: RunningSkill | None = None  # the skill completed last
         self._broken_streak = 0  # ticks the running skill's kept relations have been broken
         self._seen: dict[str, np.ndarray] = {}  # every entity's last seen position
+        self._touching: set[str] = set()  # entities the fingers touch by this tick's contact readings
         self._plan = None if plan is None else [self.names.index(_known(o, self.names)) for o in plan]
         if self._plan == []:
             raise ValueError("plan: no option to execute")
@@ -377,6 +379,8 @@ class Agent:
         ev = self.decider
         evidence = self.sense(readings, positions)
         self._loaded = feels_load(evidence)
+        self._touching = {e[:-len("_contact")] for e, v in readings.items()
+                          if e.endswith("_contact") and v is not None and v == v and v > 0.5}
         # Goals follow the last seen position of an entity whose marker is hidden (sim.noise);
         # evidence and the yield's watch take a hidden one as missing.
         self._seen.update({e: np.asarray(x, dtype=float) for e, x in positions.items() if x is not None})
@@ -571,6 +575,20 @@ class Agent:
             return ee_start
         return np.asarray(positions[frame], dtype=float)
 
+    def _held_shift(self, skill: Skill, ee: np.ndarray, positions) -> np.ndarray:
+        """How far the hand's goal moves, shape (3,), so that the object it holds ends where the
+        demonstrations put theirs (rule ``held_frame``, see "Held frame"): how the object sits in
+        the hand now minus how it sat as the demonstrations began the skill, along the vertical.
+        Zero for a goal relative to the skill's start (that start already holds the object as it
+        sits) and when the fingers are not felt touching what the skill held."""
+        if "held_frame" not in self.rules or skill.goal.frame == "start":
+            return np.zeros(3)
+        for entity, offset in skill.holds.items():
+            if entity in self._touching and positions.get(entity) is not None:
+                now = np.asarray(ee, dtype=float) - np.asarray(positions[entity], dtype=float)
+                return np.array([0.0, 0.0, float(now[2] - offset[2])])
+        return np.zeros(3)
+
     def _goal(self, skill: Skill, point: np.ndarray) -> np.ndarray:
         """The joint DMP's goal (joints and gripper) for the grasp-point goal ``point`` (3,), the
         hand turned by the running yaw (see "Grasp yaw")."""
@@ -605,7 +623,8 @@ class Agent:
         name, action = self.decider.affordance_of[row], self.decider.primitives[row]
         skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
         origin = self._frame_origin(skill, ee, positions)
-        point = np.asarray(skill.goal.goal(origin), dtype=float)
+        shift = self._held_shift(skill, ee, positions)
+        point = np.asarray(skill.goal.goal(origin), dtype=float) + shift
         self._yaw = self._turn_for(skill, point, positions)
         prim = self.primitives[action]
         path = prim.path if self.fk is not None else None
@@ -628,6 +647,7 @@ class Agent:
         run = RunningSkill(name, action, row, skill, prim.dmp, self._x, self._xd, self._goal(skill, point),
                            np.asarray(ee, dtype=float), path, self._path_v, point)
         run.origin = point  # the goal point, to tell when the entity has really moved
+        run.shift = shift
         run.lets_go = gripper is not None and skill.gripper_command > gripper
         if "yield" in self.rules and skill.keeps:
             run.watch = Watch(skill.keeps, self._pair_of, positions, ee, self.models.agents)
@@ -728,7 +748,8 @@ class Agent:
         elif run.skill.goal.frame in ("world", "start"):
             return
         else:
-            point = np.asarray(run.skill.goal.goal(self._frame_origin(run.skill, run.start_ee, positions)), dtype=float)
+            point = np.asarray(run.skill.goal.goal(self._frame_origin(run.skill, run.start_ee, positions)),
+                               dtype=float) + run.shift
         # Re-solve the IK only when the goal has really moved (tracking jitter must not shake it).
         if point is not None and np.linalg.norm(point - run.origin) > 0.003:
             run.origin = point

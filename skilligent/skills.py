@@ -12,7 +12,8 @@ the demonstrator ended in (the null-space target of inverse kinematics), and the
       m00: {primitive: m00, frame: teabag, offset: [0.0, 0.0, 0.02], orientation: [1, 0, 0, 0],
             gripper_command: 0.08, rest: [7 joint angles], duration: 1.6, spread: 0.004,
             instances: 50, spreads: {world: 0.05, start: 0.06, teabag: 0.004},
-            keeps: {cup_hand_distance: 0.002}}   # relations it leaves alone, with the change allowed (m)
+            keeps: {cup_hand_distance: 0.002},   # relations it leaves alone, with the change allowed (m)
+            holds: {kettle: [0.0, 0.0, 0.03]}}   # what it starts holding: grasp point minus entity then (m)
 """
 from __future__ import annotations
 
@@ -43,6 +44,9 @@ class Skill:
     duration: float  # s
     instances: int
     keeps: dict[str, float] = field(default_factory=dict)  # pair distance -> change allowed, m (skilligent.clearance)
+    # Entity -> grasp point minus the entity at the skill's start, shape (3,), m: what the fingers
+    # held as the demonstrations began it, and how it sat in the hand (see "Held frame").
+    holds: dict[str, np.ndarray] = field(default_factory=dict)
     extra: dict = field(default_factory=dict)
 
 
@@ -104,7 +108,8 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
         if k not in cache:
             d = demos[k]
             cache[k] = {"ee": d.block(EE), "orn": d.block(EE_ORN), "q": d.block(JOINTS),
-                        "grip": d.column("gripper_command"), "t": d.t, **{e: tracked_positions(d, e) for e in entities}}
+                        "grip": d.column("gripper_command"), "t": d.t, **{e: tracked_positions(d, e) for e in entities},
+                        **{f"{e}_contact": d.column(f"{e}_contact") for e in entities if f"{e}_contact" in d.names}}
         return cache[k]
 
     skills = {}
@@ -121,12 +126,17 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
             e_moved = np.median(np.linalg.norm(e_end - np.array([x[e][a] for x, a in zip(A, first)]), axis=1))
             if e_moved < 0.5 * moved or moved == 0:
                 origins[e] = e_end
+        holds = {}
+        for e in entities:
+            touched = [k for k, (x, a) in enumerate(zip(A, first)) if f"{e}_contact" in x and x[f"{e}_contact"][a] > 0.5]
+            if 2 * len(touched) > len(members):
+                holds[e] = np.median(np.array([A[k]["ee"][first[k]] - A[k][e][first[k]] for k in touched]), axis=0)
         skills[key] = Skill(
             (primitives or {}).get(key, key), choose_goal_frame(ends, origins),
             mean_quaternion(np.array([x["orn"][b] for x, b in zip(A, last)])),
             float(np.median([x["grip"][b] for x, b in zip(A, last)])),
             np.median(np.array([x["q"][b] for x, b in zip(A, last)]), axis=0),
-            float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members))
+            float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members), holds=holds)
     return skills
 
 
@@ -139,7 +149,8 @@ def save_skills(path: str | os.PathLike, skills: dict[str, Skill]) -> None:
             "rest": [round(float(v), 6) for v in s.rest], "duration": round(s.duration, 4),
             "spread": round(s.goal.spread, 6), "instances": int(s.instances),
             "spreads": {k: round(float(v), 6) for k, v in s.goal.spreads.items()},
-            "keeps": {k: round(float(v), 6) for k, v in s.keeps.items()}}
+            "keeps": {k: round(float(v), 6) for k, v in s.keeps.items()},
+            "holds": {k: [round(float(x), 6) for x in v] for k, v in s.holds.items()}}
     write_mapping(path, data)
 
 
@@ -162,7 +173,9 @@ def load_skills(path: str | os.PathLike, frames: list[str] | None = None, pairs:
         out[name] = Skill(f.string("primitive", default=name), goal, orn / np.linalg.norm(orn),
                           f.number("gripper_command", nonnegative=True),
                           f.array("rest", (7,)), f.number("duration", positive=True),
-                          f.integer("instances", default=1, minimum=1), _distances(f, "keeps", pairs))
+                          f.integer("instances", default=1, minimum=1), _distances(f, "keeps", pairs),
+                          holds=_offsets(f, "holds", None if frames is None else
+                                         [n for n in frames if n not in ("world", "start")]))
     if not out:
         raise ModelFileError("no skills", str(path), "skills")
     return out
@@ -179,4 +192,20 @@ def _distances(f, key: str, names: list[str] | None) -> dict[str, float]:
         if names is not None and name not in names:
             raise sub.error(f"not a pair distance of the models (known: {', '.join(names)})", str(name))
         out[str(name)] = sub.number(name, nonnegative=True)
+    return out
+
+
+def _offsets(f, key: str, names: list[str] | None) -> dict[str, np.ndarray]:
+    """An optional mapping entity -> offset (3,) in metres, its entities among ``names`` if given."""
+    raw = f.raw(key, {})
+    if not isinstance(raw, dict):
+        raise f.error("must be a mapping of entity -> [x, y, z] (m)", key)
+    if not raw:  # models learned before skills said what they hold
+        return {}
+    sub = f.sub(key)
+    out = {}
+    for name in raw:
+        if names is not None and name not in names:
+            raise sub.error(f"not a tracked entity of the models (known: {', '.join(names)})", str(name))
+        out[str(name)] = sub.array(name, (3,))
     return out

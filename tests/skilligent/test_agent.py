@@ -292,6 +292,46 @@ def test_a_completed_skill_is_the_sibling_option_whose_effect_it_showed(models):
     assert rec.happened(a, *_transition(rec, a, odd)) == a  # no sibling shows it: the started option stands
 
 
+def test_the_held_frame_shifts_the_goal_by_how_the_object_held_sits_in_the_hand(models):
+    """Rule held_frame: an object sitting 1 cm higher in the hand than the demonstrations' puts the
+    hand's goal 1 cm lower (so the object ends where theirs did); nothing without the fingers'
+    contact, for a goal relative to the skill's start, or with the rule off."""
+    import copy
+    world, agent, scenario = _episode(models, 0.2)
+    try:
+        run_episode(agent, world, scenario)
+        row = next(r for r, o in enumerate(agent.names)
+                   if (agent.models.skills.get(o) or agent.models.skills[agent.decider.primitives[r]]).goal.frame == "cup")
+        key = agent.names[row] if agent.names[row] in agent.models.skills else agent.decider.primitives[row]
+        plain = agent.models.skills[key]
+        held = copy.copy(plain)
+        held.holds = {"kettle": np.array([0.0, 0.0, 0.05])}
+        ee = np.array([0.5, 0.0, 0.3])
+        where = {"kettle": ee - [0.01, 0.0, 0.04], "cup": np.array([0.6, 0.1, 0.05])}
+        agent.rules = agent.rules | {"held_frame"}
+        agent._touching = {"kettle"}
+        assert np.allclose(agent._held_shift(held, ee, where), [0.0, 0.0, -0.01])
+        agent.models.skills[key] = held
+        try:
+            agent._start(row, ee, where, None, rise=False)
+            shifted = agent.running.origin.copy()
+            agent._touching = set()
+            agent._start(row, ee, where, None, rise=False)
+            assert np.allclose(shifted - agent.running.origin, [0.0, 0.0, -0.01])
+        finally:
+            agent.models.skills[key] = plain
+    finally:
+        world.close()
+    assert not agent._held_shift(held, ee, where).any()
+    agent._touching = {"kettle"}
+    start = copy.copy(held)
+    start.goal = copy.copy(held.goal)
+    start.goal.frame = "start"
+    assert not agent._held_shift(start, ee, where).any()
+    agent.rules = agent.rules - {"held_frame"}
+    assert not agent._held_shift(held, ee, where).any()
+
+
 def test_the_successors_view_asks_the_next_steps_whether_the_placement_is_new(models):
     world, _, _ = _episode(models, 1.0)
     try:

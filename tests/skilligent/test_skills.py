@@ -38,3 +38,45 @@ def test_mean_quaternion_treats_q_and_minus_q_as_one():
     q = np.array([[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 0.1, 0.995]])
     m = mean_quaternion(q)
     assert np.isclose(np.linalg.norm(m), 1.0) and abs(m[3]) > 0.99
+
+
+def _carry_demo(k: int, sits: float) -> "Demo":
+    """A demo of 20 samples: the hand lowers a kettle that hangs ``sits`` m below the grasp point,
+    touching it in the first 15 samples only; the kettle moves with the hand."""
+    from sim.demo_format import Demo
+    from skilligent.skills import EE, EE_ORN, JOINTS
+    n = 20
+    ee = np.column_stack([np.full(n, 0.5), np.full(n, 0.1 * k), np.linspace(0.3, 0.2, n)])
+    kettle = ee - [0.0, 0.0, sits]
+    contact = (np.arange(n) < 15).astype(float)
+    names = ["t", *JOINTS, "gripper_command", *EE, *EE_ORN, "kettle_contact", "kettle_x", "kettle_y", "kettle_z"]
+    data = np.column_stack([np.arange(n) / 25, np.zeros((n, 7)), np.zeros(n), ee, np.tile([1.0, 0, 0, 0], (n, 1)),
+                            contact, kettle])
+    cols = [{"name": c, "unit": "1", "kind": "continuous"} for c in names]
+    for c in cols[-3:]:
+        c["tracked"] = "kettle"
+    return Demo(f"d{k}", data, cols)
+
+
+def test_a_skill_holds_what_the_fingers_touched_as_most_of_its_instances_began():
+    from skilligent.skills import learn_skills
+    demos = [_carry_demo(k, sits) for k, sits in enumerate([0.03, 0.031, 0.029])]
+    skills = learn_skills(demos, {"lower": [(k, 0, 10) for k in range(3)], "after": [(k, 16, 19) for k in range(3)],
+                                  "mixed": [(0, 0, 10), (1, 16, 19), (2, 16, 19)]})
+    assert np.allclose(skills["lower"].holds["kettle"], [0.0, 0.0, 0.03], atol=1e-9)  # the median offset
+    assert skills["after"].holds == {} and skills["mixed"].holds == {}  # not touched at most starts
+
+
+def test_holds_round_trip_and_name_only_tracked_entities(tmp_path):
+    s = _skill()
+    s.holds = {"teabag": np.array([0.0, 0.001, 0.02])}
+    save_skills(tmp_path / "s.yaml", {"m00": s})
+    back = load_skills(tmp_path / "s.yaml", frames=["world", "start", "teabag"])
+    assert np.allclose(back["m00"].holds["teabag"], [0.0, 0.001, 0.02])
+    for bad, message in (({"world": [0, 0, 0]}, "not a tracked entity"), ({"teabag": [0, 0]}, "shape")):
+        data = yaml.safe_load((tmp_path / "s.yaml").read_text())
+        data["skills"]["m00"]["holds"] = bad
+        (tmp_path / "s.yaml").write_text(yaml.safe_dump(data))
+        with pytest.raises(ModelFileError, match=message) as err:
+            load_skills(tmp_path / "s.yaml", frames=["world", "start", "teabag"])
+        assert "s.yaml" in str(err.value) and "skills.m00.holds" in str(err.value)
