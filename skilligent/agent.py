@@ -123,7 +123,7 @@ DT = 1.0 / 25.0
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
          "calibrated", "recognise", "held_frame")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
-DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise")
+DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise", "held_frame")
 
 
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
