@@ -5,6 +5,7 @@ Most tests here hold a mechanism of the loop on the default models, ``models/tea
 ``models/tea_service_mixed``, learned from demonstrations in both orders by the varied teacher.
 What the method claims (the tea served, a snatched teabag fetched again, a moved cup followed) is
 tested on models learned in the test, in test_method.py."""
+import copy
 from pathlib import Path
 
 import numpy as np
@@ -296,7 +297,6 @@ def test_the_held_frame_shifts_the_goal_by_how_the_object_held_sits_in_the_hand(
     """Rule held_frame: an object sitting 1 cm higher in the hand than the demonstrations' puts the
     hand's goal 1 cm lower (so the object ends where theirs did); nothing without the fingers'
     contact, for a goal relative to the skill's start, or with the rule off."""
-    import copy
     world, agent, scenario = _episode(models, 0.2)
     try:
         run_episode(agent, world, scenario)

@@ -4,7 +4,8 @@ import yaml
 
 from modelio import ModelFileError
 from motion.goal_frames import GoalFrame
-from skilligent.skills import Skill, load_skills, mean_quaternion, save_skills
+from sim.demo_format import Demo
+from skilligent.skills import EE, EE_ORN, JOINTS, Skill, learn_skills, load_skills, mean_quaternion, save_skills
 
 
 def _skill():
@@ -40,11 +41,9 @@ def test_mean_quaternion_treats_q_and_minus_q_as_one():
     assert np.isclose(np.linalg.norm(m), 1.0) and abs(m[3]) > 0.99
 
 
-def _carry_demo(k: int, sits: float) -> "Demo":
+def _carry_demo(k: int, sits: float) -> Demo:
     """A demo of 20 samples: the hand lowers a kettle that hangs ``sits`` m below the grasp point,
     touching it in the first 15 samples only; the kettle moves with the hand."""
-    from sim.demo_format import Demo
-    from skilligent.skills import EE, EE_ORN, JOINTS
     n = 20
     ee = np.column_stack([np.full(n, 0.5), np.full(n, 0.1 * k), np.linspace(0.3, 0.2, n)])
     kettle = ee - [0.0, 0.0, sits]
@@ -59,7 +58,6 @@ def _carry_demo(k: int, sits: float) -> "Demo":
 
 
 def test_a_skill_holds_what_the_fingers_touched_as_most_of_its_instances_began():
-    from skilligent.skills import learn_skills
     demos = [_carry_demo(k, sits) for k, sits in enumerate([0.03, 0.031, 0.029])]
     skills = learn_skills(demos, {"lower": [(k, 0, 10) for k in range(3)], "after": [(k, 16, 19) for k in range(3)],
                                   "mixed": [(0, 0, 10), (1, 16, 19), (2, 16, 19)]})
