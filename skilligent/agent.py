@@ -89,6 +89,10 @@ Choices (docs/design.md, "Skill inference"):
   not are sibling options with different successors; going on from the one planned, the robot
   skipped the lift that only the other is followed by and dragged the kettle to the cup. Done
   takes both: a task ends where the planned and the seen option both ended demonstrations.
+* Held frame (rule ``held_frame``): a skill that began, in most of its demonstrations, with the
+  fingers on an object (``Skill.holds``), started with the fingers on it, moves its goal up or
+  down by how the object sits in the hand now against then, so the object ends at the height
+  theirs did: the set-down leaves the kettle on the table, not a centimetre above it.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -258,8 +262,9 @@ class Agent:
         demonstrated successor unless something is ``margin`` times more probable), ``no_repeat``,
         ``hand_state``, ``preemption`` (a running skill that lost what it must keep gives way) and
         ``replanning`` (after a pre-emption, a clearly better option takes over), ``yield``,
-        ``turn_grasp`` and ``calibrated`` (the action probabilities through the models'
-        calibration map, :mod:`affordance.calibration`, before MVP). With none, the
+        ``turn_grasp``, ``rise_first``, ``recognise``, ``held_frame`` and ``calibrated`` (the
+        action probabilities through the models' calibration map, :mod:`affordance.calibration`,
+        before MVP). With none, the
         option of highest m starts whenever the robot is idle and every skill runs to completion.
     mvp : {"recursion", "source"}
         How motivation flows from the active option (:class:`graphs.MotivationOperator`).
