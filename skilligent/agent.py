@@ -343,7 +343,7 @@ class Agent:
         self._last_done: RunningSkill | None = None  # the skill completed last
         self._broken_streak = 0  # ticks the running skill's kept relations have been broken
         self._seen: dict[str, np.ndarray] = {}  # every entity's last seen position
-        self._touching: set[str] = set()  # entities the fingers touch by this tick's contact readings
+        self._evidence: dict = {}  # this tick's evidence (readings, None where missing or unavailable)
         self._plan = None if plan is None else [self.names.index(_known(o, self.names)) for o in plan]
         if self._plan == []:
             raise ValueError("plan: no option to execute")
@@ -384,8 +384,7 @@ class Agent:
         ev = self.decider
         evidence = self.sense(readings, positions)
         self._loaded = feels_load(evidence)
-        self._touching = {e[:-len("_contact")] for e, v in readings.items()
-                          if e.endswith("_contact") and v is not None and v == v and v > 0.5}
+        self._evidence = evidence  # what a skill starting this tick reads (see "Held frame")
         # Goals follow the last seen position of an entity whose marker is hidden (sim.noise);
         # evidence and the yield's watch take a hidden one as missing.
         self._seen.update({e: np.asarray(x, dtype=float) for e, x in positions.items() if x is not None})
@@ -589,7 +588,8 @@ class Agent:
         if "held_frame" not in self.rules or skill.goal.frame == "start":
             return np.zeros(3)
         for entity, offset in skill.holds.items():
-            if entity in self._touching and positions.get(entity) is not None:
+            contact = self._evidence.get(f"{entity}_contact")
+            if contact is not None and contact > 0.5 and positions.get(entity) is not None:
                 now = np.asarray(ee, dtype=float) - np.asarray(positions[entity], dtype=float)
                 return np.array([0.0, 0.0, float(now[2] - offset[2])])
         return np.zeros(3)

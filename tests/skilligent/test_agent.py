@@ -309,13 +309,13 @@ def test_the_held_frame_shifts_the_goal_by_how_the_object_held_sits_in_the_hand(
         ee = np.array([0.5, 0.0, 0.3])
         where = {"kettle": ee - [0.01, 0.0, 0.04], "cup": np.array([0.6, 0.1, 0.05])}
         agent.rules = agent.rules | {"held_frame"}
-        agent._touching = {"kettle"}
+        agent._evidence = {"kettle_contact": 1}
         assert np.allclose(agent._held_shift(held, ee, where), [0.0, 0.0, -0.01])
         agent.models.skills[key] = held
         try:
             agent._start(row, ee, where, None, rise=False)
             shifted = agent.running.origin.copy()
-            agent._touching = set()
+            agent._evidence = {"kettle_contact": None}
             agent._start(row, ee, where, None, rise=False)
             assert np.allclose(shifted - agent.running.origin, [0.0, 0.0, -0.01])
         finally:
@@ -323,7 +323,7 @@ def test_the_held_frame_shifts_the_goal_by_how_the_object_held_sits_in_the_hand(
     finally:
         world.close()
     assert not agent._held_shift(held, ee, where).any()
-    agent._touching = {"kettle"}
+    agent._evidence = {"kettle_contact": 1}
     start = copy.copy(held)
     start.goal = copy.copy(held.goal)
     start.goal.frame = "start"
