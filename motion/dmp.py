@@ -26,6 +26,9 @@ from motion.phase import (BAND, basis_centers_widths, forcing_features, forcing_
 FIT_METHODS = ("trajectory", "ridge", "lwr")
 GOAL_SCALINGS = ("blend", "similarity", "upright", "none")
 PROFILE_SAMPLES = 200  # samples of the reproduction the blend weight is computed on
+# The largest |h lambda| a stepper's RK4 step may take: inside RK4's stability interval on the real
+# axis (2.785) and on the imaginary one (2.828), with a margin. A longer step is split.
+RK4_STEP_LIMIT = 2.5
 
 
 def shape_transform(demo_start: np.ndarray, demo_goal: np.ndarray, start: np.ndarray, goal: np.ndarray,
@@ -425,6 +428,19 @@ class DMP:
         return f"DMP(n_basis={self.n_basis}, fit_method={self.fit_method!r}{fitted})"
 
 
+def stiffest_rate(stiffness: float, damping: float, alpha_goal: float, alpha: float) -> float:
+    """The largest decay or oscillation rate of a DMP's linear part, times tau (1/s at tau = 1).
+
+    The transformation system ``tau (x', v') = ((0, 1), (-K, -D)) (x, v)`` has eigenvalues
+    ``(-D +- sqrt(D^2 - 4K)) / 2``; the goal filter and the phase decay at ``alpha_goal`` and
+    ``alpha``. An explicit step of ``h`` is stable when ``h * rate / tau`` stays inside the method's
+    stability region.
+    """
+    disc = damping * damping - 4.0 * stiffness
+    spring = (damping + np.sqrt(disc)) / 2.0 if disc >= 0.0 else float(np.sqrt(stiffness))
+    return float(max(spring, alpha_goal, alpha))
+
+
 class DMPStepper:
     """Closed-loop execution of a fitted DMP, one step at a time.
 
@@ -451,6 +467,7 @@ class DMPStepper:
         self.tau = tau
         self._n, self._K = dmp.n_dims_, float(dmp.stiffness)
         self._alpha_g = dmp.alpha if dmp.alpha_goal is None else dmp.alpha_goal
+        self._rate = stiffest_rate(self._K, dmp.damping_, self._alpha_g, dmp.alpha) / tau
         self._small_basis = len(dmp.centers_) <= 4 * BAND + 1  # forcing_values' full-matrix case
         self._centers, self._widths = dmp.centers_[None, :], dmp.widths_[None, :]
         self._weights_t = dmp.weights_.T
@@ -512,12 +529,18 @@ class DMPStepper:
         """
         if goal is not None:
             self.goal_target = self.dmp._vector(goal, "goal")
-        # The derivative at the state, computed for the acceleration after the last step, is this
-        # step's first stage (unless the goal moved since).
-        self._state = rk4_step(self._deriv, self._state, float(dt), self._k1)
-        self.t += float(dt)
+        # A skill learned from very short segments has a small tau and a stiff system: one RK4 step
+        # of dt would diverge (a 0.04 s skill at 20 ms steps threw the arm about), so the step is
+        # split into RK4 steps inside the stability interval. Longer skills take one, as before.
+        pieces = max(1, int(np.ceil(float(dt) * self._rate / RK4_STEP_LIMIT)))
+        h = float(dt) / pieces
         n = self.dmp.n_dims_
-        self._k1 = self._deriv(self._state)
+        for _ in range(pieces):
+            # The derivative at the state, computed for the acceleration after the last step, is
+            # this step's first stage (unless the goal moved since).
+            self._state = rk4_step(self._deriv, self._state, h, self._k1)
+            self._k1 = self._deriv(self._state)
+        self.t += float(dt)
         self.xdd = self._k1[n:2 * n] / self.tau
         return self.x, self.xd, self.xdd
 

@@ -136,7 +136,7 @@ OUTLIER = 1e-3  # probability that a distance reading lies outside what the affo
 # A new placement: one event; one event judged by the next steps; one per reading (see "Order").
 OUTLIER_MODES = ("placement", "successors", "reading")
 DEFAULT_OUTLIERS = "successors"  # chosen on development seeds 6 and 7 (docs/design.md)
-SUBSTEPS = 2  # RK4 steps per tick: stable for the stiffest primitive at its shortest duration
+SUBSTEPS = 2  # RK4 steps per tick (a stepper splits them further where a very short skill needs it)
 RISE_MIN = 0.01  # m: a rise smaller than this is left out (see "Rise first")
 
 

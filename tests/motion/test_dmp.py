@@ -254,6 +254,26 @@ def test_the_stepper_caches_change_nothing_when_the_goal_moves():
     assert np.all(x > y)  # the moved goal did pull
 
 
+def test_a_very_short_skill_steps_stably_and_reaches_its_goal(monkeypatch):
+    # A skill learned from one-sample segments runs its primitive's DMP with tau = 0.04 s; the
+    # agent steps it at 20 ms. One RK4 step per call is then outside RK4's stability interval
+    # (h * sqrt(K) / tau = 6.1) and the arm was thrown about; the stepper splits such a step.
+    import motion.dmp as dmp_module
+
+    t, X = demo()
+    dmp = DMP().fit(t, X)
+
+    def run():
+        st = DMPStepper(dmp, dmp.start_, dmp.goal_, 0.04)
+        return np.array([st.step(0.02)[0] for _ in range(25)])
+
+    xs = run()
+    assert np.all(np.isfinite(xs)) and np.abs(xs).max() < 2.0
+    assert np.abs(xs[-1] - dmp.goal_).max() < 1e-3
+    monkeypatch.setattr(dmp_module, "RK4_STEP_LIMIT", np.inf)  # one RK4 step per call, as before
+    assert np.abs(run()).max() > 1e3
+
+
 def lasa_dmps(step=8):
     """Every LASA demonstration (30 shapes x 7), decimated to 125 samples, with its fitted DMP."""
     for name in lasa_names():
