@@ -5,6 +5,12 @@ ends a few centimetres above where it started; one that goes home ends at the sa
 room. Given, for every demonstrated instance, the end point and the origin of each candidate frame
 (the world, the segment's start, every entity that stood still), the frame is the one in which
 the end points agree best: the smallest robust spread of end point minus origin.
+
+A few instances can agree in a wrong frame by chance: deliveries to a palm that stood at the
+same place in each of them make a goal fixed in the room look as good as one on the palm. A
+caller that knows the frame a larger sample of the same motion chose passes it as ``prior``. It
+stands unless these instances tell the two frames apart: their ends fit it worse than that sample
+did, and the two frames' origins moved apart, across these instances, by more than that misfit.
 """
 from __future__ import annotations
 
@@ -40,7 +46,8 @@ class GoalFrame:
         return np.asarray(origin, dtype=float) + self.offset
 
 
-def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray]) -> GoalFrame:
+def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray],
+                      prior: tuple[str, float] | None = None) -> GoalFrame:
     """The frame in which the demonstrated end points agree best.
 
     Parameters
@@ -50,6 +57,10 @@ def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray]) -> Go
     origins : mapping name -> array, shape (n_instances, 3)
         Each candidate frame's origin in each instance. Ties go to the first candidate, so list
         the simplest first (world, then start).
+    prior : (frame, spread), optional
+        The frame chosen on a larger sample that contains these instances, and its spread there.
+        It is kept when it is a candidate here and these instances do not tell it from the best
+        frame (see the module docstring).
 
     Returns
     -------
@@ -67,4 +78,18 @@ def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray]) -> Go
         offsets[name] = np.median(rel, axis=0)
         spreads[name] = float(np.median(np.linalg.norm(rel - offsets[name], axis=1)))
     best = min(spreads, key=lambda n: spreads[n])
+    if prior is not None and prior[0] in spreads and not _separates(ends, origins, prior, best, spreads):
+        best = prior[0]
     return GoalFrame(best, offsets[best], spreads[best], spreads)
+
+
+def _separates(ends: np.ndarray, origins: Mapping[str, np.ndarray], prior: tuple[str, float], best: str,
+               spreads: Mapping[str, float]) -> bool:
+    """Whether these instances tell the frame ``best`` from the prior's (see the module docstring)."""
+    misfit = spreads[prior[0]]
+    if misfit <= prior[1]:
+        return False
+    apart = np.asarray(origins[prior[0]], dtype=float).reshape(ends.shape) - \
+        np.asarray(origins[best], dtype=float).reshape(ends.shape)
+    moved = float(np.median(np.linalg.norm(apart - np.median(apart, axis=0), axis=1)))
+    return moved > misfit

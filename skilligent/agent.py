@@ -113,6 +113,7 @@ import numpy as np
 from affordance.effects import fits_patterns, pattern_signs
 from affordance.inference import AffordanceEvaluator, cluster_effect, mix_placement, novelty_posterior
 from affordance.tolerance import with_tolerance_intervals
+from affordance.variables import is_missing
 from modelio import atomic_write_text
 from motion.dmp import DMPStepper
 from skilligent.clearance import Watch
@@ -125,9 +126,10 @@ DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
-         "calibrated", "recognise", "held_frame")
+         "calibrated", "recognise", "held_frame", "fill_gaps")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
-DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise", "held_frame")
+DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise", "held_frame",
+                 "fill_gaps")
 
 
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
@@ -138,6 +140,10 @@ OUTLIER_MODES = ("placement", "successors", "reading")
 DEFAULT_OUTLIERS = "successors"  # chosen on development seeds 6 and 7 (docs/design.md)
 SUBSTEPS = 2  # RK4 steps per tick (a stepper splits them further where a very short skill needs it)
 RISE_MIN = 0.01  # m: a rise smaller than this is left out (see "Rise first")
+# Ticks a hidden marker's last seen position stands in for it in the evidence (rule fill_gaps): a
+# short occlusion (motion capture's are 2-6 ticks here, sim.noise) is filled as the demo files are;
+# a longer one is missing evidence, since the entity may have moved meanwhile.
+FILL_TICKS = 12
 
 
 def rule_set(rules: Iterable[str]) -> tuple[str, ...]:
@@ -262,7 +268,9 @@ class Agent:
         demonstrated successor unless something is ``margin`` times more probable), ``no_repeat``,
         ``hand_state``, ``preemption`` (a running skill that lost what it must keep gives way) and
         ``replanning`` (after a pre-emption, a clearly better option takes over), ``yield``,
-        ``turn_grasp``, ``rise_first``, ``recognise``, ``held_frame`` and ``calibrated`` (the
+        ``turn_grasp``, ``rise_first``, ``recognise``, ``held_frame``, ``fill_gaps`` (a marker
+        hidden for up to ``FILL_TICKS`` ticks is read at its last seen position, as the demo files
+        fill it; with perfect sensors nothing is hidden) and ``calibrated`` (the
         action probabilities through the models' calibration map, :mod:`affordance.calibration`,
         before MVP). With none, the
         option of highest m starts whenever the robot is idle and every skill runs to completion.
@@ -343,6 +351,7 @@ class Agent:
         self._last_done: RunningSkill | None = None  # the skill completed last
         self._broken_streak = 0  # ticks the running skill's kept relations have been broken
         self._seen: dict[str, np.ndarray] = {}  # every entity's last seen position
+        self._hidden: dict[str, int] = {}  # ticks each entity's marker has been hidden
         self._evidence: dict = {}  # this tick's evidence (readings, None where missing or unavailable)
         self._plan = None if plan is None else [self.names.index(_known(o, self.names)) for o in plan]
         if self._plan == []:
@@ -382,13 +391,19 @@ class Agent:
         if self.running is not None:
             self.running.observe(np.asarray(q, dtype=float), gripper)
         ev = self.decider
-        evidence = self.sense(readings, positions)
+        # Goals follow the last seen position of an entity whose marker is hidden (sim.noise); so
+        # does the evidence for a short while (rule fill_gaps), and the yield's watch takes a
+        # hidden one as missing.
+        self._seen.update({e: np.asarray(x, dtype=float) for e, x in positions.items() if x is not None})
+        self._hidden = {e: 0 if x is not None else self._hidden.get(e, 0) + 1 for e, x in positions.items()}
+        where = self._seen
+        if "fill_gaps" in self.rules:
+            readings, sensed = self._filled(readings, positions, ee)
+        else:
+            sensed = positions
+        evidence = self.sense(readings, sensed)
         self._loaded = feels_load(evidence)
         self._evidence = evidence  # what a skill starting this tick reads (see "Held frame")
-        # Goals follow the last seen position of an entity whose marker is hidden (sim.noise);
-        # evidence and the yield's watch take a hidden one as missing.
-        self._seen.update({e: np.asarray(x, dtype=float) for e, x in positions.items() if x is not None})
-        where = self._seen
         P = ev.evaluator.variable_probabilities(evidence)
         mhat = np.prod(P, axis=1)
         if self._calibration is not None:  # the order is kept, the motivations' ratios change
@@ -510,6 +525,21 @@ class Agent:
             self._pairs = [(a, b) for a in positions for b in positions if a != b and pair_name(a, b) in names]
             self._pair_of = {pair_name(a, b): (a, b) for a, b in self._pairs}  # what a skill's watch reads
         return self.decider.evidence({**readings, **pair_distances(positions, self._pairs)})
+
+    def _filled(self, readings: Mapping[str, float], positions: Mapping[str, np.ndarray], ee: np.ndarray
+                ) -> tuple[Mapping, Mapping]:
+        """The readings and positions with each marker hidden for at most ``FILL_TICKS`` ticks at
+        its last seen position, and its distance from the grasp point recomputed from there (as
+        :func:`sim.recording.fill_gaps` fills the demo files, causally)."""
+        stale = {e for e, x in positions.items() if x is None and e in self._seen and self._hidden[e] <= FILL_TICKS}
+        if not stale:
+            return readings, positions
+        out = dict(readings)
+        for e in stale:
+            name = f"{e}_distance"
+            if name in out and is_missing(out[name]):
+                out[name] = float(np.linalg.norm(np.asarray(ee, dtype=float) - self._seen[e]))
+        return out, {**positions, **{e: self._seen[e] for e in stale}}
 
     def _hand_rules_out(self) -> np.ndarray:
         """Options the hand's state rules out now, shape (n_options,): with the hand commanded

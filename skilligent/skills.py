@@ -113,7 +113,10 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
         return cache[k]
 
     skills = {}
-    for key, members in groups.items():
+    # Primitives first: an option's few instances keep their primitive's frame unless they fit it
+    # worse than the primitive's own instances do (motion.goal_frames, "prior").
+    for key in sorted(groups, key=lambda k: (primitives or {}).get(k, k) != k):
+        members = groups[key]
         A = [arrays(k) for k, _, _ in members]
         first = np.array([a for _, a, _ in members])
         last = np.array([b for _, _, b in members])
@@ -131,13 +134,16 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
             touched = [k for k, (x, a) in enumerate(zip(A, first)) if f"{e}_contact" in x and x[f"{e}_contact"][a] > 0.5]
             if 2 * len(touched) > len(members):
                 holds[e] = np.median(np.array([A[k]["ee"][first[k]] - A[k][e][first[k]] for k in touched]), axis=0)
+        primitive = (primitives or {}).get(key, key)
+        parent = skills.get(primitive) if primitive != key else None
+        prior = None if parent is None else (parent.goal.frame, parent.goal.spread)
         skills[key] = Skill(
-            (primitives or {}).get(key, key), choose_goal_frame(ends, origins),
+            primitive, choose_goal_frame(ends, origins, prior),
             mean_quaternion(np.array([x["orn"][b] for x, b in zip(A, last)])),
             float(np.median([x["grip"][b] for x, b in zip(A, last)])),
             np.median(np.array([x["q"][b] for x, b in zip(A, last)]), axis=0),
             float(np.median([x["t"][b] - x["t"][a] for x, a, b in zip(A, first, last)])), len(members), holds=holds)
-    return skills
+    return {key: skills[key] for key in groups}
 
 
 def save_skills(path: str | os.PathLike, skills: dict[str, Skill]) -> None:

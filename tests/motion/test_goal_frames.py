@@ -30,3 +30,24 @@ def test_bad_input_is_refused():
         choose_goal_frame(np.zeros((3, 2)), {"world": np.zeros((3, 2))})
     with pytest.raises(ValueError):
         choose_goal_frame(np.zeros((3, 3)), {})
+
+
+def test_a_few_instances_keep_the_frame_of_their_motion_unless_they_tell_the_frames_apart():
+    # Three deliveries to a palm that stood within a millimetre of the same place: alone they
+    # favour a goal fixed in the room, but the palm barely moved across them, so they cannot tell
+    # the two frames apart and the primitive's frame (the palm) stands.
+    rng = np.random.default_rng(2)
+    ends = np.array([0.70, 0.08, 0.36]) + rng.normal(0, 0.0002, (3, 3))
+    hand = ends - [0.0, 0.0, 0.13] + rng.normal(0, 0.001, (3, 3))
+    origins = {"world": np.zeros_like(ends), "start": rng.uniform(-0.3, 0.3, (3, 3)), "hand": hand}
+    alone = choose_goal_frame(ends, origins)
+    assert alone.frame == "world"
+    for spread in (0.002, 0.0001):  # fitting it as well as the primitive's sample, or not
+        kept = choose_goal_frame(ends, origins, prior=("hand", spread))
+        assert kept.frame == "hand" and np.allclose(kept.offset, [0, 0, 0.13], atol=0.003)
+        assert kept.spreads == alone.spreads
+    # Palms 10 cm apart with the ends fixed in the room do tell them apart; a prior that is no
+    # candidate here (its entity moved) is ignored.
+    far = {**origins, "hand": hand + rng.uniform(-0.05, 0.05, (3, 3))}
+    assert choose_goal_frame(ends, far, prior=("hand", 0.002)).frame == "world"
+    assert choose_goal_frame(ends, origins, prior=("kettle", 1.0)).frame == "world"

@@ -488,8 +488,9 @@ def test_the_kettle_tilts_back_as_the_cup_leaves_and_follows_it(models):
 
 def test_noisy_sensors_with_hidden_markers_neither_stop_nor_startle_the_robot(models):
     """Under the default sensor noise with motion capture hiding markers 30 % of ticks, a nominal
-    episode runs: hidden positions are missing evidence and goals keep the last seen position; no
-    skill yields without anyone intervening (noise alone is below what a skill keeps)."""
+    episode runs: hidden positions are read at their last seen place for a few ticks, then as
+    missing evidence, and goals keep the last seen position; no skill yields without anyone
+    intervening (noise alone is below what a skill keeps)."""
     from sim.noise import SensorModel
 
     scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
@@ -509,6 +510,34 @@ def test_noisy_sensors_with_hidden_markers_neither_stop_nor_startle_the_robot(mo
         world.close()
     assert np.mean(hidden) > 0.5  # some marker hidden on most ticks
     assert len(trace.skills()) >= 8 and not any("yield" in e for e in trace.events)
+
+
+def test_a_briefly_hidden_marker_is_read_at_its_last_seen_place_then_as_missing(models):
+    from skilligent.agent import DEFAULT_RULES, FILL_TICKS
+
+    world, _, _ = _episode(models, 1.0)
+    try:
+        r = world.read()
+    finally:
+        world.close()
+    hidden = {**r.positions, "cup": None}
+    blind = {**r.entities, "cup_distance": float("nan")}
+    seen = {}
+    for rules in (DEFAULT_RULES, [x for x in DEFAULT_RULES if x != "fill_gaps"]):
+        agent = Agent(models, lambda point, orientation, rest: np.asarray(rest, dtype=float)[:7], rules=rules)
+        agent.act(r.t, r.q, r.ee_pos, r.positions, r.entities)
+        full = dict(agent._evidence)
+        seen[len(rules)] = []
+        for k in range(FILL_TICKS + 1):
+            agent.act(r.t + 0.04 * (k + 1), r.q, r.ee_pos, hidden, blind)
+            seen[len(rules)].append({n: agent._evidence.get(n) for n in full if "cup" in n and "distance" in n})
+    filled, missing = seen[len(DEFAULT_RULES)], seen[len(DEFAULT_RULES) - 1]
+    names = [n for n in full if "cup" in n and "distance" in n]
+    assert len(names) >= 3 and all(full[n] is not None for n in names)  # the cup's and its pairs'
+    # FILL_TICKS hidden ticks read as when last seen (the arm stood still), the next as missing.
+    assert all(f == {n: full[n] for n in names} for f in filled[:FILL_TICKS])
+    assert all(v is None for v in filled[FILL_TICKS].values())
+    assert all(v is None for m in missing for v in m.values())  # without the rule: missing at once
 
 
 def test_the_open_hand_turns_a_quarter_for_a_teabag_beside_the_cup_and_turns_back_with_it(models):

@@ -78,3 +78,36 @@ def test_holds_round_trip_and_name_only_tracked_entities(tmp_path):
         with pytest.raises(ModelFileError, match=message) as err:
             load_skills(tmp_path / "s.yaml", frames=["world", "start", "teabag"])
         assert "s.yaml" in str(err.value) and "skills.m00.holds" in str(err.value)
+
+
+def _reach_demo(k: int, cup: tuple[float, float], goal: tuple[float, float]) -> Demo:
+    """A demo of 20 samples: the hand moves from (0.4, 0, 0.3) to (x, y) = ``goal``, 10 cm up,
+    over a cup standing at ``cup`` (x, y)."""
+    n = 20
+    goal = np.array([*goal, 0.1])
+    ee = np.linspace([0.4, 0.0, 0.3], goal, n)
+    names = ["t", *JOINTS, "gripper_command", *EE, *EE_ORN, "cup_x", "cup_y", "cup_z"]
+    data = np.column_stack([np.arange(n) / 25, np.zeros((n, 7)), np.zeros(n), ee, np.tile([1.0, 0, 0, 0], (n, 1)),
+                            np.tile([*cup, 0.0], (n, 1))])
+    cols = [{"name": c, "unit": "1", "kind": "continuous"} for c in names]
+    for c in cols[-3:]:
+        c["tracked"] = "cup"
+    return Demo(f"d{k}", data, cols)
+
+
+def test_an_option_of_few_instances_keeps_its_primitives_frame():
+    # Six reaches to cups anywhere; the option holds the three whose cups stood a millimetre apart,
+    # which alone would read as a goal fixed in the room.
+    # The hand ends within 2.5 mm of the cup's centre; the last three all at (0.55, 0).
+    cups = [(0.5, 0.1), (0.6, -0.1), (0.45, 0.2), (0.551, 0.0), (0.5495, 0.0008), (0.5498, -0.0012)]
+    ends = [(0.502, 0.1), (0.6, -0.098), (0.4485, 0.2015), (0.55, 0.0), (0.55, 0.0), (0.55, 0.0)]
+    demos = [_reach_demo(k, c, e) for k, (c, e) in enumerate(zip(cups, ends))]
+    every = [(k, 0, 19) for k in range(6)]
+    few = every[3:]
+    alone = learn_skills(demos, {"aff01/reach": few}, {"aff01/reach": "reach"})
+    assert alone["aff01/reach"].goal.frame == "world"
+    skills = learn_skills(demos, {"reach": every, "aff01/reach": few}, {"aff01/reach": "reach"})
+    assert skills["reach"].goal.frame == "cup"
+    option = skills["aff01/reach"].goal
+    assert option.frame == "cup" and np.allclose(option.offset, [0, 0, 0.1], atol=0.002)
+    assert list(skills) == ["reach", "aff01/reach"]
