@@ -8,9 +8,11 @@ the end points agree best: the smallest robust spread of end point minus origin.
 
 A few instances can agree in a wrong frame by chance: deliveries to a palm that stood at the
 same place in each of them make a goal fixed in the room look as good as one on the palm. A
-caller that knows the frame a larger sample of the same motion chose passes it as ``prior``. It
-stands unless these instances tell the two frames apart: their ends fit it worse than that sample
-did, and the two frames' origins moved apart, across these instances, by more than that misfit.
+caller that knows the frame a larger sample of the same motion chose passes it as ``prior``.
+Where these instances favour the room over it, the prior stands unless they tell the two apart:
+their ends fit it worse than that sample did, and its origin moved, across these instances, by
+more than that misfit. Between the start and the entities, which all move with the task, these
+instances' own choice stands.
 """
 from __future__ import annotations
 
@@ -59,8 +61,8 @@ def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray],
         the simplest first (world, then start).
     prior : (frame, spread), optional
         The frame chosen on a larger sample that contains these instances, and its spread there.
-        It is kept when it is a candidate here and these instances do not tell it from the best
-        frame (see the module docstring).
+        It is kept over the world frame when it is a candidate here and these instances do not
+        tell the two apart (see the module docstring).
 
     Returns
     -------
@@ -78,14 +80,18 @@ def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray],
         offsets[name] = np.median(rel, axis=0)
         spreads[name] = float(np.median(np.linalg.norm(rel - offsets[name], axis=1)))
     best = min(spreads, key=lambda n: spreads[n])
-    if prior is not None and prior[0] in spreads and not _separates(ends, origins, prior, best, spreads):
+    if best == "world" and prior is not None and prior[0] in spreads and \
+            not _separates(ends, origins, prior, best, spreads):
         best = prior[0]
     return GoalFrame(best, offsets[best], spreads[best], spreads)
 
 
 def _separates(ends: np.ndarray, origins: Mapping[str, np.ndarray], prior: tuple[str, float], best: str,
                spreads: Mapping[str, float]) -> bool:
-    """Whether these instances tell the frame ``best`` from the prior's (see the module docstring)."""
+    """Whether these instances tell the frame ``best`` from the prior's (see the module docstring).
+    Meant for ``best`` the world: the misfit then bounds how far the prior's origin must have
+    moved for the fixed ends to tell against it (between two moving frames a large misfit can
+    come with origins that moved less, and their own choice is left alone)."""
     misfit = spreads[prior[0]]
     if misfit <= prior[1]:
         return False

@@ -51,3 +51,7 @@ def test_a_few_instances_keep_the_frame_of_their_motion_unless_they_tell_the_fra
     far = {**origins, "hand": hand + rng.uniform(-0.05, 0.05, (3, 3))}
     assert choose_goal_frame(ends, far, prior=("hand", 0.002)).frame == "world"
     assert choose_goal_frame(ends, origins, prior=("kettle", 1.0)).frame == "world"
+    # Between frames that move with the task the instances' own choice stands: the start fits
+    # these ends worse than the palm, whatever the primitive chose.
+    moving = {"start": ends - [0.0, 0.0, 0.05] + rng.normal(0, 0.003, (3, 3)), "hand": hand}
+    assert choose_goal_frame(ends, moving, prior=("start", 0.01)).frame == "hand"
