@@ -113,8 +113,8 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
         return cache[k]
 
     skills = {}
-    # Primitives first: an option's few instances keep their primitive's frame unless they fit it
-    # worse than the primitive's own instances do (motion.goal_frames, "prior").
+    # Primitives first: an option whose few members favour a goal fixed in the room keeps its
+    # primitive's frame unless they tell the two apart (motion.goal_frames, "prior").
     for key in sorted(groups, key=lambda k: (primitives or {}).get(k, k) != k):
         members = groups[key]
         A = [arrays(k) for k, _, _ in members]
