@@ -119,7 +119,7 @@ from motion.dmp import DMPStepper
 from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
 from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
-from skilligent.relations import pair_distances, pair_name
+from skilligent.relations import distance, pair_distances, pair_name
 from skilligent.skills import Skill
 
 DT = 1.0 / 25.0
@@ -538,7 +538,7 @@ class Agent:
         for e in stale:
             name = f"{e}_distance"
             if name in out and is_missing(out[name]):
-                out[name] = float(np.linalg.norm(np.asarray(ee, dtype=float) - self._seen[e]))
+                out[name] = float(distance(ee, self._seen[e]))
         return out, {**positions, **{e: self._seen[e] for e in stale}}
 
     def _hand_rules_out(self) -> np.ndarray:

@@ -523,15 +523,16 @@ def test_a_briefly_hidden_marker_is_read_at_its_last_seen_place_then_as_missing(
     hidden = {**r.positions, "cup": None}
     blind = {**r.entities, "cup_distance": float("nan")}
     seen = {}
-    for rules in (DEFAULT_RULES, [x for x in DEFAULT_RULES if x != "fill_gaps"]):
+    for on in (True, False):
+        rules = DEFAULT_RULES if on else [x for x in DEFAULT_RULES if x != "fill_gaps"]
         agent = Agent(models, lambda point, orientation, rest: np.asarray(rest, dtype=float)[:7], rules=rules)
         agent.act(r.t, r.q, r.ee_pos, r.positions, r.entities)
         full = dict(agent._evidence)
-        seen[len(rules)] = []
+        seen[on] = []
         for k in range(FILL_TICKS + 1):
             agent.act(r.t + 0.04 * (k + 1), r.q, r.ee_pos, hidden, blind)
-            seen[len(rules)].append({n: agent._evidence.get(n) for n in full if "cup" in n and "distance" in n})
-    filled, missing = seen[len(DEFAULT_RULES)], seen[len(DEFAULT_RULES) - 1]
+            seen[on].append({n: agent._evidence.get(n) for n in full if "cup" in n and "distance" in n})
+    filled, missing = seen[True], seen[False]
     names = [n for n in full if "cup" in n and "distance" in n]
     assert len(names) >= 3 and all(full[n] is not None for n in names)  # the cup's and its pairs'
     # FILL_TICKS hidden ticks read as when last seen (the arm stood still), the next as missing.
