@@ -51,7 +51,11 @@ Choices (docs/design.md, "Skill inference"):
   clearly says so (a person did the next step). When no option is motivated at all (every m exactly
   zero: an effect interval that misses a postcondition gives exactly 0, which is routine once a
   person has intervened), the successor is weighed against the task's first step (the start of the
-  graph's most frequent path): continue the demonstrated order or start over. MVP's forward flow
+  graph's most frequent path): continue the demonstrated order or start over. With rule
+  ``start_over`` the same holds when the most motivated option is not a successor and the lenient
+  view finds it ``margin`` times less probable than its own best: models learned from noisy
+  readings are wider, so an option outside a fixed interval keeps 1e-39 instead of exactly 0, and
+  that beat the first step after a knocked teabag. MVP's forward flow
   alone lets an option two steps ahead win whenever it is a little more probable, and skipping a
   clearance move (lift after letting go) drags the open hand through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive, or
@@ -126,10 +130,10 @@ DT = 1.0 / 25.0
 # The rules on top of the paper's choice (the afforded option of highest motivation m), each
 # switchable; docs/results.md has the ablation that decides which are on by default.
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
-         "calibrated", "recognise", "held_frame", "fill_gaps")
+         "calibrated", "recognise", "held_frame", "fill_gaps", "start_over")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise", "held_frame",
-                 "fill_gaps")
+                 "fill_gaps", "start_over")
 
 
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
@@ -270,7 +274,9 @@ class Agent:
         ``replanning`` (after a pre-emption, a clearly better option takes over), ``yield``,
         ``turn_grasp``, ``rise_first``, ``recognise``, ``held_frame``, ``fill_gaps`` (a marker
         hidden for up to ``FILL_TICKS`` ticks is read at its last seen position, as the demo files
-        fill it; with perfect sensors nothing is hidden) and ``calibrated`` (the
+        fill it; with perfect sensors nothing is hidden), ``start_over`` (a most motivated option
+        off the demonstrated order that the lenient view finds ``margin`` times less probable than
+        its own best counts as nothing motivated, see "Order") and ``calibrated`` (the
         action probabilities through the models' calibration map, :mod:`affordance.calibration`,
         before MVP). With none, the
         option of highest m starts whenever the robot is idle and every skill runs to completion.
@@ -583,14 +589,22 @@ class Agent:
         return mix_placement(held, learned, novel, new)
 
     def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
-        """The most motivated option, unless a successor of ``active`` in the graph is within
-        ``margin`` of its robust action probability: then the most probable such successor
-        (see "Order")."""
+        """The most motivated option, unless the successor of ``active`` in the graph of highest
+        robust probability times transition count is within ``margin`` of the best's robust
+        action probability: then that successor (see "Order")."""
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
         best = self.decider.most_motivated(m)
+        successors = self._successors.get(active, [])
+        if ("start_over" in self.rules and robust[best] * self.margin < np.max(robust)
+                and best not in {r for r, _ in successors}):
+            # The plain view leaves the demonstrated order for an option the lenient view finds
+            # margin times less probable than its own best: nothing is motivated (see "Order"),
+            # as when every m is exactly zero. Models learned from noisy readings leave an option
+            # outside a fixed interval 1e-39, not 0, and it won over a first step that a knocked
+            # teabag puts out of range.
+            best = self.decider.start
         if "order" not in self.rules:
             return best
-        successors = self._successors.get(active, [])
         if successors:
             # The transition prior times the situation's evidence: with a sensor missing, two
             # successors can look alike (poured or not, with the weight unseen), and the step the

@@ -59,8 +59,9 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
     ev.add_argument("--rules", nargs="*", default=None, metavar="RULE",
                     help="the decision rules on top of the highest-m choice (default: order no_repeat hand_state "
-                         "yield turn_grasp rise_first recognise held_frame fill_gaps; known: order no_repeat hand_state "
-                         "preemption replanning yield turn_grasp rise_first calibrated recognise held_frame fill_gaps)")
+                         "yield turn_grasp rise_first recognise held_frame fill_gaps start_over; known: order "
+                         "no_repeat hand_state preemption replanning yield turn_grasp rise_first calibrated recognise "
+                         "held_frame fill_gaps start_over)")
     ev.add_argument("--without", nargs="+", default=[], metavar="RULE", help="rules to switch off (ablation)")
     ev.add_argument("--sensors", choices=["models", "default", "perfect"], default="models",
                     help="the sensors the scenarios' conditions apply to: the models' demos' own (default), "

@@ -204,6 +204,39 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     assert agent._next(m, np.full(n, 1e-12), None) == 3  # a motivated option wins by motivation
 
 
+def test_a_best_the_lenient_view_rules_out_counts_as_nothing_motivated(models):
+    """Rule start_over: models learned from noisy readings leave an option outside a fixed
+    interval 1e-39, not 0; argmax then picks it over a first step the lenient view backs."""
+    from skilligent.agent import DEFAULT_RULES
+
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    n = len(agent.names)
+    start = agent.decider.start
+    with_rule = Agent(models, world.ik, rules=[*DEFAULT_RULES, "start_over"])
+    without = Agent(models, world.ik, rules=[r for r in DEFAULT_RULES if r != "start_over"])
+    tiny = next(k for k in range(n) if k != start)
+    m = np.zeros(n)
+    m[tiny] = 1e-39
+    robust = np.full(n, 1e-12)
+    robust[tiny], robust[start] = 1e-32, 0.1
+    assert with_rule._next(m, robust, None) == start
+    assert without._next(m, robust, None) == tiny
+    # A best the lenient view puts within the margin of its own best keeps its place.
+    robust[tiny] = 0.02
+    assert with_rule._next(m, robust, None) == tiny
+    # Nothing motivated still weighs the demonstrated successor against starting over.
+    active = next(a for a, s in with_rule._successors.items() if s and all(r != start for r, _ in s))
+    succ = with_rule._successors[active][0][0]
+    robust[tiny], robust[succ] = 1e-32, 0.05
+    assert with_rule._next(m, robust, active) == succ
+    # The demonstrated order stands: a best that is a successor of the active option is not overruled
+    # (the last step of a service, 2e-44 in both views, is still the step to take).
+    m, robust = np.zeros(n), np.zeros(n)
+    m[succ], robust[succ], robust[start] = 1e-39, 1e-32, 0.1
+    assert with_rule._next(m, robust, active) == succ
+
+
 def test_successors_that_look_alike_are_told_apart_by_the_demonstrated_order(models):
     world, agent, _ = _episode(models, 1.0)
     world.close()
