@@ -591,7 +591,9 @@ class Agent:
     def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
         """The most motivated option, unless the successor of ``active`` in the graph of highest
         robust probability times transition count is within ``margin`` of the best's robust
-        action probability: then that successor (see "Order")."""
+        action probability: then that successor (see "Order"). With rule ``start_over`` a best that
+        is no successor and that the lenient view finds ``margin`` times less probable than its own
+        best gives way to the task's first step before that comparison."""
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
         best = self.decider.most_motivated(m)
         successors = self._successors.get(active, [])
