@@ -105,145 +105,39 @@ Choices (docs/design.md, "Skill inference"):
 """
 from __future__ import annotations
 
-import copy
-import csv
-import io
-from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from affordance.effects import fits_patterns, pattern_signs
-from affordance.inference import AffordanceEvaluator, cluster_effect, mix_placement, novelty_posterior
+from affordance.effects import pattern_signs
+from affordance.inference import AffordanceEvaluator, mix_placement, novelty_posterior
 from affordance.tolerance import with_tolerance_intervals
 from affordance.variables import is_missing
-from modelio import atomic_write_text
-from motion.dmp import DMPStepper
 from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
+from skilligent.episode import run_episode
 from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
+from skilligent.recognition import Recognition
 from skilligent.relations import distance, pair_distances, pair_name
+from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, OUTLIER_MODES, RULES, rule_set
+from skilligent.running_skill import RunningSkill, rise_point, spring
 from skilligent.skills import Skill
+from skilligent.trace import Trace
+
+# Names of the agent's collaborators that users reach through this module (Agent, run_episode and
+# the rules are its interface; the others live in modules of their own).
+__all__ = ["Agent", "DEFAULT_OUTLIERS", "DEFAULT_RULES", "FILL_TICKS", "OUTLIER", "OUTLIER_MODES", "RULES", "Trace",
+           "feels_load", "rule_set", "run_episode"]
 
 DT = 1.0 / 25.0
-# The rules on top of the paper's choice (the afforded option of highest motivation m), each
-# switchable; docs/results.md has the ablation that decides which are on by default.
-RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
-         "calibrated", "recognise", "held_frame", "fill_gaps", "start_over")
-# On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
-DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise", "held_frame",
-                 "fill_gaps", "start_over")
-
-
 RECENT = 2  # the last this many completed primitives are not candidates for the next skill
 YIELD_TICKS = 2  # ticks a kept relation must stay broken before the skill yields (one bad reading is not enough)
 OUTLIER = 1e-3  # probability that a distance reading lies outside what the affordance was learned on
-# A new placement: one event; one event judged by the next steps; one per reading (see "Order").
-OUTLIER_MODES = ("placement", "successors", "reading")
-DEFAULT_OUTLIERS = "successors"  # chosen on development seeds 6 and 7 (docs/design.md)
 SUBSTEPS = 2  # RK4 steps per tick (a stepper splits them further where a very short skill needs it)
-RISE_MIN = 0.01  # m: a rise smaller than this is left out (see "Rise first")
 # Ticks a hidden marker's last seen position stands in for it in the evidence (rule fill_gaps): a
 # short occlusion (motion capture's are 2-6 ticks here, sim.noise) is filled as the demo files are;
 # a longer one is missing evidence, since the entity may have moved meanwhile.
 FILL_TICKS = 12
-
-
-def rule_set(rules: Iterable[str]) -> tuple[str, ...]:
-    """``rules`` checked against ``RULES`` and in ``RULES``' order (so results name them alike)."""
-    unknown = sorted(set(rules) - set(RULES))
-    if unknown:
-        raise ValueError(f"unknown rules {unknown}; known: {' '.join(RULES)}")
-    return tuple(r for r in RULES if r in set(rules))
-
-
-@dataclass
-class Trace:
-    """What one episode did, tick by tick.
-
-    Attributes
-    ----------
-    names : list of str
-        Option ids, ``affordance/primitive`` (columns of ``mhat`` and ``m``).
-    t : list of float
-    running : list of str
-        Option of the running skill at each tick ("" when idle).
-    primitive : list of str
-    events : list of str
-        What happened at each tick ("" for nothing): ``start``, ``preempt``, ``complete``, ``done``
-        and the person's interventions.
-    mhat, m : lists of arrays, shape (n_options,)
-    """
-
-    names: list[str]
-    t: list[float] = field(default_factory=list)
-    running: list[str] = field(default_factory=list)
-    primitive: list[str] = field(default_factory=list)
-    events: list[str] = field(default_factory=list)
-    mhat: list[np.ndarray] = field(default_factory=list)
-    m: list[np.ndarray] = field(default_factory=list)
-
-    def skills(self) -> list[tuple[float, str, str]]:
-        """(time, option, primitive) of every skill started, in order."""
-        return [(t, a, p) for t, a, p, e in zip(self.t, self.running, self.primitive, self.events)
-                if any(tag.startswith(("start ", "preempt ")) for tag in e.split("; "))]
-
-    def to_csv(self, path: str | Path) -> None:
-        """One row per tick: t, running option, primitive, events, then mhat and m per option."""
-        buf = io.StringIO()
-        w = csv.writer(buf, lineterminator="\n")
-        w.writerow(["t", "running", "primitive", "events"] + [f"mhat_{n}" for n in self.names]
-                   + [f"m_{n}" for n in self.names])
-        for k in range(len(self.t)):
-            w.writerow([f"{self.t[k]:.2f}", self.running[k], self.primitive[k], self.events[k]]
-                       + [f"{v:.6g}" for v in self.mhat[k]] + [f"{v:.6g}" for v in self.m[k]])
-        atomic_write_text(path, buf.getvalue())
-
-
-class RunningSkill:
-    """A skill being executed: its DMP stepper and how its goal is recomputed."""
-
-    def __init__(self, affordance: str, primitive: str, option: int, skill: Skill, dmp, x0, xd0, goal, start_ee,
-                 path=None, path_v0=None, path_goal=None, duration: float | None = None):
-        self.affordance, self.primitive, self.option, self.skill = affordance, primitive, option, skill
-        self.option_id = option_id(affordance, primitive)
-        self.duration = skill.duration if duration is None else duration
-        self.stepper = DMPStepper(dmp, x0, goal, self.duration, xd0)
-        # The grasp point's path in task space (see "Motion"), from where it is now.
-        self.path = None if path is None else DMPStepper(path, np.asarray(start_ee, dtype=float), path_goal,
-                                                         self.duration, path_v0)
-        self.start_ee = start_ee
-        self.origin: np.ndarray | None = None
-        self.keep_at_start: float | None = None
-        self.preempting = False  # started by a pre-emption: no chain flows from it until it completes
-        self.lets_go = False  # commands the fingers wider than they were when it started
-        self.robot_still = False
-        self._last: np.ndarray | None = None
-        self.watch: Watch | None = None  # its kept relations (see "Yield")
-        self.previous: RunningSkill | None = None  # the skill that ended where this one started
-        self.retreat = False  # going back to where a yielded skill started
-        self.fixed = False  # its goal does not follow an entity
-        self.carried: set[str] = set()  # what the robot held when it yielded (a retreat does not follow it)
-        self.floor = 0.0  # the grasp point's height when it yielded (a retreat does not go lower)
-        self.rising = False  # the rise before its skill (see "Rise first"): the skill starts when it ends
-        self.pre: dict | None = None  # the evidence when it started (see "Recognise")
-        self.shift = np.zeros(3)  # its goal's shift for how the object held sits in the hand (see "Held frame")
-
-    @property
-    def finished(self) -> bool:
-        st = self.stepper
-        settled = np.max(np.abs(st.x - st.goal_target)) < 0.01 and np.max(np.abs(st.xd)) < 0.05
-        return st.t >= self.duration and ((settled and self.robot_still) or st.t >= 2.0 * self.duration)
-
-    def observe(self, q: np.ndarray, gripper: float | None) -> None:
-        """The measured state after a tick: the skill is done only once the arm and fingers have
-        come to rest too (fingers lag their command; opening on a kettle handle takes a while)."""
-        state = np.concatenate([q, [gripper if gripper is not None else 0.0]])
-        if self._last is not None:
-            step = np.abs(state - self._last)
-            self.robot_still = bool(np.max(step[:7]) < 0.002 and step[7] < 0.0005)
-        self._last = state
 
 
 class Agent:
@@ -329,7 +223,7 @@ class Agent:
         self._invariant = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool)
                                     for p in patterns]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
-        self._recognition = _Recognition(models.affordances, ev.options, [v.name for v in ev.variables if v.discrete])
+        self._recognition = Recognition(models.affordances, ev.options, [v.name for v in ev.variables if v.discrete])
         G, option_of = models.graph, self.decider.option_of_node
         # Done after an option at which the demonstrations ended at least as often as they went on.
         self._terminal = {option_of[n] for n in G.nodes if G.nodes[n].get("ends", 0) >= max(1, sum(
@@ -415,6 +309,33 @@ class Agent:
         if self._calibration is not None:  # the order is kept, the motivations' ratios change
             mhat = self._calibration.transform(mhat)
         tags = [events] if events else []
+        tags += self._settle(evidence, positions, where, ee, gripper)
+        m = self._decide(P, mhat, evidence, where, ee, gripper, tags)
+        if self.running is not None and self.running.pre is None:
+            self.running.pre = evidence  # the skill's pre-configuration (see "Recognise")
+        q_command = None
+        if self.running is not None:
+            self._update_goal(where)
+            for _ in range(SUBSTEPS):
+                self._x, self._xd, _ = self.running.stepper.step(DT / SUBSTEPS)
+            q_command = self._follow_path(self.running)
+        tr = self.trace
+        tr.t.append(t)
+        tr.running.append(self.running.option_id if self.running else "")
+        tr.primitive.append(self.running.primitive if self.running else "")
+        tr.events.append("; ".join(tags))
+        tr.mhat.append(mhat)
+        tr.m.append(m)
+        if q_command is None:
+            q_command = self._x[:7].copy()
+        return q_command, float(self._x[7] / self.scale)
+
+    def _settle(self, evidence: Mapping, positions: Mapping, where: Mapping, ee: np.ndarray,
+                gripper: float | None) -> list[str]:
+        """What became of the running skill since the last tick, as trace tags: a retreat whose
+        intervention is over is cleared, a rise hands over to its skill, a finished skill completes
+        (and may end the task), and a skill whose kept relations someone broke yields."""
+        tags = []
         if self.running is not None and self.running.retreat:
             # Back where the yielded skill started: decide again once the intervention is over.
             clear = self.running.watch.clear(positions)  # every tick: it follows the intruder meanwhile
@@ -450,6 +371,13 @@ class Agent:
                 if self.running.watch.blame(positions, ee):
                     tags.append(f"yield {self.running.option_id} ({', '.join(self.running.watch.intruders)})")
                     self._retreat(ee, where)
+        return tags
+
+    def _decide(self, P: np.ndarray, mhat: np.ndarray, evidence: Mapping, where: Mapping, ee: np.ndarray,
+                gripper: float | None, tags: list[str]) -> np.ndarray:
+        """Start the next skill when idle, or pre-empt the running one that lost what it must keep
+        (tags appended for the trace); returns the motivations m of this tick, shape (n_options,)."""
+        ev = self.decider
         p_sel = mhat.copy()
         keep = 1.0
         pre_emptible = self.running is not None and not self.running.retreat
@@ -504,24 +432,7 @@ class Agent:
                         self.running.preempting = True
                         tags.append(f"preempt {old} -> {self.running.option_id}")
                         self._streak = 0
-        if self.running is not None and self.running.pre is None:
-            self.running.pre = evidence  # the skill's pre-configuration (see "Recognise")
-        q_command = None
-        if self.running is not None:
-            self._update_goal(where)
-            for _ in range(SUBSTEPS):
-                self._x, self._xd, _ = self.running.stepper.step(DT / SUBSTEPS)
-            q_command = self._follow_path(self.running)
-        tr = self.trace
-        tr.t.append(t)
-        tr.running.append(self.running.option_id if self.running else "")
-        tr.primitive.append(self.running.primitive if self.running else "")
-        tr.events.append("; ".join(tags))
-        tr.mhat.append(mhat)
-        tr.m.append(m)
-        if q_command is None:
-            q_command = self._x[:7].copy()
-        return q_command, float(self._x[7] / self.scale)
+        return m
 
     def sense(self, readings: Mapping[str, float], positions: Mapping[str, np.ndarray]) -> dict:
         """Evidence for the affordances: the readings (levels for loads, None where missing) and the
@@ -809,51 +720,6 @@ class Agent:
                 run.path.goal_target = point
 
 
-class _Recognition:
-    """Which option of a primitive a completed skill turned out to be (rule ``recognise``).
-
-    Sibling options of one primitive are the effect clusters its demonstrations fell into (the
-    grasp of the kettle that the load cell felt at once, and the one it did not). The skill started
-    is the sibling the situation made most motivated; the one that happened is the sibling whose
-    effect pattern the transition from the skill's start to its end shows on ``variables``, read
-    as the training tuples were clustered (a missing reading fits any sign). MVP and the order
-    rule then go on from the node the robot is really at. The agent passes the discrete variables,
-    contact and load: what the robot holds. Distances change along any motion, and siblings that
-    differ only in one (the person's hand a little nearer at the end) are not different outcomes.
-    """
-
-    def __init__(self, affordances, options, variables: Sequence[str]):
-        self.variables = list(variables)
-        n, V = len(options), len(self.variables)
-        self.patterns = np.zeros((n, V), dtype=int)
-        self.known = np.zeros(n, dtype=bool)  # whether the option's cluster says its pattern (a hand-written one may not)
-        self.bands = np.zeros((n, V))
-        self.count = np.zeros(n)
-        self.action = np.array([action for _, action in options], dtype=object)
-        for row, (i, action) in enumerate(options):
-            aff = affordances[i]
-            effect = cluster_effect(aff)
-            if effect is not None:
-                names = [v.name for v in aff.variables]
-                cols = [names.index(name) for name in self.variables]
-                self.patterns[row], self.bands[row] = effect[0][cols], effect[1][cols]
-                self.known[row] = True
-            self.count[row] = aff.cluster.get("primitives", {}).get(action, aff.cluster.get("count", 0))
-
-    def vector(self, evidence: Mapping) -> np.ndarray:
-        """The evidence as readings in variable order, NaN where missing, shape (n_variables,)."""
-        return np.array([np.nan if evidence.get(name) is None else float(evidence[name]) for name in self.variables])
-
-    def happened(self, started: int, pre: Mapping, post: Mapping) -> int:
-        """The row of the option that happened: ``started`` if its pattern fits the transition (or
-        no sibling's does), else the most demonstrated sibling whose pattern fits."""
-        rows = np.flatnonzero(self.action == self.action[started])
-        fits = fits_patterns(self.patterns[rows], self.bands[rows], self.vector(pre), self.vector(post)) & self.known[rows]
-        if not fits.any() or fits[np.flatnonzero(rows == started)[0]]:
-            return started
-        return int(rows[np.argmax(np.where(fits, self.count[rows], -1.0))])
-
-
 def _known(option: str, names: Sequence[str]) -> str:
     if option not in names:
         raise ValueError(f"plan: unknown option {option!r} (the models have {len(names)} options)")
@@ -865,53 +731,4 @@ def feels_load(evidence: Mapping) -> bool | None:
     when no weight is read (limited perception, a dropout)."""
     levels = [v for name, v in evidence.items() if name.endswith("_weight") and v is not None]
     return None if not levels else any(v > 0 for v in levels)
-
-
-def rise_point(start: np.ndarray, goal: np.ndarray, ee: np.ndarray, point: np.ndarray) -> np.ndarray | None:
-    """Where the hand at ``ee`` (3,) rises to before a path demonstrated from ``start`` to ``goal``
-    (3,) runs to ``point`` (3,) (see "Rise first"): straight up until ``point`` lies below at the
-    demonstrated angle of descent, at most as high above it as the demonstration began. None when
-    the demonstration did not come down, or the rise would be under ``RISE_MIN``."""
-    shown = np.asarray(goal, dtype=float) - np.asarray(start, dtype=float)
-    drop = -float(shown[2])
-    if drop <= 0.0:
-        return None
-    across = float(np.linalg.norm(point[:2] - ee[:2]))
-    slope = drop / max(float(np.linalg.norm(shown[:2])), 1e-9)
-    height = float(point[2]) + min(across * slope, drop)
-    if height < float(ee[2]) + RISE_MIN:
-        return None
-    return np.array([ee[0], ee[1], height])
-
-
-def spring(dmp):
-    """A copy of ``dmp`` without its forcing term: the transformation system alone, a critically
-    damped approach to a goal that may move, started smoothly (Hoffmann et al.'s -K (g - x0) s term)."""
-    out = copy.copy(dmp)
-    out.weights_ = np.zeros_like(dmp.weights_)
-    return out
-
-
-def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:
-    """Run one episode of ``scenario`` in ``world`` until the agent is done or time runs out."""
-    if recorder is not None:
-        world.sample_hooks.append(recorder)
-    reading = world.read()
-    driver = getattr(world, "scenario_driver", None)
-    logged = 0
-    done_at = None
-    while reading.t < scenario.time_limit:
-        events = ""
-        if driver is not None and len(driver.log) > logged:
-            events = "; ".join(str(e.get("event", e)) for e in driver.log[logged:])
-            logged = len(driver.log)
-        masked = scenario.mask(reading.entities)
-        q, grip = agent.act(reading.t, reading.q, reading.ee_pos, reading.positions, masked, events, reading.gripper)
-        world.command(q, grip / 2.0)
-        reading = world.step()
-        if agent.done:
-            done_at = reading.t if done_at is None else done_at
-            if reading.t - done_at >= settle:
-                break
-    return agent.trace
 

@@ -279,7 +279,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
     from pathlib import Path
 
     from modelio import atomic_write_text
-    from skilligent.agent import DEFAULT_OUTLIERS, DEFAULT_RULES, rule_set
+    from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, rule_set
     from skilligent.evaluation import Interrupted, evaluate, split_timing, summarise, table
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
@@ -314,7 +314,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
 
 
 def _eval(args) -> int:
-    from skilligent.agent import DEFAULT_RULES, rule_set
+    from skilligent.rules import DEFAULT_RULES, rule_set
 
     try:
         rule_set([*args.without, *(args.rules or ())])

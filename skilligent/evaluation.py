@@ -22,10 +22,13 @@ from sim.placements import WIDE, make_placements
 from sim.predicates import predicates, teabag_graspable
 from sim.robot_model import HAND_HALF_EXTENT
 from sim.scenario import TARGET_FRAME, Scenario, load_scenario
-from skilligent.agent import DEFAULT_OUTLIERS, DEFAULT_RULES, Agent, Trace, rule_set, run_episode
+from skilligent.agent import Agent
+from skilligent.episode import run_episode
 from skilligent.executor import Executor, Failed, Interrupted, make_executor
 from skilligent.grasp_yaw import HandGeometry
 from skilligent.model_folder import ModelFolder, load_model_folder
+from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, rule_set
+from skilligent.trace import Trace
 
 # Trials draw placements from (EVAL_STREAM, seed): a stream the demonstrations (seed, 7919) never use.
 EVAL_STREAM = 4241

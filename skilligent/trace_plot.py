@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from skilligent.agent import Trace
+from skilligent.trace import Trace
 
 # Events worth a marker: the person's interventions, the robot's yields and pre-emptions.
 MARKED = ("preempt", "yield", "snatch", "move_cup", "insert", "hand", "knock")

@@ -14,7 +14,8 @@ import pytest
 
 from sim.scenario import load_scenario
 from affordance.inference import novelty_posterior
-from skilligent.agent import OUTLIER, Agent, feels_load, run_episode
+from skilligent.agent import OUTLIER, Agent, feels_load
+from skilligent.episode import run_episode
 from skilligent.model_folder import load_model_folder
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -207,7 +208,7 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
 def test_a_best_the_lenient_view_rules_out_counts_as_nothing_motivated(models):
     """Rule start_over: models learned from noisy readings leave an option outside a fixed
     interval 1e-39, not 0; argmax then picks it over a first step the lenient view backs."""
-    from skilligent.agent import DEFAULT_RULES
+    from skilligent.rules import DEFAULT_RULES
 
     world, agent, _ = _episode(models, 1.0)
     world.close()
@@ -270,7 +271,7 @@ def test_a_skill_with_a_path_puts_the_grasp_point_on_it(models):
 
 def test_each_rule_switches_off_alone(models):
     """With a rule off, its part of the decision is gone and nothing else changes."""
-    from skilligent.agent import RULES
+    from skilligent.rules import RULES
 
     world, agent, _ = _episode(models, 1.0)
     world.close()
@@ -420,7 +421,7 @@ def test_the_calibrated_rule_passes_the_action_probabilities_through_the_models_
 
 def test_without_pre_emption_a_skill_whose_teabag_is_snatched_runs_to_its_end(models):
     """The rule is what reacts mid-skill: with it off the carry runs on with an empty hand."""
-    from skilligent.agent import RULES
+    from skilligent.rules import RULES
 
     scenario = load_scenario(ROOT / "sim" / "scenarios" / "snatch_teabag.yaml")
     scenario.time_limit = 9.0
@@ -490,7 +491,7 @@ def _pour_episode(models, name: str, rules):
 def test_the_pour_pauses_while_the_persons_hand_is_at_the_cup(models):
     """The paper's Fig. 10a: the robot yields the pour (tilts back), waits while the hand is at the
     cup, and finishes after; with the rule off it pours onto the hand."""
-    from skilligent.agent import DEFAULT_RULES
+    from skilligent.rules import DEFAULT_RULES
 
     result, trace, _ = _pour_episode(models, "hand_at_cup_while_pouring.yaml", (*DEFAULT_RULES, "yield"))
     assert result.success, result.cause
@@ -506,7 +507,7 @@ def test_the_kettle_tilts_back_as_the_cup_leaves_and_follows_it(models):
     """The cup taken from under the spout: by the time it starts to leave, the kettle is already
     tilting back (the person's hand coming to the cup broke what the pour keeps); the robot
     follows the cup and pours into it where it was put down."""
-    from skilligent.agent import DEFAULT_RULES
+    from skilligent.rules import DEFAULT_RULES
 
     result, trace, samples = _pour_episode(models, "move_cup_while_pouring.yaml", (*DEFAULT_RULES, "yield"))
     assert result.success, result.cause
@@ -546,7 +547,8 @@ def test_noisy_sensors_with_hidden_markers_neither_stop_nor_startle_the_robot(mo
 
 
 def test_a_briefly_hidden_marker_is_read_at_its_last_seen_place_then_as_missing(models):
-    from skilligent.agent import DEFAULT_RULES, FILL_TICKS
+    from skilligent.agent import FILL_TICKS
+    from skilligent.rules import DEFAULT_RULES
 
     world, _, _ = _episode(models, 1.0)
     try:

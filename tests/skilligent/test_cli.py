@@ -138,7 +138,7 @@ def test_ctrl_c_during_eval_keeps_the_finished_episodes(tmp_path, monkeypatch):
     assert code == 130 and report["interrupted"] and len(report["episodes"]) == 1
     assert report["summary"]["nominal"]["trials"] == 1
     # The report names the decision it ran: the agent's defaults when none is given.
-    from skilligent.agent import DEFAULT_OUTLIERS, DEFAULT_RULES
+    from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES
     assert report["outliers"] == DEFAULT_OUTLIERS and report["rules"] == list(DEFAULT_RULES)
 
 
@@ -162,7 +162,7 @@ def test_run_prints_skills_and_the_persons_moves_in_time_order(tmp_path, capsys)
 def test_eval_help_names_every_rule_and_the_defaults(capsys):
     import pytest
 
-    from skilligent.agent import DEFAULT_RULES, RULES
+    from skilligent.rules import DEFAULT_RULES, RULES
 
     with pytest.raises(SystemExit):
         main(["eval", "--help"])

@@ -101,7 +101,7 @@ def test_with_pre_emption_on_and_nobody_intervening_nothing_is_pre_empted(learne
     # A skill that opens the hand loses the contact it lets go of by its own command: that is no
     # surprise (the efference copy). Without it a release was pre-empted, the moves clear of the
     # kettle were skipped and the open hand dragged it.
-    from skilligent.agent import RULES
+    from skilligent.rules import RULES
 
     for k in TRIALS:
         scenario = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), k, seed=3)
@@ -131,7 +131,8 @@ def test_the_carried_kettle_keeps_clear_of_a_cup_set_down_near_it(learned):
     import numpy as np
     import pybullet as p
 
-    from skilligent.agent import Agent, run_episode
+    from skilligent.agent import Agent
+    from skilligent.episode import run_episode
 
     scenario = load_scenario(ROOT / "sim" / "scenarios" / "move_cup.yaml")
     scenario.placement = {"teabag": [0.412, -0.237], "cup": [0.553, 0.045], "kettle": [0.493, 0.218],

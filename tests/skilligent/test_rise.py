@@ -1,7 +1,7 @@
 """Rise first: where an open hand below a skill's line of approach goes before the skill."""
 import numpy as np
 
-from skilligent.agent import RISE_MIN, rise_point
+from skilligent.running_skill import RISE_MIN, rise_point
 
 # The approach to the teabag as demonstrated: from 40 cm up, 29 cm to the side, down to 4 cm.
 START, GOAL = np.array([0.46, 0.0, 0.40]), np.array([0.46, -0.29, 0.04])

@@ -4,7 +4,7 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from skilligent.agent import Trace  # noqa: E402
+from skilligent.trace import Trace  # noqa: E402
 from skilligent.trace_plot import plot_trace, trace_figure  # noqa: E402
 
 
