@@ -118,7 +118,7 @@ from skilligent.decision import Decider, option_id
 from skilligent.episode import run_episode
 from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
 from skilligent.recognition import Recognition
-from skilligent.relations import distance, pair_distances, pair_name
+from skilligent.relations import RELATIONS, distance, named_relations, pair_values
 from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, OUTLIER_MODES, RULES, rule_set
 from skilligent.running_skill import RunningSkill, rise_point, spring
 from skilligent.skills import Skill
@@ -246,7 +246,7 @@ class Agent:
         self._streak = 0
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
         self._active: str | None = None  # the option executed last (MVP's source)
-        self._pairs: list[tuple[str, str]] | None = None  # entity pairs whose distance is a variable
+        self._pairs: dict[str, tuple[str, str, str]] | None = None  # pair relations that are variables
         self._pair_of: dict[str, tuple[str, str]] = {}  # their names
         self._last_done: RunningSkill | None = None  # the skill completed last
         self._broken_streak = 0  # ticks the running skill's kept relations have been broken
@@ -439,9 +439,11 @@ class Agent:
         distance of every entity pair that is a variable, from the tracked positions."""
         if self._pairs is None:
             names = {v.name for v in self.decider.evaluator.variables}
-            self._pairs = [(a, b) for a in positions for b in positions if a != b and pair_name(a, b) in names]
-            self._pair_of = {pair_name(a, b): (a, b) for a, b in self._pairs}  # what a skill's watch reads
-        return self.decider.evidence({**readings, **pair_distances(positions, self._pairs)})
+            ordered = [(a, b) for a in positions for b in positions if a != b]
+            self._pairs = {n: rel for n, rel in named_relations(ordered, RELATIONS).items() if n in names}
+            # What a skill's watch reads: the pairs' 3-D distances.
+            self._pair_of = {n: (a, b) for n, (a, b, r) in self._pairs.items() if r == "distance"}
+        return self.decider.evidence({**readings, **pair_values(positions, self._pairs)})
 
     def _filled(self, readings: Mapping[str, float], positions: Mapping[str, np.ndarray], ee: np.ndarray
                 ) -> tuple[Mapping, Mapping]:

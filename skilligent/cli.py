@@ -38,6 +38,9 @@ def main(argv: list[str] | None = None) -> int:
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")
     learn.add_argument("--seed", type=int, default=0)
+    learn.add_argument("--relations", nargs="+", default=["distance"], metavar="RELATION",
+                       help="the entity-pair relations that are variables: distance (default) and horizontal "
+                            "(the pair's distance seen from above as well)")
     run = sub.add_parser("run", help="one episode of a scenario with learned models")
     run.add_argument("--models", default="models/tea_service", help="a model folder")
     run.add_argument("--scenario", required=True, help="a scenario file (sim/scenarios/*.yaml)")
@@ -206,9 +209,15 @@ def _learn(args) -> int:
     from skilligent.model_folder import write_model_folder
     from skilligent.pipeline import learn_models
 
+    from skilligent.relations import relation_set
+
+    try:
+        relations = relation_set(args.relations)
+    except ValueError as err:
+        raise UsageError(str(err)) from None
     start = time.perf_counter()
     demos = load_demo_folder(args.demos)
-    models = learn_models(demos, seed=args.seed, progress=_stage(start))
+    models = learn_models(demos, seed=args.seed, progress=_stage(start), relations=relations)
     manifest = write_model_folder(args.out, models, demos, args.seed)
     print(models.learner.clustering_.table())
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances from "

@@ -25,7 +25,7 @@ from motion.library import MotionLibrary
 from motion.reduction import noise_std
 from skilligent.clearance import learn_clearance
 from skilligent.decision import option_id
-from skilligent.relations import distance, entity_pairs, pair_name
+from skilligent.relations import DEFAULT_RELATIONS, RELATIONS, entity_pairs, named_relations, relation_set, relation_value
 from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
@@ -121,9 +121,11 @@ def incidental_noise(changes: np.ndarray, seed: int = 0) -> float:
     return float(10 ** gmm.means_.ravel().min() / 0.6745)
 
 
-def entity_variables(demos, seed: int = 0, segments=None) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
-    """The affordance stage's variables: the demo files' entity columns, then the distance of every
-    pair of entities all demos tracked (:mod:`skilligent.relations`).
+def entity_variables(demos, seed: int = 0, segments=None, relations=DEFAULT_RELATIONS
+                     ) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
+    """The affordance stage's variables: the demo files' entity columns, then the ``relations`` of
+    every pair of entities all demos tracked (:mod:`skilligent.relations`: their distance, and
+    with "horizontal" also their horizontal distance).
 
     A distance's noise is the larger of the sensor's white noise (from the readings) and, when the
     demos' ``segments`` are given, the incidental change of a segment (:func:`incidental_noise`):
@@ -145,7 +147,7 @@ def entity_variables(demos, seed: int = 0, segments=None) -> tuple[list[Variable
     # Relations are context, not effect: a carried entity changes its distance to every other one
     # in a direction the placement sets, and clustering on those signs splits one action into
     # placement-specific clusters (260 clusters instead of 96 on the default demos).
-    for name in shared_pairs(demos):
+    for name in shared_pairs(demos, relation_set(relations)):
         variables.append(_distance_variable(name, [variable_series(d, name) for d in demos], segments, seed,
                                             effect=False))
     return variables, {c["name"]: c for c in columns}, levels
@@ -159,23 +161,24 @@ def _distance_variable(name: str, series: list[np.ndarray], segments, seed: int,
     return Variable(name, "continuous", noise=max(sigma, 1e-4), effect=effect)
 
 
-def _pairs(demo) -> dict[str, tuple[str, str]]:
-    return {pair_name(a, b): (a, b) for a, b in entity_pairs(tracked_entities(demo))}
+def _pairs(demo, relations=RELATIONS) -> dict[str, tuple[str, str, str]]:
+    return named_relations(entity_pairs(tracked_entities(demo)), relations)
 
 
-def shared_pairs(demos) -> list[str]:
-    """Names of the entity-pair distances every demo can give (both entities tracked)."""
-    others = [_pairs(d) for d in demos[1:]]
-    return [n for n in _pairs(demos[0]) if all(n in pairs for pairs in others)]
+def shared_pairs(demos, relations=DEFAULT_RELATIONS) -> list[str]:
+    """Names of the entity-pair relations every demo can give (both entities tracked)."""
+    others = [_pairs(d, relations) for d in demos[1:]]
+    return [n for n in _pairs(demos[0], relations) if all(n in pairs for pairs in others)]
 
 
 def variable_series(demo, name: str) -> np.ndarray:
-    """A variable's raw values over a demo, shape (n,): its column, or an entity-pair distance
+    """A variable's raw values over a demo, shape (n,): its column, or an entity-pair relation
     computed from the tracked positions."""
     pair = _pairs(demo).get(name)
     if pair is None:
         return demo.column(name)
-    return distance(*(tracked_positions(demo, e) for e in pair))
+    a, b, relation = pair
+    return relation_value(tracked_positions(demo, a), tracked_positions(demo, b), relation)
 
 
 def entity_values(demo, variables: list[Variable], levels: dict[str, WeightLevels]) -> np.ndarray:
@@ -232,8 +235,10 @@ class LearnedModels:
     calibration: ProbabilityCalibration | None = None  # of the action probability, learned out of fold
 
 
-def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = None) -> LearnedModels:
-    """Run stages 2-5 on loaded demos (no files written); ``progress`` is told each stage as it begins."""
+def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = None,
+                 relations=DEFAULT_RELATIONS) -> LearnedModels:
+    """Run stages 2-5 on loaded demos (no files written); ``progress`` is told each stage as it
+    begins; ``relations`` are the entity-pair relations that are variables (:mod:`skilligent.relations`)."""
     say = progress or (lambda stage: None)
     say(f"segmenting {len(demos)} demonstrations and fitting the primitives")
     # The gripper command is the last motion channel; a grasp closes the hand in one primitive.
@@ -247,7 +252,7 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
     library = MotionLibrary(dmp=reach, path_dmp=DMP(goal_scaling="upright"), whole_ramps=[len(JOINTS)]).fit(
         [(d.t, motion_channels(d)) for d in demos], paths=[d.block(EE) for d in demos])
     say(f"{len(library.primitives_)} primitives; clustering the effects and learning the affordances")
-    variables, _, levels = entity_variables(demos, seed, library.segments_)
+    variables, _, levels = entity_variables(demos, seed, library.segments_, relations)
     sets = []
     for k, d in enumerate(demos):
         values = entity_values(d, variables, levels)

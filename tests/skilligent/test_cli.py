@@ -100,6 +100,8 @@ def test_a_users_mistake_is_one_line_and_exit_2(tmp_path, capsys):
         err = capsys.readouterr().err
         assert err.startswith(f"skilligent {argv[0]}: error:") and "Traceback" not in err, err
     assert "timelimit" in _err(main, ["eval", "--scenarios", str(bad), "--trials", "1"], capsys)
+    assert "unknown relations ['vertical']" in _err(
+        main, ["learn", str(tmp_path), "--out", str(tmp_path / "m"), "--relations", "distance", "vertical"], capsys)
     nominal = str(root / "sim" / "scenarios" / "nominal.yaml")
     assert ".mp4" in _err(main, ["run", "--scenario", nominal, "--record", str(tmp_path / "ep.mp4")], capsys)
     assert not (tmp_path / "ep.mp4").exists()

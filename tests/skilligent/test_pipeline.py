@@ -162,3 +162,35 @@ def test_a_noisy_load_cell_resolves_no_load_within_its_noise():
     naive = weight_levels(np.concatenate(series))  # the sensor's own resolution: the noise becomes a level
     assert np.mean(naive(empty) == 0) < 0.9
     assert load_resolution([np.zeros(100)] * 3, t[:3]) == WEIGHT_RESOLUTION_KG
+
+
+def test_the_horizontal_relations_are_variables_when_asked(two_demos, tmp_path):
+    from skilligent.agent import Agent
+    from skilligent.model_folder import load_model_folder, write_model_folder
+    from skilligent.pipeline import entity_values, variable_series
+    from skilligent.relations import horizontal_distance, pair_name
+    from skilligent.skills import tracked_positions
+
+    recorded = [c["name"] for c in two_demos[0].columns if c.get("entity")]
+    pairs = [("teabag", "cup"), ("teabag", "kettle"), ("teabag", "hand"), ("cup", "kettle"), ("cup", "hand"),
+             ("kettle", "hand")]
+    variables, _, levels = entity_variables(two_demos, relations=("distance", "horizontal"))
+    names = [v.name for v in variables]
+    assert names == recorded + [pair_name(a, b, r) for a, b in pairs for r in ("distance", "horizontal")]
+    assert all(v.effect == (v.name in recorded) for v in variables)  # relations are context
+    # Each is computed from the tracked positions, seen from above.
+    d = two_demos[0]
+    expected = horizontal_distance(tracked_positions(d, "teabag"), tracked_positions(d, "cup"))
+    assert np.allclose(variable_series(d, "teabag_cup_horizontal_distance"), expected)
+    values = entity_values(d, variables, levels)
+    assert np.allclose(values[:, names.index("teabag_cup_horizontal_distance")], expected)
+    # Models learned with them are read by the agent, which senses them live.
+    models = learn_models(two_demos, relations=("distance", "horizontal"))
+    write_model_folder(tmp_path / "m", models, two_demos, 0)
+    folder = load_model_folder(tmp_path / "m")
+    agent = Agent(folder, ik=lambda *a: np.zeros(7))
+    positions = {"teabag": np.array([0.5, -0.076, 0.125]), "cup": np.array([0.5, 0.0, 0.06]),
+                 "kettle": np.array([0.3, 0.2, 0.1]), "hand": np.array([0.2, -0.3, 0.1])}
+    ev = agent.sense({n: 0.0 for n in recorded}, positions)
+    assert ev["teabag_cup_horizontal_distance"] == pytest.approx(0.076)
+    assert ev["teabag_cup_distance"] == pytest.approx(np.hypot(0.076, 0.065))
