@@ -98,17 +98,35 @@ def learn_clearance(tracks: Sequence[Mapping[str, np.ndarray]], groups: Mapping[
         demonstrations only the robot acted, so one of these that moves is someone else (the
         person's hand), and only such a move makes a skill yield.
     """
-    entities = list(tracks[0]) if tracks else []
-    pairs = entity_pairs(entities)
     segments = sorted({seg for members in groups.values() for seg in members})
-    changes = {seg: largest_changes(tracks[seg[0]], pairs, seg[1], seg[2]) for seg in segments}
-    threshold = still_threshold([v for c in changes.values() for v in c.values()], seed)
+    changes, threshold = _changes(tracks, segments, seed)
     keeps = {key: kept_pairs([changes[seg] for seg in members], threshold) for key, members in groups.items()}
+    return keeps, _still(tracks, segments, threshold)
+
+
+def agents_of(tracks: Sequence[Mapping[str, np.ndarray]], segments: Sequence[tuple[int, int, int]],
+              seed: int = 0) -> list[str]:
+    """:func:`learn_clearance`'s agents from the segments alone, (demo index, first sample, last
+    sample) each: the entities no segment moved by more than the still threshold."""
+    segments = sorted(set(segments))
+    return _still(tracks, segments, _changes(tracks, segments, seed)[1])
+
+
+def _changes(tracks, segments, seed: int) -> tuple[dict, float | None]:
+    """Each segment's largest pair changes, and the still threshold over all of them."""
+    pairs = entity_pairs(list(tracks[0]) if tracks else [])
+    changes = {seg: largest_changes(tracks[seg[0]], pairs, seg[1], seg[2]) for seg in segments}
+    return changes, still_threshold([v for c in changes.values() for v in c.values()], seed)
+
+
+def _still(tracks, segments, threshold: float | None) -> list[str]:
+    """The entities no segment moved by ``threshold`` or more (none without a threshold)."""
     if threshold is None:
-        return keeps, []
+        return []
+    entities = list(tracks[0]) if tracks else []
     moved = {e: max((float(np.max(distance(tracks[k][e][a:b + 1], tracks[k][e][a]))) for k, a, b in segments),
                     default=0.0) for e in entities}
-    return keeps, [e for e in entities if moved[e] < threshold]
+    return [e for e in entities if moved[e] < threshold]
 
 
 @dataclass

@@ -23,7 +23,7 @@ from affordance.variables import Variable
 from motion.dmp import DMP
 from motion.library import MotionLibrary
 from motion.reduction import noise_std
-from skilligent.clearance import learn_clearance
+from skilligent.clearance import agents_of, learn_clearance
 from skilligent.decision import option_id
 from skilligent.relations import DEFAULT_RELATIONS, RELATIONS, entity_pairs, named_relations, relation_set, relation_value
 from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
@@ -121,11 +121,15 @@ def incidental_noise(changes: np.ndarray, seed: int = 0) -> float:
     return float(10 ** gmm.means_.ravel().min() / 0.6745)
 
 
-def entity_variables(demos, seed: int = 0, segments=None, relations=DEFAULT_RELATIONS
+def entity_variables(demos, seed: int = 0, segments=None, relations=DEFAULT_RELATIONS, agents=()
                      ) -> tuple[list[Variable], dict, dict[str, WeightLevels]]:
     """The affordance stage's variables: the demo files' entity columns, then the ``relations`` of
     every pair of entities all demos tracked (:mod:`skilligent.relations`: their distance, and
-    with "horizontal" also their horizontal distance).
+    with "horizontal" also the horizontal distance of each pair without one of ``agents``).
+
+    The person's hand (an agent: no demonstration moved it, :func:`skilligent.clearance.agents_of`)
+    moves of its own accord, so where it stands from above says nothing of the task's state; with
+    those relations every option read as impossible once the person had moved (docs/design.md).
 
     A distance's noise is the larger of the sensor's white noise (from the readings) and, when the
     demos' ``segments`` are given, the incidental change of a segment (:func:`incidental_noise`):
@@ -147,7 +151,7 @@ def entity_variables(demos, seed: int = 0, segments=None, relations=DEFAULT_RELA
     # Relations are context, not effect: a carried entity changes its distance to every other one
     # in a direction the placement sets, and clustering on those signs splits one action into
     # placement-specific clusters (260 clusters instead of 96 on the default demos).
-    for name in shared_pairs(demos, relation_set(relations)):
+    for name in shared_pairs(demos, relation_set(relations), agents):
         variables.append(_distance_variable(name, [variable_series(d, name) for d in demos], segments, seed,
                                             effect=False))
     return variables, {c["name"]: c for c in columns}, levels
@@ -165,10 +169,12 @@ def _pairs(demo, relations=RELATIONS) -> dict[str, tuple[str, str, str]]:
     return named_relations(entity_pairs(tracked_entities(demo)), relations)
 
 
-def shared_pairs(demos, relations=DEFAULT_RELATIONS) -> list[str]:
-    """Names of the entity-pair relations every demo can give (both entities tracked)."""
+def shared_pairs(demos, relations=DEFAULT_RELATIONS, agents=()) -> list[str]:
+    """Names of the entity-pair relations every demo can give (both entities tracked), the
+    horizontal ones only between entities not in ``agents``."""
     others = [_pairs(d, relations) for d in demos[1:]]
-    return [n for n in _pairs(demos[0], relations) if all(n in pairs for pairs in others)]
+    return [n for n, (a, b, r) in _pairs(demos[0], relations).items() if all(n in pairs for pairs in others)
+            and not (r == "horizontal" and {a, b} & set(agents))]
 
 
 def variable_series(demo, name: str) -> np.ndarray:
@@ -252,7 +258,12 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
     library = MotionLibrary(dmp=reach, path_dmp=DMP(goal_scaling="upright"), whole_ramps=[len(JOINTS)]).fit(
         [(d.t, motion_channels(d)) for d in demos], paths=[d.block(EE) for d in demos])
     say(f"{len(library.primitives_)} primitives; clustering the effects and learning the affordances")
-    variables, _, levels = entity_variables(demos, seed, library.segments_, relations)
+    entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
+    tracks = [{e: tracked_positions(d, e) for e in entities} for d in demos]
+    # Who moves of their own accord (skilligent.clearance): their horizontal relations are left out.
+    agents = agents_of(tracks, [(k, int(a), int(b)) for k, segs in enumerate(library.segments_) for a, b in segs],
+                       seed) if "horizontal" in relations else []
+    variables, _, levels = entity_variables(demos, seed, library.segments_, relations, agents)
     sets = []
     for k, d in enumerate(demos):
         values = entity_values(d, variables, levels)
@@ -275,8 +286,7 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
             primitives[key] = action
     skills = learn_skills(demos, groups, primitives)
     # What each skill keeps clear, and who moves of their own accord (skilligent.clearance).
-    entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
-    keeps, agents = learn_clearance([{e: tracked_positions(d, e) for e in entities} for d in demos], groups, seed)
+    keeps, agents = learn_clearance(tracks, groups, seed)
     for key, skill in skills.items():
         skill.keeps = keeps[key]
     # The graph's nodes are options (skilligent/decision.py says why); tuples of clusters too small

@@ -178,6 +178,10 @@ def test_the_horizontal_relations_are_variables_when_asked(two_demos, tmp_path):
     names = [v.name for v in variables]
     assert names == recorded + [pair_name(a, b, r) for a, b in pairs for r in ("distance", "horizontal")]
     assert all(v.effect == (v.name in recorded) for v in variables)  # relations are context
+    # The person's hand moves of its own accord: its relations seen from above are left out.
+    mine, _, _ = entity_variables(two_demos, relations=("distance", "horizontal"), agents=("hand",))
+    assert [v.name for v in mine] == recorded + [
+        n for a, b in pairs for n in ([pair_name(a, b)] + ([] if "hand" in (a, b) else [pair_name(a, b, "horizontal")]))]
     # Each is computed from the tracked positions, seen from above.
     d = two_demos[0]
     expected = horizontal_distance(tracked_positions(d, "teabag"), tracked_positions(d, "cup"))
