@@ -208,7 +208,6 @@ def _learn(args) -> int:
     from sim.demo_format import load_demo_folder
     from skilligent.model_folder import write_model_folder
     from skilligent.pipeline import learn_models
-
     from skilligent.relations import relation_set
 
     try:

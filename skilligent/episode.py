@@ -9,7 +9,7 @@ if TYPE_CHECKING:  # the agent is passed in; this module needs no part of it
     from skilligent.trace import Trace
 
 
-def run_episode(agent: "Agent", world, scenario, recorder=None, settle: float = 1.0) -> "Trace":
+def run_episode(agent: Agent, world, scenario, recorder=None, settle: float = 1.0) -> Trace:
     """Run one episode of ``scenario`` in ``world`` until the agent is done or time runs out."""
     if recorder is not None:
         world.sample_hooks.append(recorder)
