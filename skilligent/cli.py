@@ -38,9 +38,9 @@ def main(argv: list[str] | None = None) -> int:
     learn.add_argument("demos", help="a folder of demonstrations (docs/data-format.md)")
     learn.add_argument("--out", required=True, help="the model folder to write")
     learn.add_argument("--seed", type=int, default=0)
-    learn.add_argument("--relations", nargs="+", default=["distance"], metavar="RELATION",
-                       help="the entity-pair relations that are variables: distance (default) and horizontal "
-                            "(the pair's distance seen from above as well)")
+    learn.add_argument("--relations", nargs="+", metavar="RELATION",
+                       help="the entity-pair relations that are variables: distance (always) and horizontal "
+                            "(the pair's distance seen from above as well); default: both")
     run = sub.add_parser("run", help="one episode of a scenario with learned models")
     run.add_argument("--models", default="models/tea_service", help="a model folder")
     run.add_argument("--scenario", required=True, help="a scenario file (sim/scenarios/*.yaml)")
@@ -208,10 +208,10 @@ def _learn(args) -> int:
     from sim.demo_format import load_demo_folder
     from skilligent.model_folder import write_model_folder
     from skilligent.pipeline import learn_models
-    from skilligent.relations import relation_set
+    from skilligent.relations import DEFAULT_RELATIONS, relation_set
 
     try:
-        relations = relation_set(args.relations)
+        relations = relation_set(args.relations or DEFAULT_RELATIONS)
     except ValueError as err:
         raise UsageError(str(err)) from None
     start = time.perf_counter()

@@ -10,7 +10,7 @@ distances of the task's entities, so every pair of tracked entities adds one dis
 A relation may also be the pair's *horizontal* distance, ``<a>_<b>_horizontal_distance``: one
 scalar distance cannot tell a teabag held 10 cm straight above the cup from one held 8 cm beside
 it and a little lower, and only the first is lowered into the cup. Which relations the models have
-is a learning option (``RELATIONS``; the 3-D distance alone by default).
+is a learning option (``RELATIONS``; by default both, ``DEFAULT_RELATIONS``; docs/design.md, Stage 4).
 """
 from __future__ import annotations
 
@@ -23,7 +23,8 @@ SUFFIX = "_distance"
 # The relations a pair of entities can have, by name: the distance between them (3-D), and the
 # distance between them seen from above (the vertical left out).
 RELATIONS = ("distance", "horizontal")
-DEFAULT_RELATIONS = ("distance",)
+# Both by default: chosen on development seeds 5 and 6, every scenario (docs/design.md, Stage 4).
+DEFAULT_RELATIONS = ("distance", "horizontal")
 _INFIX = {"distance": "", "horizontal": "_horizontal"}
 
 

@@ -15,8 +15,11 @@ def two_demos():
 def test_learn_models_end_to_end(two_demos):
     models = learn_models(two_demos)
     recorded = [c["name"] for c in two_demos[0].columns if c.get("entity")]
-    pairs = ["teabag_cup_distance", "teabag_kettle_distance", "teabag_hand_distance", "cup_kettle_distance",
-             "cup_hand_distance", "kettle_hand_distance"]
+    # Every pair's distance, and seen from above every pair without the person's hand (an agent).
+    pairs = ["teabag_cup_distance", "teabag_cup_horizontal_distance", "teabag_kettle_distance",
+             "teabag_kettle_horizontal_distance", "teabag_hand_distance", "cup_kettle_distance",
+             "cup_kettle_horizontal_distance", "cup_hand_distance", "kettle_hand_distance"]
+    assert models.agents == ["hand"]
     assert [v.name for v in models.variables] == recorded + pairs
     assert all(v.effect == (v.name in recorded) for v in models.variables)
     assert len(models.library.primitives_) >= 10
@@ -164,7 +167,7 @@ def test_a_noisy_load_cell_resolves_no_load_within_its_noise():
     assert load_resolution([np.zeros(100)] * 3, t[:3]) == WEIGHT_RESOLUTION_KG
 
 
-def test_the_horizontal_relations_are_variables_when_asked(two_demos, tmp_path):
+def test_the_horizontal_relations_are_variables_unless_left_out(two_demos, tmp_path):
     from skilligent.agent import Agent
     from skilligent.model_folder import load_model_folder, write_model_folder
     from skilligent.pipeline import entity_values, variable_series
@@ -188,8 +191,11 @@ def test_the_horizontal_relations_are_variables_when_asked(two_demos, tmp_path):
     assert np.allclose(variable_series(d, "teabag_cup_horizontal_distance"), expected)
     values = entity_values(d, variables, levels)
     assert np.allclose(values[:, names.index("teabag_cup_horizontal_distance")], expected)
-    # Models learned with them are read by the agent, which senses them live.
-    models = learn_models(two_demos, relations=("distance", "horizontal"))
+    # Left out, only the 3-D distances stay.
+    flat, _, _ = entity_variables(two_demos, relations=("distance",))
+    assert [v.name for v in flat] == recorded + [pair_name(a, b) for a, b in pairs]
+    # Models learned with them (the default) are read by the agent, which senses them live.
+    models = learn_models(two_demos)
     write_model_folder(tmp_path / "m", models, two_demos, 0)
     folder = load_model_folder(tmp_path / "m")
     agent = Agent(folder, ik=lambda *a: np.zeros(7))
