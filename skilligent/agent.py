@@ -55,7 +55,10 @@ Choices (docs/design.md, "Skill inference"):
   ``start_over`` the same holds when the most motivated option is not a successor and the lenient
   view finds it ``margin`` times less probable than its own best: models learned from noisy
   readings are wider, so an option outside a fixed interval keeps 1e-39 instead of exactly 0, and
-  that beat the first step after a knocked teabag. MVP's forward flow
+  that beat the first step after a knocked teabag. With rule ``pass_over`` (off by default), when
+  no successor is within ``margin``, their own successors are weighed the same way: a step that
+  cannot run (the kettle set down off where its last bit was learned) is passed over for the one
+  after it rather than for whatever is most motivated elsewhere. MVP's forward flow
   alone lets an option two steps ahead win whenever it is a little more probable, and skipping a
   clearance move (lift after letting go) drags the open hand through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive, or
@@ -170,7 +173,9 @@ class Agent:
         hidden for up to ``FILL_TICKS`` ticks is read at its last seen position, as the demo files
         fill it; with perfect sensors nothing is hidden), ``start_over`` (a most motivated option
         off the demonstrated order that the lenient view finds ``margin`` times less probable than
-        its own best counts as nothing motivated, see "Order") and ``calibrated`` (the
+        its own best counts as nothing motivated, see "Order"), ``pass_over`` (a demonstrated
+        successor that cannot run is passed over for one of its own successors that can, see
+        "Order") and ``calibrated`` (the
         action probabilities through the models' calibration map, :mod:`affordance.calibration`,
         before MVP). With none, the
         option of highest m starts whenever the robot is idle and every skill runs to completion.
@@ -527,6 +532,16 @@ class Agent:
             nxt = max(successors, key=lambda rc: robust[rc[0]] * rc[1])[0]
             if robust[nxt] * self.margin >= robust[best]:
                 return nxt
+            if "pass_over" in self.rules:
+                # A demonstrated step that cannot run is passed over when the one after it can (see
+                # "Order"): the kettle set down 2 cm off where the demonstrations put it rules out
+                # the last bit of the set-down, whose anchored cup-kettle distance it misses, and
+                # the release after it stays the demonstrated way on.
+                later = [rc for r, _ in successors for rc in self._successors.get(self.decider.options[r], [])]
+                if later:
+                    nxt = max(later, key=lambda rc: robust[rc[0]] * rc[1])[0]
+                    if robust[nxt] * self.margin >= robust[best]:
+                        return nxt
         return best
 
     # ------------------------------------------------------------------ skills

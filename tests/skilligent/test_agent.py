@@ -238,6 +238,35 @@ def test_a_best_the_lenient_view_rules_out_counts_as_nothing_motivated(models):
     assert with_rule._next(m, robust, active) == succ
 
 
+def test_a_successor_that_cannot_run_is_passed_over_for_the_step_after_it(models):
+    """Rule pass_over: with no successor within the margin of the best, the successors' own
+    successors are weighed the same way; without the rule the best starts."""
+    from skilligent.rules import DEFAULT_RULES
+
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    n = len(agent.names)
+    on = Agent(models, world.ik, rules=[*DEFAULT_RULES, "pass_over"])
+    def later(s):  # the successors' own successors that are not successors themselves
+        return [r2 for r, _ in s for r2, _ in on._successors.get(on.names[r], []) if r2 not in {q for q, _ in s}]
+
+    active, succ = next((a, s) for a, s in on._successors.items() if s and later(s))
+    after = later(succ)[0]
+    best = next(k for k in range(n) if k not in {r for r, _ in succ} | {after})
+    m = np.zeros(n)
+    m[best] = 0.5
+    robust = np.full(n, 1e-9)
+    robust[best], robust[after] = 0.5, 0.4
+    assert on._next(m, robust, active) == after
+    assert agent._next(m, robust, active) == best
+    # A successor within the margin is still the demonstrated way on.
+    robust[succ[0][0]] = 0.3
+    assert on._next(m, robust, active) in {r for r, _ in succ}
+    # The step after it must itself be within the margin of the best.
+    robust[succ[0][0]], robust[after] = 1e-9, 0.01
+    assert on._next(m, robust, active) == best
+
+
 def test_successors_that_look_alike_are_told_apart_by_the_demonstrated_order(models):
     world, agent, _ = _episode(models, 1.0)
     world.close()
