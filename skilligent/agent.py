@@ -55,7 +55,7 @@ Choices (docs/design.md, "Skill inference"):
   ``start_over`` the same holds when the most motivated option is not a successor and the lenient
   view finds it ``margin`` times less probable than its own best: models learned from noisy
   readings are wider, so an option outside a fixed interval keeps 1e-39 instead of exactly 0, and
-  that beat the first step after a knocked teabag. With rule ``pass_over`` (off by default), when
+  that beat the first step after a knocked teabag. With rule ``pass_over``, when
   no successor is within ``margin``, their own successors are weighed the same way: a step that
   cannot run (the kettle set down off where its last bit was learned) is passed over for the one
   after it rather than for whatever is most motivated elsewhere. MVP's forward flow

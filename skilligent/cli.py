@@ -4,6 +4,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from skilligent.rules import DEFAULT_RULES, RULES  # no heavy imports: the parser names them
+
 
 PLACEMENTS = ("random", "file", "wide")  # skilligent.evaluation.PLACEMENTS (not imported here: it loads pybullet)
 
@@ -61,10 +63,8 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--json", help="write every episode's result and the summary to this JSON file")
     ev.add_argument("--decay", type=float, default=0.5, help="MVP decay d")
     ev.add_argument("--rules", nargs="*", default=None, metavar="RULE",
-                    help="the decision rules on top of the highest-m choice (default: order no_repeat hand_state "
-                         "yield turn_grasp rise_first recognise held_frame fill_gaps start_over; known: order "
-                         "no_repeat hand_state preemption replanning yield turn_grasp rise_first calibrated recognise "
-                         "held_frame fill_gaps start_over)")
+                    help=f"the decision rules on top of the highest-m choice (default: {' '.join(DEFAULT_RULES)}; "
+                         f"known: {' '.join(RULES)})")
     ev.add_argument("--without", nargs="+", default=[], metavar="RULE", help="rules to switch off (ablation)")
     ev.add_argument("--sensors", choices=["models", "default", "perfect"], default="models",
                     help="the sensors the scenarios' conditions apply to: the models' demos' own (default), "
@@ -287,7 +287,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
     from pathlib import Path
 
     from modelio import atomic_write_text
-    from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, rule_set
+    from skilligent.rules import DEFAULT_OUTLIERS, rule_set
     from skilligent.evaluation import Interrupted, evaluate, split_timing, summarise, table
 
     rules = list(rule_set(DEFAULT_RULES if rules is None else rules))
@@ -322,7 +322,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
 
 
 def _eval(args) -> int:
-    from skilligent.rules import DEFAULT_RULES, rule_set
+    from skilligent.rules import rule_set
 
     try:
         rule_set([*args.without, *(args.rules or ())])

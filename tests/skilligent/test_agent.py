@@ -193,7 +193,10 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     nominal = models.graph.graph["nominal"]
     active = [a for a, b in zip(nominal, nominal[1:]) if b.split("/")[1] in closes][-1]
     succ = [r for r, _ in agent._successors[active]]
-    robust[succ] = 1e-18  # the successor far less probable than the first step
+    after = [r2 for r in succ for r2, _ in agent._successors.get(agent.names[r], [])]
+    # The successor, and the step after it (rule pass_over), far less probable than the first step.
+    robust[after] = 1e-18
+    robust[succ] = 1e-18
     # Every motivation zero (effect intervals that miss their postconditions give exactly 0):
     # the first step of the task, not whatever option is row 0 or the robust view's best.
     robust[5] = 1e-3
@@ -243,10 +246,11 @@ def test_a_successor_that_cannot_run_is_passed_over_for_the_step_after_it(models
     successors are weighed the same way; without the rule the best starts."""
     from skilligent.rules import DEFAULT_RULES
 
-    world, agent, _ = _episode(models, 1.0)
+    world, on, _ = _episode(models, 1.0)
     world.close()
-    n = len(agent.names)
-    on = Agent(models, world.ik, rules=[*DEFAULT_RULES, "pass_over"])
+    n = len(on.names)
+    assert "pass_over" in on.rules  # on by default
+    agent = Agent(models, world.ik, rules=[r for r in DEFAULT_RULES if r != "pass_over"])
     def later(s):  # the successors' own successors that are not successors themselves
         return [r2 for r, _ in s for r2, _ in on._successors.get(on.names[r], []) if r2 not in {q for q, _ in s}]
 
