@@ -525,24 +525,24 @@ class Agent:
             best = self.decider.start
         if "order" not in self.rules:
             return best
-        if successors:
+
+        def way_on(candidates) -> int | None:
             # The transition prior times the situation's evidence: with a sensor missing, two
             # successors can look alike (poured or not, with the weight unseen), and the step the
             # demonstrations took next decides; a reading that rules one out still does.
-            nxt = max(successors, key=lambda rc: robust[rc[0]] * rc[1])[0]
-            if robust[nxt] * self.margin >= robust[best]:
-                return nxt
-            if "pass_over" in self.rules:
-                # A demonstrated step that cannot run is passed over when the one after it can (see
-                # "Order"): the kettle set down 2 cm off where the demonstrations put it rules out
-                # the last bit of the set-down, whose anchored cup-kettle distance it misses, and
-                # the release after it stays the demonstrated way on.
-                later = [rc for r, _ in successors for rc in self._successors.get(self.decider.options[r], [])]
-                if later:
-                    nxt = max(later, key=lambda rc: robust[rc[0]] * rc[1])[0]
-                    if robust[nxt] * self.margin >= robust[best]:
-                        return nxt
-        return best
+            if not candidates:
+                return None
+            nxt = max(candidates, key=lambda rc: robust[rc[0]] * rc[1])[0]
+            return nxt if robust[nxt] * self.margin >= robust[best] else None
+
+        nxt = way_on(successors)
+        if nxt is None and "pass_over" in self.rules:
+            # A demonstrated step that cannot run is passed over when the one after it can (see
+            # "Order"): the kettle set down 2 cm off where the demonstrations put it rules out the
+            # last bit of the set-down, whose anchored cup-kettle distance it misses, and the
+            # release after it stays the demonstrated way on.
+            nxt = way_on([rc for r, _ in successors for rc in self._successors.get(self.decider.options[r], [])])
+        return best if nxt is None else nxt
 
     # ------------------------------------------------------------------ skills
     def _frame_origin(self, skill: Skill, ee_start: np.ndarray, positions) -> np.ndarray:
