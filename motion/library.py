@@ -116,7 +116,7 @@ class MotionLibrary:
         self.path_dmp = path_dmp
 
     def fit(self, demos: Sequence[tuple[np.ndarray, np.ndarray]],
-            paths: Sequence[np.ndarray] | None = None) -> "MotionLibrary":
+            paths: Sequence[np.ndarray] | None = None, groups: Sequence[int] | None = None) -> "MotionLibrary":
         """Learn the library.
 
         Parameters
@@ -129,6 +129,13 @@ class MotionLibrary:
             (``Primitive.path``), which an arm can follow in task space while the joint DMP gives
             the posture: a joint-space motion to a new goal takes a path of its own between the
             objects on the table.
+        groups : sequence of int, shape (n_demos,), optional
+            With ``labelling="kinds"``: a known grouping of the demos by the order of their steps
+            (for example by what they touch first, which the caller reads from its sensors); -1
+            for a demo of no known group. Each group of three demos or more becomes a kind before
+            the alignment costs look for more, and its demos keep that kind: the costs of aligning
+            velocity profiles tell a corrected approach from a smooth one as readily as one order
+            from another (docs/design.md, "Kinds of demonstration").
 
         Returns
         -------
@@ -145,7 +152,7 @@ class MotionLibrary:
         self.segment_kinds_ = [list(getattr(f, "segment_kinds_", ["discrete"] * len(f.segments_))) for f in fits]
         self._stirs = [_rhythmic_spans(f) for f in fits]
         if self.labelling == "kinds":
-            return self._fit_kinds(demos, paths)
+            return self._fit_kinds(demos, paths, groups)
         counts = np.array([len(s) for s in self.segments_])
         values, freq = np.unique(counts, return_counts=True)
         modal = values[np.argmax(freq)]
@@ -187,18 +194,22 @@ class MotionLibrary:
         return own, self.assign(t, X, own)[0]
 
     # ------------------------------------------------------------------ kinds
-    def _fit_kinds(self, demos, paths) -> "MotionLibrary":
+    def _fit_kinds(self, demos, paths, groups=None) -> "MotionLibrary":
         """``labelling="kinds"`` (module docstring): find the kinds and their primitives, merge
-        the primitives that are one motion, then align every demo to its kind's template."""
+        the primitives that are one motion, then align every demo to its kind's template. Given
+        ``groups`` (see :meth:`fit`), each group of three or more is a kind's pool first."""
         n = len(demos)
         own = list(self.segments_)
         counts = np.array([len(s) for s in own])
         self.primitives_, self.kinds_, reps = [], [], []
         costs = np.zeros((n, 0))
-        pool = np.arange(n)
+        given = _group_pools(groups, n)
+        member = np.full(n, -1)  # the kind of a demo whose group made one; -1: by alignment cost
+        pool = given.pop(0) if given else np.arange(n)
         # A representative's every segment must be long enough for a primitive (a DMP needs 4 samples).
         fittable = np.array([np.all(s[:, 1] - s[:, 0] >= 3) for s in own])
         while True:
+            group = pool
             pool = pool[fittable[pool]] if fittable[pool].any() else pool
             values, freq = np.unique(counts[pool], return_counts=True)
             rep = int(pool[np.flatnonzero(counts[pool] == values[np.argmax(freq)])[0]])
@@ -206,21 +217,28 @@ class MotionLibrary:
                 break
             reps.append(rep)
             self.kinds_.append(self._learn_primitives(demos, paths, rep, own[rep]))
+            if groups is not None:
+                member[group] = len(self.kinds_) - 1
             costs = np.column_stack([costs, [self._kind_cost(t, X, self.kinds_[-1]) for t, X in demos]])
             if len(self.kinds_) > 1:
                 # The candidate kind holds the misfits, the others keep their demos; a candidate
                 # whose primitives mostly merge into an earlier kind's, in that kind's order, is
                 # that kind (a few costs that BIC split off), not another order of the steps.
-                kind_of_demo = np.argmin(costs[:, :-1], axis=1)
+                kind_of_demo = np.where(member >= 0, member, np.argmin(costs[:, :-1], axis=1))
                 kind_of_demo[pool] = len(self.kinds_) - 1
                 self._align_to_kinds(demos, own, reps, kind_of_demo)
                 self._merge_kinds(demos)
                 if any(same_order(self.kinds_[-1], seq) for seq in self.kinds_[:-1]):
                     reps.pop()
                     self.kinds_.pop()
+                    member[member == len(self.kinds_)] = -1
                     self.labels_ = []  # realigned below
                     self._drop_unused_primitives()
-                    break
+                    if not given:
+                        break
+            if given:
+                pool = given.pop(0)
+                continue
             # Demos that fit no kind's template: a kind of their own if enough of them (three, as
             # an affordance needs) and BIC says they stand apart. The representatives fit their
             # own templates by construction and are left out of the comparison.
@@ -231,8 +249,10 @@ class MotionLibrary:
             pool = others[mis]
         self.representative_ = reps[0]
         # The final alignment is the one a loaded library repeats (``segment_like``): every demo to
-        # the kind it fits best with the merged primitives, each representative to its own.
+        # the kind it fits best with the merged primitives, each representative to its own, and
+        # every demo of a given group to its group's kind.
         final = np.argmin(np.array([self._kind_costs(t, X) for t, X in demos]), axis=1)
+        final = np.where(member >= 0, member, final)
         final[reps] = np.arange(len(reps))
         self._align_to_kinds(demos, own, reps, final)
         refs = self.reproductions(float(np.median(np.diff(demos[0][0]))))
@@ -476,3 +496,16 @@ def _rhythmic_spans(fit) -> list[tuple[int, int]]:
     """(first, last) sample of every segment the fitted segmenter found rhythmic."""
     kinds = getattr(fit, "segment_kinds_", None) or ["discrete"] * len(fit.segments_)
     return [(int(a), int(b)) for (a, b), kind in zip(fit.segments_, kinds) if kind == "rhythmic"]
+
+
+def _group_pools(groups: Sequence[int] | None, n: int) -> list[np.ndarray]:
+    """The demos of every given group of three or more (the fewest an affordance needs), in order
+    of the groups' first demo; none without ``groups``."""
+    if groups is None:
+        return []
+    groups = np.asarray(groups, dtype=int)
+    if groups.shape != (n,):
+        raise ValueError(f"groups must give one group per demo ({n}), got shape {groups.shape}")
+    labels, first, size = np.unique(groups, return_index=True, return_counts=True)
+    keep = [g for g, _, c in sorted(zip(labels, first, size), key=lambda x: x[1]) if g >= 0 and c >= 3]
+    return [np.flatnonzero(groups == g) for g in keep]

@@ -27,6 +27,7 @@ from skilligent.clearance import agents_of, learn_clearance
 from skilligent.decision import option_id
 from skilligent.relations import DEFAULT_RELATIONS, RELATIONS, entity_pairs, named_relations, relation_set, relation_value
 from skilligent.skills import EE, Skill, learn_skills, segment_groups, tracked_entities, tracked_positions
+from skilligent.step_order import order_groups
 
 JOINTS = [f"q{k}" for k in range(1, 8)]
 # Folds of consecutive demos for the calibration map: the usual five of cross-validation.
@@ -255,8 +256,9 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
     reach = DMP(goal_scaling="similarity")
     # The grasp point's path keeps the vertical upright: turned about it, scaled along it apart
     # (docs/design.md, "Motion": a carry restarted from above swung into the cup by the similarity).
+    # Demos that touch the entities in another order are another kind (skilligent.step_order).
     library = MotionLibrary(dmp=reach, path_dmp=DMP(goal_scaling="upright"), whole_ramps=[len(JOINTS)]).fit(
-        [(d.t, motion_channels(d)) for d in demos], paths=[d.block(EE) for d in demos])
+        [(d.t, motion_channels(d)) for d in demos], paths=[d.block(EE) for d in demos], groups=order_groups(demos))
     say(f"{len(library.primitives_)} primitives; clustering the effects and learning the affordances")
     entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
     tracks = [{e: tracked_positions(d, e) for e in entities} for d in demos]

@@ -93,3 +93,29 @@ def test_a_continuum_of_costs_is_one_kind():
     """The costs of one order spread with the placement; BIC alone would split them."""
     costs = np.exp(np.linspace(np.log(0.16), np.log(0.39), 49))
     assert not misfits(costs).any()
+
+
+def test_given_groups_are_the_kinds_and_keep_their_demos():
+    """Groups the caller knows (skilligent.step_order: what a demo touches first) are the kinds,
+    each group's demos aligned to its own kind."""
+    demos, orders = _two_orders(seed=3)
+    lib = MotionLibrary().fit(demos, groups=orders)
+    assert len(lib.kinds_) == 2
+    assert np.array_equal(lib.kind_of_demo_, orders if orders[0] == 0 else 1 - orders)
+    for k, labels in enumerate(lib.labels_):
+        assert list(labels) == lib.kinds_[lib.kind_of_demo_[k]]
+
+
+def test_a_demo_of_no_group_goes_to_the_kind_it_fits_best():
+    demos, orders = _two_orders(seed=3)
+    groups = orders.copy()
+    groups[[1, 3]] = -1  # two demos of the second order, of no known group
+    lib = MotionLibrary().fit(demos, groups=groups)
+    assert len(lib.kinds_) == 2
+    assert np.array_equal(lib.kind_of_demo_ == lib.kind_of_demo_[0], orders == orders[0])
+
+
+def test_groups_must_give_one_group_per_demo():
+    demos, orders = _two_orders(n_per_order=3)
+    with pytest.raises(ValueError, match="one group per demo"):
+        MotionLibrary().fit(demos, groups=orders[:-1])

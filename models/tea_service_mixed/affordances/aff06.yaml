@@ -4,16 +4,16 @@ action: m06
 actions: [m06]
 action_prior: [1.0]
 cluster:
-  pattern: -00+0000--00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 14
-  primitives: {m06: 14}
+  pattern: -00+0000--00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 10
+  primitives: {m06: 10}
   fixed:
-    m06: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_kettle_distance, teabag_hand_distance,
-      cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
+    m06: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_kettle_distance, teabag_kettle_horizontal_distance,
+      teabag_hand_distance, cup_kettle_distance, cup_kettle_horizontal_distance, cup_hand_distance, kettle_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,94 +106,102 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.42094226588788963, std: 0.0521787806333965}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.41591235236399154, std: 0.04873553864447319}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m06: {weight: 0.786159445622357, bias: 0.02698261686620513, std: 0.003576611419513316}
+      m06: {weight: 0.7898748209130677, bias: 0.02507784941933232, std: 0.0037798206873461593}
     postcondition:
-      m06: [0.23486804771858388, 0.4809526627927106]
+      m06: [0.23614359640804267, 0.4710494921087031]
   teabag_contact:
-    pre: [0.9375, 0.0625]
+    pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m06:
-      - [0.9993337774816788, 0.0006662225183211193]
+      - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m06: 0}
   teabag_weight:
-    pre: [0.9375, 0.0625]
+    pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m06:
-      - [0.9993337774816788, 0.0006662225183211193]
+      - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m06: 0}
   cup_distance:
-    pre: {mean: 0.1667334770012762, std: 0.0018834740537920544}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.16643650677577032, std: 0.001991654454919249}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m06: {weight: 1.0, bias: 0.03274744811243221, std: 0.0017112388178434773}
+      m06: {weight: 1.0, bias: 0.033116703295172814, std: 0.0016632196828118941}
     postcondition:
-      m06: [0.19426344097965884, 0.20469840924775798]
+      m06: [0.19466859064331066, 0.20443782949857559]
   cup_contact:
-    pre: [0.9375, 0.0625]
+    pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m06:
-      - [0.9993337774816788, 0.0006662225183211193]
+      - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m06: 0}
   cup_weight:
-    pre: [0.8333333333333334, 0.05555555555555555, 0.05555555555555555, 0.05555555555555555]
+    pre: [0.7333333333333333, 0.06666666666666667, 0.06666666666666667, 0.06666666666666667, 0.06666666666666667]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m06:
-      - [0.9980039920159681, 0.0006653359946773121, 0.0006653359946773121, 0.0006653359946773121]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.996376811594203, 0.0009057971014492755, 0.0009057971014492755, 0.0009057971014492755, 0.0009057971014492755]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m06: 0}
   kettle_distance:
-    pre: {mean: 0.013425777058196935, std: 0.0013101197094642434}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.013937919798598777, std: 0.0011629618031500193}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m06: {weight: 1.0, bias: 0.001986386130879008, std: 0.0011288154745483449}
+      m06: {weight: 1.0, bias: 0.0014382001726557735, std: 0.0006798201127340255}
     postcondition:
-      m06: [0.01167930782347063, 0.01914501855468126]
+      m06: [0.012628615741498336, 0.01812362420101076]
   kettle_contact:
-    pre: [0.0625, 0.9375]
+    pre: [0.08333333333333333, 0.9166666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m06:
       - [0.9900990099009901, 0.009900990099009901]
-      - [0.0006662225183211193, 0.9993337774816788]
+      - [0.0009082652134423252, 0.9990917347865577]
     postcondition: {m06: 1}
   kettle_weight:
-    pre: [0.05555555555555555, 0.05555555555555555, 0.05555555555555555, 0.8333333333333334]
+    pre: [0.07142857142857142, 0.07142857142857142, 0.07142857142857142, 0.7857142857142857]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
@@ -198,74 +212,95 @@ cpds:
       - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.0006653359946773121, 0.0006653359946773121, 0.9321357285429142, 0.06653359946773121]
+      - [0.0009066183136899366, 0.0009066183136899366, 0.9075249320036265, 0.09066183136899365]
     postcondition: {m06: 2}
   hand_distance:
-    pre: {mean: 0.24712343204860712, std: 0.020486802122865425}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.24864593375071778, std: 0.018967525408650987}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m06: {weight: 0.9191425515663977, bias: -0.0033122850085474964, std: 0.01148824781869747}
+      m06: {weight: 1.0, bias: -0.0202007842912465, std: 0.0040930907252770795}
     postcondition:
-      m06: [0.15760728424748588, 0.2900514695054233]
+      m06: [0.16631133409974197, 0.29057896481920054]
   hand_contact:
-    pre: [0.9375, 0.0625]
+    pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m06:
-      - [0.9993337774816788, 0.0006662225183211193]
+      - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m06: 0}
   hand_weight:
-    pre: [0.9375, 0.0625]
+    pre: [0.9166666666666666, 0.08333333333333333]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m06:
-      - [0.9993337774816788, 0.0006662225183211193]
+      - [0.9990917347865577, 0.0009082652134423252]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m06: 0}
   teabag_cup_distance:
-    pre: {mean: 0.27944720264974365, std: 0.05745441101907678}
+    pre: {mean: 0.27412146180152974, std: 0.05435640245508551}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m06: {weight: 1.0, bias: -2.0383962341027112e-05, std: 0.0001}
+      m06: {weight: 1.0, bias: -2.122117051438499e-05, std: 0.0001}
     postcondition:
-      m06: [0.10798464802079732, 0.4508689893540079]
+      m06: [0.10935911274434698, 0.43884136851768385]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.2700552400918365, std: 0.05533530449248192}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 1.0, bias: -2.1575498124407068e-05, std: 0.0001}
+    postcondition:
+      m06: [0.10232518667344806, 0.43774214251397625]
   teabag_kettle_distance:
-    pre: {mean: 0.41093527023170795, std: 0.05418194973396721}
+    pre: {mean: 0.40403076856577913, std: 0.0492988448494226}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m06: {weight: 1.0, bias: -0.05549547452745386, std: 0.012345280030028917}
+      m06: {weight: 0.0, bias: 0.3509479821747508, std: 0.03995645992368508}
     postcondition:
-      m06: [0.22793519827050737, 0.48294439313800097]
+      m06: [0.22984960734815998, 0.4720463570013417]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.3699664220160782, std: 0.05433807203996514}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 0.0, bias: 0.2606935356257526, std: 0.05605959525037364}
+    postcondition:
+      m06: [0.09079097240776887, 0.4305960988437363]
   teabag_hand_distance:
-    pre: {mean: 0.414048571509159, std: 0.031274945782313754}
+    pre: {mean: 0.4149078542460048, std: 0.03337828070709845}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m06: {weight: 1.0, bias: -9.009535666991222e-06, std: 0.0001}
+      m06: {weight: 1.0, bias: -9.339153162019054e-06, std: 0.0001}
     postcondition:
-      m06: [0.32072044794594723, 0.5073586760010369]
+      m06: [0.3137414986330891, 0.5160555315525963]
   cup_kettle_distance:
-    pre: {mean: 0.15425446398650133, std: 0.0036830407260810627}
+    pre: {mean: 0.15265333196054048, std: 0.002510831911407398}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m06: {weight: 0.0, bias: 0.18621001635821097, std: 0.0003429120774874879}
+      m06: {weight: 0.0, bias: 0.18628702749748932, std: 0.0003074967898113953}
     postcondition:
-      m06: [0.18510318281514146, 0.18731684990128047]
+      m06: [0.18526124746009356, 0.18731280753488508]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.10045679302462267, std: 0.0033807257836459058}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 0.0, bias: 0.009804986907799578, std: 0.004825397560233861}
+    postcondition:
+      m06: [-0.004825814930525521, 0.024435788746124676]
   cup_hand_distance:
-    pre: {mean: 0.26242386546133406, std: 0.02505233819630451}
+    pre: {mean: 0.26752098249645073, std: 0.023021604284844982}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
       m06: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m06: [0.18766844897240725, 0.33717928195026087]
+      m06: [0.1977478417130407, 0.33729412327986075]
   kettle_hand_distance:
-    pre: {mean: 0.24573120988113203, std: 0.020929887090508113}
+    pre: {mean: 0.2467607688277836, std: 0.019489592281449628}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m06: {weight: 1.0, bias: -0.024907030946576363, std: 0.011857022531317816}
+      m06: {weight: 1.0, bias: -0.02107150156357563, std: 0.00440516132334386}
     postcondition:
-      m06: [0.15234273623898992, 0.28930562163012147]
+      m06: [0.16208705030381748, 0.2892914842245985]

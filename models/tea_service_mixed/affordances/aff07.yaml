@@ -4,15 +4,15 @@ action: m07
 actions: [m07]
 action_prior: [1.0]
 cluster:
-  pattern: 00000000-000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
+  pattern: 00000000-000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 43
   primitives: {m07: 43}
   fixed:
-    m07: [teabag_distance, cup_distance, kettle_distance, hand_distance, cup_kettle_distance]
+    m07: [cup_distance, kettle_distance, hand_distance, cup_kettle_distance, cup_kettle_horizontal_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -21,16 +21,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -39,7 +39,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -49,9 +49,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -68,9 +71,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -99,24 +105,30 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.283667519025231, std: 0.07975274061264309}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.28375613956850537, std: 0.07961051835062233}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m07: {weight: 0.995325475153323, bias: 0.003141907258243672, std: 0.0015498882480697656}
+      m07: {weight: 0.9960850431869469, bias: 0.0029959067443778285, std: 0.0016902735538046332}
     postcondition:
-      m07: [0.04854404620906405, 0.5224227846261279]
+      m07: [0.04522454659434727, 0.5260577599677205]
   teabag_contact:
     pre: [0.9777777777777777, 0.022222222222222223]
     sensor:
@@ -138,12 +150,12 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m07: 0}
   cup_distance:
-    pre: {mean: 0.1994524260835946, std: 0.0017112388178434773}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.19943182310267488, std: 0.001571591942086076}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m07: {weight: 1.0, bias: 0.002248776205357321, std: 0.0017112388178434773}
+      m07: {weight: 1.0, bias: 0.0022705438373011168, std: 0.001571591942086076}
     postcondition:
-      m07: [0.19541319726804782, 0.207989207309856]
+      m07: [0.19560945164485086, 0.20779528223510127]
   cup_contact:
     pre: [0.9777777777777777, 0.022222222222222223]
     sensor:
@@ -155,26 +167,28 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m07: 0}
   cup_weight:
-    pre: [0.9361702127659575, 0.02127659574468085, 0.02127659574468085, 0.02127659574468085]
+    pre: [0.9166666666666666, 0.020833333333333332, 0.020833333333333332, 0.020833333333333332, 0.020833333333333332]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m07:
-      - [0.99931864637747, 0.00022711787417669773, 0.00022711787417669773, 0.00022711787417669773]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9990917347865579, 0.00022706630336058134, 0.00022706630336058134, 0.00022706630336058134, 0.00022706630336058134]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m07: 0}
   kettle_distance:
-    pre: {mean: 0.015488761441290829, std: 0.0011288154745483449}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.01547764158666646, std: 0.0006798201127340255}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m07: {weight: 1.0, bias: -1.633794879701466e-05, std: 0.0011288154745483449}
+      m07: {weight: 1.0, bias: -1.490568960844816e-05, std: 0.0006798201127340255}
     postcondition:
-      m07: [0.011910684373018282, 0.01903416261196935]
+      m07: [0.013061499293022118, 0.017863972501093905]
   kettle_contact:
     pre: [0.022222222222222223, 0.9777777777777777]
     sensor:
@@ -200,12 +214,12 @@ cpds:
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m07: 1}
   hand_distance:
-    pre: {mean: 0.22148298949157458, std: 0.02813955004621373}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.2216381902257616, std: 0.028298990781045686}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m07: {weight: 0.9827542415093496, bias: 0.005084746973994162, std: 0.0017263166711147682}
+      m07: {weight: 0.9829639627812082, bias: 0.005010596041878664, std: 0.0016327628702873399}
     postcondition:
-      m07: [0.1400427569588813, 0.3054534316791384]
+      m07: [0.13840021617688142, 0.3073456834428157]
   hand_contact:
     pre: [0.9777777777777777, 0.022222222222222223]
     sensor:
@@ -227,44 +241,65 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m07: 0}
   teabag_cup_distance:
-    pre: {mean: 0.15537883419402418, std: 0.1238172983770949}
+    pre: {mean: 0.15547699957414157, std: 0.12372144732114085}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m07: {weight: 1.0, bias: -6.980404429493951e-06, std: 0.0001}
+      m07: {weight: 1.0, bias: -1.057860278425761e-05, std: 0.0001}
     postcondition:
-      m07: [-0.2140868657747513, 0.5248305733539407]
+      m07: [-0.21950708704679167, 0.5304399289895062]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.13637902861399046, std: 0.13858690709756882}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: -4.410897347336608e-06, std: 0.0001}
+    postcondition:
+      m07: [-0.2836322206093521, 0.5563814560426384]
   teabag_kettle_distance:
-    pre: {mean: 0.27564377656542494, std: 0.08474363061043202}
+    pre: {mean: 0.2757936764423568, std: 0.0846422599751345}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m07: {weight: 1.0, bias: 0.0018249200359726008, std: 0.0012522273602166485}
+      m07: {weight: 1.0, bias: 0.001885671501097614, std: 0.0012309835061034811}
     postcondition:
-      m07: [0.02575019008279228, 0.5291872031200027]
+      m07: [0.022149751592996536, 0.5332089442939123]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.1357836985617183, std: 0.13220186191893354}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: -9.21248582437967e-06, std: 0.0004347070520733975}
+    postcondition:
+      m07: [-0.2645642842768471, 0.5361132564286348]
   teabag_hand_distance:
-    pre: {mean: 0.3468294406114174, std: 0.09521838824463359}
+    pre: {mean: 0.3470555597452583, std: 0.09482067378112102}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m07: {weight: 1.0, bias: -1.0746584527852585e-05, std: 0.0001}
+      m07: {weight: 1.0, bias: -2.366606622897227e-05, std: 0.0001329729594119459}
     postcondition:
-      m07: [0.06268265151357888, 0.6309547365402003]
+      m07: [0.05960176226527275, 0.6344620250927857]
   cup_kettle_distance:
-    pre: {mean: 0.1861984909300317, std: 0.00031179541614764056}
+    pre: {mean: 0.1862310272531877, std: 0.00029876429930041207}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m07: {weight: 1.0, bias: 0.00228716717703487, std: 0.0012478437511886876}
+      m07: {weight: 1.0, bias: 0.0023043423552399672, std: 0.0012851376769802475}
     postcondition:
-      m07: [0.18470020530559694, 0.1922711109085362]
+      m07: [0.1845818695686621, 0.1924888696481932]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.008180079272417538, std: 0.003929000317069084}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m07: {weight: 1.0, bias: -4.49356035555077e-05, std: 0.0004749798542277828}
+    postcondition:
+      m07: [-0.004105791368154775, 0.020376078705878833]
   cup_hand_distance:
-    pre: {mean: 0.2571944171338623, std: 0.031267136499786394}
+    pre: {mean: 0.25719483857101494, std: 0.03126422534683185}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m07: {weight: 1.0, bias: -8.679217530856187e-06, std: 0.0001}
+      m07: {weight: 1.0, bias: -1.6292069002206197e-05, std: 0.0001}
     postcondition:
-      m07: [0.16389071569421926, 0.3504807601384436]
+      m07: [0.16243489842382736, 0.3519221945801981]
   kettle_hand_distance:
-    pre: {mean: 0.217356156368356, std: 0.028370942783635767}
+    pre: {mean: 0.21752844571882493, std: 0.028510881700699382}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m07: {weight: 1.0, bias: 0.0011599304527872693, std: 0.0007802896053826714}
+      m07: {weight: 1.0, bias: 0.0011330203056205024, std: 0.0007373192428993409}
     postcondition:
-      m07: [0.1352590173886699, 0.30177315625361667]
+      m07: [0.13362757306245254, 0.3036953589864381]

@@ -4,20 +4,22 @@ action: m13
 actions: [m13, m14, m30]
 action_prior: [0.5172413793103449, 0.3448275862068966, 0.13793103448275862]
 cluster:
-  pattern: -00+00+00+00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
+  pattern: -00+00+00+00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 27
   primitives: {m13: 14, m14: 9, m30: 3, m15: 1}
   fixed:
-    m14: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_kettle_distance]
-    m13: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_kettle_distance]
-    m30: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
+    m14: [teabag_distance, kettle_distance, hand_distance, teabag_cup_horizontal_distance, teabag_kettle_distance,
+      teabag_kettle_horizontal_distance, teabag_hand_distance, cup_kettle_distance, cup_kettle_horizontal_distance]
+    m13: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance, cup_kettle_distance,
+      cup_kettle_horizontal_distance]
+    m30: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance, cup_kettle_distance,
+      cup_kettle_horizontal_distance, cup_hand_distance, kettle_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -26,16 +28,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -44,7 +46,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -54,9 +56,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -73,9 +78,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -104,28 +112,34 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.4026806959109178, std: 0.19985543693725116}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.40275274177956205, std: 0.19991490898011466}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m13: {weight: 0.19322495112746663, bias: 0.040592575756534036, std: 0.020981166221458885}
-      m14: {weight: 0.07075094789185261, bias: 0.02029696994920983, std: 0.00513267996852861}
-      m30: {weight: 1.0, bias: -0.46025633439638414, std: 0.0015498882480697656}
+      m13: {weight: 0.17443927444761365, bias: 0.05100407026825425, std: 0.02103501884964462}
+      m14: {weight: 0.07075099074636872, bias: 0.020296963539385822, std: 0.005088175617060672}
+      m30: {weight: 1.0, bias: -0.46025633439638414, std: 0.0016902735538046332}
     postcondition:
-      m13: [0.08392579368651874, 0.2119198298901691]
-      m14: [0.012141277612388632, 0.047773979712144386]
-      m30: [0.022495578619436365, 0.033156966899408814]
+      m13: [0.08289005340882342, 0.21295556328509624]
+      m14: [0.011746803998532899, 0.048168451678841345]
+      m30: [0.02203898604715828, 0.0336135594716869]
   teabag_contact:
     pre: [0.9642857142857143, 0.03571428571428571]
     sensor:
@@ -159,16 +173,16 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m13: 0, m14: 0, m30: 0}
   cup_distance:
-    pre: {mean: 0.27263308108666384, std: 0.04388747469732838}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.272749201834611, std: 0.04384116153848856}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m13: {weight: 1.0, bias: 0.056264016056260316, std: 0.02674501142029499}
-      m14: {weight: 0.9539686555810329, bias: 0.02983325605012154, std: 0.008666064629573972}
-      m30: {weight: 1.0, bias: 0.011961071764876319, std: 0.0017112388178434773}
+      m13: {weight: 1.0, bias: 0.05604836636807325, std: 0.02692606082250905}
+      m14: {weight: 0.9539686652336037, bias: 0.029833251275432755, std: 0.008692475223359754}
+      m30: {weight: 1.0, bias: 0.011961071764876319, std: 0.001571591942086076}
     postcondition:
-      m13: [0.23185406015435117, 0.3938853240954677]
-      m14: [0.12755694263583153, 0.448109543947404]
-      m30: [0.3599240035786438, 0.37195715804432644]
+      m13: [0.23060918991057733, 0.3951301976406535]
+      m14: [0.12505646263030656, 0.4506100240133155]
+      m30: [0.3601844954623378, 0.37169666616063246]
   cup_contact:
     pre: [0.9642857142857143, 0.03571428571428571]
     sensor:
@@ -186,40 +200,44 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m13: 0, m14: 0, m30: 0}
   cup_weight:
-    pre: [0.9, 0.03333333333333333, 0.03333333333333333, 0.03333333333333333]
+    pre: [0.8709677419354839, 0.03225806451612903, 0.03225806451612903, 0.03225806451612903, 0.03225806451612903]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m13:
-      - [0.9980039920159681, 0.0006653359946773121, 0.0006653359946773121, 0.0006653359946773121]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9973404255319149, 0.0006648936170212767, 0.0006648936170212767, 0.0006648936170212767, 0.0006648936170212767]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
       m14:
-      - [0.9970089730807578, 0.0009970089730807579, 0.0009970089730807579, 0.0009970089730807579]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9960159362549802, 0.0009960159362549803, 0.0009960159362549803, 0.0009960159362549803, 0.0009960159362549803]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
       m30:
-      - [0.9925558312655088, 0.002481389578163772, 0.002481389578163772, 0.002481389578163772]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9900990099009903, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m13: 0, m14: 0, m30: 0}
   kettle_distance:
-    pre: {mean: 0.2409790313508887, std: 0.19617912212514307}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.24089074951573966, std: 0.1954285272043435}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m13: {weight: 1.0, bias: 0.44574510843869913, std: 0.02438222137933455}
-      m14: {weight: 0.9397246347943382, bias: 0.06559232594658378, std: 0.008695639002881823}
-      m30: {weight: 1.0, bias: 0.16722699172477015, std: 0.0013499517028924362}
+      m13: {weight: 1.0, bias: 0.4449028160052636, std: 0.025921609256202155}
+      m14: {weight: 0.9437893187424851, bias: 0.06361387193983983, std: 0.008756903458059904}
+      m30: {weight: 1.0, bias: 0.16722699172477015, std: 0.0016230953730586167}
     postcondition:
-      m13: [0.4400169541700995, 0.5879482063333701]
-      m14: [0.3534169871080462, 0.6661762065855641]
-      m30: [0.5132042940210524, 0.5251592513141581]
+      m13: [0.43480675024239607, 0.5925846950049765]
+      m14: [0.3491573474148949, 0.6682093721071986]
+      m30: [0.513759549822061, 0.5246039955131495]
   kettle_contact:
     pre: [0.9642857142857143, 0.03571428571428571]
     sensor:
@@ -261,16 +279,16 @@ cpds:
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m13: 0, m14: 0, m30: 0}
   hand_distance:
-    pre: {mean: 0.32431687587339425, std: 0.05975981563004383}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.3243160577000104, std: 0.059759657315561626}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m13: {weight: 0.0, bias: 0.394460514646358, std: 0.04465982941625521}
-      m14: {weight: 0.7570068787852475, bias: 0.1463740375937321, std: 0.016928475718222702}
-      m30: {weight: 1.0, bias: 0.0909470186858135, std: 0.0017263166711147682}
+      m13: {weight: 0.0, bias: 0.3944605186365141, std: 0.04466334523415402}
+      m14: {weight: 0.7570069525164848, bias: 0.14637400780385232, std: 0.01693775390087146}
+      m30: {weight: 1.0, bias: 0.0909470186858135, std: 0.0016327628702873399}
     postcondition:
-      m13: [0.2609990299389475, 0.5279219993537685]
-      m14: [0.3139150070245543, 0.5488516822367365]
-      m30: [0.41773853144922474, 0.4305496598940873]
+      m13: [0.2589167783144137, 0.5300042589586145]
+      m14: [0.3120849954124486, 0.5506816944031832]
+      m30: [0.41786383463839377, 0.43042435670491824]
   hand_contact:
     pre: [0.9642857142857143, 0.03571428571428571]
     sensor:
@@ -304,49 +322,82 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m13: 0, m14: 0, m30: 0}
   teabag_cup_distance:
-    pre: {mean: 0.3111539921285748, std: 0.04106493923299682}
+    pre: {mean: 0.311153949443281, std: 0.04106493310066091}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 1.0, bias: -1.045603273087749e-05, std: 0.0001}
+      m13: {weight: 1.0, bias: -1.0376760042408411e-05, std: 0.0001}
       m14: {weight: 1.0, bias: -3.041180093165612e-06, std: 0.0001}
       m30: {weight: 1.0, bias: -1.3578425067994893e-05, std: 0.0001}
     postcondition:
-      m13: [0.24673457917851985, 0.3783960842459334]
-      m14: [0.13339255644724357, 0.4465080698040005]
-      m30: [0.36780884760550425, 0.36840571431909463]
-  teabag_kettle_distance:
-    pre: {mean: 0.5273677660359458, std: 0.03407580015950207}
+      m13: [0.24570223741500627, 0.37942842600944693]
+      m14: [0.13093745599038134, 0.44896317026086274]
+      m30: [0.36780416764657947, 0.3684103942780194]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.30766201489920386, std: 0.04162791515400171}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 1.0, bias: -1.0848401811242819e-05, std: 0.0001}
-      m14: {weight: 1.0, bias: -3.0983372699750552e-06, std: 0.0001}
+      m13: {weight: 1.0, bias: -1.0493269667003321e-05, std: 0.0001}
+      m14: {weight: 1.0, bias: -2.9142532208937933e-06, std: 0.0001}
+      m30: {weight: 1.0, bias: -1.3617354074957344e-05, std: 0.0001}
+    postcondition:
+      m13: [0.24158417049114217, 0.37670857673295927]
+      m14: [0.1246293323227724, 0.4476559549442777]
+      m30: [0.3649186787270329, 0.3655249066011771]
+  teabag_kettle_distance:
+    pre: {mean: 0.5268450810830524, std: 0.0346291395658629}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 1.0, bias: -1.075504546393142e-05, std: 0.0001}
+      m14: {weight: 1.0, bias: -3.09270440732343e-06, std: 0.0001}
       m30: {weight: 1.0, bias: -1.4646475471669085e-05, std: 0.0001}
     postcondition:
-      m13: [0.4773685578503519, 0.5960866062834507]
-      m14: [0.3610605029631844, 0.6667808972591038]
-      m30: [0.5236568082908019, 0.5242537016495149]
-  teabag_hand_distance:
-    pre: {mean: 0.44303097582312884, std: 0.028340867785541967}
+      m13: [0.4728458827485935, 0.6000905793058633]
+      m14: [0.3569607948053254, 0.6686678195202548]
+      m30: [0.5236521281229559, 0.5242583818173608]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.5149609538125046, std: 0.035515327674908406}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 1.0, bias: -5.625971200636951e-06, std: 0.0001}
+      m13: {weight: 1.0, bias: -1.098057322254653e-05, std: 0.0001}
+      m14: {weight: 1.0, bias: -2.9414470963569825e-06, std: 0.0001}
+      m30: {weight: 1.0, bias: -1.4932794775083616e-05, std: 0.0001}
+    postcondition:
+      m13: [0.4598547028044709, 0.5898294600333605]
+      m14: [0.3405600781909697, 0.6605027452123529]
+      m30: [0.5117595221775209, 0.5123657808305053]
+  teabag_hand_distance:
+    pre: {mean: 0.44303095606802706, std: 0.028340860523478992}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 1.0, bias: -5.589283154591332e-06, std: 0.0001}
       m14: {weight: 1.0, bias: -2.592968494659805e-06, std: 0.0001}
       m30: {weight: 1.0, bias: -9.357985246094547e-06, std: 0.0001}
     postcondition:
-      m13: [0.3717380182847182, 0.5180878970703129]
-      m14: [0.32709528530981996, 0.5584213067058348]
-      m30: [0.43472463961290675, 0.4353214441048824]
+      m13: [0.3705905067787685, 0.5192354085762626]
+      m14: [0.3252814862593514, 0.5602351057563034]
+      m30: [0.43471996014185404, 0.4353261235759351]
   cup_kettle_distance:
-    pre: {mean: 0.22552044610730293, std: 0.007448575422847575}
+    pre: {mean: 0.2249867020595791, std: 0.008531317479277671}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 1.0, bias: -3.204607347738277e-08, std: 0.0001}
-      m14: {weight: 1.0, bias: -9.530493160091346e-09, std: 0.0001}
+      m13: {weight: 1.0, bias: -2.2941520038835935e-08, std: 0.0001}
+      m14: {weight: 1.0, bias: -3.4318382950241735e-09, std: 0.0001}
       m30: {weight: 1.0, bias: 1.409277561870148e-07, std: 0.0001}
     postcondition:
-      m13: [0.22289701601681064, 0.23366248694327638]
-      m14: [0.22135270699819606, 0.23418880533027417]
-      m30: [0.2055943257318998, 0.20619111490473588]
+      m13: [0.21354614891968876, 0.24247845573366072]
+      m14: [0.20881255682833688, 0.24447720555746288]
+      m30: [0.2055896463809626, 0.20619579425567308]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.21537697293503782, std: 0.008936746626759246}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m13: {weight: 1.0, bias: -4.355737371976507e-09, std: 0.0001}
+      m14: {weight: 1.0, bias: -3.33647488032835e-09, std: 0.0001}
+      m30: {weight: 1.0, bias: 5.060709368231997e-08, std: 0.0001}
+    postcondition:
+      m13: [0.20341246720014053, 0.23368084294930805]
+      m14: [0.1984617803452895, 0.2357733259282575]
+      m30: [0.19506032867816672, 0.1956664765528772]
   cup_hand_distance:
     pre: {mean: 0.24866488863957129, std: 0.028735385605743444}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
@@ -355,17 +406,17 @@ cpds:
       m14: {weight: 1.0, bias: 0.0, std: 0.0001}
       m30: {weight: 1.0, bias: -1.9251078490489792e-06, std: 0.0001}
     postcondition:
-      m13: [0.15503066675817045, 0.3345645412164847]
-      m14: [0.1626177068802634, 0.35089897102412]
-      m30: [0.24213154638458007, 0.24272833555741613]
+      m13: [0.1536229635994239, 0.33597224437523127]
+      m14: [0.1611414165085005, 0.3523752613958829]
+      m30: [0.24212686703364286, 0.24273301490835333]
   kettle_hand_distance:
-    pre: {mean: 0.3065682680996318, std: 0.054984232850087675}
+    pre: {mean: 0.306006445291726, std: 0.05416538753058301}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m13: {weight: 1.0, bias: 1.4582539158346032e-08, std: 0.0001}
-      m14: {weight: 1.0, bias: -1.8189807592260285e-09, std: 0.0001}
+      m13: {weight: 1.0, bias: 2.2774238332491847e-08, std: 0.0001}
+      m14: {weight: 1.0, bias: 6.906362229022436e-09, std: 0.0001}
       m30: {weight: 1.0, bias: -6.176172364646959e-07, std: 0.0001}
     postcondition:
-      m13: [0.15547780349911516, 0.43931671104671494]
-      m14: [0.12939758042663782, 0.45890733298659825]
-      m30: [0.38631480319460365, 0.38691159236743977]
+      m13: [0.1563337024722127, 0.43745483393868456]
+      m14: [0.12982157859495455, 0.4568021452962491]
+      m30: [0.3863101238436665, 0.38691627171837695]

@@ -4,16 +4,16 @@ action: m20
 actions: [m20]
 action_prior: [1.0]
 cluster:
-  pattern: +--000000000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
+  pattern: +--000000000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 50
   primitives: {m20: 50}
   fixed:
-    m20: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance]
+    m20: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,24 +106,30 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.012811020598703536, std: 0.0017965043729301921}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.01271864497175578, std: 0.0017635590371697905}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m20: {weight: 1.0, bias: 0.08639193217205475, std: 0.036212225542093086}
+      m20: {weight: 1.0, bias: 0.09050037044154054, std: 0.03441074222019244}
     postcondition:
-      m20: [-0.007650748218265169, 0.20605665375978174]
+      m20: [-0.001278230164266897, 0.20771626099085955]
   teabag_contact:
     pre: [0.019230769230769232, 0.9807692307692307]
     sensor:
@@ -139,12 +151,12 @@ cpds:
       - [0.98039600078416, 0.019603999215840034]
     postcondition: {m20: 0}
   cup_distance:
-    pre: {mean: 0.08557438093140877, std: 0.005583480207587985}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.08566206719779135, std: 0.005499486136382186}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m20: {weight: 0.9938519932157605, bias: 0.0015580884929292335, std: 0.0017112388178434773}
+      m20: {weight: 0.9940497830795862, bias: 0.0015394937521702482, std: 0.001571591942086076}
     postcondition:
-      m20: [0.06920809518864639, 0.1040046199109828]
+      m20: [0.06937940117666436, 0.10400430495990301]
   cup_contact:
     pre: [0.9807692307692307, 0.019230769230769232]
     sensor:
@@ -156,26 +168,28 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m20: 0}
   cup_weight:
-    pre: [0.9444444444444444, 0.018518518518518517, 0.018518518518518517, 0.018518518518518517]
+    pre: [0.9272727272727272, 0.01818181818181818, 0.01818181818181818, 0.01818181818181818, 0.01818181818181818]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m20:
-      - [0.9994121105232218, 0.00019596315892612192, 0.00019596315892612192, 0.00019596315892612192]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.999216300940439, 0.00019592476489028218, 0.00019592476489028218, 0.00019592476489028218, 0.00019592476489028218]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m20: 0}
   kettle_distance:
-    pre: {mean: 0.238828090798622, std: 0.03887056917655596}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.23881762076271693, std: 0.0389894461027023}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m20: {weight: 0.9980998582725815, bias: 0.0005431419762328709, std: 0.0011288154745483449}
+      m20: {weight: 0.9981838705853892, bias: 0.0005237404805653118, std: 0.0006798201127340255}
     postcondition:
-      m20: [0.12310056901980793, 0.3547342820878895]
+      m20: [0.12093683551253635, 0.3568784395624389]
   kettle_contact:
     pre: [0.9807692307692307, 0.019230769230769232]
     sensor:
@@ -201,12 +215,12 @@ cpds:
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m20: 0}
   hand_distance:
-    pre: {mean: 0.21848322483688015, std: 0.03366606789101877}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.21843827226183699, std: 0.03358772739052201}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m20: {weight: 0.995658012239322, bias: 0.0006873822136334335, std: 0.0017263166711147682}
+      m20: {weight: 0.9957346529446004, bias: 0.0006761606789524332, std: 0.0016327628702873399}
     postcondition:
-      m20: [0.1180661337219741, 0.3183777774027427]
+      m20: [0.11669877469101671, 0.31966666110780495]
   hand_contact:
     pre: [0.9807692307692307, 0.019230769230769232]
     sensor:
@@ -228,44 +242,65 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m20: 0}
   teabag_cup_distance:
-    pre: {mean: 0.07885867906650139, std: 0.005440258356920548}
+    pre: {mean: 0.07891514483219432, std: 0.005345223579660359}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 1.0, bias: -0.042372083231885516, std: 0.008229212381916382}
+      m20: {weight: 1.0, bias: -0.04189190263610203, std: 0.0077389946762119665}
     postcondition:
-      m20: [0.01833002314430044, 0.05464316852493129]
+      m20: [0.02091118560559009, 0.05313529878659451]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.010318255940015534, std: 0.0034166546797662683}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m20: {weight: 1.0, bias: -0.008036756263938597, std: 0.0035704397651899152}
+    postcondition:
+      m20: [-0.0009444067364243643, 0.005507406088578236]
   teabag_kettle_distance:
-    pre: {mean: 0.22847828515319726, std: 0.039578521663111856}
+    pre: {mean: 0.22858995564774984, std: 0.03968862261278504}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 1.0, bias: 0.024443542587714147, std: 0.0120329751606742}
+      m20: {weight: 1.0, bias: 0.025506128192086773, std: 0.012025612720205397}
     postcondition:
-      m20: [0.13970349910827506, 0.3661401563735478]
+      m20: [0.1420325152872688, 0.36615965239240444]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.2281407600859915, std: 0.03972288979374378}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m20: {weight: 1.0, bias: 0.00986654941821046, std: 0.004078727048538111}
+    postcondition:
+      m20: [0.11957873387249589, 0.356435885135908]
   teabag_hand_distance:
-    pre: {mean: 0.21959199524035036, std: 0.03360800138434139}
+    pre: {mean: 0.21957751283878457, std: 0.03356334676387009}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 1.0, bias: 0.044509053332792196, std: 0.022214838108048408}
+      m20: {weight: 1.0, bias: 0.04663180171016265, std: 0.02088913754957048}
     postcondition:
-      m20: [0.13083610270386592, 0.39736599444241927]
+      m20: [0.1368769698072273, 0.3955416592906672]
   cup_kettle_distance:
-    pre: {mean: 0.2465656081028781, std: 0.03774404351226579}
+    pre: {mean: 0.2465672213849066, std: 0.03779070218911048}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 1.0, bias: 2.917567864484827e-05, std: 0.0001}
+      m20: {weight: 1.0, bias: 3.1458714760840835e-05, std: 0.0001}
     postcondition:
-      m20: [0.13392543673739038, 0.3592641308256554]
+      m20: [0.1320191949159255, 0.3611781652834094]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.23765532305447884, std: 0.03899159511330189}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m20: {weight: 1.0, bias: 3.192774006404775e-05, std: 0.0001}
+    postcondition:
+      m20: [0.11946753816840604, 0.3559069634206796]
   cup_hand_distance:
     pre: {mean: 0.25501583242772297, std: 0.03320676849509967}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 1.0, bias: 2.6456579641607192e-05, std: 0.00013062840749869243}
+      m20: {weight: 1.0, bias: 3.2473678295198985e-05, std: 0.00013054535755621782}
     postcondition:
-      m20: [0.1559350362293771, 0.3541495417853521]
+      m20: [0.15437537197674917, 0.35572124023528723]
   kettle_hand_distance:
-    pre: {mean: 0.32827980622180425, std: 0.05232649010782489}
+    pre: {mean: 0.32832799758942977, std: 0.052044190000057104}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m20: {weight: 1.0, bias: -5.042931822685226e-09, std: 0.0001}
+      m20: {weight: 1.0, bias: -1.1606855471191223e-09, std: 0.0001}
     postcondition:
-      m20: [0.1721401045449433, 0.4844194978128016]
+      m20: [0.17059534095491974, 0.4860606519025687]

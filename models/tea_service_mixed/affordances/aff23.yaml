@@ -4,16 +4,16 @@ action: m28
 actions: [m28]
 action_prior: [1.0]
 cluster:
-  pattern: 0000--000000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 34
-  primitives: {m28: 34}
+  pattern: 0000--000000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 35
+  primitives: {m28: 35}
   fixed:
-    m28: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_hand_distance]
+    m28: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance, cup_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,94 +106,102 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.04213016092330338, std: 0.003148032612828139}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.041983522109607575, std: 0.003531725662148029}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m28: {weight: 1.0, bias: 0.005254035741436743, std: 0.0015498882480697656}
+      m28: {weight: 1.0, bias: 0.005546228143116492, std: 0.0016902735538046332}
     postcondition:
-      m28: [0.03715917460781859, 0.05760921872166165]
+      m28: [0.03570511785529721, 0.05935438265015094]
   teabag_contact:
-    pre: [0.9722222222222222, 0.027777777777777776]
+    pre: [0.972972972972973, 0.02702702702702703]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m28:
-      - [0.9997143673236218, 0.00028563267637817766]
+      - [0.9997222993612885, 0.00027770063871146905]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m28: 0}
   teabag_weight:
-    pre: [0.9722222222222222, 0.027777777777777776]
+    pre: [0.972972972972973, 0.02702702702702703]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m28:
-      - [0.9997143673236218, 0.00028563267637817766]
+      - [0.9997222993612885, 0.00027770063871146905]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m28: 0}
   cup_distance:
-    pre: {mean: 0.00794526304309121, std: 0.003634699671556137}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.007780141796129701, std: 0.0032746024460851095}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m28: {weight: 1.0, bias: -0.00038063154048954926, std: 0.0032893861118950493}
+      m28: {weight: 1.0, bias: -1.822386680597397e-05, std: 0.002950112098601642}
     postcondition:
-      m28: [0.002136035748002337, 0.01299322725720099]
+      m28: [0.0026465683982645795, 0.012877267460382877]
   cup_contact:
-    pre: [0.027777777777777776, 0.9722222222222222]
+    pre: [0.02702702702702703, 0.972972972972973]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m28:
       - [0.9900990099009901, 0.009900990099009901]
-      - [0.9714367323621822, 0.028563267637817767]
+      - [0.9722299361288531, 0.027770063871146906]
     postcondition: {m28: 0}
   cup_weight:
-    pre: [0.02631578947368421, 0.02631578947368421, 0.9210526315789473, 0.02631578947368421]
+    pre: [0.025, 0.025, 0.9, 0.025, 0.025]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m28:
-      - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.9708821010562376, 0.0002854695974878676, 0.02854695974878676, 0.0002854695974878676]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.9714206437291899, 0.00027746947835738075, 0.027746947835738073, 0.00027746947835738075, 0.00027746947835738075]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m28: 0}
   kettle_distance:
-    pre: {mean: 0.31257160080367646, std: 0.04299896353542699}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.3147046354791967, std: 0.04631169691233307}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m28: {weight: 0.9974729197066833, bias: -0.001056290324396764, std: 0.0011288154745483449}
+      m28: {weight: 0.9973814921349277, bias: -0.0009397770614399567, std: 0.0006798201127340255}
     postcondition:
-      m28: [0.18268994532338803, 0.4387608885698885]
+      m28: [0.17292938668609756, 0.45295221702306177]
   kettle_contact:
-    pre: [0.9722222222222222, 0.027777777777777776]
+    pre: [0.972972972972973, 0.02702702702702703]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m28:
-      - [0.9997143673236218, 0.00028563267637817766]
+      - [0.9997222993612885, 0.00027770063871146905]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m28: 0}
   kettle_weight:
-    pre: [0.9210526315789473, 0.02631578947368421, 0.02631578947368421, 0.02631578947368421]
+    pre: [0.9230769230769231, 0.02564102564102564, 0.02564102564102564, 0.02564102564102564]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
@@ -195,77 +209,98 @@ cpds:
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
       m28:
-      - [0.9991435912075366, 0.0002854695974878676, 0.0002854695974878676, 0.0002854695974878676]
+      - [0.9991673605328895, 0.0002775464890369137, 0.0002775464890369137, 0.0002775464890369137]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m28: 0}
   hand_distance:
-    pre: {mean: 0.06776348620416432, std: 0.0017263166711147682}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.06786565963863443, std: 0.0016327628702873399}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m28: {weight: 1.0, bias: -4.537356541857563e-05, std: 0.0017263166711147682}
+      m28: {weight: 1.0, bias: 4.707266225657298e-05, std: 0.0016327628702873399}
     postcondition:
-      m28: [0.06243286769509222, 0.0730033575823993]
+      m28: [0.06268693865741663, 0.07313852594436536]
   hand_contact:
-    pre: [0.9722222222222222, 0.027777777777777776]
+    pre: [0.972972972972973, 0.02702702702702703]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m28:
-      - [0.9997143673236218, 0.00028563267637817766]
+      - [0.9997222993612885, 0.00027770063871146905]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m28: 0}
   hand_weight:
-    pre: [0.9722222222222222, 0.027777777777777776]
+    pre: [0.972972972972973, 0.02702702702702703]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m28:
-      - [0.9997143673236218, 0.00028563267637817766]
+      - [0.9997222993612885, 0.00027770063871146905]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m28: 0}
   teabag_cup_distance:
-    pre: {mean: 0.03992881885107906, std: 0.0030893937759889373}
+    pre: {mean: 0.039876029810678636, std: 0.003481928986525487}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -1.0596967849187203e-06, std: 0.0001}
+      m28: {weight: 1.0, bias: -2.078247812127704e-05, std: 0.0001}
     postcondition:
-      m28: [0.030726478882800334, 0.049129039425787946]
+      m28: [0.029252388654432318, 0.050458106010682374]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.003055940871708807, std: 0.0012433396394677266}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 1.0, bias: -0.00017947784435246115, std: 0.0003604369425642585}
+    postcondition:
+      m28: [-0.0008809834029049821, 0.006633909457617675]
   teabag_kettle_distance:
-    pre: {mean: 0.2927124489232773, std: 0.04625581533512145}
+    pre: {mean: 0.2966554391927507, std: 0.051126854536842715}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.0018277593567353038, std: 0.004848187308219489}
+      m28: {weight: 1.0, bias: -0.0026257268058541053, std: 0.005344362688719777}
     postcondition:
-      m28: [0.15919951012736497, 0.422569869005719]
+      m28: [0.14998147672963982, 0.43807794804415334]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.2769461531427284, std: 0.05175121451509493}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 1.0, bias: -0.0003408428666669191, std: 0.005799434479329924}
+    postcondition:
+      m28: [0.13190616426303944, 0.4213044562890833]
   teabag_hand_distance:
-    pre: {mean: 0.028413874082846725, std: 0.003060557620057865}
+    pre: {mean: 0.02837244346290363, std: 0.003522171415508199}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.0070164468655275316, std: 0.0014438783115571557}
+      m28: {weight: 1.0, bias: -0.007047824585399945, std: 0.0013066653844119032}
     postcondition:
-      m28: [0.012889156169283678, 0.02990569826535472]
+      m28: [0.011136565218467075, 0.03151267253654029]
   cup_kettle_distance:
-    pre: {mean: 0.3096522062290675, std: 0.04489741391370787}
+    pre: {mean: 0.3128332573507763, std: 0.04970923657678544}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.0025922854247719014, std: 0.004503725641453221}
+      m28: {weight: 1.0, bias: -0.0032861713753291268, std: 0.005081685098381657}
     postcondition:
-      m28: [0.17850522733209767, 0.43561461427649356]
+      m28: [0.16921368098264247, 0.4498804909682518]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.27664517440773917, std: 0.051647750545493594}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m28: {weight: 1.0, bias: -0.00023102931707425422, std: 0.0058484249813311245}
+    postcondition:
+      m28: [0.13221387412228897, 0.42061441605904076]
   cup_hand_distance:
-    pre: {mean: 0.06705767047325727, std: 0.0005240072869216792}
+    pre: {mean: 0.06711182309127935, std: 0.0004578183187382198}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.00673753503181309, std: 0.0004994603563580167}
+      m28: {weight: 1.0, bias: -0.0068246023909631645, std: 0.00045645594339636264}
     postcondition:
-      m28: [0.0597290045024295, 0.060911266380458864]
+      m28: [0.059741339441225894, 0.060833101959406485]
   kettle_hand_distance:
-    pre: {mean: 0.28819571736310096, std: 0.044943419640557286}
+    pre: {mean: 0.2913776949633986, std: 0.04827930965323233}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -2.9512541862955977e-09, std: 0.0001}
+      m28: {weight: 1.0, bias: 1.5565810600788003e-09, std: 0.0001}
     postcondition:
-      m28: [0.15408665693619727, 0.42230477188749616]
+      m28: [0.14505537675111102, 0.43770001628884825]

@@ -1,18 +1,19 @@
 format: skilligent.affordance/1
 name: aff28
-action: m16
-actions: [m16]
+action: m00
+actions: [m00]
 action_prior: [1.0]
 cluster:
-  pattern: -+0000000+00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 7
-  primitives: {m16: 7}
+  pattern: +00-00-00-00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 9
+  primitives: {m00: 7, m18: 2}
   fixed:
-    m16: [teabag_distance, kettle_distance, hand_distance, teabag_hand_distance]
+    m00: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance, cup_kettle_horizontal_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -21,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -39,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -49,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -68,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -99,92 +106,100 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.031887394076035684, std: 0.007486293268867831}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.47202109455940533, std: 0.012804844894924875}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m16: {weight: 0.0020421636985893735, bias: 0.007744717552063187, std: 0.0015498882480697656}
+      m00: {weight: 1.0, bias: 0.07025360297553764, std: 0.039011450242025646}
     postcondition:
-      m16: [0.0029819952489452076, 0.012637678412430554]
+      m00: [0.4083473995042558, 0.6762019955656301]
   teabag_contact:
     pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
-      - [0.12484394506866417, 0.8751560549313359]
+      m00:
+      - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 1}
+    postcondition: {m00: 0}
   teabag_weight:
     pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
+      m00:
       - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m00: 0}
   cup_distance:
-    pre: {mean: 0.26111942346754796, std: 0.06109055842273703}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.345549629846746, std: 0.005038045056349823}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m16: {weight: 0.9861292912149228, bias: 0.00521619203261423, std: 0.0017112388178434773}
+      m00: {weight: 1.0, bias: -0.050863743429715357, std: 0.040107132752344656}
     postcondition:
-      m16: [0.08280235452149953, 0.44262505351673376]
+      m00: [0.17398829597400767, 0.4153834768600535]
   cup_contact:
     pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
+      m00:
       - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m00: 0}
   cup_weight:
-    pre: [0.7272727272727273, 0.09090909090909091, 0.09090909090909091, 0.09090909090909091]
+    pre: [0.6666666666666666, 0.08333333333333333, 0.08333333333333333, 0.08333333333333333, 0.08333333333333333]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
-      m16:
-      - [0.9962640099626402, 0.0012453300124533003, 0.0012453300124533003, 0.0012453300124533003]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m16: 0}
+      m00:
+      - [0.9950248756218907, 0.0012437810945273634, 0.0012437810945273634, 0.0012437810945273634, 0.0012437810945273634]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m00: 0}
   kettle_distance:
-    pre: {mean: 0.500284264051994, std: 0.07205964444386101}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.36681195699258007, std: 0.0068164428168736215}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m16: {weight: 0.975010329038025, bias: 0.014369555911554945, std: 0.002411704232590816}
+      m00: {weight: 0.0, bias: 0.1516035520322081, std: 0.01681253964001811}
     postcondition:
-      m16: [0.29232558015765653, 0.7119781814772148]
+      m00: [0.10056588299165403, 0.20264122107276217]
   kettle_contact:
     pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
+      m00:
       - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m00: 0}
   kettle_weight:
     pre: [0.7272727272727273, 0.09090909090909091, 0.09090909090909091, 0.09090909090909091]
     sensor:
@@ -193,78 +208,99 @@ cpds:
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m16:
+      m00:
       - [0.9962640099626402, 0.0012453300124533003, 0.0012453300124533003, 0.0012453300124533003]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m16: 0}
+    postcondition: {m00: 0}
   hand_distance:
-    pre: {mean: 0.40738779266309466, std: 0.04493690941886505}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.3266446598020649, std: 0.005218144817075281}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m16: {weight: 1.0, bias: 0.010647713061487143, std: 0.002384047968816282}
+      m00: {weight: 1.0, bias: -0.03359991081950774, std: 0.025917697779531387}
     postcondition:
-      m16: [0.28051894149939205, 0.5555520699497718]
+      m00: [0.21104513460926283, 0.3750443633558516]
   hand_contact:
     pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
+      m00:
       - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m00: 0}
   hand_weight:
     pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
+      m00:
       - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m00: 0}
   teabag_cup_distance:
-    pre: {mean: 0.263878475443126, std: 0.060063246958469665}
+    pre: {mean: 0.2854393567119254, std: 0.048804965777414826}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.0001609614829168723, std: 0.0023770885958751898}
+      m00: {weight: 1.0, bias: -1.1815445728127364e-05, std: 0.0001}
     postcondition:
-      m16: [0.08630179313996836, 0.44113323478044997]
+      m00: [0.13751307357227177, 0.4333420089601226]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.28159365236246064, std: 0.04957082572373554}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.2065186126762408e-05, std: 0.0001}
+    postcondition:
+      m00: [0.13134576172661402, 0.43181741262605366]
   teabag_kettle_distance:
-    pre: {mean: 0.503928929599355, std: 0.07076577608775815}
+    pre: {mean: 0.5218091073183951, std: 0.028706220234532676}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.00012171905179543727, std: 0.0023612119725650244}
+      m00: {weight: 1.0, bias: -1.2195932431830719e-05, std: 0.0001}
     postcondition:
-      m16: [0.29621554984503146, 0.7113988712500876]
+      m00: [0.43479548288454173, 0.6087983398873849]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.5098326691045703, std: 0.029396721705567}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: -1.2651312376163063e-05, std: 0.0001}
+    postcondition:
+      m00: [0.4207257451456924, 0.5989142904386958]
   teabag_hand_distance:
-    pre: {mean: 0.4209808872748411, std: 0.04460614569353297}
+    pre: {mean: 0.45433481312366825, std: 0.024336490444459576}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.00023920415343289418, std: 0.0016209987581825736}
+      m00: {weight: 1.0, bias: -8.450691972377339e-06, std: 0.0001}
     postcondition:
-      m16: [0.287048196866217, 0.5544351693765994]
+      m00: [0.3805683885607385, 0.5280843363026532]
   cup_kettle_distance:
-    pre: {mean: 0.2527174981766392, std: 0.038880430031065005}
+    pre: {mean: 0.24734958488940548, std: 0.02584200085007155}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -3.147477278808708e-09, std: 0.0001}
+      m00: {weight: 1.0, bias: 8.38984614559557e-08, std: 0.0001}
     postcondition:
-      m16: [0.13669996218369562, 0.3687350278746282]
+      m00: [0.16902872562198068, 0.3256706119537533]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.23856554107620281, std: 0.02680344430156157}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m00: {weight: 1.0, bias: 6.022491953551677e-09, std: 0.0001}
+    postcondition:
+      m00: [0.15733071541418614, 0.3198003787832034]
   cup_hand_distance:
-    pre: {mean: 0.24461262832752362, std: 0.03148969218468906}
+    pre: {mean: 0.2681865857864902, std: 0.03868323384424809}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: 0.0, std: 0.0001}
+      m00: {weight: 1.0, bias: -1.877607276014524e-06, std: 0.0001}
     postcondition:
-      m16: [0.15064861777265992, 0.3385766388823873]
+      m00: [0.15094530427119174, 0.38542411208723665]
   kettle_hand_distance:
-    pre: {mean: 0.32056850587876845, std: 0.06368148818266448}
+    pre: {mean: 0.32062604340893763, std: 0.02460733221676471}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: 1.1557985156253534e-08, std: 0.0001}
+      m00: {weight: 1.0, bias: -9.033727619448381e-07, std: 0.0001}
     postcondition:
-      m16: [0.13054609767310058, 0.5105909372004067]
+      m00: [0.24604593469501682, 0.3952043453773346]

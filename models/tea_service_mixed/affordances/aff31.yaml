@@ -1,19 +1,19 @@
 format: skilligent.affordance/1
 name: aff31
-action: m19
-actions: [m19]
+action: m06
+actions: [m06]
 action_prior: [1.0]
 cluster:
-  pattern: 000-00000+00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 5
-  primitives: {m19: 5}
+  pattern: -00+00+0--00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 4
+  primitives: {m06: 4}
   fixed:
-    m19: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_kettle_distance, cup_hand_distance, kettle_hand_distance]
+    m06: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_hand_distance, cup_kettle_distance,
+      cup_kettle_horizontal_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,172 +106,201 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.014835839263844106, std: 0.0015498882480697656}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.43351052295680526, std: 0.0661767859798478}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m19: {weight: 1.0, bias: -0.0017952608451197755, std: 0.0015498882480697656}
+      m06: {weight: 0.7729770696998473, bias: 0.03368491993747304, std: 0.003031025523370934}
     postcondition:
-      m19: [0.007020252880357634, 0.019060903957091025]
+      m06: [0.21330597582034033, 0.5242512514930051]
   teabag_contact:
-    pre: [0.14285714285714285, 0.8571428571428571]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m19:
-      - [0.9900990099009901, 0.009900990099009901]
-      - [0.0016638935108153079, 0.9983361064891847]
-    postcondition: {m19: 1}
+      m06:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m06: 0}
   teabag_weight:
-    pre: [0.14285714285714285, 0.8571428571428571]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m19:
-      - [0.9900990099009901, 0.009900990099009901]
-      - [0.0016638935108153079, 0.9983361064891847]
-    postcondition: {m19: 1}
+      m06:
+      - [0.9980039920159681, 0.0019960079840319364]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m06: 0}
   cup_distance:
-    pre: {mean: 0.1074842596925822, std: 0.0041880076743091065}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.16743184962271895, std: 0.0015881129394689382}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m19: {weight: 1.0, bias: -0.02702520935973829, std: 0.002533132442074223}
+      m06: {weight: 1.0, bias: 0.03189965283936141, std: 0.001571591942086076}
     postcondition:
-      m19: [0.07265744146855548, 0.08826065919713237]
+      m06: [0.19443736768619094, 0.2042256372379698]
   cup_contact:
-    pre: [0.8571428571428571, 0.14285714285714285]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m19:
-      - [0.9983361064891847, 0.0016638935108153079]
+      m06:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m19: 0}
+    postcondition: {m06: 0}
   cup_weight:
-    pre: [0.6666666666666666, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111]
+    pre: [0.5555555555555556, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
-      m19:
-      - [0.9950248756218907, 0.0016583747927031512, 0.0016583747927031512, 0.0016583747927031512]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m19: 0}
+      m06:
+      - [0.9920634920634922, 0.0019841269841269845, 0.0019841269841269845, 0.0019841269841269845, 0.0019841269841269845]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m06: 0}
   kettle_distance:
-    pre: {mean: 0.24265767597695292, std: 0.02205128853243894}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.011969520990047725, std: 0.0006798201127340255}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m19: {weight: 0.9981164843162518, bias: -0.0032849161256468806, std: 0.0011288154745483449}
+      m06: {weight: 1.0, bias: 0.0034700267770819966, std: 0.0006798201127340255}
     postcondition:
-      m19: [0.17309604066856787, 0.30473537995707534]
+      m06: [0.013313868896491344, 0.0175652266377681]
   kettle_contact:
-    pre: [0.8571428571428571, 0.14285714285714285]
+    pre: [0.16666666666666666, 0.8333333333333334]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m19:
-      - [0.9983361064891847, 0.0016638935108153079]
-      - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m19: 0}
+      m06:
+      - [0.9900990099009901, 0.009900990099009901]
+      - [0.0019960079840319364, 0.9980039920159681]
+    postcondition: {m06: 1}
   kettle_weight:
-    pre: [0.6666666666666666, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111]
+    pre: [0.125, 0.125, 0.125, 0.625]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m19:
-      - [0.9950248756218907, 0.0016583747927031512, 0.0016583747927031512, 0.0016583747927031512]
+      m06:
+      - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m19: 0}
+      - [0.001988071570576541, 0.001988071570576541, 0.7972166998011929, 0.1988071570576541]
+    postcondition: {m06: 2}
   hand_distance:
-    pre: {mean: 0.23213812783335222, std: 0.021304987866800566}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.2434206785202949, std: 0.026465103180815318}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m19: {weight: 0.977339559156512, bias: 0.014272601206687597, std: 0.0017263166711147682}
+      m06: {weight: 0.6386500755282147, bias: 0.05681328925123582, std: 0.018190392053078756}
     postcondition:
-      m19: [0.17876235853271377, 0.3035383949207945]
+      m06: [0.1366937143898908, 0.28785413355681205]
   hand_contact:
-    pre: [0.8571428571428571, 0.14285714285714285]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m19:
-      - [0.9983361064891847, 0.0016638935108153079]
+      m06:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m19: 0}
+    postcondition: {m06: 0}
   hand_weight:
-    pre: [0.8571428571428571, 0.14285714285714285]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m19:
-      - [0.9983361064891847, 0.0016638935108153079]
+      m06:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m19: 0}
+    postcondition: {m06: 0}
   teabag_cup_distance:
-    pre: {mean: 0.10093706099373397, std: 0.003998285011560417}
+    pre: {mean: 0.29276172946443924, std: 0.07148157402917608}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: -0.027025462098048524, std: 0.0028412715278819224}
+      m06: {weight: 1.0, bias: -1.837113069134977e-05, std: 0.0001}
     postcondition:
-      m19: [0.06748687590092876, 0.08033632189044214]
+      m06: [0.07610193818660294, 0.5093847784808928]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.28891702069569253, std: 0.072594706265471}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 1.0, bias: -1.8645450956839005e-05, std: 0.0001}
+    postcondition:
+      m06: [0.06888285240805556, 0.5089138980814157]
   teabag_kettle_distance:
-    pre: {mean: 0.22900498660635335, std: 0.02216898278106515}
+    pre: {mean: 0.4287717037385496, std: 0.06873088550400203}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: -0.0009516566714482422, std: 0.002078454268711677}
+      m06: {weight: 0.7796638380574648, bias: 0.03261259468865024, std: 0.00364547430432667}
     postcondition:
-      m19: [0.16629034746634022, 0.2898163124034701]
+      m06: [0.2041262589281867, 0.5296945148235854]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.3965730545000552, std: 0.07502000099469522}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 0.9613860574104075, bias: -0.10008738624856096, std: 0.0023188029963951903}
+    postcondition:
+      m06: [0.06247248570247654, 0.4998723524824229]
   teabag_hand_distance:
-    pre: {mean: 0.23303381452128327, std: 0.0205086569323711}
+    pre: {mean: 0.41190045910107803, std: 0.029792393517555322}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: 0.009921672332175353, std: 0.0011745985898669977}
+      m06: {weight: 1.0, bias: -8.250394175027265e-06, std: 0.0001}
     postcondition:
-      m19: [0.18372473559135455, 0.30218623811556267]
+      m06: [0.32160306681260986, 0.5021813506011962]
   cup_kettle_distance:
-    pre: {mean: 0.24733829312837918, std: 0.01997311260863292}
+    pre: {mean: 0.15863164945154978, std: 0.0025610129679860157}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: 4.5151725591718875e-08, std: 0.0001}
+      m06: {weight: 0.0, bias: 0.18618967017042476, std: 0.0003061825887603387}
     postcondition:
-      m19: [0.1877388689030986, 0.306937807657111]
+      m06: [0.18516750741781732, 0.1872118329230322]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.10931643705457719, std: 0.0038674017917036357}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 0.0, bias: 0.008000367176303848, std: 0.0031363562994091176}
+    postcondition:
+      m06: [-0.0015147696925655197, 0.017515504045173214]
   cup_hand_distance:
-    pre: {mean: 0.2810598643878342, std: 0.017677645262228488}
+    pre: {mean: 0.2496810728735426, std: 0.028750570958131383}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: 1.6061117114052336e-08, std: 0.0001}
+      m06: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m19: [0.22830990253133354, 0.33380985836656896]
+      m06: [0.16254505838557332, 0.3368170873615119]
   kettle_hand_distance:
-    pre: {mean: 0.3313324610460358, std: 0.017652167246776825}
+    pre: {mean: 0.24363543788999786, std: 0.02713508081765895}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: -8.390188073192917e-08, std: 0.0001}
+      m06: {weight: 0.7103719888959302, bias: 0.03574128209181186, std: 0.01749682556112387}
     postcondition:
-      m19: [0.2786587441927893, 0.38400601009552077]
+      m06: [0.12991348280207152, 0.28771266254044947]

@@ -1,19 +1,18 @@
 format: skilligent.affordance/1
 name: aff36
-action: m15
-actions: [m15]
+action: m17
+actions: [m17]
 action_prior: [1.0]
 cluster:
-  pattern: -00000000+00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 11
-  primitives: {m15: 11}
+  pattern: 00++00-00-00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 19
+  primitives: {m17: 19}
   fixed:
-    m15: [teabag_distance, kettle_distance, teabag_kettle_distance, teabag_hand_distance, cup_kettle_distance,
-      cup_hand_distance]
+    m17: [teabag_distance, kettle_distance, teabag_cup_horizontal_distance, teabag_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +21,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +39,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +49,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +71,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,172 +105,201 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.02801994195401025, std: 0.0015498882480697656}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.008448182728285833, std: 0.0016902735538046332}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m15: {weight: 1.0, bias: -0.018164681235122344, std: 0.0015498882480697656}
+      m17: {weight: 1.0, bias: 0.0017947300279031074, std: 0.0023698498505316553}
     postcondition:
-      m15: [0.003369230781737411, 0.016341290656038388]
+      m17: [0.0016150300498250208, 0.01887079546255286]
   teabag_contact:
-    pre: [0.9230769230769231, 0.07692307692307693]
+    pre: [0.047619047619047616, 0.9523809523809523]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m15:
-      - [0.9991673605328892, 0.0008326394671107411]
-      - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m15: 0}
+      m17:
+      - [0.9900990099009901, 0.009900990099009901]
+      - [0.0004997501249375312, 0.9995002498750624]
+    postcondition: {m17: 1}
   teabag_weight:
-    pre: [0.9230769230769231, 0.07692307692307693]
+    pre: [0.9523809523809523, 0.047619047619047616]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m15:
-      - [0.9991673605328892, 0.0008326394671107411]
+      m17:
+      - [0.04997501249375313, 0.9500249875062469]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m15: 0}
+    postcondition: {m17: 1}
   cup_distance:
-    pre: {mean: 0.2414912809256305, std: 0.07064764315232541}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.25939510353890094, std: 0.05544188500027989}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m15: {weight: 0.9973028087085267, bias: 0.0031483616993888334, std: 0.0017112388178434773}
+      m17: {weight: 0.9736034794179815, bias: 0.01774827791931533, std: 0.003193159679891479}
     postcondition:
-      m15: [0.03368528830143494, 0.45429130058884515]
+      m17: [0.10627738031151077, 0.43431512622604274]
   cup_contact:
-    pre: [0.9230769230769231, 0.07692307692307693]
+    pre: [0.9523809523809523, 0.047619047619047616]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m15:
-      - [0.9991673605328892, 0.0008326394671107411]
+      m17:
+      - [0.9995002498750624, 0.0004997501249375312]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m15: 0}
+    postcondition: {m17: 0}
   cup_weight:
-    pre: [0.8, 0.06666666666666667, 0.06666666666666667, 0.06666666666666667]
+    pre: [0.8333333333333334, 0.041666666666666664, 0.041666666666666664, 0.041666666666666664, 0.041666666666666664]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
-      m15:
-      - [0.9975062344139651, 0.0008312551953449709, 0.0008312551953449709, 0.0008312551953449709]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m15: 0}
+      m17:
+      - [0.9980039920159678, 0.0004990019960079839, 0.0004990019960079839, 0.0004990019960079839, 0.0004990019960079839]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m17: 0}
   kettle_distance:
-    pre: {mean: 0.4617752195839156, std: 0.054680276829066427}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.5039237451239265, std: 0.06599555346525758}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m15: {weight: 0.9979356814189704, bias: 0.004943216558635288, std: 0.0011288154745483449}
+      m17: {weight: 1.0, bias: -0.013951772251581595, std: 0.0014669500254923674}
     postcondition:
-      m15: [0.3029010881452937, 0.6286292818077158]
+      m17: [0.28812951051323576, 0.691814435231454]
   kettle_contact:
-    pre: [0.9230769230769231, 0.07692307692307693]
+    pre: [0.9523809523809523, 0.047619047619047616]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m15:
-      - [0.9991673605328892, 0.0008326394671107411]
+      m17:
+      - [0.9995002498750624, 0.0004997501249375312]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m15: 0}
+    postcondition: {m17: 0}
   kettle_weight:
-    pre: [0.8, 0.06666666666666667, 0.06666666666666667, 0.06666666666666667]
+    pre: [0.8695652173913043, 0.043478260869565216, 0.043478260869565216, 0.043478260869565216]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m15:
-      - [0.9975062344139651, 0.0008312551953449709, 0.0008312551953449709, 0.0008312551953449709]
+      m17:
+      - [0.9985022466300547, 0.0004992511233150274, 0.0004992511233150274, 0.0004992511233150274]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m15: 0}
+    postcondition: {m17: 0}
   hand_distance:
-    pre: {mean: 0.4175581131610109, std: 0.050388836555482715}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.4293191207371974, std: 0.04367140360540632}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m15: {weight: 0.9789981372584812, bias: 0.01753044088578701, std: 0.0017263166711147682}
+      m17: {weight: 1.0, bias: -0.044594669818641006, std: 0.008121266509443769}
     postcondition:
-      m15: [0.27901138850437024, 0.5736267232307954]
+      m17: [0.23230764769628873, 0.537141254140824]
   hand_contact:
-    pre: [0.9230769230769231, 0.07692307692307693]
+    pre: [0.9523809523809523, 0.047619047619047616]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m15:
-      - [0.9991673605328892, 0.0008326394671107411]
+      m17:
+      - [0.9995002498750624, 0.0004997501249375312]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m15: 0}
+    postcondition: {m17: 0}
   hand_weight:
-    pre: [0.9230769230769231, 0.07692307692307693]
+    pre: [0.9523809523809523, 0.047619047619047616]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m15:
-      - [0.9991673605328892, 0.0008326394671107411]
+      m17:
+      - [0.9995002498750624, 0.0004997501249375312]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m15: 0}
+    postcondition: {m17: 0}
   teabag_cup_distance:
-    pre: {mean: 0.2461052935960317, std: 0.06917161264919869}
+    pre: {mean: 0.2612473541451325, std: 0.05569426655873223}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: 6.059117324037027e-10, std: 0.0001}
+      m17: {weight: 1.0, bias: 0.009467146191869745, std: 0.007144892336742263}
     postcondition:
-      m15: [0.03970073182478562, 0.4525098565791013]
+      m17: [0.10678292273896853, 0.43464607793503607]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.2569339570177018, std: 0.05663748451743983}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m17: {weight: 1.0, bias: -0.0014917099874635982, std: 0.005931133350711452}
+    postcondition:
+      m17: [0.090343701083026, 0.4205407929774504]
   teabag_kettle_distance:
-    pre: {mean: 0.46827199706763767, std: 0.053623965487210684}
+    pre: {mean: 0.5059240938797399, std: 0.06619371052614924}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: -5.485127044488084e-09, std: 0.0001}
+      m17: {weight: 1.0, bias: -0.013298799802961862, std: 0.005719954083095403}
     postcondition:
-      m15: [0.3082607023710512, 0.6282832807939702]
+      m17: [0.2919476391545498, 0.6933029489990062]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.4933346107213625, std: 0.06787963531732885}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m17: {weight: 1.0, bias: -0.001400190288003624, std: 0.006010559161503149}
+    postcondition:
+      m17: [0.2920185066636132, 0.6918503342031045]
   teabag_hand_distance:
-    pre: {mean: 0.43146564929792786, std: 0.048933116419226555}
+    pre: {mean: 0.43330475910805955, std: 0.04359599078639623}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: 1.4725327876244617e-09, std: 0.0001}
+      m17: {weight: 1.0, bias: -0.0446749858587204, std: 0.008615238391523655}
     postcondition:
-      m15: [0.28545157032423, 0.5774797312166913]
+      m17: [0.23535837294361364, 0.5419011735550647]
   cup_kettle_distance:
-    pre: {mean: 0.23137571178596453, std: 0.01891706572042381}
+    pre: {mean: 0.2579838147581074, std: 0.037680997106575714}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: -3.4920013597899476e-09, std: 0.0001}
+      m17: {weight: 1.0, bias: 7.828185015417389e-10, std: 0.0001}
     postcondition:
-      m15: [0.17492742634632746, 0.2878239902415989]
+      m17: [0.1437821088067111, 0.37218552227514073]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.24949885267384442, std: 0.03879906218605749}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m17: {weight: 1.0, bias: 9.694943400715884e-10, std: 0.0001}
+    postcondition:
+      m17: [0.13190859439185887, 0.36708911289481866]
   cup_hand_distance:
-    pre: {mean: 0.2837882101191474, std: 0.024871006802951148}
+    pre: {mean: 0.2588653967517128, std: 0.03718555818833471}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: 0.0, std: 0.0001}
+      m17: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m15: [0.2095738723494908, 0.35800254788880403]
+      m17: [0.1461652539078892, 0.37156553959553634]
   kettle_hand_distance:
-    pre: {mean: 0.3270572244390173, std: 0.0468806261879151}
+    pre: {mean: 0.3337113169671638, std: 0.04273361979685034}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: 5.460075871231076e-09, std: 0.0001}
+      m17: {weight: 1.0, bias: 1.9846204483902296e-08, std: 0.0001}
     postcondition:
-      m15: [0.1871676488456972, 0.4669468109524893]
+      m17: [0.2041965086938439, 0.4632261649328926]

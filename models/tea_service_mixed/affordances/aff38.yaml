@@ -4,16 +4,16 @@ action: m26
 actions: [m26]
 action_prior: [1.0]
 cluster:
-  pattern: 000+00+00-00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 21
-  primitives: {m26: 21}
+  pattern: 000000+00-00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 19
+  primitives: {m26: 18, m23: 1}
   fixed:
-    m26: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_hand_distance]
+    m26: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance, cup_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,94 +106,102 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.03604708463098599, std: 0.010950205027960559}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.04226705684402798, std: 0.011866425561387388}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m26: {weight: 0.9895083973614527, bias: 0.0022524413277753828, std: 0.0015498882480697656}
+      m26: {weight: 0.9564944494219725, bias: 0.0019721599198188767, std: 0.0016902735538046332}
     postcondition:
-      m26: [0.005131791008702057, 0.0707108775323679]
+      m26: [0.007574513966296666, 0.07722621640277258]
   teabag_contact:
-    pre: [0.9565217391304348, 0.043478260869565216]
+    pre: [0.95, 0.05]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m26:
-      - [0.999545661063153, 0.00045433893684688776]
+      - [0.9994739610731194, 0.0005260389268805891]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m26: 0}
   teabag_weight:
-    pre: [0.9565217391304348, 0.043478260869565216]
+    pre: [0.95, 0.05]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m26:
-      - [0.999545661063153, 0.00045433893684688776]
+      - [0.9994739610731194, 0.0005260389268805891]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m26: 0}
   cup_distance:
-    pre: {mean: 0.0017563835435408643, std: 0.0017112388178434773}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.005390982159282825, std: 0.011535410859697594}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m26: {weight: 1.0, bias: 0.010873837269983973, std: 0.0017112388178434773}
+      m26: {weight: 0.9057422722527136, bias: 0.002311396224180832, std: 0.001571591942086076}
     postcondition:
-      m26: [0.006636686087465213, 0.018623755539584466]
+      m26: [-0.025493747593149613, 0.039882220902756615]
   cup_contact:
-    pre: [0.043478260869565216, 0.9565217391304348]
+    pre: [0.05, 0.95]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m26:
       - [0.9900990099009901, 0.009900990099009901]
-      - [0.00045433893684688776, 0.999545661063153]
+      - [0.0005260389268805891, 0.9994739610731194]
     postcondition: {m26: 1}
   cup_weight:
-    pre: [0.04, 0.04, 0.88, 0.04]
+    pre: [0.043478260869565216, 0.043478260869565216, 0.782608695652174, 0.08695652173913043, 0.043478260869565216]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m26:
-      - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.00045392646391284613, 0.00045392646391284613, 0.9986382206082615, 0.00045392646391284613]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.0005543237250554323, 0.0005543237250554323, 0.9977827050997781, 0.0005543237250554323, 0.0005543237250554323]
+      - [0.004901960784313726, 0.004901960784313726, 0.004901960784313726, 0.9803921568627453, 0.004901960784313726]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m26: 2}
   kettle_distance:
-    pre: {mean: 0.22535857465210563, std: 0.003138290234005026}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.2252849451114083, std: 0.004569114008903253}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m26: {weight: 1.0, bias: 0.09852274630967595, std: 0.04267946162525379}
+      m26: {weight: 0.33371706532760853, bias: 0.26468581021037446, std: 0.03738341145746825}
     postcondition:
-      m26: [0.19427034707624752, 0.4534922948473156]
+      m26: [0.22643622717874795, 0.45329825473214197]
   kettle_contact:
-    pre: [0.9565217391304348, 0.043478260869565216]
+    pre: [0.95, 0.05]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m26:
-      - [0.999545661063153, 0.00045433893684688776]
+      - [0.9994739610731194, 0.0005260389268805891]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m26: 0}
   kettle_weight:
-    pre: [0.88, 0.04, 0.04, 0.04]
+    pre: [0.8636363636363636, 0.045454545454545456, 0.045454545454545456, 0.045454545454545456]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
@@ -195,77 +209,98 @@ cpds:
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
       m26:
-      - [0.9986382206082612, 0.000453926463912846, 0.000453926463912846, 0.000453926463912846]
+      - [0.9984235417761427, 0.0005254860746190225, 0.0005254860746190225, 0.0005254860746190225]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m26: 0}
   hand_distance:
-    pre: {mean: 0.25431461966952085, std: 0.032878038999752494}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.23477474519687414, std: 0.036608728533057674}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m26: {weight: 0.0, bias: 0.12601545492212682, std: 0.0017263166711147682}
+      m26: {weight: 0.0, bias: 0.1200208514910842, std: 0.018742001388824984}
     postcondition:
-      m26: [0.12027095840722984, 0.1317599514370238]
+      m26: [0.06278925273965781, 0.17725245024251057]
   hand_contact:
-    pre: [0.9565217391304348, 0.043478260869565216]
+    pre: [0.95, 0.05]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m26:
-      - [0.999545661063153, 0.00045433893684688776]
+      - [0.9994739610731194, 0.0005260389268805891]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m26: 0}
   hand_weight:
-    pre: [0.9565217391304348, 0.043478260869565216]
+    pre: [0.95, 0.05]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m26:
-      - [0.999545661063153, 0.00045433893684688776]
+      - [0.9994739610731194, 0.0005260389268805891]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m26: 0}
   teabag_cup_distance:
-    pre: {mean: 0.035304980539894795, std: 0.009985435490316424}
+    pre: {mean: 0.038634772970128635, std: 0.005979713249088506}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m26: {weight: 1.0, bias: -0.00041181512194083406, std: 0.0012103171392150009}
+      m26: {weight: 1.0, bias: 0.00015053225824918255, std: 0.00035556627825713416}
     postcondition:
-      m26: [0.002509664891173026, 0.06727666594473491]
+      m26: [0.021047500765916757, 0.056523109690838874]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.003349863296309918, std: 0.004414400125230963}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m26: {weight: 1.0, bias: 0.00023720835258941354, std: 0.0007706045639973324}
+    postcondition:
+      m26: [-0.010281814289979312, 0.017455957587777977]
   teabag_kettle_distance:
-    pre: {mean: 0.23558623764507192, std: 0.00923857001741221}
+    pre: {mean: 0.2378814109222722, std: 0.009299758857109737}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m26: {weight: 0.0, bias: 0.30252458292404255, std: 0.05327182860247358}
+      m26: {weight: 0.0, bias: 0.3172208284649376, std: 0.03547302050563344}
     postcondition:
-      m26: [0.14356377015354704, 0.46148539569453806]
+      m26: [0.20971049414435916, 0.42473116278551604]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.21762510112143713, std: 0.008381969991633447}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m26: {weight: 0.0, bias: 0.2731330007312253, std: 0.04007856334212045}
+    postcondition:
+      m26: [0.15166456457759475, 0.3946014368848559]
   teabag_hand_distance:
-    pre: {mean: 0.2721671923671587, std: 0.03399539147295864}
+    pre: {mean: 0.2602671737277668, std: 0.038006246696895486}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m26: {weight: 0.0, bias: 0.09606704850672491, std: 0.02175138273294134}
+      m26: {weight: 0.0, bias: 0.0823033252920706, std: 0.023230134593922872}
     postcondition:
-      m26: [0.031160728133138152, 0.16097336888031166]
+      m26: [0.011897537078882886, 0.15270911350525831]
   cup_kettle_distance:
-    pre: {mean: 0.2251490566099793, std: 0.0034312387228686283}
+    pre: {mean: 0.2249094208015874, std: 0.008910305364175319}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m26: {weight: 1.0, bias: 0.09460269216277095, std: 0.046143518575860354}
+      m26: {weight: 1.0, bias: 0.11199353058872268, std: 0.03412186053095859}
     postcondition:
-      m26: [0.18026038455450352, 0.45924311299099696]
+      m26: [0.22534863032120447, 0.4484572724594157]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.2171431227957418, std: 0.009033878432206757}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m26: {weight: 1.0, bias: 0.05611621244511776, std: 0.03937516017539444}
+    postcondition:
+      m26: [0.1475917526818028, 0.3989269177999163]
   cup_hand_distance:
-    pre: {mean: 0.25503702857004307, std: 0.03310373307890613}
+    pre: {mean: 0.23672887191538225, std: 0.034927199764357514}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m26: {weight: 0.0, bias: 0.12531704249558148, std: 0.0008403580313994994}
+      m26: {weight: 0.0, bias: 0.11776462251536593, std: 0.018238542985057248}
     postcondition:
-      m26: [0.12277419949620365, 0.1278598854949593]
+      m26: [0.062486690476993276, 0.17304255455373857]
   kettle_hand_distance:
-    pre: {mean: 0.26826064974687397, std: 0.04916655753566025}
+    pre: {mean: 0.28951262274146905, std: 0.04107386511901298}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m26: {weight: 1.0, bias: 5.355075053366177e-08, std: 0.0001}
+      m26: {weight: 1.0, bias: 6.511716422093657e-08, std: 0.0001}
     postcondition:
-      m26: [0.12155008208630583, 0.41497132450894314]
+      m26: [0.16502813215980666, 0.41399724355745976]

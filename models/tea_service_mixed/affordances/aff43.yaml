@@ -4,16 +4,16 @@ action: m17
 actions: [m17]
 action_prior: [1.0]
 cluster:
-  pattern: 00+000-00-00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 19
-  primitives: {m17: 19}
+  pattern: 00+000-00-00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 20
+  primitives: {m17: 20}
   fixed:
-    m17: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance]
+    m17: [teabag_distance, kettle_distance, hand_distance, teabag_cup_horizontal_distance, teabag_kettle_distance,
+      teabag_kettle_horizontal_distance, teabag_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,94 +106,102 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.007796405640165152, std: 0.0015498882480697656}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.00779738659328503, std: 0.0016902735538046332}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m17: {weight: 1.0, bias: 0.0021301858477080294, std: 0.0017110961257040102}
+      m17: {weight: 1.0, bias: 0.002849832043807346, std: 0.0017286324051417785}
     postcondition:
-      m17: [0.0016799000330037592, 0.018173282942742605]
+      m17: [0.001614383624345515, 0.019680053649839234]
   teabag_contact:
-    pre: [0.047619047619047616, 0.9523809523809523]
+    pre: [0.045454545454545456, 0.9545454545454546]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m17:
       - [0.9900990099009901, 0.009900990099009901]
-      - [0.0004997501249375312, 0.9995002498750624]
+      - [0.00047596382674916705, 0.9995240361732508]
     postcondition: {m17: 1}
   teabag_weight:
-    pre: [0.9523809523809523, 0.047619047619047616]
+    pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m17:
-      - [0.04997501249375313, 0.9500249875062469]
+      - [0.04759638267491671, 0.9524036173250833]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m17: 1}
   cup_distance:
-    pre: {mean: 0.29115564742173, std: 0.05513706902238136}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.2991266344594175, std: 0.05060052054805874}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m17: {weight: 0.9803720468579524, bias: 0.0082608449984253, std: 0.0017112388178434773}
+      m17: {weight: 0.9855541987208468, bias: 0.006563006926497028, std: 0.001571591942086076}
     postcondition:
-      m17: [0.13222718068439093, 0.4551762253466472]
+      m17: [0.15004106167064613, 0.45269597326377753]
   cup_contact:
-    pre: [0.9523809523809523, 0.047619047619047616]
+    pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m17:
-      - [0.9995002498750624, 0.0004997501249375312]
+      - [0.9995240361732508, 0.00047596382674916705]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m17: 0}
   cup_weight:
-    pre: [0.8695652173913043, 0.043478260869565216, 0.043478260869565216, 0.043478260869565216]
+    pre: [0.84, 0.04, 0.04, 0.04, 0.04]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m17:
-      - [0.9985022466300547, 0.0004992511233150274, 0.0004992511233150274, 0.0004992511233150274]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9980988593155891, 0.0004752851711026615, 0.0004752851711026615, 0.0004752851711026615, 0.0004752851711026615]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m17: 0}
   kettle_distance:
-    pre: {mean: 0.5146043702654035, std: 0.04754014169978084}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.5201570799430318, std: 0.04457079620164418}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m17: {weight: 1.0, bias: -0.016297648556527294, std: 0.0016065260356890889}
+      m17: {weight: 1.0, bias: -0.016399620937903536, std: 0.0018183342002874203}
     postcondition:
-      m17: [0.35544148661239416, 0.6411719568053584]
+      m17: [0.3671551713635612, 0.6403597466466955]
   kettle_contact:
-    pre: [0.9523809523809523, 0.047619047619047616]
+    pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m17:
-      - [0.9995002498750624, 0.0004997501249375312]
+      - [0.9995240361732508, 0.00047596382674916705]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m17: 0}
   kettle_weight:
-    pre: [0.8695652173913043, 0.043478260869565216, 0.043478260869565216, 0.043478260869565216]
+    pre: [0.875, 0.041666666666666664, 0.041666666666666664, 0.041666666666666664]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
@@ -195,77 +209,98 @@ cpds:
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
       m17:
-      - [0.9985022466300547, 0.0004992511233150274, 0.0004992511233150274, 0.0004992511233150274]
+      - [0.998573466476462, 0.00047551117451260095, 0.00047551117451260095, 0.00047551117451260095]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m17: 0}
   hand_distance:
-    pre: {mean: 0.4403974308557993, std: 0.03746794394278851}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.44531484474927413, std: 0.03468294159618698}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m17: {weight: 1.0, bias: -0.0388394076978586, std: 0.006642586653142093}
+      m17: {weight: 1.0, bias: -0.03825993330768908, std: 0.0061089647843955795}
     postcondition:
-      m17: [0.2727069200111315, 0.5304091263047499]
+      m17: [0.2865303039951921, 0.527579518887978]
   hand_contact:
-    pre: [0.9523809523809523, 0.047619047619047616]
+    pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m17:
-      - [0.9995002498750624, 0.0004997501249375312]
+      - [0.9995240361732508, 0.00047596382674916705]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m17: 0}
   hand_weight:
-    pre: [0.9523809523809523, 0.047619047619047616]
+    pre: [0.9545454545454546, 0.045454545454545456]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m17:
-      - [0.9995002498750624, 0.0004997501249375312]
+      - [0.9995240361732508, 0.00047596382674916705]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m17: 0}
   teabag_cup_distance:
-    pre: {mean: 0.29187159813053887, std: 0.054786085434648905}
+    pre: {mean: 0.2999508895227464, std: 0.05043094026559011}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m17: {weight: 1.0, bias: 0.002540580752291961, std: 0.005482535631934616}
+      m17: {weight: 1.0, bias: 0.0038326667326435567, std: 0.005630960102322808}
     postcondition:
-      m17: [0.13521650680581335, 0.45360785095984835]
+      m17: [0.1552139250192675, 0.4523531874915124]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.29627267218665726, std: 0.05115503684760515}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m17: {weight: 1.0, bias: -0.0016158236337359064, std: 0.006111277115154579}
+    postcondition:
+      m17: [0.14577766546595208, 0.44353603163989064]
   teabag_kettle_distance:
-    pre: {mean: 0.5156617483067825, std: 0.04740816512393007}
+    pre: {mean: 0.5213687700477552, std: 0.044555083989282956}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m17: {weight: 1.0, bias: -0.014793921176954305, std: 0.00564624059617378}
+      m17: {weight: 1.0, bias: -0.01330182201595046, std: 0.005706362045291009}
     postcondition:
-      m17: [0.3595470080478253, 0.6421886462118309]
+      m17: [0.3746856240341989, 0.6414482720294103]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.5093038679030487, std: 0.04568450269048085}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m17: {weight: 1.0, bias: -0.0013986829188905342, std: 0.006091321355412441}
+    postcondition:
+      m17: [0.3744772666803558, 0.6413331032879606]
   teabag_hand_distance:
-    pre: {mean: 0.4432342224427575, std: 0.036754766964408644}
+    pre: {mean: 0.44814948949958416, std: 0.03415251180325053}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m17: {weight: 1.0, bias: -0.038162350864252334, std: 0.0072335744632266484}
+      m17: {weight: 1.0, bias: -0.036388866257189276, std: 0.0067111776450250625}
     postcondition:
-      m17: [0.27899289634135616, 0.5311508468156542]
+      m17: [0.2924785413662827, 0.531042705118507]
   cup_kettle_distance:
-    pre: {mean: 0.24095351478653382, std: 0.03279177528563766}
+    pre: {mean: 0.2383155325880802, std: 0.03256687556147099}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m17: {weight: 1.0, bias: 2.152076202916201e-09, std: 0.0001}
+      m17: {weight: 1.0, bias: 5.1694120539735876e-09, std: 0.0001}
     postcondition:
-      m17: [0.14310417312510837, 0.33880286075211163]
+      m17: [0.13961335870206054, 0.3370177168129241]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.22912697750604977, std: 0.03368166323000647}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m17: {weight: 1.0, bias: 5.395247364148315e-09, std: 0.0001}
+    postcondition:
+      m17: [0.12704618882498098, 0.3312077769776133]
   cup_hand_distance:
-    pre: {mean: 0.24874957169421985, std: 0.030122837732896715}
+    pre: {mean: 0.24733940273394425, std: 0.03267453903787804}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
       m17: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m17: [0.15886415932885595, 0.33863498405958375]
+      m17: [0.14831092698334314, 0.34636787848454537]
   kettle_hand_distance:
-    pre: {mean: 0.32413218605319316, std: 0.06191621386079824}
+    pre: {mean: 0.32117821800600976, std: 0.06403765276406664}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m17: {weight: 1.0, bias: 1.621103236005897e-08, std: 0.0001}
+      m17: {weight: 1.0, bias: 1.5818778725806836e-08, std: 0.0001}
     postcondition:
-      m17: [0.13937729059725704, 0.5088871139311941]
+      m17: [0.12709652585435147, 0.5152599417952255]

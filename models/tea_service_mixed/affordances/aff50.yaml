@@ -4,16 +4,16 @@ action: m19
 actions: [m19]
 action_prior: [1.0]
 cluster:
-  pattern: 000-00-00000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 25
-  primitives: {m19: 25}
+  pattern: 000-00-00000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 27
+  primitives: {m19: 27}
   fixed:
-    m19: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance]
+    m19: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,94 +106,102 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.014803020629100865, std: 0.0015498882480697656}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.014757641951478164, std: 0.0016902735538046332}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m19: {weight: 1.0, bias: -0.0011633720679461424, std: 0.0015498882480697656}
+      m19: {weight: 1.0, bias: -0.0014673763154497287, std: 0.0016902735538046332}
     postcondition:
-      m19: [0.0079670825194651, 0.01931221460284435]
+      m19: [0.0069343547596117374, 0.019646176512445133]
   teabag_contact:
-    pre: [0.037037037037037035, 0.9629629629629629]
+    pre: [0.034482758620689655, 0.9655172413793104]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m19:
       - [0.9900990099009901, 0.009900990099009901]
-      - [0.00038446751249519417, 0.9996155324875048]
+      - [0.00035701535166012135, 0.9996429846483398]
     postcondition: {m19: 1}
   teabag_weight:
-    pre: [0.037037037037037035, 0.9629629629629629]
+    pre: [0.034482758620689655, 0.9655172413793104]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m19:
       - [0.9900990099009901, 0.009900990099009901]
-      - [0.00038446751249519417, 0.9996155324875048]
+      - [0.00035701535166012135, 0.9996429846483398]
     postcondition: {m19: 1}
   cup_distance:
-    pre: {mean: 0.11626457572178221, std: 0.005186075835622659}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.11637683126963883, std: 0.005420156844602998}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m19: {weight: 1.0, bias: -0.029761850798327907, std: 0.0017112388178434773}
+      m19: {weight: 0.9787200638437027, bias: -0.027038867121949577, std: 0.001571591942086076}
     postcondition:
-      m19: [0.07017685658028382, 0.10282859326662484]
+      m19: [0.06982048914682928, 0.10390245606956902]
   cup_contact:
-    pre: [0.9629629629629629, 0.037037037037037035]
+    pre: [0.9655172413793104, 0.034482758620689655]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m19:
-      - [0.9996155324875048, 0.00038446751249519417]
+      - [0.9996429846483398, 0.00035701535166012135]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m19: 0}
   cup_weight:
-    pre: [0.896551724137931, 0.034482758620689655, 0.034482758620689655, 0.034482758620689655]
+    pre: [0.875, 0.03125, 0.03125, 0.03125, 0.03125]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m19:
-      - [0.9988474836726852, 0.00038417210910487895, 0.00038417210910487895, 0.00038417210910487895]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.998573466476462, 0.0003566333808844507, 0.0003566333808844507, 0.0003566333808844507, 0.0003566333808844507]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m19: 0}
   kettle_distance:
-    pre: {mean: 0.23849540782147932, std: 0.034288275375092346}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.2425579738497243, std: 0.03864238530236798}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m19: {weight: 1.0, bias: -0.009034456563902837, std: 0.002710806454560741}
+      m19: {weight: 1.0, bias: -0.008304324927104999, std: 0.0028021554967606584}
     postcondition:
-      m19: [0.12282826072096664, 0.3360936417941864]
+      m19: [0.11318429705226854, 0.3553230007929701]
   kettle_contact:
-    pre: [0.9629629629629629, 0.037037037037037035]
+    pre: [0.9655172413793104, 0.034482758620689655]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m19:
-      - [0.9996155324875048, 0.00038446751249519417]
+      - [0.9996429846483398, 0.00035701535166012135]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m19: 0}
   kettle_weight:
-    pre: [0.896551724137931, 0.034482758620689655, 0.034482758620689655, 0.034482758620689655]
+    pre: [0.9032258064516129, 0.03225806451612903, 0.03225806451612903, 0.03225806451612903]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
@@ -195,77 +209,98 @@ cpds:
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
       m19:
-      - [0.9988474836726852, 0.00038417210910487895, 0.00038417210910487895, 0.00038417210910487895]
+      - [0.998929718159115, 0.0003567606136282554, 0.0003567606136282554, 0.0003567606136282554]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m19: 0}
   hand_distance:
-    pre: {mean: 0.2050385893393765, std: 0.03639732532498167}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.2023485749731491, std: 0.036531632154490574}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m19: {weight: 1.0, bias: 0.004124783364178264, std: 0.0017263166711147682}
+      m19: {weight: 1.0, bias: 0.004032004670779219, std: 0.0016327628702873399}
     postcondition:
-      m19: [0.09903231639263567, 0.3192944290144739]
+      m19: [0.09441139941519149, 0.3183497598726653]
   hand_contact:
-    pre: [0.9629629629629629, 0.037037037037037035]
+    pre: [0.9655172413793104, 0.034482758620689655]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m19:
-      - [0.9996155324875048, 0.00038446751249519417]
+      - [0.9996429846483398, 0.00035701535166012135]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m19: 0}
   hand_weight:
-    pre: [0.9629629629629629, 0.037037037037037035]
+    pre: [0.9655172413793104, 0.034482758620689655]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m19:
-      - [0.9996155324875048, 0.00038446751249519417]
+      - [0.9996429846483398, 0.00035701535166012135]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m19: 0}
   teabag_cup_distance:
-    pre: {mean: 0.10898471426413893, std: 0.0051942286748891875}
+    pre: {mean: 0.1091607628701588, std: 0.005378833163734486}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: -0.02910726427255288, std: 0.0004207322642807818}
+      m19: {weight: 1.0, bias: -0.029024445955982393, std: 0.0008448674536755769}
     postcondition:
-      m19: [0.06478989817258496, 0.09496500181058715]
+      m19: [0.06418110019577658, 0.09609153363257622]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.00903959587465613, std: 0.0029620733140913657}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m19: {weight: 1.0, bias: 0.001502383941050585, std: 0.0026285690888436424}
+    postcondition:
+      m19: [-0.00015712729293221664, 0.021241086924345644]
   teabag_kettle_distance:
-    pre: {mean: 0.22486749867127906, std: 0.03403481954741615}
+    pre: {mean: 0.22899199467645495, std: 0.03851981552002794}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: -0.006910251569538366, std: 0.00333391443810842}
+      m19: {weight: 1.0, bias: -0.005898791081992486, std: 0.003423275364058772}
     postcondition:
-      m19: [0.11016752944201483, 0.3257469647614667]
+      m19: [0.10073908502875081, 0.34544732216017404]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.22466033552704823, std: 0.03883259887164268}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m19: {weight: 1.0, bias: -0.002090086857649051, std: 0.003230876563365303}
+    postcondition:
+      m19: [0.10026771118728692, 0.3448727861515113]
   teabag_hand_distance:
-    pre: {mean: 0.2055091856449557, std: 0.03667556227556903}
+    pre: {mean: 0.2027282358088168, std: 0.037156501247642325}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: 0.005503112115924883, std: 0.002043245937366856}
+      m19: {weight: 1.0, bias: 0.005376698769362861, std: 0.0019366848578434963}
     postcondition:
-      m19: [0.10057257327904837, 0.32145202224271274]
+      m19: [0.09503304605495579, 0.3211768231014036]
   cup_kettle_distance:
-    pre: {mean: 0.23703344877859436, std: 0.03437417130909607}
+    pre: {mean: 0.24140895559871345, std: 0.03827699572947986}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: 3.272289864075795e-08, std: 0.0001}
+      m19: {weight: 1.0, bias: 2.6161633719461535e-08, std: 0.0001}
     postcondition:
-      m19: [0.13446236794098398, 0.339604595062002]
+      m19: [0.12540097999000394, 0.3574169835306905]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.2322947397489689, std: 0.03951143184762927}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m19: {weight: 1.0, bias: 3.613495305445882e-12, std: 0.0001}
+    postcondition:
+      m19: [0.11254548921220522, 0.35204399029295963]
   cup_hand_distance:
-    pre: {mean: 0.2456814476635244, std: 0.03542639686180484}
+    pre: {mean: 0.24324223564346972, std: 0.03542000980686137}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: 9.645412062386783e-09, std: 0.0001}
+      m19: {weight: 1.0, bias: 1.0095657876557845e-08, std: 0.0001}
     postcondition:
-      m19: [0.13997058658637104, 0.3513923280315018]
+      m19: [0.13589300100169077, 0.3505914904765644]
   kettle_hand_distance:
-    pre: {mean: 0.3241754172065833, std: 0.06218572702081275}
+    pre: {mean: 0.32577988941468733, std: 0.060108561080668046}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m19: {weight: 1.0, bias: -4.451860176724054e-08, std: 0.0001}
+      m19: {weight: 1.0, bias: -3.777979849024011e-08, std: 0.0001}
     postcondition:
-      m19: [0.13861622568338744, 0.5097345196925758]
+      m19: [0.14360617887452823, 0.5079535243952495]

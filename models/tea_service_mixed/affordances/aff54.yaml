@@ -4,16 +4,16 @@ action: m16
 actions: [m16]
 action_prior: [1.0]
 cluster:
-  pattern: -++000000000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
+  pattern: -+0000+00000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 3
   primitives: {m16: 3}
   fixed:
-    m16: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_hand_distance]
+    m16: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance, cup_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,24 +106,30 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.025646243490451148, std: 0.00234824350098772}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.02549881224256324, std: 0.0037097574369916583}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m16: {weight: 1.0, bias: -0.0175921565268779, std: 0.0023951824287150618}
+      m16: {weight: 1.0, bias: -0.017908079812166692, std: 0.0035149812297038353}
     postcondition:
-      m16: [0.0029585793984717584, 0.013149594528674733]
+      m16: [0.002433863057405705, 0.01274760180338739]
   teabag_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -135,16 +147,16 @@ cpds:
     - [0.01, 0.99]
     post:
       m16:
-      - [0.24937655860349128, 0.7506234413965087]
+      - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 1}
+    postcondition: {m16: 0}
   cup_distance:
-    pre: {mean: 0.3106859146850442, std: 0.04618469264201143}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.3115519720518784, std: 0.04813468435681616}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m16: {weight: 0.9923056018771659, bias: 0.004597850708964772, std: 0.0017112388178434773}
+      m16: {weight: 1.0, bias: 0.0017699493382086577, std: 0.001571591942086076}
     postcondition:
-      m16: [0.17603698137547535, 0.4497494671750553]
+      m16: [0.1669313189562117, 0.45971252382396244]
   cup_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -156,26 +168,28 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m16: 0}
   cup_weight:
-    pre: [0.5714285714285714, 0.14285714285714285, 0.14285714285714285, 0.14285714285714285]
+    pre: [0.5, 0.125, 0.125, 0.125, 0.125]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m16:
-      - [0.9925558312655088, 0.002481389578163772, 0.002481389578163772, 0.002481389578163772]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.9900990099009903, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m16: 0}
   kettle_distance:
-    pre: {mean: 0.5323964686247987, std: 0.04325883254687088}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.5221556996121377, std: 0.009613984384813565}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m16: {weight: 1.0, bias: 0.0036284610276374196, std: 0.0011288154745483449}
+      m16: {weight: 1.0, bias: 0.0032243927164003297, std: 0.0006798201127340255}
     postcondition:
-      m16: [0.40614222359623164, 0.6659076357086408]
+      m16: [0.49605628585738226, 0.5547038987996937]
   kettle_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -201,12 +215,12 @@ cpds:
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m16: 0}
   hand_distance:
-    pre: {mean: 0.45774683438331226, std: 0.02916031040320436}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.4584278378048982, std: 0.026855072324782726}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m16: {weight: 1.0, bias: 0.006376126657411385, std: 0.0017263166711147682}
+      m16: {weight: 0.9955661414614214, bias: 0.00817030367771752, std: 0.0016327628702873399}
     postcondition:
-      m16: [0.376736193997972, 0.5515097280834755]
+      m16: [0.38338446201864423, 0.5457466125806406]
   hand_contact:
     pre: [0.8, 0.2]
     sensor:
@@ -228,44 +242,65 @@ cpds:
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m16: 0}
   teabag_cup_distance:
-    pre: {mean: 0.3144921815255637, std: 0.04831139327359856}
+    pre: {mean: 0.3145012625525934, std: 0.04827154829467904}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.0013331850650875239, std: 0.00682508794614142}
+      m16: {weight: 1.0, bias: -0.0009875914738631624, std: 0.0018319833482606364}
     postcondition:
-      m16: [0.1874932818811075, 0.4388247110398448]
+      m16: [0.16989855582345986, 0.4571287863340006]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.3110665034920262, std: 0.04877638361038111}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 1.0, bias: -0.0010205262328822535, std: 0.0018617005073323792}
+    postcondition:
+      m16: [0.16490699515637833, 0.4551849593619095]
   teabag_kettle_distance:
-    pre: {mean: 0.5382118859211906, std: 0.045732864721864594}
+    pre: {mean: 0.5273477624291649, std: 0.007613528732581143}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.0014031830484256085, std: 0.006901316282272284}
+      m16: {weight: 1.0, bias: -0.0009600940559177188, std: 0.0019592095149510618}
     postcondition:
-      m16: [0.4069605078553453, 0.6666568978901848]
+      m16: [0.4973949440848106, 0.5553803926616837]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.51553170194189, std: 0.007786647759083559}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 1.0, bias: -0.0010169209078564334, std: 0.002016019895112612}
+    postcondition:
+      m16: [0.48483038176945537, 0.5441991802986118]
   teabag_hand_distance:
-    pre: {mean: 0.4669037155149451, std: 0.027819141736756973}
+    pre: {mean: 0.46690638303771376, std: 0.027813571830304713}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.0008449318902396344, std: 0.0050085186719623885}
+      m16: {weight: 1.0, bias: -0.0007829654688384738, std: 0.0012913473862895839}
     postcondition:
-      m16: [0.37301891236197704, 0.5590986548874338]
+      m16: [0.3820693261659288, 0.5501775089718217]
   cup_kettle_distance:
-    pre: {mean: 0.2555707763662425, std: 0.06639440095545134}
+    pre: {mean: 0.23671195663792324, std: 0.036890462621472456}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: 4.6174084925946585e-10, std: 0.0001}
+      m16: {weight: 1.0, bias: 8.292303677048807e-09, std: 0.0001}
     postcondition:
-      m16: [0.05745323165693836, 0.4536883219990283]
+      m16: [0.12490618194932146, 0.34851774791113244]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.22745633395971065, std: 0.038310922128179964}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m16: {weight: 1.0, bias: 8.664419524443781e-09, std: 0.0001}
+    postcondition:
+      m16: [0.11134553305514737, 0.34356715219311296]
   cup_hand_distance:
     pre: {mean: 0.24485516088912626, std: 0.017783629049252667}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
       m16: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m16: [0.19178893558547824, 0.29792138619277425]
+      m16: [0.19095676401665215, 0.29875355776160034]
   kettle_hand_distance:
-    pre: {mean: 0.33594853383009776, std: 0.07334955155709676}
+    pre: {mean: 0.31170031633812983, std: 0.09184105937522088}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: 1.1325385740335037e-08, std: 0.0001}
+      m16: {weight: 1.0, bias: 1.6294608791896554e-08, std: 0.0001}
     postcondition:
-      m16: [0.11707718599326225, 0.5548199043177048]
+      m16: [0.033353812875210054, 0.5900468523902673]

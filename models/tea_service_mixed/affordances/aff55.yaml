@@ -1,19 +1,18 @@
 format: skilligent.affordance/1
 name: aff55
-action: m16
-actions: [m16]
+action: m02
+actions: [m02]
 action_prior: [1.0]
 cluster:
-  pattern: -+0000000000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 10
-  primitives: {m16: 10}
+  pattern: 000000-+0000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 4
+  primitives: {m02: 4}
   fixed:
-    m16: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance]
+    m02: [kettle_distance, hand_distance, cup_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +21,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +39,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +49,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +71,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,172 +105,201 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.01980092360774762, std: 0.004684059701114925}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.3580370703949497, std: 0.1701703222750531}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m16: {weight: 1.0, bias: -0.01218559141136625, std: 0.004462602353766519}
+      m02: {weight: 1.0, bias: -0.002295757687800132, std: 0.0027485338569739073}
     postcondition:
-      m16: [0.0027822646857860863, 0.012448399706976657]
+      m02: [-0.1601368211683657, 0.8716194465826647]
   teabag_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
-      - [0.09082652134423251, 0.9091734786557675]
+      m02:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 1}
+    postcondition: {m02: 0}
   teabag_weight:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m02:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m02: 0}
   cup_distance:
-    pre: {mean: 0.28850610297199036, std: 0.052492448274557575}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.294147042468155, std: 0.060070355106823965}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m16: {weight: 1.0, bias: 0.001534266516383795, std: 0.0017112388178434773}
+      m02: {weight: 0.9926586223340363, bias: 9.015516330273393e-05, std: 0.001571591942086076}
     postcondition:
-      m16: [0.13324637972725206, 0.4468343592494962]
+      m02: [0.11118156437462273, 0.47297394183212277]
   cup_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m02:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m02: 0}
   cup_weight:
-    pre: [0.7857142857142857, 0.07142857142857142, 0.07142857142857142, 0.07142857142857142]
+    pre: [0.5555555555555556, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
-      m16:
-      - [0.9972801450589303, 0.0009066183136899366, 0.0009066183136899366, 0.0009066183136899366]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m16: 0}
+      m02:
+      - [0.9920634920634922, 0.0019841269841269845, 0.0019841269841269845, 0.0019841269841269845, 0.0019841269841269845]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m02: 0}
   kettle_distance:
-    pre: {mean: 0.5205552017776385, std: 0.04811932139379789}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.020113009779067974, std: 0.008481639126120896}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m16: {weight: 1.0, bias: 0.002417481446962827, std: 0.0011288154745483449}
+      m02: {weight: 0.004825856792165396, bias: 0.01149142835532103, std: 0.0006798201127340255}
     postcondition:
-      m16: [0.3787324593795329, 0.6672129070696697]
+      m02: [0.00907348666511219, 0.014103495055236278]
   kettle_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m02:
+      - [0.1996007984031936, 0.8003992015968063]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m02: 1}
   kettle_weight:
-    pre: [0.7857142857142857, 0.07142857142857142, 0.07142857142857142, 0.07142857142857142]
+    pre: [0.625, 0.125, 0.125, 0.125]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m16:
-      - [0.9972801450589303, 0.0009066183136899366, 0.0009066183136899366, 0.0009066183136899366]
+      m02:
+      - [0.9940357852882705, 0.001988071570576541, 0.001988071570576541, 0.001988071570576541]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m16: 0}
+    postcondition: {m02: 0}
   hand_distance:
-    pre: {mean: 0.427417064548237, std: 0.03675396290784574}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.3780488737820378, std: 0.03357862323520126}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m16: {weight: 1.0, bias: 0.004967212845463515, std: 0.0017263166711147682}
+      m02: {weight: 1.0, bias: 0.001038107544173203, std: 0.0016327628702873399}
     postcondition:
-      m16: [0.32235681935632715, 0.542411735431074]
+      m02: [0.27421379135632756, 0.4839601712960943]
   hand_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m02:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m02: 0}
   hand_weight:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8333333333333334, 0.16666666666666666]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m16:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m02:
+      - [0.9980039920159681, 0.0019960079840319364]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m16: 0}
+    postcondition: {m02: 0}
   teabag_cup_distance:
-    pre: {mean: 0.2913930444843137, std: 0.052387010636281185}
+    pre: {mean: 0.1008129718784774, std: 0.13357241640284864}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.00016825640215213932, std: 0.0022592342000354233}
+      m02: {weight: 1.0, bias: 5.497969390671174e-06, std: 0.0001}
     postcondition:
-      m16: [0.13569976827730112, 0.446749807887022]
+      m02: [-0.3039844430886618, 0.5056213827843979]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.076017349596784, std: 0.14764842455698754}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 4.805706473125313e-06, std: 0.0001}
+    postcondition:
+      m02: [-0.3714437263194221, 0.5234880369259363]
   teabag_kettle_distance:
-    pre: {mean: 0.5245895021836241, std: 0.04790543971954882}
+    pre: {mean: 0.3510678492545219, std: 0.17004570057485507}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.00013154918100456437, std: 0.002302775211456732}
+      m02: {weight: 1.0, bias: 0.001154222486637671, std: 0.0009090001908332589}
     postcondition:
-      m16: [0.38086397687776896, 0.6680519291274699]
+      m02: [-0.16270642353675718, 0.8671505670190762]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.34298108996140253, std: 0.1665821711890783}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 0.0010661191349589788, std: 0.0008612812120774634}
+    postcondition:
+      m02: [-0.16030500451370877, 0.8483994227064319]
   teabag_hand_distance:
-    pre: {mean: 0.4357491449774365, std: 0.03626194493256958}
+    pre: {mean: 0.30212526371333825, std: 0.12328774226574195}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: -0.00019599372529518488, std: 0.0016197710447364913}
+      m02: {weight: 1.0, bias: 9.910622371378519e-08, std: 0.0001}
     postcondition:
-      m16: [0.3270711030865727, 0.5440351994177098]
+      m02: [-0.07152194496470382, 0.6757726706038278]
   cup_kettle_distance:
-    pre: {mean: 0.2500163053382777, std: 0.036618070733921496}
+    pre: {mean: 0.28700066178672756, std: 0.05976112727862352}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: 4.952527299373344e-09, std: 0.0001}
+      m02: {weight: 1.0, bias: 0.0011453755444253005, std: 0.000967612646490759}
     postcondition:
-      m16: [0.1407495480181894, 0.3592830725634205]
+      m02: [0.1061327274761536, 0.4701593471861522]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.27922873996013803, std: 0.06168224245227548}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m02: {weight: 1.0, bias: 0.0010452768902498855, std: 0.0008947988056410714}
+    postcondition:
+      m02: [0.09255205807390282, 0.46799597562687295]
   cup_hand_distance:
-    pre: {mean: 0.24385623374129445, std: 0.029169440891440048}
+    pre: {mean: 0.23762734431650454, std: 0.02146669341524581}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: 0.0, std: 0.0001}
+      m02: {weight: 1.0, bias: 9.473775004556484e-07, std: 0.0001}
     postcondition:
-      m16: [0.15681568974940482, 0.33089677773318404]
+      m02: [0.17256274129560406, 0.3026938420924059]
   kettle_hand_distance:
-    pre: {mean: 0.33396521504912824, std: 0.05709251577077971}
+    pre: {mean: 0.3794455927990907, std: 0.034755458337134115}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m16: {weight: 1.0, bias: 2.2364265678254114e-08, std: 0.0001}
+      m02: {weight: 1.0, bias: 0.0005213222019340019, std: 0.0004641949734290528}
     postcondition:
-      m16: [0.1636040159931485, 0.5043264588336394]
+      m02: [0.2743093863619315, 0.4856244436401179]

@@ -4,16 +4,16 @@ action: m15
 actions: [m15]
 action_prior: [1.0]
 cluster:
-  pattern: '-00000000000000000'
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 22
-  primitives: {m15: 20, m28: 1, m05: 1}
+  pattern: -00000+00000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 6
+  primitives: {m15: 6}
   fixed:
-    m15: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance]
+    m15: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,94 +106,102 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.02773598332879453, std: 0.0015498882480697656}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.027705564418407883, std: 0.0016902735538046332}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m15: {weight: 1.0, bias: -0.015041840576684961, std: 0.0031160204798210103}
+      m15: {weight: 1.0, bias: -0.017585634179099013, std: 0.0016902735538046332}
     postcondition:
-      m15: [0.0013504709980379694, 0.02403781450618117]
+      m15: [0.004274462334956922, 0.01596539814366083]
   teabag_contact:
-    pre: [0.9545454545454546, 0.045454545454545456]
+    pre: [0.875, 0.125]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m15:
-      - [0.9995240361732508, 0.00047596382674916705]
+      - [0.9985734664764623, 0.0014265335235378032]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m15: 0}
   teabag_weight:
-    pre: [0.9545454545454546, 0.045454545454545456]
+    pre: [0.875, 0.125]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m15:
-      - [0.9995240361732508, 0.00047596382674916705]
+      - [0.9985734664764623, 0.0014265335235378032]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m15: 0}
   cup_distance:
-    pre: {mean: 0.30365609741950417, std: 0.034309488701427776}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.30307613567433705, std: 0.03960896887340448}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m15: {weight: 0.9986191247741764, bias: 0.0016480745443138809, std: 0.0017112388178434773}
+      m15: {weight: 0.9953679163578317, bias: 0.0031549949567959055, std: 0.001571591942086076}
     postcondition:
-      m15: [0.20250766326634487, 0.4072620582970975]
+      m15: [0.18524196428743822, 0.42441254895405045]
   cup_contact:
-    pre: [0.9545454545454546, 0.045454545454545456]
+    pre: [0.875, 0.125]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m15:
-      - [0.9995240361732508, 0.00047596382674916705]
+      - [0.9985734664764623, 0.0014265335235378032]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m15: 0}
   cup_weight:
-    pre: [0.875, 0.041666666666666664, 0.041666666666666664, 0.041666666666666664]
+    pre: [0.6363636363636364, 0.09090909090909091, 0.09090909090909091, 0.09090909090909091, 0.09090909090909091]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
       m15:
-      - [0.998573466476462, 0.00047551117451260095, 0.00047551117451260095, 0.00047551117451260095]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
+      - [0.994318181818182, 0.0014204545454545457, 0.0014204545454545457, 0.0014204545454545457, 0.0014204545454545457]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
     postcondition: {m15: 0}
   kettle_distance:
-    pre: {mean: 0.5328867566307768, std: 0.02993394968481475}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.5327583826121317, std: 0.011195479180290754}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m15: {weight: 1.0, bias: 0.002520881937606545, std: 0.0011288154745483449}
+      m15: {weight: 1.0, bias: 0.003226416879176223, std: 0.0006798201127340255}
     postcondition:
-      m15: [0.4458958704315597, 0.6249194067052073]
+      m15: [0.5017677356799309, 0.570201863302685]
   kettle_contact:
-    pre: [0.9545454545454546, 0.045454545454545456]
+    pre: [0.875, 0.125]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m15:
-      - [0.9995240361732508, 0.00047596382674916705]
+      - [0.9985734664764623, 0.0014265335235378032]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m15: 0}
   kettle_weight:
-    pre: [0.875, 0.041666666666666664, 0.041666666666666664, 0.041666666666666664]
+    pre: [0.7, 0.1, 0.1, 0.1]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
@@ -195,77 +209,98 @@ cpds:
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
       m15:
-      - [0.998573466476462, 0.00047551117451260095, 0.00047551117451260095, 0.00047551117451260095]
+      - [0.9957325746799431, 0.001422475106685633, 0.001422475106685633, 0.001422475106685633]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
     postcondition: {m15: 0}
   hand_distance:
-    pre: {mean: 0.44201940350663704, std: 0.029582681538173818}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.45313995580369376, std: 0.024249318663846612}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m15: {weight: 1.0, bias: 0.005393320221352952, std: 0.0017263166711147682}
+      m15: {weight: 0.9809902613327979, bias: 0.014601436768086756, std: 0.0016327628702873399}
     postcondition:
-      m15: [0.35844891071487694, 0.5363765367411032]
+      m15: [0.3868520389148201, 0.5314026019497495]
   hand_contact:
-    pre: [0.9545454545454546, 0.045454545454545456]
+    pre: [0.875, 0.125]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m15:
-      - [0.9995240361732508, 0.00047596382674916705]
+      - [0.9985734664764623, 0.0014265335235378032]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m15: 0}
   hand_weight:
-    pre: [0.9545454545454546, 0.045454545454545456]
+    pre: [0.875, 0.125]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
       m15:
-      - [0.9995240361732508, 0.00047596382674916705]
+      - [0.9985734664764623, 0.0014265335235378032]
       - [0.009900990099009901, 0.9900990099009901]
     postcondition: {m15: 0}
   teabag_cup_distance:
-    pre: {mean: 0.306361840677709, std: 0.03359072357126667}
+    pre: {mean: 0.30528592590682296, std: 0.03933214544515455}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: 2.045610902889905e-11, std: 0.0001}
+      m15: {weight: 1.0, bias: 2.346572935962854e-11, std: 0.0001}
     postcondition:
-      m15: [0.20612849584676873, 0.4065951855495614]
-  teabag_kettle_distance:
-    pre: {mean: 0.5373241486483858, std: 0.029284113333277097}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
-    post:
-      m15: {weight: 1.0, bias: -2.765542017613143e-09, std: 0.0001}
-    postcondition:
-      m15: [0.4499414183957476, 0.6247068733699401]
-  teabag_hand_distance:
-    pre: {mean: 0.45264526017139495, std: 0.02833740912414099}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
-    post:
-      m15: {weight: 1.0, bias: 5.560409077620676e-11, std: 0.0001}
-    postcondition:
-      m15: [0.36808743902581, 0.5372030814281883]
-  cup_kettle_distance:
-    pre: {mean: 0.24814529519982265, std: 0.03671695536068381}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
-    post:
-      m15: {weight: 1.0, bias: -3.468797069028362e-10, std: 0.0001}
-    postcondition:
-      m15: [0.13858347526708228, 0.35770711443880365]
-  cup_hand_distance:
-    pre: {mean: 0.24516023806315462, std: 0.033407095018861487}
+      m15: [0.1860800588110565, 0.424491793049521]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.3017536391976044, std: 0.03976038258889}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
       m15: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m15: [0.1454748284447301, 0.34484564768157916]
-  kettle_hand_distance:
-    pre: {mean: 0.32982602703634223, std: 0.04221784441184616}
+      m15: [0.1812499010530194, 0.4222573773421894]
+  teabag_kettle_distance:
+    pre: {mean: 0.5365988640599534, std: 0.010782100614849612}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m15: {weight: 1.0, bias: 4.691686122937355e-09, std: 0.0001}
+      m15: {weight: 1.0, bias: -5.37114325238619e-09, std: 0.0001}
     postcondition:
-      m15: [0.203849910703832, 0.4558021527522247]
+      m15: [0.5039197007937998, 0.5692780165838204]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.5249886897705435, std: 0.011016352952649893}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m15: {weight: 1.0, bias: -5.527119669353671e-09, std: 0.0001}
+    postcondition:
+      m15: [0.49159959802239583, 0.5583777704644518]
+  teabag_hand_distance:
+    pre: {mean: 0.46275206036648037, std: 0.02349618877150461}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m15: {weight: 1.0, bias: 6.428917583474932e-11, std: 0.0001}
+    postcondition:
+      m15: [0.3915405913753743, 0.5339635294861649]
+  cup_kettle_distance:
+    pre: {mean: 0.24939263250258983, std: 0.03200397351914935}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m15: {weight: 1.0, bias: -1.7208294326535405e-09, std: 0.0001}
+    postcondition:
+      m15: [0.15239645245889383, 0.346388809104627]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.2406373892070576, std: 0.03320694518893666}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m15: {weight: 1.0, bias: -1.7869839913364771e-09, std: 0.0001}
+    postcondition:
+      m15: [0.1399953326306149, 0.34127944220953244]
+  cup_hand_distance:
+    pre: {mean: 0.24817200992705293, std: 0.026346681370350067}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m15: {weight: 1.0, bias: 0.0, std: 0.0001}
+    postcondition:
+      m15: [0.16832151017226468, 0.3280225096818412]
+  kettle_hand_distance:
+    pre: {mean: 0.3261737344107269, std: 0.05057287730597073}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m15: {weight: 1.0, bias: 7.39898212143153e-09, std: 0.0001}
+    postcondition:
+      m15: [0.17290022450517759, 0.47944725911424035]

@@ -1,19 +1,18 @@
 format: skilligent.affordance/1
 name: aff63
-action: m21
-actions: [m21]
+action: m03
+actions: [m03]
 action_prior: [1.0]
 cluster:
-  pattern: +00+00-00-00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 11
-  primitives: {m21: 10, m00: 1}
+  pattern: +00+00+0+000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 3
+  primitives: {m03: 3}
   fixed:
-    m21: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance]
+    m03: [kettle_distance, hand_distance, cup_hand_distance, kettle_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +21,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +39,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +49,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +71,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,172 +105,201 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.10445321046868523, std: 0.035374862088808925}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.3979879160333583, std: 0.19577767414978173}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m21: {weight: 0.7919553950190417, bias: 0.06692918894003697, std: 0.01890444695781235}
+      m03: {weight: 0.9077751092319716, bias: 0.0950205140597552, std: 0.01235362119942929}
     postcondition:
-      m21: [0.04859124887386791, 0.2507116961216754]
+      m03: [-0.0836736255451816, 0.9962817015650651]
   teabag_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8, 0.2]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m03:
+      - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m03: 0}
   teabag_weight:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8, 0.2]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m03:
+      - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m03: 0}
   cup_distance:
-    pre: {mean: 0.08520004130344933, std: 0.005720400783731498}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.2945287986284144, std: 0.07281604478245103}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m21: {weight: 0.0, bias: 0.13062211828042145, std: 0.016826321819734938}
+      m03: {weight: 0.8200204125630882, bias: 0.1086678202687198, std: 0.009711309464930306}
     postcondition:
-      m21: [0.07989663743339852, 0.18134759912744436]
+      m03: [0.16671853503234324, 0.5336563594310627]
   cup_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8, 0.2]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m03:
+      - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m03: 0}
   cup_weight:
-    pre: [0.7857142857142857, 0.07142857142857142, 0.07142857142857142, 0.07142857142857142]
+    pre: [0.5, 0.125, 0.125, 0.125, 0.125]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
-      m21:
-      - [0.9972801450589303, 0.0009066183136899366, 0.0009066183136899366, 0.0009066183136899366]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m21: 0}
+      m03:
+      - [0.9900990099009903, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757, 0.0024752475247524757]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m03: 0}
   kettle_distance:
-    pre: {mean: 0.25848378686334406, std: 0.039612853665144346}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.01186005479830358, std: 0.0006798201127340255}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m21: {weight: 0.8261082348723925, bias: 0.018405692612083975, std: 0.005850414442746816}
+      m03: {weight: 1.0, bias: 0.0033816614904516947, std: 0.0006798201127340255}
     postcondition:
-      m21: [0.1326306009628932, 0.3312519540788926]
+      m03: [0.01283941077415822, 0.017644021803352335]
   kettle_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.2, 0.8]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9990917347865577, 0.0009082652134423252]
-      - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+      m03:
+      - [0.9900990099009901, 0.009900990099009901]
+      - [0.002493765586034913, 0.9975062344139651]
+    postcondition: {m03: 1}
   kettle_weight:
-    pre: [0.7857142857142857, 0.07142857142857142, 0.07142857142857142, 0.07142857142857142]
+    pre: [0.42857142857142855, 0.2857142857142857, 0.14285714285714285, 0.14285714285714285]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m21:
-      - [0.9972801450589303, 0.0009066183136899366, 0.0009066183136899366, 0.0009066183136899366]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      m03:
+      - [0.33003300330033003, 0.003300330033003301, 0.003300330033003301, 0.6633663366336633]
+      - [0.004926108374384236, 0.4926108374384236, 0.004926108374384236, 0.49753694581280783]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m21: 0}
+    postcondition: {m03: 3}
   hand_distance:
-    pre: {mean: 0.21955789648412288, std: 0.03847694512145707}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.4096894602937806, std: 0.021315504997585784}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m21: {weight: 0.9234264027573856, bias: -0.0016579805532607628, std: 0.011823501274818127}
+      m03: {weight: 1.0, bias: -0.0016320301586058201, std: 0.003702347334023518}
     postcondition:
-      m21: [0.08911280867748197, 0.31306234731062066]
+      m03: [0.340253102960334, 0.4758617573100155]
   hand_contact:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8, 0.2]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m03:
+      - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m03: 0}
   hand_weight:
-    pre: [0.9166666666666666, 0.08333333333333333]
+    pre: [0.8, 0.2]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9990917347865577, 0.0009082652134423252]
+      m03:
+      - [0.9975062344139651, 0.002493765586034913]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m03: 0}
   teabag_cup_distance:
-    pre: {mean: 0.0377882166863246, std: 0.004860239309225296}
+    pre: {mean: 0.12839907273641374, std: 0.1511743820764362}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 0.00020358155663138567, std: 0.0004423762354947039}
+      m03: {weight: 1.0, bias: -3.1893921495126007e-06, std: 0.0001}
     postcondition:
-      m21: [0.02369551160043535, 0.05228808488547663]
+      m03: [-0.32975760588025527, 0.5865493725687837]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.10175929741706029, std: 0.1712040644216519}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 1.0, bias: -3.2687958457874116e-06, std: 0.0001}
+    postcondition:
+      m03: [-0.41710210996523917, 0.6206141672076682]
   teabag_kettle_distance:
-    pre: {mean: 0.2735372681728367, std: 0.0366170514276823}
+    pre: {mean: 0.39387037389715157, std: 0.19810256898807638}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 0.00025620441270149397, std: 0.0007115565172907619}
+      m03: {weight: 0.9174905493242937, bias: 0.09500552366932558, std: 0.011107374225334915}
     postcondition:
-      m21: [0.16339951879503084, 0.38418742637604547]
+      m03: [-0.0955087540895656, 1.0082644928471418]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.3759123094071102, std: 0.20608621444222425}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 1.0, bias: 0.005106996016136817, std: 0.001142998587868334}
+    postcondition:
+      m03: [-0.2470291611940199, 1.009067772040514]
   teabag_hand_distance:
-    pre: {mean: 0.26904272706010673, std: 0.050909358864411156}
+    pre: {mean: 0.3080613868571823, std: 0.0914341589561007}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 7.255047311055251e-05, std: 0.0005259009784733291}
+      m03: {weight: 1.0, bias: -1.7578148287048883e-06, std: 0.0001}
     postcondition:
-      m21: [0.11705750084445493, 0.42117305422197965]
+      m03: [0.030955111659243695, 0.5851641464254635]
   cup_kettle_distance:
-    pre: {mean: 0.26534634690357056, std: 0.03983735987163275}
+    pre: {mean: 0.29118076335163434, std: 0.073653220323646}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 1.948267856602404e-06, std: 0.0001}
+      m03: {weight: 0.8474833040906086, bias: 0.103168568340202, std: 0.008768407846913526}
     postcondition:
-      m21: [0.14646521848203936, 0.38423137186081496]
+      m03: [0.15890313044259843, 0.5409756770635428]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.28333964554960617, std: 0.07601236370516183}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m03: {weight: 1.0, bias: 0.004905765746727557, std: 0.0009330050906163834}
+    postcondition:
+      m03: [0.055322046266220004, 0.5211687763264474]
   cup_hand_distance:
-    pre: {mean: 0.2568239582467027, std: 0.03863337146975169}
+    pre: {mean: 0.22395520249367654, std: 0.01603871166627067}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: -8.175146034372638e-06, std: 0.0001}
+      m03: {weight: 1.0, bias: -2.0198997585652023e-08, std: 0.0001}
     postcondition:
-      m21: [0.14149558971133008, 0.37213597649000657]
+      m03: [0.175345167571088, 0.2725651970182699]
   kettle_hand_distance:
-    pre: {mean: 0.3246824785402952, std: 0.037338869242794705}
+    pre: {mean: 0.4108156185906908, std: 0.02090380109874639}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 3.621430757494437e-08, std: 0.0001}
+      m03: {weight: 1.0, bias: 0.0013861781017726245, std: 0.0034631349573123983}
     postcondition:
-      m21: [0.21326494222023792, 0.43610008728896754]
+      m03: [0.34297017004598884, 0.481433423338938]

@@ -1,19 +1,19 @@
 format: skilligent.affordance/1
 name: aff67
-action: m09
-actions: [m09]
+action: m06
+actions: [m06]
 action_prior: [1.0]
 cluster:
-  pattern: +00-00000-00000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 7
-  primitives: {m09: 7}
+  pattern: -00+0000-+00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 8
+  primitives: {m06: 8}
   fixed:
-    m09: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_kettle_distance, kettle_hand_distance]
+    m06: [teabag_distance, cup_distance, kettle_distance, teabag_cup_horizontal_distance, teabag_kettle_distance,
+      teabag_kettle_horizontal_distance, teabag_hand_distance, cup_kettle_distance, cup_kettle_horizontal_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,172 +106,201 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.4182627062582326, std: 0.024724162596861887}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.4167473176760362, std: 0.04734749635881441}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m09: {weight: 1.0, bias: 0.06146580096022281, std: 0.016630365553126192}
+      m06: {weight: 0.7788393157345536, bias: 0.03145190244917099, std: 0.003230516395419884}
     postcondition:
-      m09: [0.35870224212248925, 0.6007547723144215]
+      m06: [0.2436075615068243, 0.4684546348575469]
   teabag_contact:
-    pre: [0.8888888888888888, 0.1111111111111111]
+    pre: [0.9, 0.1]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m09:
-      - [0.9987515605493134, 0.0012484394506866417]
+      m06:
+      - [0.9988901220865705, 0.0011098779134295228]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m09: 0}
+    postcondition: {m06: 0}
   teabag_weight:
-    pre: [0.8888888888888888, 0.1111111111111111]
+    pre: [0.9, 0.1]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m09:
-      - [0.9987515605493134, 0.0012484394506866417]
+      m06:
+      - [0.9988901220865705, 0.0011098779134295228]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m09: 0}
+    postcondition: {m06: 0}
   cup_distance:
-    pre: {mean: 0.2989067509500627, std: 0.0017112388178434773}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.16830017104380535, std: 0.0025197309556036344}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m09: {weight: 1.0, bias: -0.062300795892681636, std: 0.0017112388178434773}
+      m06: {weight: 1.0, bias: 0.03100544281807183, std: 0.00235365227593361}
     postcondition:
-      m09: [0.23144838078070307, 0.24176352933405915]
+      m06: [0.1943847762353194, 0.20422645148843493]
   cup_contact:
-    pre: [0.8888888888888888, 0.1111111111111111]
+    pre: [0.9, 0.1]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m09:
-      - [0.9987515605493134, 0.0012484394506866417]
+      m06:
+      - [0.9988901220865705, 0.0011098779134295228]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m09: 0}
+    postcondition: {m06: 0}
   cup_weight:
-    pre: [0.7272727272727273, 0.09090909090909091, 0.09090909090909091, 0.09090909090909091]
+    pre: [0.6923076923076923, 0.07692307692307693, 0.07692307692307693, 0.07692307692307693, 0.07692307692307693]
+    sensor:
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
+    post:
+      m06:
+      - [0.9955752212389382, 0.001106194690265487, 0.001106194690265487, 0.001106194690265487, 0.001106194690265487]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m06: 0}
+  kettle_distance:
+    pre: {mean: 0.013159694432778372, std: 0.0006798201127340255}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
+    post:
+      m06: {weight: 1.0, bias: 0.00231525005848875, std: 0.0006798201127340255}
+    postcondition:
+      m06: [0.013055682684862834, 0.017894206297671408]
+  kettle_contact:
+    pre: [0.1, 0.9]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m06:
+      - [0.9900990099009901, 0.009900990099009901]
+      - [0.0011098779134295228, 0.9988901220865705]
+    postcondition: {m06: 1}
+  kettle_weight:
+    pre: [0.08333333333333333, 0.08333333333333333, 0.08333333333333333, 0.75]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m09:
-      - [0.9962640099626402, 0.0012453300124533003, 0.0012453300124533003, 0.0012453300124533003]
+      m06:
+      - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m09: 0}
-  kettle_distance:
-    pre: {mean: 0.015377276047387657, std: 0.0011288154745483449}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
-    post:
-      m09: {weight: 1.0, bias: -0.00023277872515353168, std: 0.0011288154745483449}
-    postcondition:
-      m09: [0.011691214131139174, 0.01859778051332907]
-  kettle_contact:
-    pre: [0.1111111111111111, 0.8888888888888888]
-    sensor:
-    - [0.99, 0.01]
-    - [0.01, 0.99]
-    post:
-      m09:
-      - [0.9900990099009901, 0.009900990099009901]
-      - [0.0012484394506866417, 0.9987515605493134]
-    postcondition: {m09: 1}
-  kettle_weight:
-    pre: [0.09090909090909091, 0.7272727272727273, 0.09090909090909091, 0.09090909090909091]
-    sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
-    post:
-      m09:
-      - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
-      - [0.0012453300124533003, 0.9962640099626402, 0.0012453300124533003, 0.0012453300124533003]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m09: 1}
+      - [0.001107419712070875, 0.001107419712070875, 0.8870431893687708, 0.1107419712070875]
+    postcondition: {m06: 2}
   hand_distance:
-    pre: {mean: 0.2822194345893669, std: 0.019547215282593636}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.19032520273455328, std: 0.03519228078559709}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m09: {weight: 1.0, bias: -0.04406915867284344, std: 0.011899989467701096}
+      m06: {weight: 1.0, bias: 0.03498451983367726, std: 0.011853431196670164}
     postcondition:
-      m09: [0.1648557285954203, 0.31144482323762657]
+      m06: [0.10085883240958779, 0.3497606127268732]
   hand_contact:
-    pre: [0.8888888888888888, 0.1111111111111111]
+    pre: [0.9, 0.1]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m09:
-      - [0.9987515605493134, 0.0012484394506866417]
+      m06:
+      - [0.9988901220865705, 0.0011098779134295228]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m09: 0}
+    postcondition: {m06: 0}
   hand_weight:
-    pre: [0.8888888888888888, 0.1111111111111111]
+    pre: [0.9, 0.1]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m09:
-      - [0.9987515605493134, 0.0012484394506866417]
+      m06:
+      - [0.9988901220865705, 0.0011098779134295228]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m09: 0}
+    postcondition: {m06: 0}
   teabag_cup_distance:
-    pre: {mean: 0.24853341610999796, std: 0.04170377604468854}
+    pre: {mean: 0.2745052953702535, std: 0.052466425057582464}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m09: {weight: 1.0, bias: -1.0949382370613523e-05, std: 0.0001}
+      m06: {weight: 1.0, bias: -1.8884807149125576e-05, std: 0.0001}
     postcondition:
-      m09: [0.12407953065710269, 0.37296540279815205]
+      m06: [0.11547301332902554, 0.43349980779718317]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.2704857397223882, std: 0.053271846270152544}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 1.0, bias: -1.9187591240310553e-05, std: 0.0001}
+    postcondition:
+      m06: [0.10901176422659872, 0.43192134003569704]
   teabag_kettle_distance:
-    pre: {mean: 0.4082208391876895, std: 0.025543566453308932}
+    pre: {mean: 0.40644120755702473, std: 0.0478299053464227}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m09: {weight: 0.0, bias: 0.4672237675278869, std: 0.04071161546017646}
+      m06: {weight: 0.0, bias: 0.3531790093014977, std: 0.038375450948020966}
     postcondition:
-      m09: [0.3457417780065482, 0.5887057570492257]
+      m06: [0.23687222937824395, 0.4694857892247515]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.3726372059297864, std: 0.052472123408117965}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 0.0, bias: 0.2642995406730869, std: 0.051823820071951854}
+    postcondition:
+      m06: [0.10723446387831814, 0.4213646174678557]
   teabag_hand_distance:
-    pre: {mean: 0.48262469558725657, std: 0.0025741082383479194}
+    pre: {mean: 0.48027982596801666, std: 0.005245449056724434}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m09: {weight: 1.0, bias: -6.638133665177419e-06, std: 0.0001}
+      m06: {weight: 1.0, bias: -1.2048988478140232e-05, std: 0.0001}
     postcondition:
-      m09: [0.4749310501694263, 0.4903050647377564]
+      m06: [0.4643701486995055, 0.4961654052595716]
   cup_kettle_distance:
-    pre: {mean: 0.2840532728654065, std: 0.00040378513614618437}
+    pre: {mean: 0.15573687292123065, std: 0.0029171697184732902}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m09: {weight: 0.0, bias: 0.22342073599650397, std: 0.00030982196237840863}
+      m06: {weight: 0.0, bias: 0.18618300713270813, std: 0.000339899090762031}
     postcondition:
-      m09: [0.22240448600336232, 0.22443698598964562]
+      m06: [0.1850672529068798, 0.18729876135853646]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.10496432164519734, std: 0.0039511441362938965}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m06: {weight: 0.0, bias: 0.007664821624541339, std: 0.0038908934349666927}
+    postcondition:
+      m06: [-0.00413524905099555, 0.01946489230007823]
   cup_hand_distance:
-    pre: {mean: 0.27908477441800067, std: 0.03824771923435487}
+    pre: {mean: 0.25494029808597085, std: 0.04885372076056414}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m09: {weight: 1.0, bias: 0.0, std: 0.0001}
+      m06: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m09: [0.16495526071343947, 0.3932142881225619]
+      m06: [0.10687709284760488, 0.4030035033243368]
   kettle_hand_distance:
-    pre: {mean: 0.2735346593294599, std: 0.019955553041219574}
+    pre: {mean: 0.1922121209291053, std: 0.03602481430699153}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m09: {weight: 0.0, bias: 0.23792694513281548, std: 0.025622788612890617}
+      m06: {weight: 1.0, bias: 0.02700024983767037, std: 0.01109581918106817}
     postcondition:
-      m09: [0.16146876646430308, 0.3143851238013279]
+      m06: [0.09406979072801677, 0.3443549508055346]

@@ -1,19 +1,20 @@
 format: skilligent.affordance/1
 name: aff68
-action: m21
-actions: [m21]
+action: m09
+actions: [m09]
 action_prior: [1.0]
 cluster:
-  pattern: +00+00-00000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
+  pattern: +00-00000-00000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
   count: 7
-  primitives: {m21: 6, m00: 1}
+  primitives: {m09: 7}
   fixed:
-    m21: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance]
+    m09: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance, cup_kettle_distance,
+      cup_kettle_horizontal_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +23,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +41,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +51,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +73,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,172 +107,201 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.07897373640952769, std: 0.0387171875586244}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.4182797119925145, std: 0.024731463138803964}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m21: {weight: 0.9953892315379241, bias: 0.046903671743458906, std: 0.01220875807407965}
+      m09: {weight: 1.0, bias: 0.06144741594218466, std: 0.01664157190772208}
     postcondition:
-      m21: [0.004706311616489003, 0.24632024546314557]
+      m09: [0.35671711805767264, 0.6027371378117257]
   teabag_contact:
-    pre: [0.875, 0.125]
+    pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9985734664764623, 0.0014265335235378032]
+      m09:
+      - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m09: 0}
   teabag_weight:
-    pre: [0.875, 0.125]
+    pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9985734664764623, 0.0014265335235378032]
+      m09:
+      - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m09: 0}
   cup_distance:
-    pre: {mean: 0.08550333118122444, std: 0.0072857785887699925}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.2989156302203541, std: 0.001571591942086076}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m21: {weight: 1.0, bias: 0.04705199208632858, std: 0.01238487470103936}
+      m09: {weight: 1.0, bias: -0.062310989745797234, std: 0.001571591942086076}
     postcondition:
-      m21: [0.08624017978767473, 0.1788704667474313]
+      m09: [0.23178247733331991, 0.24142680361579377]
   cup_contact:
-    pre: [0.875, 0.125]
+    pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9985734664764623, 0.0014265335235378032]
+      m09:
+      - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m09: 0}
   cup_weight:
-    pre: [0.7, 0.1, 0.1, 0.1]
+    pre: [0.6666666666666666, 0.08333333333333333, 0.08333333333333333, 0.08333333333333333, 0.08333333333333333]
     sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
     post:
-      m21:
-      - [0.9957325746799431, 0.001422475106685633, 0.001422475106685633, 0.001422475106685633]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m21: 0}
+      m09:
+      - [0.9950248756218907, 0.0012437810945273634, 0.0012437810945273634, 0.0012437810945273634, 0.0012437810945273634]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m09: 0}
   kettle_distance:
-    pre: {mean: 0.2794824412900917, std: 0.04148296868122004}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
+    pre: {mean: 0.015287017045456808, std: 0.0006798201127340255}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
     post:
-      m21: {weight: 0.7777711332885193, bias: 0.03656507502477455, std: 0.007111627017328387}
+      m09: {weight: 1.0, bias: -0.00022309678011861827, std: 0.0006798201127340255}
     postcondition:
-      m21: [0.1552376633179091, 0.3526392369245134]
+      m09: [0.012874933075028301, 0.017252907455648083]
   kettle_contact:
-    pre: [0.875, 0.125]
+    pre: [0.1111111111111111, 0.8888888888888888]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9985734664764623, 0.0014265335235378032]
-      - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+      m09:
+      - [0.9900990099009901, 0.009900990099009901]
+      - [0.0012484394506866417, 0.9987515605493134]
+    postcondition: {m09: 1}
   kettle_weight:
-    pre: [0.7, 0.1, 0.1, 0.1]
+    pre: [0.09090909090909091, 0.7272727272727273, 0.09090909090909091, 0.09090909090909091]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m21:
-      - [0.9957325746799431, 0.001422475106685633, 0.001422475106685633, 0.001422475106685633]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
+      m09:
+      - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
+      - [0.0012453300124533003, 0.9962640099626402, 0.0012453300124533003, 0.0012453300124533003]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m21: 0}
+    postcondition: {m09: 1}
   hand_distance:
-    pre: {mean: 0.19294175404448935, std: 0.037762272563049995}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.28221475726196926, std: 0.01954432197205327}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m21: {weight: 0.9924060057067892, bias: 0.0029574676437364674, std: 0.004503919589158385}
+      m09: {weight: 1.0, bias: -0.044060130106825704, std: 0.011896906463574287}
     postcondition:
-      m21: [0.08156908867176528, 0.3072989575464146]
+      m09: [0.16375530589608034, 0.31255394841420675]
   hand_contact:
-    pre: [0.875, 0.125]
+    pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9985734664764623, 0.0014265335235378032]
+      m09:
+      - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m09: 0}
   hand_weight:
-    pre: [0.875, 0.125]
+    pre: [0.8888888888888888, 0.1111111111111111]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m21:
-      - [0.9985734664764623, 0.0014265335235378032]
+      m09:
+      - [0.9987515605493134, 0.0012484394506866417]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m21: 0}
+    postcondition: {m09: 0}
   teabag_cup_distance:
-    pre: {mean: 0.03410718495546204, std: 0.005846477668597881}
+    pre: {mean: 0.24853341610999796, std: 0.04170377604468854}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 0.0004961719152880538, std: 0.0009671673779102804}
+      m09: {weight: 1.0, bias: -1.0949382370613523e-05, std: 0.0001}
     postcondition:
-      m21: [0.01908087030765877, 0.05012584343384141]
+      m09: [0.12212804696391424, 0.3749168864913405]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.24413476188196864, std: 0.042410744673089376}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m09: {weight: 1.0, bias: -1.115698002023586e-05, std: 0.0001}
+    postcondition:
+      m09: [0.11558635670302497, 0.3726608531008718]
   teabag_kettle_distance:
-    pre: {mean: 0.2852988396695099, std: 0.04281156394086398}
+    pre: {mean: 0.4083992460959559, std: 0.025479322278186386}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: -8.840040280908937e-06, std: 0.0001}
+      m09: {weight: 0.0, bias: 0.46730035251543817, std: 0.040728070665042894}
     postcondition:
-      m21: [0.15750739833052374, 0.4130726009279343]
+      m09: [0.3438634410041317, 0.5907372640267446]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.23842415215453813, std: 0.04266186008838916}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m09: {weight: 0.0, bias: 0.45077452996777684, std: 0.04216266677693562}
+    postcondition:
+      m09: [0.3229897568543609, 0.5785593030811929]
   teabag_hand_distance:
-    pre: {mean: 0.2281332935743644, std: 0.027964413150631633}
+    pre: {mean: 0.48262469558725657, std: 0.0025741082383479194}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: -0.0001314623270808659, std: 0.0002749414881249633}
+      m09: {weight: 1.0, bias: -6.638133665177419e-06, std: 0.0001}
     postcondition:
-      m21: [0.14388428751236343, 0.3121193749822037]
+      m09: [0.47481050440091466, 0.4904256105062681]
   cup_kettle_distance:
-    pre: {mean: 0.2850429646854043, std: 0.04004371689450075}
+    pre: {mean: 0.28418709564267924, std: 0.0005093437601657364}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 6.053634327303029e-05, std: 0.00013744334681231612}
+      m09: {weight: 0.0, bias: 0.22350553615751703, std: 0.0003617790181299923}
     postcondition:
-      m21: [0.16571116520593948, 0.40449583685141527]
+      m09: [0.22232828190211018, 0.22468279041292388]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.0077112098713499316, std: 0.003895543764297472}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m09: {weight: 0.0, bias: 0.20991080083968772, std: 0.0002827982195513329}
+    postcondition:
+      m09: [0.2089525175066479, 0.21086908417272754]
   cup_hand_distance:
-    pre: {mean: 0.22747739726869975, std: 0.03050602749856545}
+    pre: {mean: 0.27908477441800067, std: 0.03824771923435487}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 5.2139347425881706e-06, std: 0.0001}
+      m09: {weight: 1.0, bias: 0.0, std: 0.0001}
     postcondition:
-      m21: [0.1365591808801232, 0.3184060415267615]
+      m09: [0.16316550958783316, 0.3950040392481682]
   kettle_hand_distance:
-    pre: {mean: 0.3400699162085045, std: 0.05604042100593569}
+    pre: {mean: 0.27358056791441554, std: 0.01991145071717002}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m21: {weight: 1.0, bias: 4.122674149287242e-08, std: 0.0001}
+      m09: {weight: 1.0, bias: -0.035607126156908385, std: 0.012294100355368954}
     postcondition:
-      m21: [0.1728480837399275, 0.5072918311305645]
+      m09: [0.16048088703297492, 0.31546599648203927]

@@ -1,19 +1,19 @@
 format: skilligent.affordance/1
 name: aff71
-action: m28
-actions: [m28]
+action: m21
+actions: [m21]
 action_prior: [1.0]
 cluster:
-  pattern: +000--000000000000
-  bands: [0.006575618941748816, 0.5, 0.5, 0.0072601714339606445, 0.5, 0.5, 0.004789158460568673, 0.5,
-    0.5, 0.007324141347723839, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf]
-  count: 4
-  primitives: {m28: 4}
+  pattern: +00+00-00000000000000
+  bands: [0.007171223351733246, 0.5, 0.5, 0.006667699917043202, 0.5, 0.5, 0.002884232470207396, 0.5, 0.5,
+    0.006927226185898736, 0.5, 0.5, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf, .inf]
+  count: 6
+  primitives: {m21: 5, m00: 1}
   fixed:
-    m28: [teabag_distance, cup_distance, kettle_distance, hand_distance, teabag_cup_distance, teabag_kettle_distance,
-      teabag_hand_distance, cup_hand_distance]
+    m21: [teabag_distance, cup_distance, kettle_distance, teabag_cup_distance, teabag_cup_horizontal_distance,
+      teabag_kettle_distance, teabag_kettle_horizontal_distance, teabag_hand_distance]
 variables:
-- {name: teabag_distance, kind: continuous, noise: 0.0015498882480697656}
+- {name: teabag_distance, kind: continuous, noise: 0.0016902735538046332}
 - name: teabag_contact
   kind: discrete
   states: [0, 1]
@@ -22,16 +22,16 @@ variables:
   kind: discrete
   states: [0, 1]
   noise: 0.01
-- {name: cup_distance, kind: continuous, noise: 0.0017112388178434773}
+- {name: cup_distance, kind: continuous, noise: 0.001571591942086076}
 - name: cup_contact
   kind: discrete
   states: [0, 1]
   noise: 0.01
 - name: cup_weight
   kind: discrete
-  states: [0, 1, 2, 3]
+  states: [0, 1, 2, 3, 4]
   noise: 0.01
-- {name: kettle_distance, kind: continuous, noise: 0.0011288154745483449}
+- {name: kettle_distance, kind: continuous, noise: 0.0006798201127340255}
 - name: kettle_contact
   kind: discrete
   states: [0, 1]
@@ -40,7 +40,7 @@ variables:
   kind: discrete
   states: [0, 1, 2, 3]
   noise: 0.01
-- {name: hand_distance, kind: continuous, noise: 0.0017263166711147682}
+- {name: hand_distance, kind: continuous, noise: 0.0016327628702873399}
 - name: hand_contact
   kind: discrete
   states: [0, 1]
@@ -50,9 +50,12 @@ variables:
   states: [0, 1]
   noise: 0.01
 - {name: teabag_cup_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_cup_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: teabag_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: teabag_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_kettle_distance, kind: continuous, noise: 0.0001, effect: false}
+- {name: cup_kettle_horizontal_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: cup_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 - {name: kettle_hand_distance, kind: continuous, noise: 0.0001, effect: false}
 structure:
@@ -69,9 +72,12 @@ structure:
 - [a, Y_hand_contact]
 - [a, Y_hand_weight]
 - [a, Y_teabag_cup_distance]
+- [a, Y_teabag_cup_horizontal_distance]
 - [a, Y_teabag_kettle_distance]
+- [a, Y_teabag_kettle_horizontal_distance]
 - [a, Y_teabag_hand_distance]
 - [a, Y_cup_kettle_distance]
+- [a, Y_cup_kettle_horizontal_distance]
 - [a, Y_cup_hand_distance]
 - [a, Y_kettle_hand_distance]
 - [Z_teabag_distance, S_teabag_distance]
@@ -100,172 +106,201 @@ structure:
 - [S_hand_weight, Y_hand_weight]
 - [Z_teabag_cup_distance, S_teabag_cup_distance]
 - [S_teabag_cup_distance, Y_teabag_cup_distance]
+- [Z_teabag_cup_horizontal_distance, S_teabag_cup_horizontal_distance]
+- [S_teabag_cup_horizontal_distance, Y_teabag_cup_horizontal_distance]
 - [Z_teabag_kettle_distance, S_teabag_kettle_distance]
 - [S_teabag_kettle_distance, Y_teabag_kettle_distance]
+- [Z_teabag_kettle_horizontal_distance, S_teabag_kettle_horizontal_distance]
+- [S_teabag_kettle_horizontal_distance, Y_teabag_kettle_horizontal_distance]
 - [Z_teabag_hand_distance, S_teabag_hand_distance]
 - [S_teabag_hand_distance, Y_teabag_hand_distance]
 - [Z_cup_kettle_distance, S_cup_kettle_distance]
 - [S_cup_kettle_distance, Y_cup_kettle_distance]
+- [Z_cup_kettle_horizontal_distance, S_cup_kettle_horizontal_distance]
+- [S_cup_kettle_horizontal_distance, Y_cup_kettle_horizontal_distance]
 - [Z_cup_hand_distance, S_cup_hand_distance]
 - [S_cup_hand_distance, Y_cup_hand_distance]
 - [Z_kettle_hand_distance, S_kettle_hand_distance]
 - [S_kettle_hand_distance, Y_kettle_hand_distance]
 cpds:
   teabag_distance:
-    pre: {mean: 0.04331765924412462, std: 0.0015498882480697656}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0015498882480697656}
+    pre: {mean: 0.08227948579116073, std: 0.03563551851663289}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016902735538046332}
     post:
-      m28: {weight: 1.0, bias: 0.007319299032747348, std: 0.0015498882480697656}
+      m21: {weight: 0.7491226020869935, bias: 0.06877571592536291, std: 0.010248689542215451}
     postcondition:
-      m28: [0.04454926159681247, 0.056724654956931464]
+      m21: [0.04344662305744024, 0.21737965378179386]
   teabag_contact:
-    pre: [0.8333333333333334, 0.16666666666666666]
+    pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m28:
-      - [0.9980039920159681, 0.0019960079840319364]
+      m21:
+      - [0.9983361064891847, 0.0016638935108153079]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m28: 0}
+    postcondition: {m21: 0}
   teabag_weight:
-    pre: [0.8333333333333334, 0.16666666666666666]
+    pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m28:
-      - [0.9980039920159681, 0.0019960079840319364]
+      m21:
+      - [0.9983361064891847, 0.0016638935108153079]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m28: 0}
+    postcondition: {m21: 0}
   cup_distance:
-    pre: {mean: 0.005278058922750435, std: 0.00329314537675355}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017112388178434773}
+    pre: {mean: 0.08403387649579577, std: 0.0070812827651814455}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.001571591942086076}
     post:
-      m28: {weight: 1.0, bias: 0.003771620099098632, std: 0.0017112388178434773}
+      m21: {weight: 1.0, bias: 0.047879759240509426, std: 0.013645357460198298}
     postcondition:
-      m28: [0.0029983415769854575, 0.015101016466712674]
+      m21: [0.08111510247454642, 0.182712168998064]
   cup_contact:
-    pre: [0.16666666666666666, 0.8333333333333334]
+    pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m28:
-      - [0.9900990099009901, 0.009900990099009901]
-      - [0.8003992015968063, 0.1996007984031936]
-    postcondition: {m28: 0}
-  cup_weight:
-    pre: [0.125, 0.125, 0.625, 0.125]
-    sensor:
-    - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
-    - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
-    post:
-      m28:
-      - [0.970873786407767, 0.009708737864077669, 0.009708737864077669, 0.009708737864077669]
-      - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
-      - [0.7972166998011929, 0.001988071570576541, 0.1988071570576541, 0.001988071570576541]
-      - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m28: 0}
-  kettle_distance:
-    pre: {mean: 0.27005391799821404, std: 0.033107987411795256}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0011288154745483449}
-    post:
-      m28: {weight: 0.9930704801368598, bias: 0.0006443056884734705, std: 0.0011288154745483449}
-    postcondition:
-      m28: [0.1706141612285917, 0.36703959816700843]
-  kettle_contact:
-    pre: [0.8333333333333334, 0.16666666666666666]
-    sensor:
-    - [0.99, 0.01]
-    - [0.01, 0.99]
-    post:
-      m28:
-      - [0.9980039920159681, 0.0019960079840319364]
+      m21:
+      - [0.9983361064891847, 0.0016638935108153079]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m28: 0}
+    postcondition: {m21: 0}
+  cup_weight:
+    pre: [0.6, 0.1, 0.1, 0.1, 0.1]
+    sensor:
+    - [0.99, 0.0025, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.99, 0.0025, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.99, 0.0025, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.99, 0.0025]
+    - [0.0025, 0.0025, 0.0025, 0.0025, 0.99]
+    post:
+      m21:
+      - [0.9933774834437088, 0.001655629139072848, 0.001655629139072848, 0.001655629139072848, 0.001655629139072848]
+      - [0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615, 0.009615384615384616]
+      - [0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.009615384615384616, 0.9615384615384615]
+    postcondition: {m21: 0}
+  kettle_distance:
+    pre: {mean: 0.27006480932607124, std: 0.03828895775225372}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0006798201127340255}
+    post:
+      m21: {weight: 0.8512466589046832, bias: 0.017083921700491493, std: 0.007086460840449559}
+    postcondition:
+      m21: [0.14584392848829775, 0.3481074481657821]
+  kettle_contact:
+    pre: [0.8571428571428571, 0.14285714285714285]
+    sensor:
+    - [0.99, 0.01]
+    - [0.01, 0.99]
+    post:
+      m21:
+      - [0.9983361064891847, 0.0016638935108153079]
+      - [0.009900990099009901, 0.9900990099009901]
+    postcondition: {m21: 0}
   kettle_weight:
-    pre: [0.625, 0.125, 0.125, 0.125]
+    pre: [0.6666666666666666, 0.1111111111111111, 0.1111111111111111, 0.1111111111111111]
     sensor:
     - [0.99, 0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.99, 0.0033333333333333335, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.99, 0.0033333333333333335]
     - [0.0033333333333333335, 0.0033333333333333335, 0.0033333333333333335, 0.99]
     post:
-      m28:
-      - [0.9940357852882705, 0.001988071570576541, 0.001988071570576541, 0.001988071570576541]
+      m21:
+      - [0.9950248756218907, 0.0016583747927031512, 0.0016583747927031512, 0.0016583747927031512]
       - [0.009708737864077669, 0.970873786407767, 0.009708737864077669, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.970873786407767, 0.009708737864077669]
       - [0.009708737864077669, 0.009708737864077669, 0.009708737864077669, 0.970873786407767]
-    postcondition: {m28: 0}
+    postcondition: {m21: 0}
   hand_distance:
-    pre: {mean: 0.06824160135377488, std: 0.0017263166711147682}
-    sensor: {weight: 1.0, bias: 0.0, std: 0.0017263166711147682}
+    pre: {mean: 0.19718493522949695, std: 0.04058827800405863}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0016327628702873399}
     post:
-      m28: {weight: 1.0, bias: 0.0008486322124565127, std: 0.0017263166711147682}
+      m21: {weight: 1.0, bias: 0.0005819786585686993, std: 0.004193773934519273}
     postcondition:
-      m28: [0.0628590465804317, 0.07532142055203109]
+      m21: [0.0716265370484381, 0.3239072907276932]
   hand_contact:
-    pre: [0.8333333333333334, 0.16666666666666666]
+    pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m28:
-      - [0.9980039920159681, 0.0019960079840319364]
+      m21:
+      - [0.9983361064891847, 0.0016638935108153079]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m28: 0}
+    postcondition: {m21: 0}
   hand_weight:
-    pre: [0.8333333333333334, 0.16666666666666666]
+    pre: [0.8571428571428571, 0.14285714285714285]
     sensor:
     - [0.99, 0.01]
     - [0.01, 0.99]
     post:
-      m28:
-      - [0.9980039920159681, 0.0019960079840319364]
+      m21:
+      - [0.9983361064891847, 0.0016638935108153079]
       - [0.009900990099009901, 0.9900990099009901]
-    postcondition: {m28: 0}
+    postcondition: {m21: 0}
   teabag_cup_distance:
-    pre: {mean: 0.04164547653099969, std: 0.0009602633482737147}
+    pre: {mean: 0.03483443994073639, std: 0.00623792053717635}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: 9.542872890511145e-07, std: 0.0001}
+      m21: {weight: 1.0, bias: 0.00046660601367225983, std: 0.001120025791389029}
     postcondition:
-      m28: [0.03877899991827701, 0.04451386171830047]
+      m21: [0.018661901747620144, 0.051940190161197164]
+  teabag_cup_horizontal_distance:
+    pre: {mean: 0.0022950798871268175, std: 0.0018225336166697247}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 1.0, bias: 0.00011643329255038217, std: 0.0001}
+    postcondition:
+      m21: [-0.0030812098821774133, 0.007904236241531814]
   teabag_kettle_distance:
-    pre: {mean: 0.24952516635099808, std: 0.03760271412274241}
+    pre: {mean: 0.27801841366327573, std: 0.031806226788633006}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.0014336340319745025, std: 0.003901135383814279}
+      m21: {weight: 1.0, bias: 4.4669523186147145e-05, std: 0.0001}
     postcondition:
-      m28: [0.1439321685442002, 0.35225089609384697]
+      m21: [0.1816214844368827, 0.3745046819360412]
+  teabag_kettle_horizontal_distance:
+    pre: {mean: 0.26770008050448013, std: 0.038977195939736295}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 1.0, bias: 0.00013660761605837067, std: 0.00014504135659548062}
+    postcondition:
+      m21: [0.14968277083492035, 0.3859906054061568]
   teabag_hand_distance:
-    pre: {mean: 0.026369449506804414, std: 0.0008016817911145278}
+    pre: {mean: 0.2310880124195009, std: 0.03937392146232227}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.006916831048930249, std: 0.0003816551743881303}
+      m21: {weight: 1.0, bias: -0.0001789684988753315, std: 0.0002789096363119648}
     postcondition:
-      m28: [0.01606338518804358, 0.022841851727704754]
+      m21: [0.11087275848486577, 0.35094532935638534]
   cup_kettle_distance:
-    pre: {mean: 0.2671922931864261, std: 0.03544056421876532}
+    pre: {mean: 0.27550226171869535, std: 0.036102371815398986}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.002092159190115593, std: 0.0035878883636299395}
+      m21: {weight: 1.0, bias: 7.098945364343856e-05, std: 0.00015995584723286674}
     postcondition:
-      m28: [0.1665668624105055, 0.3636334055821156]
+      m21: [0.1662251912783705, 0.38492131106630717]
+  cup_kettle_horizontal_distance:
+    pre: {mean: 0.26761188379930523, std: 0.037129851881830066}
+    sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
+    post:
+      m21: {weight: 1.0, bias: 7.338175042667094e-05, std: 0.00016630085842501255}
+    postcondition:
+      m21: [0.15522261539618631, 0.38014791570327766]
   cup_hand_distance:
-    pre: {mean: 0.06715528595067069, std: 0.0005773396011671392}
+    pre: {mean: 0.23002217750833837, std: 0.03336492193813426}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: -0.007020436999622907, std: 0.000528470599217744}
+      m21: {weight: 1.0, bias: 4.718671499331917e-06, std: 0.0001}
     postcondition:
-      m28: [0.05971113244332768, 0.06055856545876791]
+      m21: [0.12903337323773148, 0.3310204191219439]
   kettle_hand_distance:
-    pre: {mean: 0.24391139538144263, std: 0.03236051742254018}
+    pre: {mean: 0.32335826598645917, std: 0.04388491542087527}
     sensor: {weight: 1.0, bias: 0.0, std: 0.0001}
     post:
-      m28: {weight: 1.0, bias: 0.0, std: 0.0001}
+      m21: {weight: 1.0, bias: 4.3290807716367397e-08, std: 0.0001}
     postcondition:
-      m28: [0.14734890220951352, 0.34047388855337174]
+      m21: [0.1903541849911799, 0.45636243356335376]

@@ -1,0 +1,51 @@
+"""The order a demonstration touches the entities in, read from its contact columns."""
+import numpy as np
+
+from skilligent.step_order import order_groups, touch_order
+
+
+class _Demo:
+    """What touch_order reads of a demo file: its columns and their readings."""
+
+    def __init__(self, spans: dict, flicker: dict | None = None, n: int = 500):
+        self.t = np.arange(n) / 25.0
+        self.columns = [{"name": f"{e}_contact", "entity": e, "kind": "discrete"} for e in spans]
+        self.columns.append({"name": "cup_distance", "entity": "cup", "kind": "continuous"})
+        self._data = {}
+        for e, (a, b) in spans.items():
+            x = np.zeros(n)
+            x[a:b] = 1.0
+            for tick in (flicker or {}).get(e, []):
+                x[tick] = 1.0
+            self._data[f"{e}_contact"] = x
+        self._data["cup_distance"] = np.full(n, 0.3)
+
+    def column(self, name):
+        return self._data[name]
+
+
+TEABAG_FIRST = {"teabag": (50, 120), "kettle": (150, 300), "cup": (350, 420), "hand": (0, 0)}
+WATER_FIRST = {"teabag": (220, 290), "kettle": (30, 180), "cup": (350, 420), "hand": (0, 0)}
+
+
+def test_the_touch_order_is_by_each_contacts_median_time_and_ignores_a_flicker():
+    assert touch_order(_Demo(TEABAG_FIRST)) == ("teabag", "kettle", "cup")
+    assert touch_order(_Demo(WATER_FIRST)) == ("kettle", "teabag", "cup")
+    # A tick of contact at the threshold long before the grasp moves no median past another's.
+    assert touch_order(_Demo(WATER_FIRST, flicker={"teabag": [5]})) == ("kettle", "teabag", "cup")
+
+
+def test_missing_contact_readings_are_no_contact():
+    demo = _Demo(TEABAG_FIRST)
+    demo._data["teabag_contact"][:40] = np.nan
+    assert touch_order(demo) == ("teabag", "kettle", "cup")
+
+
+def test_two_orders_give_two_groups_and_a_rare_one_none():
+    demos = [_Demo(TEABAG_FIRST), _Demo(WATER_FIRST)] * 3 + [_Demo({"kettle": (30, 180), "cup": (350, 420)})]
+    groups = order_groups(demos)
+    assert groups.tolist() == [0, 1, 0, 1, 0, 1, -1]
+
+
+def test_one_order_gives_no_groups():
+    assert order_groups([_Demo(TEABAG_FIRST)] * 5 + [_Demo(WATER_FIRST)] * 2) is None
