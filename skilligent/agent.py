@@ -400,8 +400,9 @@ class Agent:
         m = ev.motivation(p_sel, active)
         if not self.done:
             if self.running is None and self._plan is not None:
-                self._start(self._plan.pop(0), ee, where, gripper)
-                tags.append(f"start {self.running.option_id}")
+                if self._startable(self._plan[0], where, tags):
+                    self._start(self._plan.pop(0), ee, where, gripper)
+                    tags.append(f"start {self.running.option_id}")
             elif self.running is None:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
@@ -412,9 +413,11 @@ class Agent:
                 if excluded.any():
                     m = ev.motivation(np.where(excluded, 0.0, p_sel), active)
                     robust = np.where(excluded, 0.0, robust)
-                self._start(self._next(m, robust, active), ee, where, gripper)
-                self.running.previous = self._last_done
-                tags.append(f"start {self.running.option_id}")
+                row = self._next(m, robust, active)
+                if self._startable(row, where, tags):
+                    self._start(row, ee, where, gripper)
+                    self.running.previous = self._last_done
+                    tags.append(f"start {self.running.option_id}")
             elif pre_emptible and "preemption" in self.rules:
                 r = self.running.option
                 # A skill that opens the hand loses its contacts by its own command, not by surprise.
@@ -595,12 +598,28 @@ class Agent:
             return 0.0  # the hand does not arrive open: it brings something or holds on
         return clearing_yaw(frame, point, skill.orientation, positions, self.hand)
 
+    def _skill_of(self, row: int) -> Skill:
+        action = self.decider.primitives[row]
+        return self.models.skills.get(option_id(self.decider.affordance_of[row], action)) or self.models.skills[action]
+
+    def _startable(self, row: int, where: Mapping, tags: list[str]) -> bool:
+        """Whether option ``row``'s skill has somewhere to go: its goal's entity has been seen at
+        least once. A marker hidden from the first tick on (motion capture drops it) leaves
+        nothing to aim at; the robot waits for it, and decides again on the next tick."""
+        frame = self._skill_of(row).goal.frame
+        if frame in ("world", "start") or where.get(frame) is not None:
+            return True
+        wait = f"wait: {frame} not seen yet"
+        if wait not in tags:
+            tags.append(wait)
+        return False
+
     def _start(self, row: int, ee: np.ndarray, positions, gripper: float | None, rise: bool = True) -> None:
         """Start option ``row``'s skill from the current state; ``gripper`` is the measured finger
         opening (a skill commanding wider lets go on purpose, see "Pre-emption"). With ``rise``,
         an open hand below the skill's line of approach rises first (see "Rise first")."""
         name, action = self.decider.affordance_of[row], self.decider.primitives[row]
-        skill = self.models.skills.get(option_id(name, action)) or self.models.skills[action]
+        skill = self._skill_of(row)
         origin = self._frame_origin(skill, ee, positions)
         shift = self._held_shift(skill, ee, positions)
         point = np.asarray(skill.goal.goal(origin), dtype=float) + shift

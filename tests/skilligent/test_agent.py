@@ -609,6 +609,27 @@ def test_a_briefly_hidden_marker_is_read_at_its_last_seen_place_then_as_missing(
     assert all(v is None for m in missing for v in m.values())  # without the rule: missing at once
 
 
+def test_a_marker_hidden_from_the_first_tick_is_waited_for_not_aimed_at(models):
+    """Motion capture may drop a marker before the robot has ever seen it: no skill whose goal
+    hangs on an entity never seen starts (nothing fails meanwhile; it crashed on the missing
+    position before)."""
+    world, _, _ = _episode(models, 1.0)
+    try:
+        r = world.read()
+    finally:
+        world.close()
+    hidden = {e: None for e in r.positions}
+    blind = {n: (float("nan") if n.endswith("_distance") else v) for n, v in r.entities.items()}
+    agent = Agent(models, lambda point, orientation, rest: np.asarray(rest, dtype=float)[:7])
+    for k in range(3):
+        agent.act(r.t + 0.04 * k, r.q, r.ee_pos, hidden, blind)
+        assert agent.running is None or agent.running.skill.goal.frame in ("world", "start")
+    # Seen, the same tick aims at the teabag.
+    agent = Agent(models, lambda point, orientation, rest: np.asarray(rest, dtype=float)[:7])
+    agent.act(r.t, r.q, r.ee_pos, r.positions, r.entities)
+    assert agent.running is not None and agent.running.skill.goal.frame == "teabag"
+
+
 def test_the_open_hand_turns_a_quarter_for_a_teabag_beside_the_cup_and_turns_back_with_it(models):
     from skilligent.evaluation import hand_geometry
     from skilligent.grasp_yaw import QUARTER, finger_axis
