@@ -487,8 +487,8 @@ def test_models_from_both_orders_hold_both_in_one_graph(mixed):
 
 
 def test_models_from_both_orders_serve_the_tea_on_most_placements(mixed):
-    """A majority, not every placement: these models serve 9 of 10 nominal report trials and 5 of
-    6 on development seed 5 (docs/results.md, "Models learned from demonstrations in both
+    """A majority, not every placement: these models serve 49 of 50 nominal report trials and 6
+    of 6 on development seed 5 (docs/results.md, "Models learned from demonstrations in both
     orders"); which placement fails moves with the machine's floating point (the BLAS kernel)."""
     from skilligent.evaluation import run_scenario, trial_scenario
 
