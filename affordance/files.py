@@ -12,6 +12,8 @@ Layout (``format: skilligent.affordance/1``)::
     variables:
       - {name: teabag_distance, kind: continuous, noise: 0.003}
       - {name: teabag_contact, kind: discrete, states: [0, 1], noise: 0.01}
+      - {name: teabag_weight, kind: discrete, states: [0, 1], noise: 0.01,
+         state_noise: [0.01, 0.15]}      # optional: the error rate in each state (a noisy load cell)
     structure: [[Z_teabag_distance, S_teabag_distance], ...]    # Z_j -> S_j -> Y_j <- a
     cpds:
       teabag_distance:
@@ -51,6 +53,8 @@ def variable_to_dict(v: Variable) -> dict[str, Any]:
     if v.discrete:
         out["states"] = list(v.states)
     out["noise"] = float(v.noise)
+    if v.state_noise:
+        out["state_noise"] = [float(r) for r in v.state_noise]
     if not v.effect:
         out["effect"] = False
     return out
@@ -61,8 +65,9 @@ def variable_from_fields(f: Fields) -> Variable:
     states = tuple(int(s) for s in f.array("states", (None,))) if kind == "discrete" else ()
     name, effect = f.string("name"), f.boolean("effect", default=True)
     noise = f.number("noise", default=0.0, nonnegative=True)
+    state_noise = tuple(float(r) for r in f.array("state_noise", (None,), default=()))
     try:
-        return Variable(name, kind, states, noise, effect)
+        return Variable(name, kind, states, noise, effect, state_noise)
     except ValueError as exc:
         raise f.error(str(exc), None) from None
 

@@ -146,14 +146,16 @@ class AffordanceLearner:
         zi = np.array([var.state_index(v) for v in z])
         yi = np.array([var.state_index(v) for v in y])
         pre = np.bincount(zi, minlength=k) + self.smoothing
-        eps = var.noise
-        sensor = np.full((k, k), eps / (k - 1))
-        np.fill_diagonal(sensor, 1.0 - eps)
+        # Row z of P(S | Z): right with 1 - e_z, the rest spread over the other states; e_z is the
+        # sensor's error rate in state z (Variable.error_rates).
+        eps = np.asarray(var.error_rates, dtype=float)[:, None]
+        sensor = np.broadcast_to(eps / (k - 1), (k, k)).copy()
+        np.fill_diagonal(sensor, 1.0 - eps[:, 0])
         # Persistence prior: the pseudo-counts say a discrete variable keeps its value, and changes
         # only at the sensor's error rate, unless the data show the action changing it. A uniform
         # prior would give a parent state no tuple had (contact 0 for "lift what you hold") a
         # post-probability of 1/k, and an action whose precondition fails would look half likely.
-        persistence = np.full((k, k), self.smoothing * eps)
+        persistence = np.broadcast_to(self.smoothing * eps, (k, k)).copy()
         np.fill_diagonal(persistence, self.smoothing)
         post = np.broadcast_to(persistence, (n_actions, k, k)).copy()
         np.add.at(post, (a_index, zi, yi), 1.0)

@@ -27,6 +27,10 @@ class Variable:
     noise : float
         Continuous: the sensor's noise standard deviation (same unit as the variable).
         Discrete: the sensor's error rate, the probability that a reading is wrong.
+    state_noise : tuple of float
+        Discrete only, optional: the error rate in each state (as ``states``), where the sensor
+        is wrong more often in some (a load cell reading the light teabag held); empty: ``noise``
+        in every state.
     effect : bool
         Whether its change is part of an effect pattern (eq. 11). A variable that is not (a
         relation between two entities) is context: pre- and postcondition only.
@@ -37,6 +41,7 @@ class Variable:
     states: tuple[int, ...] = field(default=())
     noise: float = 0.0
     effect: bool = True
+    state_noise: tuple[float, ...] = field(default=())
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -49,6 +54,19 @@ class Variable:
             raise ValueError(f"variable {self.name!r}: noise must be finite and non-negative")
         if self.kind == "discrete" and self.noise >= 1.0 - 1.0 / len(self.states):
             raise ValueError(f"variable {self.name!r}: an error rate of {self.noise} carries no information")
+        if self.state_noise:
+            if self.kind != "discrete" or len(self.state_noise) != len(self.states):
+                raise ValueError(f"variable {self.name!r}: state_noise needs one error rate per state of a "
+                                 f"discrete variable, got {len(self.state_noise)}")
+            for rate in self.state_noise:
+                if not (math.isfinite(rate) and 0.0 <= rate < 1.0 - 1.0 / len(self.states)):
+                    raise ValueError(f"variable {self.name!r}: a state's error rate must lie in "
+                                     f"[0, {1.0 - 1.0 / len(self.states):g}), got {rate}")
+
+    @property
+    def error_rates(self) -> tuple[float, ...]:
+        """Discrete: the error rate in each state (``state_noise``, or ``noise`` in all)."""
+        return tuple(self.state_noise) or (float(self.noise),) * len(self.states)
 
     @property
     def discrete(self) -> bool:

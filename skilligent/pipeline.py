@@ -107,6 +107,36 @@ def weight_levels(readings: np.ndarray, seed: int = 0, resolution: float = WEIGH
     return WeightLevels([max(float(means[0] / 2), resolution)] + [float((a + b) / 2) for a, b in zip(means[:-1], means[1:])])
 
 
+ERROR_FLOOR = 0.01  # the discrete sensors' least error rate: a reading is never taken as certain
+PRIOR_TICKS = 100  # a state's error rate starts as ERROR_FLOOR seen over this many ticks (a Beta prior)
+
+
+def state_error_rates(series: list[np.ndarray], states: tuple[int, ...]) -> tuple[float, ...]:
+    """A discrete reading's error rate in each state, from the recordings: of the ticks whose two
+    neighbours both read state z, the share that read otherwise (a flicker; a reading held wrong
+    for several ticks is not counted), as a posterior mean under a prior of ``ERROR_FLOOR`` seen
+    over ``PRIOR_TICKS`` ticks, and never below ``ERROR_FLOOR`` (docs/design.md, "Sensor noise":
+    the load cell reads the light teabag held wrong on 17-31 % of ticks, nothing held on 1 %)."""
+    wrong, seen = np.zeros(len(states)), np.zeros(len(states))
+    for x in series:
+        x = np.asarray(x, dtype=float)
+        a, b, c = x[:-2], x[1:-1], x[2:]
+        for k, z in enumerate(states):
+            both = (a == z) & (c == z) & np.isfinite(b)
+            seen[k] += both.sum()
+            wrong[k] += (both & (b != z)).sum()
+    rates = (wrong + ERROR_FLOOR * PRIOR_TICKS) / (seen + PRIOR_TICKS)
+    informative = 1.0 - 1.0 / len(states)
+    return tuple(float(min(max(r, ERROR_FLOOR), 0.99 * informative)) for r in rates)
+
+
+def _discrete_variable(name: str, states: tuple[int, ...], series: list[np.ndarray] | None) -> Variable:
+    """A discrete variable; with ``series`` (readings of noisy sensors) its error rate per state."""
+    rates = state_error_rates(series, states) if series is not None else ()
+    uniform = all(r == ERROR_FLOOR for r in rates)
+    return Variable(name, "discrete", states, noise=ERROR_FLOOR, state_noise=() if uniform else rates)
+
+
 def incidental_noise(changes: np.ndarray, seed: int = 0) -> float:
     """Standard deviation of the changes a segment makes to a distance *incidentally*.
 
@@ -132,21 +162,29 @@ def entity_variables(demos, seed: int = 0, segments=None, relations=DEFAULT_RELA
     moves of its own accord, so where it stands from above says nothing of the task's state; with
     those relations every option read as impossible once the person had moved (docs/design.md).
 
+    A discrete variable errs at ``ERROR_FLOOR``, or, read by noisy sensors (the demos' ``sensors``),
+    at the rate per state its recordings show (:func:`state_error_rates`).
+
     A distance's noise is the larger of the sensor's white noise (from the readings) and, when the
     demos' ``segments`` are given, the incidental change of a segment (:func:`incidental_noise`):
     an effect must stand out from what every segment does to an entity it does not act on.
     """
     columns = [c for c in demos[0].columns if c.get("entity")]
     variables, levels = [], {}
+    # A perfect sensor errs at the floor: a level that flickers as the water sloshes at a
+    # threshold is the world's doing, not the sensor's; recorded noise is estimated per state.
+    noisy = any(d.meta.get("sensors") for d in demos)
     for c in columns:
         name = c["name"]
         if c.get("kind") == "discrete":
-            variables.append(Variable(name, "discrete", tuple(int(s) for s in c["states"]), noise=0.01))
+            variables.append(_discrete_variable(name, tuple(int(s) for s in c["states"]),
+                                                [d.column(name) for d in demos] if noisy else None))
         elif c["unit"] == "kg":
             resolution = load_resolution([d.column(name) for d in demos], [d.t for d in demos])
             held = np.concatenate([d.column(name)[steady(d.column(name), resolution)] for d in demos])
             levels[name] = weight_levels(held, seed, resolution)
-            variables.append(Variable(name, "discrete", levels[name].states, noise=0.01))
+            variables.append(_discrete_variable(name, levels[name].states,
+                                                [levels[name](d.column(name)) for d in demos] if noisy else None))
         else:
             variables.append(_distance_variable(name, [d.column(name) for d in demos], segments, seed))
     # Relations are context, not effect: a carried entity changes its distance to every other one

@@ -107,3 +107,21 @@ def test_xmlbif_round_trip_and_dot(tmp_path, tea):
     assert np.allclose(cpd.values, aff.cpds["teabag_contact"].pre.values)
     dot = to_dot(aff)
     assert '"S_cup_distance" [shape=box, style=dashed]' in dot and '"a" -> "Y_hand_weight"' in dot
+
+
+def test_per_state_error_rates_set_the_sensor_rows_and_survive_the_file(tmp_path):
+    """P(S | Z = z) is right with 1 - e_z; the rates are written with the variable and read back."""
+    from affordance.learning import AffordanceLearner
+    from affordance.synthetic import tea_service_tuples
+    from affordance.tuples import TupleSet
+
+    tuples, _ = tea_service_tuples(4, 3, seed=1)
+    name = next(v.name for v in tuples.variables if v.discrete and len(v.states) == 2)
+    variables = [dataclasses.replace(v, state_noise=(0.01, 0.2)) if v.name == name else v for v in tuples.variables]
+    tuples = TupleSet(variables, tuples.Z, tuples.Y, tuples.labels)
+    aff = AffordanceLearner().fit(tuples).affordances_[0]
+    assert np.allclose(aff.cpds[name].sensor.values, [[0.99, 0.01], [0.2, 0.8]])
+    save_affordance(tmp_path / "a.yaml", aff)
+    back = load_affordance(tmp_path / "a.yaml")
+    assert next(v for v in back.variables if v.name == name).state_noise == (0.01, 0.2)
+    assert np.allclose(back.cpds[name].sensor.values, aff.cpds[name].sensor.values)

@@ -92,3 +92,15 @@ def test_an_observed_transition_fits_the_patterns_its_signs_show_with_missing_re
     assert fits_patterns(patterns, bands, np.array([0.0, 1]), np.array([0.05, 1])).tolist() == [True, False, False]
     # The contact unread after the move: every pattern with the distance's sign fits.
     assert fits_patterns(patterns, bands, np.array([0.0, 0]), np.array([0.05, np.nan])).tolist() == [True, True, False]
+
+
+def test_a_discrete_sensor_can_err_at_its_own_rate_in_each_state():
+    v = Variable("w", "discrete", (0, 1), noise=0.01, state_noise=(0.01, 0.2))
+    assert v.error_rates == (0.01, 0.2)
+    assert Variable("c", "discrete", (0, 1, 2), noise=0.02).error_rates == (0.02, 0.02, 0.02)
+    with pytest.raises(ValueError, match="one error rate per state"):
+        Variable("w", "discrete", (0, 1), noise=0.01, state_noise=(0.01,))
+    with pytest.raises(ValueError, match="one error rate per state"):
+        Variable("d", "continuous", noise=0.01, state_noise=(0.01,))
+    with pytest.raises(ValueError, match="must lie in"):
+        Variable("w", "discrete", (0, 1), noise=0.01, state_noise=(0.01, 0.5))

@@ -49,3 +49,16 @@ def test_two_orders_give_two_groups_and_a_rare_one_none():
 
 def test_one_order_gives_no_groups():
     assert order_groups([_Demo(TEABAG_FIRST)] * 5 + [_Demo(WATER_FIRST)] * 2) is None
+
+
+def test_a_states_error_rate_is_the_share_of_its_ticks_that_flicker():
+    from skilligent.pipeline import ERROR_FLOOR, state_error_rates
+
+    rng = np.random.default_rng(0)
+    held = np.ones(20000)
+    held[rng.uniform(size=held.size) < 0.2] = 0  # the light load read as nothing on a fifth of the ticks
+    rest = np.zeros(20000)
+    e0, e1 = state_error_rates([np.concatenate([rest, held])], (0, 1))
+    assert e0 < 0.05  # nothing held is read right (two misreads in a row pass for it now and then)
+    assert 0.18 < e1 < 0.22  # of the ticks between two that read 1, a fifth read 0
+    assert state_error_rates([np.zeros(50), np.ones(50)], (0, 1)) == (ERROR_FLOOR, ERROR_FLOOR)
