@@ -13,7 +13,9 @@ are then segmented and labelled in one of four ways (``labelling``):
   later kind that is the same motion as one of an earlier kind (:func:`motion.kinds.same_motion`:
   one's segments lie within the other's own spread by DTW) is merged into it, so the same
   primitive occurs at different places in demos of different kinds. When demos of one order give
-  one kind, this is ``"align"`` exactly (they may still split: docs/design.md).
+  one kind, this is ``"align"`` exactly (they may still split: docs/design.md). A caller that
+  knows the orders (``fit(..., groups=...)``: the application reads them from the contact sensor)
+  has each group of three demos or more made a kind first, its demos kept in it.
 * ``"align"``: the representative's boundaries are carried to each demo along the DTW
   path between the demo and the task template (the primitives reproduced back to back), and each
   lands on the demo's own nearest boundary if one is close. Every demo then has the same segments
@@ -135,7 +137,7 @@ class MotionLibrary:
             for a demo of no known group. Each group of three demos or more becomes a kind before
             the alignment costs look for more, and its demos keep that kind: the costs of aligning
             velocity profiles tell a corrected approach from a smooth one as readily as one order
-            from another (docs/design.md, "Kinds of demonstration").
+            from another (docs/design.md, "Kinds from the order the entities are touched").
 
         Returns
         -------

@@ -4,8 +4,9 @@ Two demonstrations that serve the teabag before the water and the water before t
 the teabag and the kettle in opposite orders; a corrected approach or a pause changes nothing of
 that. The motion library is told these groups (:meth:`motion.library.MotionLibrary.fit`,
 ``groups``), because the cost of aligning velocity profiles, its own test for another order, also
-separates demos with a corrected approach from smooth ones (docs/design.md, "Kinds of
-demonstration"). Only recorded readings are used: the contact columns of the demo files.
+separates demos with a corrected approach from smooth ones (docs/design.md, "Kinds from the
+order the entities are touched"). Only recorded readings are used: the contact columns of the
+demo files.
 """
 from __future__ import annotations
 
