@@ -17,6 +17,8 @@ from sklearn.mixture import GaussianMixture
 
 from motion.dtw import dtw_distance
 
+MIN_KIND = 3  # demos a kind needs: as many as an affordance needs
+
 
 def misfits(costs: np.ndarray, seed: int = 0) -> np.ndarray:
     """Demos whose alignment cost stands apart, shape (n,) bool.

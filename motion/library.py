@@ -36,7 +36,7 @@ import numpy as np
 
 from motion.dmp import DMP
 from motion.dtw import dtw_distance, dtw_path
-from motion.kinds import misfits, nearest_reference, same_motion, same_order
+from motion.kinds import MIN_KIND, misfits, nearest_reference, same_motion, same_order
 from motion.ramps import keep_ramps_whole
 from motion.rhythmic import RhythmicDMP
 from motion.segmentation import Segmenter
@@ -206,12 +206,12 @@ class MotionLibrary:
         self.primitives_, self.kinds_, reps = [], [], []
         costs = np.zeros((n, 0))
         given = _group_pools(groups, n)
-        member = np.full(n, -1)  # the kind of a demo whose group made one; -1: by alignment cost
-        pool = given.pop(0) if given else np.arange(n)
+        member = np.full(n, -1)  # the kind of a demo whose given group made one; -1: by alignment cost
+        group = given.pop(0) if given else None  # the given group the pool is, if it is one
+        pool = np.arange(n) if group is None else group
         # A representative's every segment must be long enough for a primitive (a DMP needs 4 samples).
         fittable = np.array([np.all(s[:, 1] - s[:, 0] >= 3) for s in own])
         while True:
-            group = pool
             pool = pool[fittable[pool]] if fittable[pool].any() else pool
             values, freq = np.unique(counts[pool], return_counts=True)
             rep = int(pool[np.flatnonzero(counts[pool] == values[np.argmax(freq)])[0]])
@@ -219,7 +219,7 @@ class MotionLibrary:
                 break
             reps.append(rep)
             self.kinds_.append(self._learn_primitives(demos, paths, rep, own[rep]))
-            if groups is not None:
+            if group is not None:
                 member[group] = len(self.kinds_) - 1
             costs = np.column_stack([costs, [self._kind_cost(t, X, self.kinds_[-1]) for t, X in demos]])
             if len(self.kinds_) > 1:
@@ -239,16 +239,16 @@ class MotionLibrary:
                     if not given:
                         break
             if given:
-                pool = given.pop(0)
+                pool = group = given.pop(0)
                 continue
             # Demos that fit no kind's template: a kind of their own if enough of them (three, as
             # an affordance needs) and BIC says they stand apart. The representatives fit their
             # own templates by construction and are left out of the comparison.
             others = np.setdiff1d(np.arange(n), reps)
             mis = misfits(costs[others].min(axis=1))
-            if mis.sum() < 3 or mis.all() or len(self.kinds_) >= n // 3:
+            if mis.sum() < MIN_KIND or mis.all() or len(self.kinds_) >= n // MIN_KIND:
                 break
-            pool = others[mis]
+            pool, group = others[mis], None  # found by the costs: its demos go where they fit best
         self.representative_ = reps[0]
         # The final alignment is the one a loaded library repeats (``segment_like``): every demo to
         # the kind it fits best with the merged primitives, each representative to its own, and
@@ -501,13 +501,13 @@ def _rhythmic_spans(fit) -> list[tuple[int, int]]:
 
 
 def _group_pools(groups: Sequence[int] | None, n: int) -> list[np.ndarray]:
-    """The demos of every given group of three or more (the fewest an affordance needs), in order
-    of the groups' first demo; none without ``groups``."""
+    """The demos of every given group of ``MIN_KIND`` or more, in order of the groups' first demo;
+    none without ``groups``."""
     if groups is None:
         return []
     groups = np.asarray(groups, dtype=int)
     if groups.shape != (n,):
         raise ValueError(f"groups must give one group per demo ({n}), got shape {groups.shape}")
     labels, first, size = np.unique(groups, return_index=True, return_counts=True)
-    keep = [g for g, _, c in sorted(zip(labels, first, size), key=lambda x: x[1]) if g >= 0 and c >= 3]
+    keep = [g for g, _, c in sorted(zip(labels, first, size), key=lambda x: x[1]) if g >= 0 and c >= MIN_KIND]
     return [np.flatnonzero(groups == g) for g in keep]

@@ -609,9 +609,7 @@ class Agent:
         frame = self._skill_of(row).goal.frame
         if frame in ("world", "start") or where.get(frame) is not None:
             return True
-        wait = f"wait: {frame} not seen yet"
-        if wait not in tags:
-            tags.append(wait)
+        tags.append(f"wait: {frame} not seen yet")
         return False
 
     def _start(self, row: int, ee: np.ndarray, positions, gripper: float | None, rise: bool = True) -> None:

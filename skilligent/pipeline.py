@@ -173,7 +173,7 @@ def entity_variables(demos, seed: int = 0, segments=None, relations=DEFAULT_RELA
     variables, levels = [], {}
     # A perfect sensor errs at the floor: a level that flickers as the water sloshes at a
     # threshold is the world's doing, not the sensor's; recorded noise is estimated per state.
-    noisy = any(d.meta.get("sensors") for d in demos)
+    noisy = demos_sensors(demos) is not None
     for c in columns:
         name = c["name"]
         if c.get("kind") == "discrete":

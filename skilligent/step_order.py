@@ -14,7 +14,7 @@ from typing import Sequence
 
 import numpy as np
 
-MIN_GROUP = 3  # demos an order needs to be a kind: as many as an affordance needs
+from motion.kinds import MIN_KIND  # the fewest demos of one order that the library makes a kind
 
 
 def contact_columns(demo) -> list[str]:
@@ -39,11 +39,11 @@ def touch_order(demo) -> tuple[str, ...]:
 
 def order_groups(demos: Sequence) -> np.ndarray | None:
     """Each demo's group by :func:`touch_order`, shape (n_demos,): groups numbered by their first
-    demo, -1 for an order fewer than ``MIN_GROUP`` demos share. None when fewer than two orders
+    demo, -1 for an order fewer than ``MIN_KIND`` demos share. None when fewer than two orders
     have that many demos: one order seen, and the library's own search decides."""
     orders = [touch_order(d) for d in demos]
     counts = {o: orders.count(o) for o in orders}
-    kept = [o for o in dict.fromkeys(orders) if counts[o] >= MIN_GROUP]
+    kept = [o for o in dict.fromkeys(orders) if counts[o] >= MIN_KIND]
     if len(kept) < 2:
         return None
     return np.array([kept.index(o) if o in kept else -1 for o in orders])
