@@ -72,6 +72,9 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument("--placements", choices=PLACEMENTS, default="random",
                     help="trials' placements: drawn from the demonstrated ranges (random), the scenario file's own "
                          "(file), or drawn from ranges widened by half their width past each end (wide)")
+    ev.add_argument("--teacher", action="store_true",
+                    help="also run the scripted teacher at every trial's placement and report the robot's success "
+                         "on the placements the teacher serves (evaluation only)")
     ev.add_argument("--graph", default="", help="a motivation graph file to use instead of the models' own "
                                                 "(GraphML, YAML, or a letter graph: models/tea_service/graphs/)")
     ev.add_argument("--mvp", choices=["recursion", "source"], default="recursion",
@@ -278,7 +281,7 @@ def _checked_scenarios(paths) -> list:
 
 def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, progress, json_path, decay: float = 0.5,
               rules=None, mvp: str = "recursion", sensors: str = "models", placements: str = "random",
-              graph: str = "", outliers: str | None = None) -> dict:
+              graph: str = "", outliers: str | None = None, teacher: bool = False) -> dict:
     """Run and report an evaluation on ``executor``. The JSON at ``json_path`` holds only what the
     seeds fix (the same bytes on any executor and number of workers); the wall-clock times go beside
     it, into ``<name>.timing.json``."""
@@ -297,7 +300,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
     try:
         results = evaluate(models, paths, trials, seed, progress=progress, decay=decay, rules=rules, mvp=mvp,
                            sensors=sensors, placements=placements, graph=graph, executor=executor,
-                           outliers=outliers)
+                           outliers=outliers, teacher=teacher)
     except Interrupted as stop:  # keep what finished: the summary and JSON of those episodes
         results, interrupted = stop.results, True
         print(f"\ninterrupted: {len(results)} episodes finished", file=sys.stderr)
@@ -308,7 +311,7 @@ def _evaluate(models: str, paths, trials: int, seed: int | list[int], executor, 
     episodes, wall_times = split_timing(results)
     report = {"models": str(models), "trials_per_scenario": trials, "seed": seed, "decay": decay, "rules": rules,
               "mvp": mvp, "sensors": sensors, "placements": placements, "graph": graph, "outliers": outliers,
-              "interrupted": interrupted,
+              **({"teacher": True} if teacher else {}), "interrupted": interrupted,
               "summary": summary, "episodes": episodes}
     timing = {"executor": where, "wall_s": round(wall, 1), "episodes_per_min": round(60 * len(results) / wall, 2),
               "episode_wall_s": [round(t, 3) for t in wall_times]}
@@ -333,7 +336,7 @@ def _eval(args) -> int:
     paths = _checked_scenarios(_scenario_paths(args.scenarios))
     with _executor(args) as executor:
         report = _evaluate(args.models, paths, args.trials, seed, executor, _progress(args), args.json, args.decay, rules,
-                           args.mvp, args.sensors, args.placements, args.graph, args.outliers)
+                           args.mvp, args.sensors, args.placements, args.graph, args.outliers, args.teacher)
     return 130 if report["interrupted"] else 0
 
 

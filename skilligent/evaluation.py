@@ -25,6 +25,7 @@ from sim.scenario import TARGET_FRAME, Scenario, load_scenario
 from skilligent.agent import Agent
 from skilligent.episode import run_episode
 from skilligent.executor import Executor, Failed, Interrupted, make_executor
+from skilligent.feasibility import teacher_serves
 from skilligent.grasp_yaw import HandGeometry
 from skilligent.model_folder import ModelFolder, load_model_folder
 from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, rule_set
@@ -181,6 +182,7 @@ class Job:
     plan: tuple[str, ...] = ()  # options to execute alone, with no inference (:func:`run_scenario`)
     reach: str = ""  # the entity the plan must reach
     outliers: str = DEFAULT_OUTLIERS  # the agent's view of readings outside the learned ranges
+    teacher: bool = False  # also ask whether the teacher serves at the placement (skilligent.feasibility)
 
     def files(self) -> list[str]:
         return [self.models_dir, self.scenario_path, *([self.graph] if self.graph else [])]
@@ -206,19 +208,24 @@ def _job(bundle: dict, job: Job) -> dict:
     result, _ = run_scenario(_models(local), scenario, Path(job.scenario_path).stem, job.trial,
                              decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors, plan=job.plan,
                              reach=job.reach, outliers=job.outliers)
-    return {**result.as_dict(), "seed": job.seed}
+    out = {**result.as_dict(), "seed": job.seed}
+    if job.teacher:
+        out["teacher_served"] = teacher_serves(scenario.placement, job.seed, job.trial, _models(local).physics)
+    return out
 
 
 def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: int, seed: int | Sequence[int] = 0,
              workers: int | None = None, progress=None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
              mvp: str = "recursion", sensors: str = "models", placements: str = "random", graph: str = "",
-             executor: Executor | None = None, outliers: str = DEFAULT_OUTLIERS) -> list[dict]:
+             executor: Executor | None = None, outliers: str = DEFAULT_OUTLIERS, teacher: bool = False) -> list[dict]:
     """``trials`` episodes of every scenario for every placement seed in ``seed`` (one or several
     independent sets of placements), on ``executor`` (:mod:`skilligent.executor`; by default a
     local pool of ``workers`` processes, every core if None); ``decay``, ``rules``, ``mvp`` and
     ``outliers`` are the agent's, ``sensors`` the base of the scenarios' sensor conditions (:func:`base_sensors`),
     ``placements`` how trials place the entities (:func:`trial_scenario`), ``graph`` a motivation
-    graph file used instead of the models' own (:meth:`ModelFolder.with_graph`)."""
+    graph file used instead of the models' own (:meth:`ModelFolder.with_graph`). With ``teacher``
+    every result also says whether the scripted teacher serves at its placement
+    (``teacher_served``, :mod:`skilligent.feasibility`)."""
     seeds = [seed] if isinstance(seed, (int, np.integer)) else list(seed)
     rules = rule_set(rules)
     _one_of("sensors", sensors, SENSOR_BASES)  # before any worker starts
@@ -226,7 +233,7 @@ def evaluate(models_dir: str | Path, scenario_paths: list[str | Path], trials: i
     if graph:  # a bad graph file is reported before any worker starts
         load_model_folder(models_dir).with_graph(graph)
     jobs = [Job(str(models_dir), str(p), k, int(s), decay, rules, mvp, sensors, placements, str(graph),
-                outliers=outliers) for s in seeds
+                outliers=outliers, teacher=teacher) for s in seeds
             for p in scenario_paths for k in range(trials)]
     if executor is not None:
         return run_jobs(jobs, executor, progress)
@@ -278,7 +285,8 @@ def error_record(job: Job, failed: Failed) -> dict:
 
 def summarise(results: list[dict]) -> dict:
     """Per scenario: trials, successes, rate, its 95 % interval, failures by cause, mean simulated
-    time, and the episodes that could not run (``errors``: not trials, neither success nor failure).
+    time, and the episodes that could not run (``errors``: not trials, neither success nor failure);
+    with the teacher's check, how many placements it serves and the robot's successes on those.
     Nothing here depends on the machine, so the same episodes summarise to the same bytes anywhere."""
     out = {}
     for r in results:
@@ -291,6 +299,10 @@ def summarise(results: list[dict]) -> dict:
         if not r["success"]:
             s["failures"][r["cause"]] = s["failures"].get(r["cause"], 0) + 1
         s["sim_time"] += r["sim_time"]
+        if "teacher_served" in r:  # the placements the teacher serves, and the robot's success there
+            s["teacher_served"] = s.get("teacher_served", 0) + int(r["teacher_served"])
+            s["successes_where_teacher_served"] = (s.get("successes_where_teacher_served", 0)
+                                                   + int(r["teacher_served"] and r["success"]))
     for s in out.values():
         s["rate"] = s["successes"] / s["trials"] if s["trials"] else 0.0
         s["interval_95"] = [round(v, 4) for v in wilson_interval(s["successes"], s["trials"])]
@@ -329,4 +341,10 @@ def table(summary: dict) -> str:
         interval = f"{lo:.0%}-{hi:.0%}"
         errors = f" ({s['errors']} could not run)" if s.get("errors") else ""
         lines.append(f"{name:<{w}} {s['trials']:>6} {s['successes']:>8} {s['rate']:>6.0%} {interval:>13}  {causes}{errors}")
+    for name, s in summary.items():
+        if "teacher_served" in s:
+            n, k = s["teacher_served"], s["successes_where_teacher_served"]
+            lo, hi = wilson_interval(k, n)
+            lines.append(f"{name}: the teacher serves {n} of {s['trials']} placements; the robot {k} of those "
+                         f"({k / max(n, 1):.0%}, {lo:.0%}-{hi:.0%})")
     return "\n".join(lines)

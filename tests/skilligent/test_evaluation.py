@@ -162,3 +162,46 @@ def test_episodes_leak_no_file_handle_and_no_pybullet_client():
     for trial in range(1, 4):
         run_scenario(models, trial_scenario(base, trial, 5))
         assert handles() == before  # every world's pybullet clients disconnected, its files closed
+
+
+def test_the_summary_counts_the_placements_the_teacher_serves():
+    rows = [{"scenario": "nominal", "success": s, "cause": "" if s else "spilled", "sim_time": 1.0, "teacher_served": t}
+            for s, t in [(True, True), (False, True), (False, False), (True, False)]]
+    s = summarise(rows)["nominal"]
+    assert s["teacher_served"] == 2 and s["successes_where_teacher_served"] == 1
+    assert "the teacher serves 2 of 4 placements; the robot 1 of those" in table(summarise(rows))
+    assert "teacher" not in table(summarise([{k: v for k, v in r.items() if k != "teacher_served"} for r in rows]))
+
+
+def test_the_teacher_spills_where_the_palm_waits_beside_the_cup():
+    """A widened placement (development seed 5, trial 2) puts the person's palm 9 cm from the cup,
+    in the kettle's swing as it pours: the scripted teacher fails there, and serves when the palm
+    waits where the demonstrated ranges put it."""
+    from skilligent.feasibility import teacher_serves
+
+    placement = trial_scenario(load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml"), 2, 5, "wide").placement
+    assert np.hypot(placement["hand"][0] - placement["cup"][0], placement["hand"][1] - placement["cup"][1]) < 0.1
+    assert not teacher_serves(placement, 5, 2)
+    assert teacher_serves({**placement, "hand": [0.74, *placement["hand"][1:]]}, 5, 2)
+
+
+def test_with_the_teacher_every_result_says_whether_it_served_that_placement(monkeypatch):
+    asked = []
+
+    def fake_episode(models, scenario, name, trial, **kw):
+        return evaluation.EpisodeResult(name, trial, True, "", {}, True, 1.0, 0.1, 1, False), None
+
+    def fake_teacher(placement, seed, trial, physics):
+        asked.append((dict(placement), seed, trial))
+        return trial == 0
+
+    monkeypatch.setattr(evaluation, "run_scenario", fake_episode)
+    monkeypatch.setattr(evaluation, "teacher_serves", fake_teacher)
+    nominal = ROOT / "sim" / "scenarios" / "nominal.yaml"
+    rows = evaluation.evaluate(ROOT / "models" / "tea_service", [nominal], 2, seed=5, workers=1, placements="wide",
+                               teacher=True)
+    assert [r["teacher_served"] for r in rows] == [True, False]
+    # The teacher is asked at each trial's own placement.
+    assert [a[0] for a in asked] == [trial_scenario(load_scenario(nominal), k, 5, "wide").placement for k in (0, 1)]
+    assert "teacher_served" not in evaluation.evaluate(ROOT / "models" / "tea_service", [nominal], 1, seed=5,
+                                                       workers=1)[0]
