@@ -200,7 +200,9 @@ def _models(job: Job) -> ModelFolder:
 def _job(bundle: dict, job: Job) -> dict:
     """A worker's episode: ``job``'s files taken from ``bundle`` (unpacked once per worker)."""
     where = _FILES.get(bundle["digest"])
-    if where is None or not Path(where[job.models_dir]).exists():  # a long-lived worker may outlive a copy
+    # A long-lived worker may outlive a copy, and bundles of the same bytes may name their files
+    # differently (the digest is of the contents): unpack again unless this copy has the job's names.
+    if where is None or any(f not in where for f in job.files()) or not Path(where[job.models_dir]).exists():
         where = _FILES[bundle["digest"]] = unpack(bundle)
     local = replace(job, models_dir=where[job.models_dir], scenario_path=where[job.scenario_path],
                     graph=where[job.graph] if job.graph else "")

@@ -205,3 +205,21 @@ def test_with_the_teacher_every_result_says_whether_it_served_that_placement(mon
     assert [a[0] for a in asked] == [trial_scenario(load_scenario(nominal), k, 5, "wide").placement for k in (0, 1)]
     assert "teacher_served" not in evaluation.evaluate(ROOT / "models" / "tea_service", [nominal], 1, seed=5,
                                                        workers=1)[0]
+
+
+def test_the_same_files_under_another_name_are_unpacked_for_that_name(monkeypatch):
+    """A worker caches the unpacked bundle by its digest, which is of the contents: the same
+    model folder named by an absolute and then a relative path must not reuse the first copy's
+    names (a KeyError before)."""
+    seen = []
+
+    def fake_episode(models, scenario, name, trial, **kw):
+        seen.append(models)
+        return evaluation.EpisodeResult(name, trial, True, "", {}, True, 1.0, 0.1, 1, False), None
+
+    monkeypatch.setattr(evaluation, "run_scenario", fake_episode)
+    monkeypatch.chdir(ROOT)
+    nominal = ROOT / "sim" / "scenarios" / "nominal.yaml"
+    for models in (ROOT / "models" / "tea_service", Path("models") / "tea_service"):
+        assert evaluation.evaluate(models, [nominal], 1, seed=3, workers=1)[0]["success"]
+    assert len(seen) == 2
