@@ -207,12 +207,13 @@ def _job(bundle: dict, job: Job) -> dict:
     local = replace(job, models_dir=where[job.models_dir], scenario_path=where[job.scenario_path],
                     graph=where[job.graph] if job.graph else "")
     scenario = trial_scenario(load_scenario(local.scenario_path), job.trial, job.seed, job.placements)
-    result, _ = run_scenario(_models(local), scenario, Path(job.scenario_path).stem, job.trial,
+    models = _models(local)
+    result, _ = run_scenario(models, scenario, Path(job.scenario_path).stem, job.trial,
                              decay=job.decay, rules=job.rules, mvp=job.mvp, sensors=job.sensors, plan=job.plan,
                              reach=job.reach, outliers=job.outliers)
     out = {**result.as_dict(), "seed": job.seed}
     if job.teacher:
-        out["teacher_served"] = teacher_serves(scenario.placement, job.seed, job.trial, _models(local).physics)
+        out["teacher_served"] = teacher_serves(scenario.placement, job.seed, job.trial, models.physics)
     return out
 
 

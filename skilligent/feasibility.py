@@ -10,6 +10,7 @@ success on those placements beside the whole figure.
 """
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Mapping
 
 import numpy as np
@@ -28,7 +29,14 @@ def teacher_seed(seed: int, trial: int) -> int:
 def teacher_serves(placement: Mapping[str, list[float]], seed: int, trial: int,
                    physics: Mapping[str, bool] | None = None) -> bool:
     """Whether the scripted teacher completes the tea service at ``placement`` (a scenario's
-    placement mapping) in the world ``physics`` describes, at its first attempt."""
-    _, truth = record_demo("feasibility", placement_from_dict(dict(placement)), teacher_seed(seed, trial),
-                           attempts=1, physics=physics)
+    placement mapping) in the world ``physics`` describes, at its first attempt. A worker asked
+    again about the same trial (another scenario of the same placement) answers from its memory."""
+    key = tuple(sorted((e, tuple(float(x) for x in v)) for e, v in placement.items()))
+    return _served(key, int(seed), int(trial), tuple(sorted((physics or {}).items())))
+
+
+@lru_cache(maxsize=1024)
+def _served(placement: tuple, seed: int, trial: int, physics: tuple) -> bool:
+    _, truth = record_demo("feasibility", placement_from_dict({e: list(v) for e, v in placement}),
+                           teacher_seed(seed, trial), attempts=1, physics=dict(physics))
     return bool(truth["predicates"]["complete"])

@@ -223,3 +223,24 @@ def test_the_same_files_under_another_name_are_unpacked_for_that_name(monkeypatc
     for models in (ROOT / "models" / "tea_service", Path("models") / "tea_service"):
         assert evaluation.evaluate(models, [nominal], 1, seed=3, workers=1)[0]["success"]
     assert len(seen) == 2
+
+
+def test_the_teacher_runs_once_per_placement_in_a_worker(monkeypatch):
+    """Scenarios of one trial share its placement: a worker asks the teacher once, and a
+    different placement or trial is asked afresh."""
+    from skilligent import feasibility
+
+    runs = []
+
+    def fake_record(demo_id, placement, seed, attempts, physics):
+        runs.append((placement, seed))
+        return None, {"predicates": {"complete": placement.cup[0] < 0.6}}
+
+    monkeypatch.setattr(feasibility, "record_demo", fake_record)
+    feasibility._served.cache_clear()
+    place = {"teabag": [0.4, -0.25], "cup": [0.55, 0.0], "kettle": [0.46, 0.25], "hand": [0.72, 0.0, 0.2]}
+    assert feasibility.teacher_serves(place, 1000, 3) and feasibility.teacher_serves(dict(place), 1000, 3)
+    assert len(runs) == 1
+    assert not feasibility.teacher_serves({**place, "cup": [0.61, 0.0]}, 1000, 3)
+    assert feasibility.teacher_serves(place, 1000, 4) and len(runs) == 3
+    feasibility._served.cache_clear()
