@@ -23,7 +23,7 @@ snatch and the knock, until the release).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 import numpy as np
@@ -37,6 +37,8 @@ CLEARANCE = 0.005  # m, how near the giving-way palm comes to what it must not t
 LAG = 0.01  # m, how near the palm must be to a phase's target for the phase to end
 PATIENCE = 1.0  # s a person waits, held up, before going on through (the robot may be waiting too)
 MAX_SPEED = 2.0  # m/s, the palm's speed back to its path after giving way (above any scripted move)
+APPROACH_DISTANCE = 0.12  # m, how far out along a chosen approach the palm comes from (a forearm's reach round)
+APPROACH_TIME = 0.4  # s, the last straight move in along it
 
 
 @dataclass
@@ -183,6 +185,21 @@ def give_way(world, move: np.ndarray, obstacles: list[int], mover: int | None = 
             if along < -gap:
                 move = move + (-gap - along) * away
     return move
+
+
+def approach_from(iv: Intervention, direction) -> Intervention:
+    """``iv`` with the palm coming to its first target from ``direction``, shape (3,), in the table
+    frame (``[0, 0, 1]``: from above; ``[0, -1, 0]``: from the robot's right): it goes first to the
+    point ``APPROACH_DISTANCE`` out from the target along that direction, keeping clear of the arm
+    on the way (a person reaches round the robot, not through it), and then moves straight in, in
+    ``APPROACH_TIME``. The target may move (the teabag the robot carries), and the point out from
+    it moves along. Every intervention's first move is to a place on an entity."""
+    unit = np.asarray(direction, dtype=float)
+    unit = unit / np.linalg.norm(unit)
+    first = iv.phases[0]
+    out = Phase(first.duration, lambda world, start: first.target(world, start) + APPROACH_DISTANCE * unit)
+    iv.phases = [out, replace(first, duration=APPROACH_TIME), *iv.phases[1:]]
+    return iv
 
 
 def _above(entity: str, height: float) -> Callable:

@@ -15,6 +15,7 @@
       - {type: move_cup, trigger: {while: pouring}, to: [0.55, 0.05], grip: side}   # reaches under the spout
       - {type: reach_cup, trigger: {while: pouring, delay: 0.3}, stay: 1.0}        # a hand at the cup
       - {type: knock_teabag, trigger: {while: carrying_teabag, delay: 0.6}, put: [0.60, 0.0], frame: cup}
+      - {type: move_cup, trigger: {time: 1.0}, to: [0.52, 0.06], approach: [0, -1, 0.3], speed: 1.5}
 
 Trials (:func:`skilligent.evaluation.trial_scenario`) draw new placements; an event's
 destination (``put``, ``to``) moves with the entity it acts on unless ``frame`` says otherwise:
@@ -22,7 +23,10 @@ another entity (``frame: cup``: "7 cm in front of the cup") or ``table`` (an abs
 Entities listed in ``fixed`` keep the file's position in every trial. Every event may set the
 person's ``speed`` (default 1: each of the hand's moves takes 1/speed as long) and whether the
 person ``gives_way`` (default true: the hand slows and stops short of the arm and of the objects
-it does not act on, :mod:`sim.perturbations`; false: it moves in straight lines through them).
+it does not act on, :mod:`sim.perturbations`; false: it moves in straight lines through them), and
+the direction the hand comes from, ``approach: [x, y, z]`` in the table frame (default: straight
+from where it rests; with it, first to a point 12 cm out from its target that way, then in:
+:func:`sim.perturbations.approach_from`).
 
 Triggers (:mod:`sim.triggers`) are a time, a moment drawn per trial (``{time_between: [a, b]}``),
 or a condition on the physics, when it first holds (``{while: pouring}``) or first stops holding
@@ -138,6 +142,8 @@ class ScenarioDriver:
 
     def _make(self, world, event: Event) -> perturbations.Intervention:
         iv = self._intervention(world, event)
+        if "approach" in event.params:
+            perturbations.approach_from(iv, event.params["approach"])
         speed = event.params.get("speed", 1.0)
         for phase in iv.phases:  # a quicker or slower person: every move takes 1/speed as long
             if not phase.hold:
@@ -162,7 +168,7 @@ class ScenarioDriver:
 
 
 KEYS = ("format", "name", "placement", "fixed", "time_limit", "unavailable_sensors", "sensors", "events")
-EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay", "frame", "speed", "gives_way")
+EVENT_KEYS = ("type", "trigger", "put", "to", "grip", "stay", "frame", "speed", "gives_way", "approach")
 # The entity an event's destination moves with by default, and the frames it may name instead.
 TARGET_FRAME = {"put": "teabag", "to": "cup"}
 FRAMES = ("teabag", "cup", "kettle", "table")
@@ -197,6 +203,10 @@ def scenario_from_dict(data, path: str | None = None) -> Scenario:
             params["speed"] = f.number("speed", positive=True)
         if f.has("gives_way"):
             params["gives_way"] = f.boolean("gives_way")
+        if f.has("approach"):
+            params["approach"] = f.array("approach", (3,)).tolist()
+            if not np.any(params["approach"]):
+                raise f.error("must be a direction, not [0, 0, 0]", "approach")
         if f.has("frame"):
             if not any(key in params for key in TARGET_FRAME):
                 raise f.error("only an event with a destination (put, to) has a frame", "frame")

@@ -146,3 +146,22 @@ def test_a_palm_holding_the_cup_does_not_flee_a_teabag_that_rests_in_it(world, m
     teabag = world.bodies["teabag"]
     assert seen and all(teabag not in obstacles for obstacles in seen)
     assert any(world.bodies["kettle"] in obstacles for obstacles in seen)
+
+
+def test_a_hand_told_to_come_from_above_comes_down_onto_its_first_target(world):
+    """With ``approach``, the palm reaches the place beside the cup from above instead of on the
+    straight line from where it rests."""
+    arrival = {}
+    for name, direction in (("straight", None), ("above", [0.0, 0.0, 1.0])):
+        iv = perturbations.reach_cup(world, stay=0.2)
+        target = iv.phases[0].target(world, None)
+        if direction is not None:
+            perturbations.approach_from(iv, direction)
+        seen = []
+        run(world, iv, 1.6, watch=lambda: seen.append(world.pose("hand")[0]))
+        seen = np.array(seen)
+        at = np.flatnonzero(np.linalg.norm(seen[:, :2] - target[:2], axis=1) < 0.015)[0]
+        arrival[name] = seen[at, 2] - target[2]  # the palm's height as it first gets there
+        put_hand(world, world.placement.hand)
+    assert arrival["above"] > perturbations.APPROACH_DISTANCE - 0.01
+    assert arrival["straight"] < 0.05

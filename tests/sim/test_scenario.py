@@ -20,7 +20,7 @@ def idle(world, seconds):
 def test_every_committed_scenario_loads():
     names = sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
     assert {"nominal", "snatch_teabag", "move_cup", "insert_teabag", "limited_perception"} <= set(names)
-    for p in SCENARIOS.glob("*.yaml"):
+    for p in SCENARIOS.rglob("*.yaml"):  # the folders of variants (sensors, reach, person) too
         assert load_scenario(p).time_limit > 0
 
 
@@ -179,3 +179,31 @@ def test_whether_the_person_gives_way_is_read_and_refused_naming_the_field():
     assert [driver._make(world, ev).gives_way for ev in scenario.events] == [True, False]
     with pytest.raises(ModelFileError, match=r"events\[0\]\.gives_way"):
         scenario_from_dict({**data, "events": [{**data["events"][0], "gives_way": "maybe"}]})
+
+
+def test_the_direction_the_hand_comes_from_is_read_and_refused_naming_the_field():
+    from types import SimpleNamespace
+
+    from sim.perturbations import APPROACH_DISTANCE, APPROACH_TIME
+    from sim.scenario import ScenarioDriver, scenario_from_dict
+
+    data = {"format": "skilligent.scenario/1", "name": "x", "time_limit": 10.0,
+            "placement": {"teabag": [0.44, -0.26], "cup": [0.53, 0.0], "kettle": [0.46, 0.25], "hand": [0.72, 0.0, 0.2]},
+            "events": [{"type": "reach_cup", "trigger": {"time": 1.0}},
+                       {"type": "reach_cup", "trigger": {"time": 1.0}, "approach": [0, 0, 2], "speed": 2.0}]}
+    scenario = scenario_from_dict(data)
+    world = SimpleNamespace(placement=SimpleNamespace(hand=(0.72, 0.0, 0.2)),
+                            pose=lambda entity: (np.array([0.5, 0.0, 0.0]), None))
+    driver = ScenarioDriver(scenario, world)
+    straight, above = (driver._make(world, ev) for ev in scenario.events)
+    assert len(above.phases) == len(straight.phases) + 1
+    start = np.zeros(3)
+    # First to the point out from the first target along the (normalised) direction, then in.
+    out = above.phases[0].target(world, start) - straight.phases[0].target(world, start)
+    assert out == pytest.approx([0.0, 0.0, APPROACH_DISTANCE])
+    assert above.phases[1].target(world, start) == pytest.approx(straight.phases[0].target(world, start))
+    assert not above.phases[0].at_grip  # the palm keeps clear of the arm on its way round
+    assert above.phases[1].duration == APPROACH_TIME / 2  # the person's speed scales the move in too
+    for bad in ([0, 0, 0], [0, 1], [0, "up", 1], [0, float("nan"), 1]):
+        with pytest.raises(ModelFileError, match=r"events\[0\]\.approach"):
+            scenario_from_dict({**data, "events": [{**data["events"][0], "approach": bad}]})
