@@ -18,7 +18,10 @@ import numpy as np
 from sim.placements import placement_from_dict
 from sim.recording import record_demo
 
-TEACHER_STREAM = 6007  # the teacher's variation for a trial: (seed, trial, TEACHER_STREAM)
+# The teacher's variation for a trial: SeedSequence([seed, trial, TEACHER_STREAM]). The number is
+# sim.scenario.EVENT_STREAM's, but the events seed [EVENT_STREAM, seed, trial], so the two streams differ;
+# it stays, since every teacher figure measured so far was drawn from it.
+TEACHER_STREAM = 6007
 
 
 def teacher_seed(seed: int, trial: int) -> int:
