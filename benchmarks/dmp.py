@@ -114,7 +114,8 @@ def lasa_goal_changes(have_mp: bool, share: float = 0.2, n_directions: int = 8) 
             extent = float(np.max(X.max(axis=0) - X.min(axis=0)))
             # The goal scaling is used only when the goal moves: one fit serves every scaling.
             fitted = DMP().fit(t, X)
-            dmps = {mode: copy.copy(fitted) for mode in GOAL_SCALINGS}
+            # "upright" keeps a vertical axis: it is for paths in x y z, and these shapes are planar.
+            dmps = {mode: copy.copy(fitted) for mode in GOAL_SCALINGS if mode != "upright" or X.shape[1] == 3}
             for mode, dmp in dmps.items():
                 dmp.goal_scaling = mode
             for mode, dmp in dmps.items():

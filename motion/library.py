@@ -134,10 +134,11 @@ class MotionLibrary:
         groups : sequence of int, shape (n_demos,), optional
             With ``labelling="kinds"``: a known grouping of the demos by the order of their steps
             (for example by what they touch first, which the caller reads from its sensors); -1
-            for a demo of no known group. Each group of three demos or more becomes a kind before
-            the alignment costs look for more, and its demos keep that kind: the costs of aligning
-            velocity profiles tell a corrected approach from a smooth one as readily as one order
-            from another (docs/design.md, "Kinds from the order the entities are touched").
+            for a demo of no known group. Each group of three demos or more becomes a kind, its
+            demos keep that kind, and the alignment costs look for no more: they tell a corrected
+            approach from a smooth one, and one placement from the others, as readily as one order
+            from another (docs/design.md, "Kinds from the order the entities are touched"). A
+            demo of no group goes to the kind it fits best. Without ``groups`` the costs search.
 
         Returns
         -------
@@ -199,7 +200,7 @@ class MotionLibrary:
     def _fit_kinds(self, demos, paths, groups=None) -> "MotionLibrary":
         """``labelling="kinds"`` (module docstring): find the kinds and their primitives, merge
         the primitives that are one motion, then align every demo to its kind's template. Given
-        ``groups`` (see :meth:`fit`), each group of three or more is a kind's pool first."""
+        ``groups`` (see :meth:`fit`), each group of three or more is a kind, and no other is sought."""
         n = len(demos)
         own = list(self.segments_)
         counts = np.array([len(s) for s in own])
@@ -241,6 +242,10 @@ class MotionLibrary:
             if given:
                 pool = group = given.pop(0)
                 continue
+            if groups is not None:
+                # Known orders are the kinds: the costs would split one order by placement (a
+                # representative's own placement fits its template best, docs/design.md).
+                break
             # Demos that fit no kind's template: a kind of their own if enough of them (three, as
             # an affordance needs) and BIC says they stand apart. The representatives fit their
             # own templates by construction and are left out of the comparison.

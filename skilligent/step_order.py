@@ -39,11 +39,12 @@ def touch_order(demo) -> tuple[str, ...]:
 
 def order_groups(demos: Sequence) -> np.ndarray | None:
     """Each demo's group by :func:`touch_order`, shape (n_demos,): groups numbered by their first
-    demo, -1 for an order fewer than ``MIN_KIND`` demos share. None when fewer than two orders
-    have that many demos: one order seen, and the library's own search decides."""
+    demo, -1 for an order fewer than ``MIN_KIND`` demos share. One order seen is one group: the
+    demos are one kind. None when no order has that many demos (the library's own search decides),
+    or when the demos record no contact at all."""
     orders = [touch_order(d) for d in demos]
     counts = {o: orders.count(o) for o in orders}
-    kept = [o for o in dict.fromkeys(orders) if counts[o] >= MIN_KIND]
-    if len(kept) < 2:
+    kept = [o for o in dict.fromkeys(orders) if counts[o] >= MIN_KIND and o]
+    if not kept:
         return None
     return np.array([kept.index(o) if o in kept else -1 for o in orders])

@@ -106,6 +106,16 @@ def test_given_groups_are_the_kinds_and_keep_their_demos():
         assert list(labels) == lib.kinds_[lib.kind_of_demo_[k]]
 
 
+def test_given_groups_the_costs_seek_no_other_kind(two_orders):
+    """Told that every demo is of one order, the library makes one kind, though the costs alone
+    find two here (the fixture): the costs also split one order by placement."""
+    demos, orders, lib = two_orders
+    assert len(lib.kinds_) == 2
+    one = MotionLibrary().fit(demos, groups=np.zeros(len(demos), dtype=int))
+    assert len(one.kinds_) == 1 and set(one.kind_of_demo_) == {0}
+    assert one.representative_ == lib.representative_
+
+
 def test_a_demo_of_no_group_goes_to_the_kind_it_fits_best():
     demos, orders = _two_orders(seed=3)
     groups = orders.copy()

@@ -47,8 +47,13 @@ def test_two_orders_give_two_groups_and_a_rare_one_none():
     assert groups.tolist() == [0, 1, 0, 1, 0, 1, -1]
 
 
-def test_one_order_gives_no_groups():
-    assert order_groups([_Demo(TEABAG_FIRST)] * 5 + [_Demo(WATER_FIRST)] * 2) is None
+def test_one_order_is_one_group_and_a_rare_one_none():
+    assert order_groups([_Demo(TEABAG_FIRST)] * 5 + [_Demo(WATER_FIRST)] * 2).tolist() == [0] * 5 + [-1] * 2
+
+
+def test_no_order_shared_by_enough_demos_or_no_contact_gives_no_groups():
+    assert order_groups([_Demo(TEABAG_FIRST)] * 2 + [_Demo(WATER_FIRST)] * 2) is None
+    assert order_groups([_Demo({})] * 5) is None
 
 
 def test_a_states_error_rate_is_the_share_of_its_ticks_that_flicker():
