@@ -34,10 +34,15 @@ def _cpu_flags() -> set[str]:
     return set()
 
 
+def can_pin() -> bool:
+    """Whether this machine runs the pinned kernels: x86-64 with AVX2 and FMA."""
+    return platform.machine() in ("x86_64", "AMD64") and {"avx2", "fma"} <= _cpu_flags()
+
+
 def pin_kernels() -> bool:
     """Fix the BLAS kernel and NumPy's SIMD level in this process's environment; True if they now
     apply (False where the machine cannot run them, or NumPy was imported before this ran)."""
-    if platform.machine() not in ("x86_64", "AMD64") or not {"avx2", "fma"} <= _cpu_flags():
+    if not can_pin():
         return False
     os.environ.setdefault("OPENBLAS_CORETYPE", BLAS_KERNEL)
     os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", NUMPY_FEATURES_OFF)

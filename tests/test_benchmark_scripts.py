@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from skilligent.numerics import BLAS_KERNEL, pin_kernels
+from skilligent.numerics import BLAS_KERNEL, can_pin
 
 BENCHMARKS = Path(__file__).resolve().parent.parent / "benchmarks"
 SCRIPTS = sorted(p for p in BENCHMARKS.glob("*.py") if not p.name.startswith("_"))
@@ -42,4 +42,4 @@ def test_the_path_module_pins_the_kernels_in_a_fresh_process():
     out = subprocess.run([sys.executable, "-c", code, str(BENCHMARKS)], env=env, capture_output=True, text=True,
                          check=True).stdout.strip()
     # Where the machine cannot run the pinned kernels, nothing is set (skilligent.numerics).
-    assert out == (BLAS_KERNEL if pin_kernels() else "None")
+    assert out == (BLAS_KERNEL if can_pin() else "None")

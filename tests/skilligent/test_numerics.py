@@ -5,10 +5,10 @@ import sys
 
 import pytest
 
-from skilligent.numerics import BLAS_KERNEL, _cpu_flags
+from skilligent.numerics import BLAS_KERNEL, can_pin
 
 
-pinned = pytest.mark.skipif(not {"avx2", "fma"} <= _cpu_flags(), reason="this CPU keeps its own kernels")
+pinned = pytest.mark.skipif(not can_pin(), reason="this CPU keeps its own kernels")
 
 
 @pinned
