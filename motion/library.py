@@ -138,7 +138,8 @@ class MotionLibrary:
             demos keep that kind, and the alignment costs look for no more: they tell a corrected
             approach from a smooth one, and one placement from the others, as readily as one order
             from another (docs/design.md, "Kinds from the order the entities are touched"). A
-            demo of no group goes to the kind it fits best. Without ``groups`` the costs search.
+            demo of no group goes to the kind it fits best. Without ``groups``, or with no group of
+            three, the costs search.
 
         Returns
         -------
@@ -207,6 +208,7 @@ class MotionLibrary:
         self.primitives_, self.kinds_, reps = [], [], []
         costs = np.zeros((n, 0))
         given = _group_pools(groups, n)
+        known = bool(given)  # orders the caller knows: they are the kinds, the costs seek no others
         member = np.full(n, -1)  # the kind of a demo whose given group made one; -1: by alignment cost
         group = given.pop(0) if given else None  # the given group the pool is, if it is one
         pool = np.arange(n) if group is None else group
@@ -242,9 +244,9 @@ class MotionLibrary:
             if given:
                 pool = group = given.pop(0)
                 continue
-            if groups is not None:
-                # Known orders are the kinds: the costs would split one order by placement (a
-                # representative's own placement fits its template best, docs/design.md).
+            if known:
+                # The costs would split one order by placement (a representative's own placement
+                # fits its template best, docs/design.md).
                 break
             # Demos that fit no kind's template: a kind of their own if enough of them (three, as
             # an affordance needs) and BIC says they stand apart. The representatives fit their

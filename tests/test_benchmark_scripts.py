@@ -25,7 +25,7 @@ def _first_imports(path: Path) -> list[str]:
             names += [a.name.split(".")[0] for a in node.names]
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
             names.append(node.module.split(".")[0])
-    return [n for n in names if n not in ("__future__",)]
+    return [n for n in names if n != "__future__"]
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.name)

@@ -114,6 +114,9 @@ def test_given_groups_the_costs_seek_no_other_kind(two_orders):
     one = MotionLibrary().fit(demos, groups=np.zeros(len(demos), dtype=int))
     assert len(one.kinds_) == 1 and set(one.kind_of_demo_) == {0}
     assert one.representative_ == lib.representative_
+    # Groups of which none has three demos say nothing: the costs search as without them.
+    unknown = MotionLibrary().fit(demos, groups=np.full(len(demos), -1))
+    assert unknown.kinds_ == lib.kinds_
 
 
 def test_a_demo_of_no_group_goes_to_the_kind_it_fits_best():
