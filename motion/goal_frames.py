@@ -11,8 +11,12 @@ same place in each of them make a goal fixed in the room look as good as one on 
 caller that knows the frame a larger sample of the same motion chose passes it as ``prior``.
 Where these instances favour the room over it, the prior stands unless they tell the two apart:
 their ends fit it worse than that sample did, and its origin moved, across these instances, by
-more than that misfit. Between the start and the entities, which all move with the task, these
-instances' own choice stands.
+more than that misfit. A prior on an entity stands, too, over the start or another entity these
+instances favour, when they fit it as well as that sample did: a goal relative to the start adds
+onto wherever the motion before it ended, which these instances do not choose (a descent over the
+cup of 8 mm after an approach that had come low in three demos puts the pour 20 mm high after the
+usual approach), while the entity's frame holds however the motion before went. Over a prior of
+the start, or one they fit worse, these instances' own choice stands.
 """
 from __future__ import annotations
 
@@ -62,7 +66,8 @@ def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray],
     prior : (frame, spread), optional
         The frame chosen on a larger sample that contains these instances, and its spread there.
         It is kept over the world frame when it is a candidate here and these instances do not
-        tell the two apart (see the module docstring).
+        tell the two apart, and a prior on an entity over any frame when these instances fit it
+        as well as that sample did (see the module docstring).
 
     Returns
     -------
@@ -80,9 +85,12 @@ def choose_goal_frame(ends: np.ndarray, origins: Mapping[str, np.ndarray],
         offsets[name] = np.median(rel, axis=0)
         spreads[name] = float(np.median(np.linalg.norm(rel - offsets[name], axis=1)))
     best = min(spreads, key=lambda n: spreads[n])
-    if best == "world" and prior is not None and prior[0] in spreads and \
-            not _separates(ends, origins, prior, best, spreads):
-        best = prior[0]
+    if prior is not None and prior[0] in spreads and best != prior[0]:
+        if best == "world":
+            if not _separates(ends, origins, prior, best, spreads):
+                best = prior[0]
+        elif prior[0] not in ("world", "start") and spreads[prior[0]] <= prior[1]:
+            best = prior[0]
     return GoalFrame(best, offsets[best], spreads[best], spreads)
 
 

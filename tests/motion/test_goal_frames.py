@@ -55,3 +55,19 @@ def test_a_few_instances_keep_the_frame_of_their_motion_unless_they_tell_the_fra
     # these ends worse than the palm, whatever the primitive chose.
     moving = {"start": ends - [0.0, 0.0, 0.05] + rng.normal(0, 0.003, (3, 3)), "hand": hand}
     assert choose_goal_frame(ends, moving, prior=("start", 0.01)).frame == "hand"
+
+
+def test_a_few_instances_keep_their_primitives_entity_frame_over_a_start_they_favour():
+    # Three descents over the cup after an approach that came low: alone they favour a short
+    # move from their start (it ended low in them), but they fit the cup's frame as well as the
+    # primitive's instances did, so the cup stands: its goal holds after the usual approach.
+    rng = np.random.default_rng(4)
+    cup = rng.uniform(-0.2, 0.2, (3, 3))
+    ends = cup + [0.0, 0.11, 0.126] + rng.normal(0, 0.0015, (3, 3))
+    origins = {"world": np.zeros_like(ends), "start": ends - [0.0, 0.0, -0.008] + rng.normal(0, 0.0003, (3, 3)),
+               "cup": cup}
+    assert choose_goal_frame(ends, origins).frame == "start"
+    kept = choose_goal_frame(ends, origins, prior=("cup", 0.005))
+    assert kept.frame == "cup" and np.allclose(kept.offset, [0.0, 0.11, 0.126], atol=0.003)
+    # Fitting the cup worse than the primitive's own instances did, they keep their start.
+    assert choose_goal_frame(ends, origins, prior=("cup", 0.001)).frame == "start"
