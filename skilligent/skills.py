@@ -114,7 +114,8 @@ def learn_skills(demos, groups: dict[str, list[tuple[int, int, int]]], primitive
 
     skills = {}
     # Primitives first: an option whose few members favour a goal fixed in the room keeps its
-    # primitive's frame unless they tell the two apart (motion.goal_frames, "prior").
+    # primitive's frame unless they tell the two apart, and one whose members favour their start
+    # keeps its primitive's entity if they fit it as well (motion.goal_frames, "prior").
     for key in sorted(groups, key=lambda k: (primitives or {}).get(k, k) != k):
         members = groups[key]
         A = [arrays(k) for k, _, _ in members]
