@@ -866,13 +866,13 @@ skills:
       kettle: [-0.00029, -0.004433, 0.01468]
   aff10/m11:
     primitive: m11
-    frame: start
-    offset: [-2.3e-05, -0.00012, -0.006418]
+    frame: cup
+    offset: [-0.000197, 0.219352, 0.078828]
     orientation: [1.0, 5.1e-05, -0.000173, -6.6e-05]
     gripper_command: 0.08
     rest: [0.266439, 0.293954, 0.109067, -2.213773, -0.05493, 2.501254, 1.21944]
     duration: 0.44
-    spread: 0.001338
+    spread: 0.001556
     instances: 32
     spreads: {world: 0.047227, start: 0.001338, teabag: 0.163553, cup: 0.001556, hand: 0.050837}
     keeps: {teabag_cup_distance: 0.005411, teabag_hand_distance: 0.005411, cup_hand_distance: 0.005411}
@@ -1652,13 +1652,13 @@ skills:
     holds: {}
   aff49/m16:
     primitive: m16
-    frame: start
-    offset: [-5.3e-05, -6.9e-05, -0.002414]
+    frame: teabag
+    offset: [0.001765, -9.0e-06, 0.007488]
     orientation: [1.0, -0.000103, -0.00033, 9.5e-05]
     gripper_command: 0.0
     rest: [-0.498821, 0.544437, -0.040561, -2.222616, 0.056178, 2.765512, 0.202822]
     duration: 0.54
-    spread: 0.000937
+    spread: 0.001037
     instances: 4
     spreads: {world: 0.022338, start: 0.000937, teabag: 0.001037, cup: 0.051349, kettle: 0.095947, hand: 0.040149}
     keeps: {teabag_cup_distance: 0.005411, teabag_kettle_distance: 0.005411, teabag_hand_distance: 0.005411,
@@ -1722,13 +1722,13 @@ skills:
     holds: {}
   aff56/m11:
     primitive: m11
-    frame: start
-    offset: [2.0e-05, -0.000209, -0.008223]
+    frame: cup
+    offset: [-0.000144, 0.219314, 0.077119]
     orientation: [1.0, 5.3e-05, -0.000174, -6.5e-05]
     gripper_command: 0.08
     rest: [0.256077, 0.282075, 0.11022, -2.242114, -0.054643, 2.521426, 1.21105]
     duration: 0.44
-    spread: 0.000341
+    spread: 0.000352
     instances: 5
     spreads: {world: 0.020231, start: 0.000341, teabag: 0.073189, cup: 0.000352, hand: 0.061192}
     keeps: {teabag_cup_distance: 0.005411, teabag_hand_distance: 0.005411, cup_hand_distance: 0.005411}
