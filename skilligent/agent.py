@@ -100,6 +100,11 @@ Choices (docs/design.md, "Skill inference"):
   fingers on an object (``Skill.holds``), started with the fingers on it, moves its goal up or
   down by how the object sits in the hand now against then, so the object ends at the height
   theirs did: the set-down leaves the kettle on the table, not a centimetre above it.
+* Give up (rule ``give_up``): when the options completed since the last yield end in the same
+  cycle three times in a row (:func:`skilligent.loops.repeating_cycle`), the robot stops and says
+  so (``gave_up``) instead of going round until the time limit: a step failed that nothing in the
+  models recovers from. A person's intervention (a yield) starts the count again, so fetching a
+  teabag snatched again and again is no loop.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -120,6 +125,7 @@ from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
 from skilligent.episode import run_episode
 from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
+from skilligent.loops import repeating_cycle
 from skilligent.recognition import Recognition
 from skilligent.relations import RELATIONS, distance, named_relations, pair_values
 from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, OUTLIER_MODES, RULES, rule_set
@@ -175,10 +181,10 @@ class Agent:
         off the demonstrated order that the lenient view finds ``margin`` times less probable than
         its own best counts as nothing motivated, see "Order"), ``pass_over`` (a demonstrated
         successor that cannot run is passed over for one of its own successors that can, see
-        "Order") and ``calibrated`` (the
-        action probabilities through the models' calibration map, :mod:`affordance.calibration`,
-        before MVP). With none, the
-        option of highest m starts whenever the robot is idle and every skill runs to completion.
+        "Order"), ``give_up`` (the same cycle of skills three times in a row ends the episode,
+        see "Give up") and ``calibrated`` (the action probabilities through the models'
+        calibration map, :mod:`affordance.calibration`, before MVP). With none, the option of
+        highest m starts whenever the robot is idle and every skill runs to completion.
     mvp : {"recursion", "source"}
         How motivation flows from the active option (:class:`graphs.MotivationOperator`).
     plan : sequence of str, optional
@@ -245,11 +251,13 @@ class Agent:
         self.trace = Trace(self.names)
         self.running: RunningSkill | None = None
         self.done = False
+        self.gave_up: tuple[str, ...] | None = None  # the loop it stopped in (rule give_up)
         self._x: np.ndarray | None = None
         self._xd: np.ndarray | None = None
         self._path_v: np.ndarray | None = None  # the grasp point's commanded velocity (a pre-empting path starts with it)
         self._streak = 0
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
+        self._completed: list[str] = []  # the options completed since the last yield (rule give_up)
         self._active: str | None = None  # the option executed last (MVP's source)
         self._pairs: dict[str, tuple[str, str, str]] | None = None  # pair relations that are variables
         self._pair_of: dict[str, tuple[str, str]] = {}  # their names
@@ -367,6 +375,7 @@ class Agent:
             if ended if self._plan is None else not self._plan:
                 self.done = True
                 tags.append("done")
+            self._note_completed(run.option_id, tags)
             self.running = None
         elif self.running is not None and self.running.watch is not None:
             broken = self.running.watch.broken(positions, ee)
@@ -375,8 +384,17 @@ class Agent:
                 # Only for someone else's doing: a relation the robot changes itself is no intrusion.
                 if self.running.watch.blame(positions, ee):
                     tags.append(f"yield {self.running.option_id} ({', '.join(self.running.watch.intruders)})")
+                    self._completed = []  # someone intervened: what follows is no loop of the robot's own
                     self._retreat(ee, where)
         return tags
+
+    def _note_completed(self, option: str, tags: list[str]) -> None:
+        """Count ``option`` as completed since the last yield; stop in a loop (rule ``give_up``)."""
+        self._completed.append(option)
+        loop = repeating_cycle(self._completed) if "give_up" in self.rules and not self.done else None
+        if loop is not None:
+            self.done, self.gave_up = True, loop
+            tags.append(f"give up: {' -> '.join(loop)} again and again")
 
     def _decide(self, P: np.ndarray, mhat: np.ndarray, evidence: Mapping, where: Mapping, ee: np.ndarray,
                 gripper: float | None, tags: list[str]) -> np.ndarray:

@@ -672,3 +672,21 @@ def test_the_open_hand_turns_a_quarter_for_a_teabag_beside_the_cup_and_turns_bac
     off._x, off._xd = agent._x.copy(), np.zeros(8)
     off._start(rows[to_teabag[0]], ee, positions, 0.0)
     assert off._yaw == 0.0  # the rule switched off
+
+
+def test_the_same_cycle_of_skills_three_times_gives_up(models):
+    """Rule give_up: a third round of the same completed skills, nobody intervening, ends the
+    episode as given up; a yield starts the count again; with the rule off the robot goes on."""
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    a, b = agent.names[:2]
+    tags = []
+    for option in [a, b] * 2 + [a]:
+        agent._note_completed(option, tags)
+    assert not agent.done and not tags
+    agent._note_completed(b, tags)
+    assert agent.done and agent.gave_up == (a, b) and tags[-1].startswith("give up")
+    off = Agent(models, world.ik, rules=[r for r in agent.rules if r != "give_up"])
+    for option in [a, b] * 4:
+        off._note_completed(option, [])
+    assert not off.done and off.gave_up is None
