@@ -100,10 +100,13 @@ Choices (docs/design.md, "Skill inference"):
   fingers on an object (``Skill.holds``), started with the fingers on it, moves its goal up or
   down by how the object sits in the hand now against then, so the object ends at the height
   theirs did: the set-down leaves the kettle on the table, not a centimetre above it.
-* Give up (rule ``give_up``): when the options completed since the last yield end in the same
-  cycle three times in a row (:func:`skilligent.loops.repeating_cycle`), the robot stops and says
-  so (``gave_up``) instead of going round until the time limit: a step failed that nothing in the
-  models recovers from. A person's intervention (a yield) starts the count again, so fetching a
+* Break loops (rule ``break_loops``): when the options completed since the last yield end in the
+  same cycle three times in a row (:func:`skilligent.loops.repeating_cycle`), a step failed that
+  the demonstrated way on does not recover from: the cycle's options are ruled out, so the most
+  motivated of the others starts (after the cup was let go on the person's hand, the robot went
+  back to the teabag in it three times before the withdrawal that ends the task came first). A
+  second loop ends the episode: the robot stops and says so (``gave_up``) instead of going round
+  until the time limit. A person's intervention (a yield) starts the count again, so fetching a
   teabag snatched again and again is no loop.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
@@ -181,8 +184,8 @@ class Agent:
         off the demonstrated order that the lenient view finds ``margin`` times less probable than
         its own best counts as nothing motivated, see "Order"), ``pass_over`` (a demonstrated
         successor that cannot run is passed over for one of its own successors that can, see
-        "Order"), ``give_up`` (the same cycle of skills three times in a row ends the episode,
-        see "Give up") and ``calibrated`` (the action probabilities through the models'
+        "Order"), ``break_loops`` (a cycle of skills three times in a row is ruled out, a
+        second one ends the episode, see "Break loops") and ``calibrated`` (the action probabilities through the models'
         calibration map, :mod:`affordance.calibration`, before MVP). With none, the option of
         highest m starts whenever the robot is idle and every skill runs to completion.
     mvp : {"recursion", "source"}
@@ -251,13 +254,14 @@ class Agent:
         self.trace = Trace(self.names)
         self.running: RunningSkill | None = None
         self.done = False
-        self.gave_up: tuple[str, ...] | None = None  # the loop it stopped in (rule give_up)
+        self.gave_up: tuple[str, ...] | None = None  # the loop it stopped in (rule break_loops)
         self._x: np.ndarray | None = None
         self._xd: np.ndarray | None = None
         self._path_v: np.ndarray | None = None  # the grasp point's commanded velocity (a pre-empting path starts with it)
         self._streak = 0
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
-        self._completed: list[str] = []  # the options completed since the last yield (rule give_up)
+        self._completed: list[str] = []  # the options completed since the last yield (rule break_loops)
+        self._ruled_out: set[str] = set()  # the options of a loop broken since the last yield (rule break_loops)
         self._active: str | None = None  # the option executed last (MVP's source)
         self._pairs: dict[str, tuple[str, str, str]] | None = None  # pair relations that are variables
         self._pair_of: dict[str, tuple[str, str]] = {}  # their names
@@ -384,17 +388,27 @@ class Agent:
                 # Only for someone else's doing: a relation the robot changes itself is no intrusion.
                 if self.running.watch.blame(positions, ee):
                     tags.append(f"yield {self.running.option_id} ({', '.join(self.running.watch.intruders)})")
-                    self._completed = []  # someone intervened: what follows is no loop of the robot's own
+                    self._yielded()
                     self._retreat(ee, where)
         return tags
 
     def _note_completed(self, option: str, tags: list[str]) -> None:
-        """Count ``option`` as completed since the last yield; stop in a loop (rule ``give_up``)."""
+        """Count ``option`` as completed since the last yield (rule ``break_loops``): a first loop's
+        options are ruled out, a second loop ends the episode as given up."""
         self._completed.append(option)
-        loop = repeating_cycle(self._completed) if "give_up" in self.rules and not self.done else None
-        if loop is not None:
+        loop = repeating_cycle(self._completed) if "break_loops" in self.rules and not self.done else None
+        if loop is None:
+            return
+        if not self._ruled_out:
+            self._ruled_out, self._completed = set(loop), []
+            tags.append(f"loop: {' -> '.join(loop)} ruled out")
+        else:
             self.done, self.gave_up = True, loop
             tags.append(f"give up: {' -> '.join(loop)} again and again")
+
+    def _yielded(self) -> None:
+        """Someone intervened: what follows is no loop of the robot's own (rule ``break_loops``)."""
+        self._completed, self._ruled_out = [], set()
 
     def _decide(self, P: np.ndarray, mhat: np.ndarray, evidence: Mapping, where: Mapping, ee: np.ndarray,
                 gripper: float | None, tags: list[str]) -> np.ndarray:
@@ -502,13 +516,15 @@ class Agent:
 
     def _unavailable_now(self) -> np.ndarray:
         """Options that may not start after a skill completes, shape (n_options,): those of the
-        primitives that just ended (see "No immediate repeat") and those the hand rules out, as
-        far as those rules are on."""
+        primitives that just ended (see "No immediate repeat"), those the hand rules out and those
+        of a loop (see "Break loops"), as far as those rules are on."""
         out = np.zeros(len(self.names), dtype=bool)
         if "hand_state" in self.rules:
             out |= self._hand_rules_out()
         if "no_repeat" in self.rules:
             out |= np.isin(self._uses, self._recent)
+        if self._ruled_out and "break_loops" in self.rules:
+            out |= np.isin(self.names, list(self._ruled_out))
         return out
 
     def _order_view(self, evidence: Mapping, active: str | None) -> np.ndarray:

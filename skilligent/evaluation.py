@@ -137,7 +137,7 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
         cause = "" if ok else (f"closing the hand does not take hold of the {reach}" if agent.done else "plan not done")
     else:
         ok, cause = judge(pred, scenario, touched["teabag"], agent.done)
-        if agent.gave_up and not ok:  # it stopped in a loop of its own (rule give_up)
+        if agent.gave_up and not ok:  # it stopped in a loop of its own (rule break_loops)
             cause = f"gave up in a loop: {cause}"
     result = EpisodeResult(name or scenario.name, trial, ok, cause, pred, agent.done, float(trace.t[-1]) if trace.t else 0.0,
                            time.perf_counter() - start, len(trace.skills()), touched["teabag"])

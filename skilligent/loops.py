@@ -3,7 +3,8 @@
 A failed step that nothing in the models recovers (a kettle set down where no next step is
 afforded, a teabag out of reach) sends the robot round the same few skills until the time limit:
 approach, descend, close on nothing, approach again. That is no progress, and a robot that sees it
-should stop and say so rather than go on (rule ``give_up``, :class:`skilligent.agent.Agent`).
+should try another way, and stop and say so when there is none, rather than go on (rule
+``break_loops``, :class:`skilligent.agent.Agent`).
 """
 from __future__ import annotations
 

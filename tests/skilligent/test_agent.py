@@ -674,19 +674,26 @@ def test_the_open_hand_turns_a_quarter_for_a_teabag_beside_the_cup_and_turns_bac
     assert off._yaw == 0.0  # the rule switched off
 
 
-def test_the_same_cycle_of_skills_three_times_gives_up(models):
-    """Rule give_up: a third round of the same completed skills, nobody intervening, ends the
-    episode as given up; a yield starts the count again; with the rule off the robot goes on."""
+def test_a_loop_is_ruled_out_and_a_second_one_gives_up(models):
+    """Rule break_loops: a third round of the same completed skills, nobody intervening, rules the
+    cycle's options out; a second loop ends the episode as given up; a yield starts both afresh;
+    with the rule off the robot goes on."""
     world, agent, _ = _episode(models, 1.0)
     world.close()
-    a, b = agent.names[:2]
+    a, b, c = agent.names[:3]
+    agent.rules = agent.rules - {"hand_state", "no_repeat"}  # what is unavailable is the loop's alone
     tags = []
     for option in [a, b] * 2 + [a]:
         agent._note_completed(option, tags)
-    assert not agent.done and not tags
+    assert not agent.done and not tags and not agent._unavailable_now()[:2].any()
     agent._note_completed(b, tags)
-    assert agent.done and agent.gave_up == (a, b) and tags[-1].startswith("give up")
-    off = Agent(models, world.ik, rules=[r for r in agent.rules if r != "give_up"])
-    for option in [a, b] * 4:
+    assert not agent.done and tags[-1].startswith("loop") and agent._unavailable_now()[:2].all()
+    agent._yielded()
+    assert not agent._unavailable_now()[:2].any()
+    for option in [a, b] * 3 + [c] * 3:
+        agent._note_completed(option, tags)
+    assert agent.done and agent.gave_up == (c,) and tags[-1].startswith("give up")
+    off = Agent(models, world.ik, rules=agent.rules - {"break_loops"})
+    for option in [a, b] * 6:
         off._note_completed(option, [])
-    assert not off.done and off.gave_up is None
+    assert not off.done and off.gave_up is None and not off._unavailable_now()[:2].any()
