@@ -185,9 +185,10 @@ class Agent:
         its own best counts as nothing motivated, see "Order"), ``pass_over`` (a demonstrated
         successor that cannot run is passed over for one of its own successors that can, see
         "Order"), ``break_loops`` (a cycle of skills three times in a row is ruled out, a
-        second one ends the episode, see "Break loops") and ``calibrated`` (the action probabilities through the models'
-        calibration map, :mod:`affordance.calibration`, before MVP). With none, the option of
-        highest m starts whenever the robot is idle and every skill runs to completion.
+        second one ends the episode, see "Break loops") and ``calibrated`` (the action
+        probabilities through the models' calibration map, :mod:`affordance.calibration`, before
+        MVP). With none, the option of highest m starts whenever the robot is idle and every
+        skill runs to completion.
     mvp : {"recursion", "source"}
         How motivation flows from the active option (:class:`graphs.MotivationOperator`).
     plan : sequence of str, optional
