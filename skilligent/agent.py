@@ -100,14 +100,14 @@ Choices (docs/design.md, "Skill inference"):
   fingers on an object (``Skill.holds``), started with the fingers on it, moves its goal up or
   down by how the object sits in the hand now against then, so the object ends at the height
   theirs did: the set-down leaves the kettle on the table, not a centimetre above it.
-* Break loops (rule ``break_loops``): when the options completed since the last yield end in the
-  same cycle three times in a row (:func:`skilligent.loops.repeating_cycle`), a step failed that
-  the demonstrated way on does not recover from: the cycle's options are ruled out, so the most
-  motivated of the others starts (after the cup was let go on the person's hand, the robot went
-  back to the teabag in it three times before the withdrawal that ends the task came first). A
-  second loop ends the episode: the robot stops and says so (``gave_up``) instead of going round
-  until the time limit. A person's intervention (a yield) starts the count again, so fetching a
-  teabag snatched again and again is no loop.
+* Break loops (rule ``break_loops``): when a primitive completes for the third time since the
+  last yield and nothing new was completed between (:func:`skilligent.loops.stalled_rounds`), a
+  step failed that the demonstrated way on does not recover from: every option of the rounds'
+  primitives is ruled out, so the most motivated of the others starts. Primitives, not options:
+  a round that goes through another sibling option of the same primitive (the kettle grasp of
+  another effect cluster) is the same round. A second loop ends the episode: the robot stops and
+  says so (``gave_up``) instead of going round until the time limit. A person's intervention (a
+  yield) starts the count again, so fetching a teabag snatched again and again is no loop.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -128,7 +128,7 @@ from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
 from skilligent.episode import run_episode
 from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
-from skilligent.loops import repeating_cycle
+from skilligent.loops import stalled_rounds
 from skilligent.recognition import Recognition
 from skilligent.relations import RELATIONS, distance, named_relations, pair_values
 from skilligent.rules import DEFAULT_OUTLIERS, DEFAULT_RULES, OUTLIER_MODES, RULES, rule_set
@@ -184,11 +184,11 @@ class Agent:
         off the demonstrated order that the lenient view finds ``margin`` times less probable than
         its own best counts as nothing motivated, see "Order"), ``pass_over`` (a demonstrated
         successor that cannot run is passed over for one of its own successors that can, see
-        "Order"), ``break_loops`` (a cycle of skills three times in a row is ruled out, a
-        second one ends the episode, see "Break loops") and ``calibrated`` (the action
-        probabilities through the models' calibration map, :mod:`affordance.calibration`, before
-        MVP). With none, the option of highest m starts whenever the robot is idle and every
-        skill runs to completion.
+        "Order"), ``break_loops`` (a primitive completed three times with nothing new between:
+        the rounds' primitives are ruled out, a second loop ends the episode, see "Break loops")
+        and ``calibrated`` (the action probabilities through the models' calibration map,
+        :mod:`affordance.calibration`, before MVP). With none, the option of highest m starts
+        whenever the robot is idle and every skill runs to completion.
     mvp : {"recursion", "source"}
         How motivation flows from the active option (:class:`graphs.MotivationOperator`).
     plan : sequence of str, optional
@@ -261,8 +261,8 @@ class Agent:
         self._path_v: np.ndarray | None = None  # the grasp point's commanded velocity (a pre-empting path starts with it)
         self._streak = 0
         self._recent: list[str] = []  # the primitives of the last completed skills, newest last
-        self._completed: list[str] = []  # the options completed since the last yield (rule break_loops)
-        self._ruled_out: set[str] = set()  # the options of a loop broken since the last yield (rule break_loops)
+        self._completed: list[str] = []  # the primitives completed since the last yield (rule break_loops)
+        self._ruled_out: set[str] = set()  # the primitives of a loop broken since the last yield (rule break_loops)
         self._active: str | None = None  # the option executed last (MVP's source)
         self._pairs: dict[str, tuple[str, str, str]] | None = None  # pair relations that are variables
         self._pair_of: dict[str, tuple[str, str]] = {}  # their names
@@ -380,7 +380,7 @@ class Agent:
             if ended if self._plan is None else not self._plan:
                 self.done = True
                 tags.append("done")
-            self._note_completed(run.option_id, tags)
+            self._note_completed(run.primitive, tags)
             self.running = None
         elif self.running is not None and self.running.watch is not None:
             broken = self.running.watch.broken(positions, ee)
@@ -393,11 +393,11 @@ class Agent:
                     self._retreat(ee, where)
         return tags
 
-    def _note_completed(self, option: str, tags: list[str]) -> None:
-        """Count ``option`` as completed since the last yield (rule ``break_loops``): a first loop's
-        options are ruled out, a second loop ends the episode as given up."""
-        self._completed.append(option)
-        loop = repeating_cycle(self._completed) if "break_loops" in self.rules and not self.done else None
+    def _note_completed(self, primitive: str, tags: list[str]) -> None:
+        """Count ``primitive`` as completed since the last yield (rule ``break_loops``): a first
+        loop's primitives are ruled out, a second loop ends the episode as given up."""
+        self._completed.append(primitive)
+        loop = stalled_rounds(self._completed) if "break_loops" in self.rules and not self.done else None
         if loop is None:
             return
         if not self._ruled_out:
@@ -525,7 +525,7 @@ class Agent:
         if "no_repeat" in self.rules:
             out |= np.isin(self._uses, self._recent)
         if self._ruled_out and "break_loops" in self.rules:
-            out |= np.isin(self.names, list(self._ruled_out))
+            out |= np.isin(self._uses, list(self._ruled_out))
         return out
 
     def _order_view(self, evidence: Mapping, active: str | None) -> np.ndarray:

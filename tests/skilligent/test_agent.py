@@ -675,25 +675,28 @@ def test_the_open_hand_turns_a_quarter_for_a_teabag_beside_the_cup_and_turns_bac
 
 
 def test_a_loop_is_ruled_out_and_a_second_one_gives_up(models):
-    """Rule break_loops: a third round of the same completed skills, nobody intervening, rules the
-    cycle's options out; a second loop ends the episode as given up; a yield starts both afresh;
-    with the rule off the robot goes on."""
+    """Rule break_loops: a primitive completed a third time with nothing new between, nobody
+    intervening, rules out every option of the rounds' primitives, a sibling's as well; a second
+    loop ends the episode as given up; a yield starts both afresh; with the rule off the robot goes on."""
     world, agent, _ = _episode(models, 1.0)
     world.close()
-    a, b, c = agent.names[:3]
+    a, b, c = list(dict.fromkeys(agent._uses))[:3]
+    loop = np.isin(agent._uses, [a, b])
+    assert loop.sum() > 2  # the primitives' sibling options are ruled out with them
     agent.rules = agent.rules - {"hand_state", "no_repeat"}  # what is unavailable is the loop's alone
     tags = []
-    for option in [a, b] * 2 + [a]:
-        agent._note_completed(option, tags)
-    assert not agent.done and not tags and not agent._unavailable_now()[:2].any()
+    for primitive in [a, b] * 2 + [a]:
+        agent._note_completed(primitive, tags)
+    assert not agent.done and not tags and not agent._unavailable_now().any()
     agent._note_completed(b, tags)
-    assert not agent.done and tags[-1].startswith("loop") and agent._unavailable_now()[:2].all()
+    assert not agent.done and tags[-1].startswith("loop")
+    assert np.array_equal(agent._unavailable_now(), loop)
     agent._yielded()
-    assert not agent._unavailable_now()[:2].any()
-    for option in [a, b] * 3 + [c] * 3:
-        agent._note_completed(option, tags)
+    assert not agent._unavailable_now().any()
+    for primitive in [a, b] * 3 + [c] * 3:
+        agent._note_completed(primitive, tags)
     assert agent.done and agent.gave_up == (c,) and tags[-1].startswith("give up")
     off = Agent(models, world.ik, rules=agent.rules - {"break_loops"})
-    for option in [a, b] * 6:
-        off._note_completed(option, [])
-    assert not off.done and off.gave_up is None and not off._unavailable_now()[:2].any()
+    for primitive in [a, b] * 6:
+        off._note_completed(primitive, [])
+    assert not off.done and off.gave_up is None and not off._unavailable_now().any()
