@@ -446,7 +446,7 @@ class Agent:
                 if excluded.any():
                     m = ev.motivation(np.where(excluded, 0.0, p_sel), active)
                     robust = np.where(excluded, 0.0, robust)
-                row = self._next(m, robust, active)
+                row = self._next(m, robust, active, excluded)
                 if self._startable(row, where, tags):
                     self._start(row, ee, where, gripper)
                     self.running.previous = self._last_done
@@ -544,17 +544,24 @@ class Agent:
             new = novelty_posterior(held, learned, novel, OUTLIER, weights)
         return mix_placement(held, learned, novel, new)
 
-    def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None) -> int:
+    def _next(self, m: np.ndarray, robust: np.ndarray, active: str | None,
+              excluded: np.ndarray | None = None) -> int:
         """The most motivated option, unless the successor of ``active`` in the graph of highest
         robust probability times transition count is within ``margin`` of the best's robust
         action probability: then that successor (see "Order"). With rule ``start_over`` a best that
         is no successor and that the lenient view finds ``margin`` times less probable than its own
-        best gives way to the task's first step before that comparison."""
+        best gives way to the task's first step before that comparison. No option ``excluded``
+        (shape (n_options,), default none) is returned while another is not: a step ruled out stays ruled out
+        when nothing is motivated, too."""
+        allowed = np.ones(len(m), dtype=bool) if excluded is None or excluded.all() else ~excluded
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
         best = self.decider.most_motivated(m)
-        successors = self._successors.get(active, [])
+        if not allowed[best]:
+            # Nothing motivated and the first step ruled out: the least unlikely step allowed.
+            best = int(np.argmax(np.where(allowed, robust, -np.inf)))
+        successors = [rc for rc in self._successors.get(active, []) if allowed[rc[0]]]
         if ("start_over" in self.rules and robust[best] * self.margin < np.max(robust)
-                and best not in {r for r, _ in successors}):
+                and best not in {r for r, _ in successors} and allowed[self.decider.start]):
             # The plain view leaves the demonstrated order for an option the lenient view finds
             # margin times less probable than its own best: nothing is motivated (see "Order"),
             # as when every m is exactly zero. Models learned from noisy readings leave an option
@@ -579,7 +586,8 @@ class Agent:
             # "Order"): the kettle set down 2 cm off where the demonstrations put it rules out the
             # last bit of the set-down, whose anchored cup-kettle distance it misses, and the
             # release after it stays the demonstrated way on.
-            nxt = way_on([rc for r, _ in successors for rc in self._successors.get(self.decider.options[r], [])])
+            nxt = way_on([rc for r, _ in self._successors.get(active, [])
+                          for rc in self._successors.get(self.decider.options[r], []) if allowed[rc[0]]])
         return best if nxt is None else nxt
 
     # ------------------------------------------------------------------ skills

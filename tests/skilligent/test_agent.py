@@ -208,6 +208,34 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     assert agent._next(m, np.full(n, 1e-12), None) == 3  # a motivated option wins by motivation
 
 
+def test_an_excluded_option_is_not_chosen_while_another_may_start(models):
+    """A ruled-out step (a broken loop's, one that just ended) stays out when nothing is motivated:
+    not by the fallback to the first step, not by the demonstrated order, not by start_over
+    (the trace that found it: the loop's first step started again at once)."""
+    from skilligent.rules import DEFAULT_RULES
+
+    world, agent, _ = _episode(models, 1.0)
+    world.close()
+    agent = Agent(models, world.ik, rules=[*DEFAULT_RULES, "start_over"])
+    n = len(agent.names)
+    start = agent.decider.start
+    active = next(a for a, s in agent._successors.items() if s and all(r != start for r, _ in s))
+    succ = [r for r, _ in agent._successors[active]]
+    robust = np.zeros(n)
+    robust[start] = 0.1
+    excluded = np.zeros(n, dtype=bool)
+    excluded[[start, *succ]] = True
+    other = next(k for k in range(n) if not excluded[k])
+    robust[other] = 1e-30
+    # Without the exclusion, the demonstrated order or the first step.
+    assert agent._next(np.zeros(n), robust, active) in {start, *succ}
+    chosen = agent._next(np.zeros(n), robust, active, excluded)
+    assert not excluded[chosen]
+    assert chosen == other  # the least unlikely step allowed
+    # Everything excluded: the choice is the unexcluded one's.
+    assert agent._next(np.zeros(n), robust, active, np.ones(n, dtype=bool)) in {start, *succ}
+
+
 def test_a_best_the_lenient_view_rules_out_counts_as_nothing_motivated(models):
     """Rule start_over: models learned from noisy readings leave an option outside a fixed
     interval 1e-39, not 0; argmax then picks it over a first step the lenient view backs."""
