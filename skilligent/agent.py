@@ -551,15 +551,16 @@ class Agent:
         action probability: then that successor (see "Order"). With rule ``start_over`` a best that
         is no successor and that the lenient view finds ``margin`` times less probable than its own
         best gives way to the task's first step before that comparison. No option ``excluded``
-        (shape (n_options,), default none) is returned while another is not: a step ruled out stays ruled out
-        when nothing is motivated, too."""
+        (shape (n_options,), default none) is returned while another is not: a step ruled out
+        stays ruled out when nothing is motivated, too."""
         allowed = np.ones(len(m), dtype=bool) if excluded is None or excluded.all() else ~excluded
         # Nothing motivated at all (see "Order"): continue the demonstrated order or start over.
         best = self.decider.most_motivated(m)
         if not allowed[best]:
             # Nothing motivated and the first step ruled out: the least unlikely step allowed.
             best = int(np.argmax(np.where(allowed, robust, -np.inf)))
-        successors = [rc for rc in self._successors.get(active, []) if allowed[rc[0]]]
+        direct = self._successors.get(active, [])
+        successors = [rc for rc in direct if allowed[rc[0]]]
         if ("start_over" in self.rules and robust[best] * self.margin < np.max(robust)
                 and best not in {r for r, _ in successors} and allowed[self.decider.start]):
             # The plain view leaves the demonstrated order for an option the lenient view finds
@@ -586,7 +587,8 @@ class Agent:
             # "Order"): the kettle set down 2 cm off where the demonstrations put it rules out the
             # last bit of the set-down, whose anchored cup-kettle distance it misses, and the
             # release after it stays the demonstrated way on.
-            nxt = way_on([rc for r, _ in self._successors.get(active, [])
+            # From every direct successor, a ruled-out one as well: it is the step passed over.
+            nxt = way_on([rc for r, _ in direct
                           for rc in self._successors.get(self.decider.options[r], []) if allowed[rc[0]]])
         return best if nxt is None else nxt
 
