@@ -1,14 +1,19 @@
 """Conditional probability distributions of an affordance, one small class per kind.
 
 Per discrete variable (contact, weight level) with K states and the action node with A states:
-    pre     P(Z)        TableCPD, shape (K,)
+    pre     P(Z)        TableCPD, shape (K,), or P(Z | a), shape (A, K) (a cluster of several actions)
     sensor  P(S | Z)    TableCPD, shape (K, K): row z is the distribution of S given Z = z
     post    P(Y | S, a) TableCPD, shape (A, K, K): [a, s] is the distribution of Y
 Per continuous variable (a distance):
-    pre     P(Z)        GaussianCPD N(mean, std^2)
+    pre     P(Z)        GaussianCPD N(mean, std^2), or P(Z | a) with one mean and std per action
     sensor  P(S | Z)    LinearGaussianCPD N(weight Z + bias, std^2)
     post    P(Y | S, a) ConditionalLinearGaussianCPD N(S + bias_a, std_a^2)   (paper eq. 13)
 Every distribution is a row that sums to one (tables) or has a positive standard deviation.
+
+Where a cluster pools several actions, each started from its own situations (the small lowering of
+the hand holding the teabag, the kettle or nothing), the precondition is per action: one pooled
+P(Z) would answer a missing reading for one action with the mixture of every action's situations
+(docs/design.md, "The precondition of a pooled cluster").
 """
 from __future__ import annotations
 
@@ -44,11 +49,17 @@ class TableCPD:
 
 @dataclass
 class GaussianCPD:
-    mean: float
-    std: float
+    """N(mean, std^2); ``mean`` and ``std`` are floats, or arrays of one per action state (P(Z | a))."""
+
+    mean: float | np.ndarray
+    std: float | np.ndarray
 
     def problems(self) -> list[str]:
-        return _std_problems(self.std) + ([] if np.isfinite(self.mean) else ["mean is not finite"])
+        mean, std = np.atleast_1d(self.mean), np.atleast_1d(self.std)
+        bad = [] if np.all(np.isfinite(mean)) else ["mean is not finite"]
+        if mean.shape != std.shape:
+            bad.append("one mean per std expected")
+        return bad + [p for s in std for p in _std_problems(float(s))][:1]
 
 
 @dataclass
@@ -108,3 +119,19 @@ class VariableCPDs:
     sensor: TableCPD | LinearGaussianCPD
     post: TableCPD | ConditionalLinearGaussianCPD
     postcondition: list
+
+    @property
+    def pre_given_action(self) -> bool:
+        """Whether the precondition is P(Z | a), one distribution per action (an edge a -> Z)."""
+        if isinstance(self.pre, TableCPD):
+            return self.pre.values.ndim == 2
+        return np.ndim(self.pre.mean) == 1
+
+    def prior(self, a: int):
+        """The precondition given action state ``a``: P(Z | a) as a row, shape (K,), for a discrete
+        variable, (mean, std) for a distance; the one P(Z) where it does not depend on a."""
+        if isinstance(self.pre, TableCPD):
+            return self.pre.values[a] if self.pre_given_action else self.pre.values
+        if self.pre_given_action:
+            return float(self.pre.mean[a]), float(self.pre.std[a])
+        return float(self.pre.mean), float(self.pre.std)

@@ -28,6 +28,12 @@ Layout (``format: skilligent.affordance/1``)::
         post: {release_teabag: [[0.97, 0.03], [0.95, 0.05]]}   # row s: P(Y | S = s, a)
         postcondition: {release_teabag: 0}
 
+In a cluster of several actions the precondition is one per action, P(Z | a) (edge ``[a, Z_j]`` in
+the structure; affordance.cpds)::
+
+        pre: {lower_holding: [0.1, 0.9], lower_empty: [0.9, 0.1]}           # discrete
+        pre: {lower_holding: {mean: 0.02, std: 0.01}, lower_empty: {mean: 0.3, std: 0.1}}   # distance
+
 Loading checks every field and names the file and the field of the first problem; tables that do
 not sum to one, non-positive standard deviations, missing nodes and unknown actions are errors.
 """
@@ -77,15 +83,19 @@ def affordance_to_dict(aff: Affordance) -> dict[str, Any]:
     for v in aff.variables:
         c = aff.cpds[v.name]
         if v.discrete:
+            pre = c.pre.values.tolist()
             cpds[v.name] = {
-                "pre": c.pre.values.tolist(),
+                "pre": dict(zip(aff.actions, pre)) if c.pre_given_action else pre,
                 "sensor": c.sensor.values.tolist(),
                 "post": {a: c.post.values[k].tolist() for k, a in enumerate(aff.actions)},
                 "postcondition": {a: int(c.postcondition[k]) for k, a in enumerate(aff.actions)},
             }
         else:
+            priors = [c.prior(k) for k in range(len(aff.actions))]
+            pre = ({a: {"mean": m, "std": sd} for a, (m, sd) in zip(aff.actions, priors)} if c.pre_given_action
+                   else {"mean": priors[0][0], "std": priors[0][1]})
             cpds[v.name] = {
-                "pre": {"mean": float(c.pre.mean), "std": float(c.pre.std)},
+                "pre": pre,
                 "sensor": {"weight": float(c.sensor.weight), "bias": float(c.sensor.bias), "std": float(c.sensor.std)},
                 "post": {a: {"weight": float(c.post.weight[k]), "bias": float(c.post.bias[k]), "std": float(c.post.std[k])}
                          for k, a in enumerate(aff.actions)},
@@ -99,7 +109,7 @@ def affordance_to_dict(aff: Affordance) -> dict[str, Any]:
         "action_prior": aff.action_prior.values.tolist(),
         "cluster": aff.cluster,
         "variables": [variable_to_dict(v) for v in aff.variables],
-        "structure": structure_edges(aff.variables),
+        "structure": structure_edges(aff.variables, aff.given_action()),
         "cpds": cpds,
     }
 
@@ -116,7 +126,14 @@ def affordance_from_dict(data: Any, path: str | None = None) -> Affordance:
     if not (isinstance(actions_raw, list) and actions_raw and all(isinstance(a, str) for a in actions_raw)):
         raise top.error("expected a non-empty list of primitive names", "actions")
     actions = tuple(actions_raw)
-    expected = sorted(map(tuple, structure_edges(variables)))
+    cpd_fields = top.sub("cpds")
+    cpds = {}
+    for v in variables:
+        if not cpd_fields.has(v.name):
+            raise cpd_fields.error("missing: every variable needs its CPDs (a node is missing)", v.name)
+        f = cpd_fields.sub(v.name)
+        cpds[v.name] = _discrete_cpds(f, v, actions) if v.discrete else _continuous_cpds(f, actions)
+    expected = sorted(map(tuple, structure_edges(variables, [n for n, c in cpds.items() if c.pre_given_action])))
     given = top.raw("structure")
     edges = isinstance(given, list) and all(isinstance(e, list) and len(e) == 2 and all(isinstance(n, str) for n in e)
                                             for e in given)
@@ -125,15 +142,9 @@ def affordance_from_dict(data: Any, path: str | None = None) -> Affordance:
     if sorted(map(tuple, given)) != expected:
         have = {tuple(e) for e in given}
         missing = sorted(set(expected) - have)
-        raise top.error(f"must be the edges Z_j -> S_j -> Y_j <- a of every variable; missing {missing[:3]}"
+        raise top.error(f"must be the edges Z_j -> S_j -> Y_j <- a of every variable (and a -> Z_j where "
+                        f"pre is per action); missing {missing[:3]}"
                         if missing else "has edges the affordance structure does not allow", "structure")
-    cpd_fields = top.sub("cpds")
-    cpds = {}
-    for v in variables:
-        if not cpd_fields.has(v.name):
-            raise cpd_fields.error("missing: every variable needs its CPDs (a node is missing)", v.name)
-        f = cpd_fields.sub(v.name)
-        cpds[v.name] = _discrete_cpds(f, v, actions) if v.discrete else _continuous_cpds(f, actions)
     cluster = top.raw("cluster", {}) or {}
     _check_fixed(top, cluster, actions, variables)
     aff = Affordance(top.string("name"), variables, actions, TableCPD(top.array("action_prior", (len(actions),))),
@@ -181,11 +192,29 @@ def _discrete_cpds(f: Fields, v: Variable, actions: tuple[str, ...]) -> Variable
         if target not in v.states:
             raise cond.error(f"must be one of {list(v.states)}, got {target}", a)
         targets.append(target)
-    return VariableCPDs(TableCPD(f.array("pre", (k,))), TableCPD(f.array("sensor", (k, k))), TableCPD(post_values), targets)
+    if _per_action_pre(f, actions):
+        pre_sub = _per_action(f, "pre", actions)
+        pre = np.stack([pre_sub.array(a, (k,)) for a in actions])
+    else:
+        pre = f.array("pre", (k,))
+    return VariableCPDs(TableCPD(pre), TableCPD(f.array("sensor", (k, k))), TableCPD(post_values), targets)
+
+
+def _per_action_pre(f: Fields, actions: tuple[str, ...]) -> bool:
+    """Whether ``pre`` is given per action (a mapping whose keys are actions), P(Z | a)."""
+    raw = f.raw("pre", None)
+    return isinstance(raw, dict) and bool(raw) and any(key in actions for key in raw)
 
 
 def _continuous_cpds(f: Fields, actions: tuple[str, ...]) -> VariableCPDs:
-    pre, sensor = f.sub("pre"), f.sub("sensor")
+    sensor = f.sub("sensor")
+    if _per_action_pre(f, actions):
+        pre_sub = _per_action(f, "pre", actions)
+        prior = GaussianCPD(np.array([pre_sub.sub(a).number("mean") for a in actions]),
+                            np.array([pre_sub.sub(a).number("std", positive=True) for a in actions]))
+    else:
+        pre = f.sub("pre")
+        prior = GaussianCPD(pre.number("mean"), pre.number("std", positive=True))
     post = _per_action(f, "post", actions)
     bias = [post.sub(a).number("bias") for a in actions]
     weight = [post.sub(a).number("weight", default=1.0) for a in actions]
@@ -197,7 +226,7 @@ def _continuous_cpds(f: Fields, actions: tuple[str, ...]) -> VariableCPDs:
         if not lo < hi:
             raise cond.error(f"an interval needs lo < hi, got [{lo}, {hi}]", a)
         intervals.append((float(lo), float(hi)))
-    return VariableCPDs(GaussianCPD(pre.number("mean"), pre.number("std", positive=True)),
+    return VariableCPDs(prior,
                         LinearGaussianCPD(sensor.number("weight"), sensor.number("bias"),
                                           sensor.number("std", positive=True)),
                         ConditionalLinearGaussianCPD(bias, std, weight), intervals)

@@ -18,7 +18,9 @@ situation (with evidence on Z alone, a is d-separated from Z). Per variable, in 
   probability is a difference of normal CDFs; Z missing: the same with z ~ N(mu_Z, sigma_Z^2).
 
 The hidden S is summed or integrated out exactly; missing readings are marginalised with the
-affordance's own precondition prior P(Z), never imputed.
+affordance's own precondition prior, never imputed: P(Z), or P(Z | a) where the cluster pools
+several actions (affordance.cpds), so each action's missing reading is priced by the situations
+that action started from.
 
 With ``effects=True`` (what the agent asks) the query also requires the affordance's *effect*, the
 sign pattern of eq. 11 that defines its cluster: P(Y_j in post, sign(Y_j - Z_j) = e_j | z, a). An
@@ -76,7 +78,8 @@ def predictive_gaussian(cpds, a: int) -> tuple[float, float, float, float, float
     v = cpds.post.weight[a]
     w, b = v * cpds.sensor.weight, v * cpds.sensor.bias + cpds.post.bias[a]
     var = (v * cpds.sensor.std) ** 2 + cpds.post.std[a] ** 2
-    return w, b, float(np.sqrt(var)), w * cpds.pre.mean + b, float(np.sqrt(w**2 * cpds.pre.std**2 + var))
+    mu_z, sigma_z = cpds.prior(a)
+    return w, b, float(np.sqrt(var)), w * mu_z + b, float(np.sqrt(w**2 * sigma_z**2 + var))
 
 
 class AffordanceEvaluator:
@@ -136,7 +139,7 @@ class AffordanceEvaluator:
                     post_y = post_y * (np.sign(y - np.arange(k)) == signs[0][j])
                 g = c.sensor.values @ post_y  # g[z] = sum_s P(s|z) P(y*|s,a) [effect]
                 self._g_obs[row, col, : len(g)] = g
-                self._g_miss[row, col] = c.pre.values @ g
+                self._g_miss[row, col] = c.prior(a) @ g
             for col, j in enumerate(self._cont):
                 c = aff.cpds[self.variables[j].name]
                 # Y = v S + b_a + e with S = w Z + c + noise: mean v (w z + c) + b_a.

@@ -42,7 +42,12 @@ def to_pgmpy_discrete(aff: Affordance):
         k = len(v.states)
         names = {n: list(v.states) for n in (z, s, y)}
         edges += [(z, s), (s, y), (ACTION, y)]
-        cpds.append(TabularCPD(z, k, c.pre.values.reshape(k, 1), state_names={z: names[z]}))
+        if c.pre_given_action:  # P(Z | a): columns run over the action's states
+            edges.append((ACTION, z))
+            cpds.append(TabularCPD(z, k, c.pre.values.T, evidence=[ACTION], evidence_card=[n_a],
+                                   state_names={z: names[z], ACTION: list(aff.actions)}))
+        else:
+            cpds.append(TabularCPD(z, k, c.pre.values.reshape(k, 1), state_names={z: names[z]}))
         # pgmpy columns run over parent states; our rows are the conditioning states.
         cpds.append(TabularCPD(s, k, c.sensor.values.T, evidence=[z], evidence_card=[k],
                                state_names={s: names[s], z: names[z]}))
@@ -80,7 +85,8 @@ def to_pgmpy_linear_gaussian(aff: Affordance, action: str | None = None):
         c = aff.cpds[v.name]
         z, s, y = (node_name(r, v.name) for r in ("pre", "sensor", "post"))
         edges += [(z, s), (s, y)]
-        cpds.append(LinearGaussianCPD(z, [c.pre.mean], c.pre.std))
+        mean, std = c.prior(a)
+        cpds.append(LinearGaussianCPD(z, [mean], std))
         cpds.append(LinearGaussianCPD(s, [c.sensor.bias, c.sensor.weight], c.sensor.std, [z]))
         cpds.append(LinearGaussianCPD(y, [c.post.bias[a], c.post.weight[a]], c.post.std[a], [s]))
     model = LinearGaussianBayesianNetwork(edges)

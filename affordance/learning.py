@@ -36,6 +36,11 @@ def regression_weight(z: np.ndarray, y: np.ndarray, noise: float) -> float:
     return float(np.clip(w, 0.0, 1.0))
 
 
+def _z_std(z: np.ndarray, noise: float) -> float:
+    """The precondition's spread: the readings' sample deviation, never below the sensor noise."""
+    return max(float(np.std(z, ddof=1)) if len(z) > 1 else 0.0, noise)
+
+
 class AffordanceLearner:
     """Cluster tuples by effect and learn one hybrid BN per cluster.
 
@@ -145,7 +150,11 @@ class AffordanceLearner:
         k = len(var.states)
         zi = np.array([var.state_index(v) for v in z])
         yi = np.array([var.state_index(v) for v in y])
-        pre = np.bincount(zi, minlength=k) + self.smoothing
+        # P(Z), or P(Z | a) where the cluster pools several actions (affordance.cpds).
+        if n_actions > 1:
+            pre = np.stack([np.bincount(zi[a_index == a], minlength=k) for a in range(n_actions)]) + self.smoothing
+        else:
+            pre = np.bincount(zi, minlength=k) + self.smoothing
         # Row z of P(S | Z): right with 1 - e_z, the rest spread over the other states; e_z is the
         # sensor's error rate in state z (Variable.error_rates).
         eps = np.asarray(var.error_rates, dtype=float)[:, None]
@@ -161,7 +170,7 @@ class AffordanceLearner:
         np.add.at(post, (a_index, zi, yi), 1.0)
         post /= post.sum(axis=-1, keepdims=True)
         targets = [int(var.states[np.bincount(yi[a_index == a], minlength=k).argmax()]) for a in range(n_actions)]
-        return VariableCPDs(TableCPD(pre / pre.sum()), TableCPD(sensor), TableCPD(post), targets)
+        return VariableCPDs(TableCPD(pre / pre.sum(axis=-1, keepdims=True)), TableCPD(sensor), TableCPD(post), targets)
 
     def _continuous(self, var: Variable, z, y, a_index, n_actions, quantile: float,
                     anchors: list[float | None] | None = None) -> VariableCPDs:
@@ -179,7 +188,11 @@ class AffordanceLearner:
             # Observed change = true change + two readings' noise; eq. 14's "sigma" is this variance,
             # kept here as a standard deviation and never below the sensor's own noise.
             std[a] = np.sqrt(max(var_a - noise**2, noise**2))
-        z_std = max(float(np.std(z, ddof=1)) if len(z) > 1 else 0.0, noise)
+        if n_actions > 1:  # P(Z | a) (affordance.cpds); every action has min_support tuples
+            pre = GaussianCPD(np.array([float(np.mean(z[a_index == a])) for a in range(n_actions)]),
+                              np.array([_z_std(z[a_index == a], noise) for a in range(n_actions)]))
+        else:
+            pre = GaussianCPD(float(np.mean(z)), _z_std(z, noise))
         pooled_y = float(np.var(y, ddof=1)) if len(y) > 1 else 0.0
         intervals = []
         for a in range(n_actions):
@@ -187,5 +200,5 @@ class AffordanceLearner:
             spread = np.sqrt((float(np.var(ya, ddof=1)) if len(ya) > 1 else pooled_y) + noise**2)
             centre = float(np.mean(ya))
             intervals.append((centre - quantile * spread, centre + quantile * spread))
-        return VariableCPDs(GaussianCPD(float(np.mean(z)), z_std), LinearGaussianCPD(1.0, 0.0, noise),
+        return VariableCPDs(pre, LinearGaussianCPD(1.0, 0.0, noise),
                             ConditionalLinearGaussianCPD(bias, std, weight), intervals)

@@ -44,9 +44,14 @@ class Affordance:
     def action_index(self) -> int:
         return self.actions.index(self.action)
 
+    def given_action(self) -> list[str]:
+        """The variables whose precondition is P(Z | a) (edge a -> Z_j)."""
+        return [v.name for v in self.variables if v.name in self.cpds and self.cpds[v.name].pre_given_action]
+
     def structure(self) -> nx.DiGraph:
-        """The network's DAG (Z_j -> S_j -> Y_j <- a for every variable j)."""
-        return affordance_structure(self.variables)
+        """The network's DAG (Z_j -> S_j -> Y_j <- a for every variable j; a -> Z_j where the
+        precondition depends on the action)."""
+        return affordance_structure(self.variables, self.given_action())
 
     def problems(self) -> list[tuple[str, str]]:
         """(field, message) for every inconsistency; empty when the model is sound."""
@@ -77,13 +82,16 @@ def _shape_problems(var: Variable, c: VariableCPDs, n_actions: int) -> list[tupl
     out = []
     if var.discrete:
         k = len(var.states)
-        for role, shape in (("pre", (k,)), ("sensor", (k, k)), ("post", (n_actions, k, k))):
+        pre = (n_actions, k) if c.pre_given_action else (k,)
+        for role, shape in (("pre", pre), ("sensor", (k, k)), ("post", (n_actions, k, k))):
             values = getattr(c, role).values
             if values.shape != shape:
                 out.append((role, f"expected shape {shape}, got {values.shape}"))
         if len(c.postcondition) != n_actions or any(p not in var.states for p in c.postcondition):
             out.append(("postcondition", f"needs one of {list(var.states)} per action, got {c.postcondition!r}"))
     else:
+        if c.pre_given_action and np.shape(c.pre.mean) != (n_actions,):
+            out.append(("pre", f"expected one mean and std per action ({n_actions})"))
         if c.post.bias.shape != (n_actions,) or c.post.std.shape != (n_actions,):
             out.append(("post", f"expected one bias and one std per action ({n_actions})"))
         if len(c.postcondition) != n_actions:

@@ -10,7 +10,7 @@
 - **Hidden sensor nodes**: with every discrete reading (contact, weight) removed from the
   pre-configuration, the option that best explains the transition is found from the rest
   (:class:`affordance.recognition.TransitionLikelihood`), and each removed reading's hidden node is
-  inferred from what the action left, P(S | Y, a) ∝ P(S) P(Y | S, a) with P(S) = sum_z P(z) P(S | z);
+  inferred from what the action left, P(S | Y, a) ∝ P(S | a) P(Y | S, a) with P(S | a) = sum_z P(z | a) P(S | z);
   its most probable state against the state the sensor actually read.
 - **Effect prediction**: the effect pattern of the most probable option of the tuple's primitive
   given Z, against the observed pattern; beside a baseline that predicts, for every tuple of a
@@ -57,15 +57,18 @@ def _rows_of(options, action: str) -> list[int]:
     return [row for row, (_, a) in enumerate(options) if a == action]
 
 
-def precondition_log_density(aff: Affordance, z: np.ndarray) -> float:
-    """log P(Z = z | cluster) under the affordance's precondition priors (every variable's P(Z))."""
+def precondition_log_density(aff: Affordance, z: np.ndarray, action: str | None = None) -> float:
+    """log P(Z = z | cluster, a) under the affordance's precondition priors (every variable's
+    P(Z | a), or its P(Z) where that does not depend on the action; a: the affordance's own by default)."""
+    a = aff.actions.index(aff.action if action is None else action)
     out = 0.0
     for j, v in enumerate(aff.variables):
-        pre = aff.cpds[v.name].pre
+        prior = aff.cpds[v.name].prior(a)
         if v.discrete:
-            out += float(np.log(max(pre.values[v.states.index(int(z[j]))], np.finfo(float).tiny)))
+            out += float(np.log(max(prior[v.states.index(int(z[j]))], np.finfo(float).tiny)))
         else:
-            out += float(-0.5 * ((z[j] - pre.mean) / pre.std) ** 2 - np.log(pre.std) - 0.5 * np.log(2 * np.pi))
+            mean, std = prior
+            out += float(-0.5 * ((z[j] - mean) / std) ** 2 - np.log(std) - 0.5 * np.log(2 * np.pi))
     return out
 
 
@@ -82,7 +85,8 @@ def predictions(affordances: Sequence[Affordance], tuples: TupleSet, indices,
         weight = np.ones(len(rows))
         if mixture and rows:
             log_w = np.array([np.log(affordances[ev.options[r][0]].cluster.get("count", 1)) +
-                              precondition_log_density(affordances[ev.options[r][0]], tuples.Z[i]) for r in rows])
+                              precondition_log_density(affordances[ev.options[r][0]], tuples.Z[i], ev.options[r][1])
+                              for r in rows])
             weight = np.exp(log_w - log_w.max())
             weight /= weight.sum()
         for row, w in zip(rows, weight):
@@ -172,7 +176,7 @@ def hidden_nodes(affordances: Sequence[Affordance], tuples: TupleSet, indices) -
             v = tuples.variables[j]
             c = aff.cpds[v.name]
             y = v.states.index(int(tuples.Y[i, j]))
-            posterior = (c.pre.values @ c.sensor.values) * c.post.values[a][:, y]
+            posterior = (c.prior(a) @ c.sensor.values) * c.post.values[a][:, y]
             right[v.name] += int(v.states[int(np.argmax(posterior))] == int(tuples.Z[i, j]))
             total[v.name] += 1
     return {n: {"tuples": total[n], "accuracy": round(right[n] / total[n], 4)} for n in total}

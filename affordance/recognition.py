@@ -62,7 +62,7 @@ class TransitionLikelihood:
                 L = c.sensor.values @ c.post.values[a]  # (z, s) @ (s, y)
                 k = L.shape[0]
                 self._L[row, col, :k, :k] = L
-                self._L_miss[row, col, :k] = c.pre.values @ L
+                self._L_miss[row, col, :k] = c.prior(a) @ L
             for col, j in enumerate(self._cont):
                 c = aff.cpds[self.variables[j].name]
                 (self._w[row, col], self._c[row, col], self._s[row, col],

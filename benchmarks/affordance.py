@@ -46,19 +46,20 @@ def discretised_tables(aff):
         z, s, y = (node_name(r, v.name) for r in ("pre", "sensor", "post"))
         if v.discrete:
             k = len(v.states)
-            nodes[z] = ((), k, c.pre.values)
+            nodes[z] = ((ACTION,), k, c.pre.values.T) if c.pre_given_action else ((), k, c.pre.values)
             nodes[s] = ((z,), k, c.sensor.values.T)
             nodes[y] = ((s, ACTION), k, np.transpose(c.post.values, (2, 1, 0)))
             post_states[y] = v.states.index(c.postcondition[aff.action_index])
         else:
-            lo, hi = c.pre.mean - 3 * c.pre.std, c.pre.mean + 3 * c.pre.std
+            mean, std = c.prior(aff.action_index)  # the affordance's own action's precondition
+            lo, hi = mean - 3 * std, mean + 3 * std
             centres = np.linspace(lo, hi, BINS)
 
             def gauss_rows(means, std):
                 w = np.exp(-0.5 * ((centres[None, :] - np.asarray(means)[:, None]) / std) ** 2) + 1e-12
                 return w / w.sum(axis=1, keepdims=True)
 
-            nodes[z] = ((), BINS, gauss_rows([c.pre.mean], c.pre.std)[0])
+            nodes[z] = ((), BINS, gauss_rows([mean], std)[0])
             nodes[s] = ((z,), BINS, gauss_rows(centres, max(c.sensor.std, (hi - lo) / BINS)).T)
             table = np.stack([gauss_rows(centres + c.post.bias[a], max(c.post.std[a], (hi - lo) / BINS))
                               for a in range(n_a)])
@@ -120,8 +121,8 @@ def _discrete_evidence(aff, tuples, i, missing, post):
         if v.discrete:
             ev[z] = v.states.index(int(tuples.Z[i, j]))
         else:
-            c = aff.cpds[v.name].pre
-            ev[z] = int(np.clip(np.rint((tuples.Z[i, j] - (c.mean - 3 * c.std)) / (6 * c.std) * (BINS - 1)), 0, BINS - 1))
+            mean, std = aff.cpds[v.name].prior(aff.action_index)
+            ev[z] = int(np.clip(np.rint((tuples.Z[i, j] - (mean - 3 * std)) / (6 * std) * (BINS - 1)), 0, BINS - 1))
     return ev
 
 

@@ -20,7 +20,7 @@ def test_smoothing_leaves_no_zero_probability(tea):
             if v.discrete:
                 assert np.all(c.pre.values > 0) and np.all(c.post.values > 0)
             else:
-                assert c.pre.std > 0 and np.all(c.post.std > 0)
+                assert np.all(np.asarray(c.pre.std) > 0) and np.all(c.post.std > 0)
         assert aff.problems() == []
 
 
@@ -112,10 +112,15 @@ def pgmpy_views(tea):
 
     learner = tea[3]
     views = []
-    for aff in learner.affordances_[:6]:
-        lg = to_pgmpy_linear_gaussian(aff)
-        views.append((aff, VariableElimination(to_pgmpy_discrete(aff)), unrounded_joint_gaussian(lg),
-                      list(nx.topological_sort(lg))))
+    # The first six and every affordance of several actions (P(Z | a): an edge a -> Z in pgmpy).
+    chosen = learner.affordances_[:6] + [a for a in learner.affordances_[6:] if len(a.actions) > 1]
+    assert any(len(a.actions) > 1 for a in chosen)
+    for aff in chosen:
+        gaussians = {}
+        for action in aff.actions:
+            lg = to_pgmpy_linear_gaussian(aff, action)
+            gaussians[action] = (unrounded_joint_gaussian(lg), list(nx.topological_sort(lg)))
+        views.append((aff, VariableElimination(to_pgmpy_discrete(aff)), gaussians))
     return views
 
 
@@ -144,16 +149,18 @@ def unrounded_joint_gaussian(lg):
 def test_exact_against_pgmpy(tea, pgmpy_views, data):
     tuples = tea[0]
     k = data.draw(st.integers(0, len(pgmpy_views) - 1))
-    aff, ve, (mu, cov), lg_nodes = pgmpy_views[k]
+    aff, ve, gaussians = pgmpy_views[k]
+    a = data.draw(st.integers(0, len(aff.actions) - 1))
+    action = aff.actions[a]
+    (mu, cov), lg_nodes = gaussians[action]
     i = data.draw(st.integers(0, len(tuples) - 1))
     mask = data.draw(st.lists(st.booleans(), min_size=12, max_size=12))
     evidence = {v.name: (tuples.Z[i, j] if mask[j] else None) for j, v in enumerate(aff.variables)}
-    ours = AffordanceEvaluator([aff]).variable_probabilities(evidence)[aff.actions.index(aff.action)]
-    a = aff.actions.index(aff.action)
+    ours = AffordanceEvaluator([aff]).variable_probabilities(evidence)[a]
     # Discrete part: one joint query of every postcondition against the product of ours.
     disc = [(j, v) for j, v in enumerate(aff.variables) if v.discrete]
     query = [node_name("post", v.name) for _, v in disc]
-    ev = {"a": aff.action}
+    ev = {"a": action}
     ev.update({node_name("pre", v.name): int(tuples.Z[i, j]) for j, v in disc if mask[j]})
     joint = ve.query(query, evidence=ev, show_progress=False)
     target = {node_name("post", v.name): aff.cpds[v.name].postcondition[a] for _, v in disc}

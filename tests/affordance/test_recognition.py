@@ -8,11 +8,13 @@ from affordance.recognition import TransitionLikelihood
 
 
 def _discrete(c, a, z, y):
-    """P(y | z, a) by the sum over the hidden sensor state, written out; z None: over P(z) too."""
-    zs = range(len(c.pre.values)) if z is None else [z]
+    """P(y | z, a) by the sum over the hidden sensor state, written out; z None: over P(z | a) too
+    (a cluster of several actions has one precondition row per action)."""
+    prior = c.pre.values[a] if c.pre.values.ndim == 2 else c.pre.values
+    zs = range(len(prior)) if z is None else [z]
     total = 0.0
     for zz in zs:
-        pz = c.pre.values[zz] if z is None else 1.0
+        pz = prior[zz] if z is None else 1.0
         total += pz * sum(c.sensor.values[zz, s] * c.post.values[a][s, y] for s in range(c.sensor.values.shape[1]))
     return total
 
@@ -20,8 +22,9 @@ def _discrete(c, a, z, y):
 def _log_continuous(c, a, z, y):
     """log p(y | z, a) from the joint Gaussian of (Z, S, Y) built from the three CPDs."""
     v, w, b0 = c.post.weight[a], c.sensor.weight, c.sensor.bias
-    var_z, var_s, var_y = c.pre.std**2, c.sensor.std**2, c.post.std[a] ** 2
-    mean = np.array([c.pre.mean, w * c.pre.mean + b0, v * (w * c.pre.mean + b0) + c.post.bias[a]])
+    mu_z, sd_z = (c.pre.mean[a], c.pre.std[a]) if np.ndim(c.pre.mean) else (c.pre.mean, c.pre.std)
+    var_z, var_s, var_y = sd_z**2, c.sensor.std**2, c.post.std[a] ** 2
+    mean = np.array([mu_z, w * mu_z + b0, v * (w * mu_z + b0) + c.post.bias[a]])
     czs = w * var_z
     css = w * w * var_z + var_s
     cov = np.array([[var_z, czs, v * czs],
