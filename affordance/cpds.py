@@ -11,9 +11,9 @@ Per continuous variable (a distance):
 Every distribution is a row that sums to one (tables) or has a positive standard deviation.
 
 Where a cluster pools several actions, each started from its own situations (the small lowering of
-the hand holding the teabag, the kettle or nothing), the precondition is per action: one pooled
-P(Z) would answer a missing reading for one action with the mixture of every action's situations
-(docs/design.md, "The precondition of a pooled cluster").
+the hand holding the teabag, the kettle or nothing), the precondition can be per action
+(``AffordanceLearner(precondition="per_action")``): the pooled P(Z) answers a missing reading for
+one action with the mixture of every action's situations (docs/design.md, "Decisions").
 """
 from __future__ import annotations
 

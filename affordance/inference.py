@@ -18,9 +18,8 @@ situation (with evidence on Z alone, a is d-separated from Z). Per variable, in 
   probability is a difference of normal CDFs; Z missing: the same with z ~ N(mu_Z, sigma_Z^2).
 
 The hidden S is summed or integrated out exactly; missing readings are marginalised with the
-affordance's own precondition prior, never imputed: P(Z), or P(Z | a) where the cluster pools
-several actions (affordance.cpds), so each action's missing reading is priced by the situations
-that action started from.
+affordance's own precondition prior, never imputed: P(Z), or P(Z | a) where a cluster of several
+actions was learned with one per action (affordance.cpds).
 
 With ``effects=True`` (what the agent asks) the query also requires the affordance's *effect*, the
 sign pattern of eq. 11 that defines its cluster: P(Y_j in post, sign(Y_j - Z_j) = e_j | z, a). An

@@ -23,6 +23,7 @@ from affordance.variables import Variable
 # Standard deviations below this are rounded up: a variable that never changed in a cluster still
 # gets a proper density, never a zero variance.
 _STD_FLOOR = 1e-9
+PRECONDITIONS = ("pooled", "per_action")
 
 
 def regression_weight(z: np.ndarray, y: np.ndarray, noise: float) -> float:
@@ -57,6 +58,11 @@ class AffordanceLearner:
         Passed to :class:`EffectClustering`.
     seed : int
         Seeds the mixture that says whether the spreads form two groups (:mod:`affordance.context`).
+    precondition : {"pooled", "per_action"}
+        The precondition of a cluster of several actions: the paper's P(Z), one root prior over all
+        the cluster's tuples (default), or P(Z | a), each action's own (an edge a -> Z_j,
+        :mod:`affordance.cpds`), so that a missing reading is priced by the situations that action
+        started from (docs/design.md, "Decisions": measured, not the default).
     min_support : int
         Fewest tuples a cluster, and an action within it, needs to be learned. Three is the fewest
         from which a mean and a spread mean anything; below it a cluster is a one-off (a segment
@@ -80,8 +86,9 @@ class AffordanceLearner:
     """
 
     def __init__(self, smoothing: float = 1.0, coverage: float = 0.95, dead_band_factor: float = 3.0,
-                 min_support: int = 3, seed: int = 0):
+                 min_support: int = 3, seed: int = 0, precondition: str = "pooled"):
         self.smoothing = smoothing
+        self.precondition = precondition
         self.coverage = coverage
         self.dead_band_factor = dead_band_factor
         self.min_support = min_support
@@ -92,6 +99,8 @@ class AffordanceLearner:
             raise ValueError("no training tuples")
         if not (self.smoothing > 0 and 0 < self.coverage < 1):
             raise ValueError("smoothing must be positive and coverage in (0, 1)")
+        if self.precondition not in PRECONDITIONS:
+            raise ValueError(f"precondition must be one of {PRECONDITIONS}, got {self.precondition!r}")
         self.clustering_ = EffectClustering(self.dead_band_factor).fit(tuples)
         members = self.clustering_.members_
         ratios = spread_ratios(tuples, members, self.min_support)
@@ -150,8 +159,8 @@ class AffordanceLearner:
         k = len(var.states)
         zi = np.array([var.state_index(v) for v in z])
         yi = np.array([var.state_index(v) for v in y])
-        # P(Z), or P(Z | a) where the cluster pools several actions (affordance.cpds).
-        if n_actions > 1:
+        # P(Z), or P(Z | a) for a cluster of several actions (``precondition``, affordance.cpds).
+        if n_actions > 1 and self.precondition == "per_action":
             pre = np.stack([np.bincount(zi[a_index == a], minlength=k) for a in range(n_actions)]) + self.smoothing
         else:
             pre = np.bincount(zi, minlength=k) + self.smoothing
@@ -188,7 +197,7 @@ class AffordanceLearner:
             # Observed change = true change + two readings' noise; eq. 14's "sigma" is this variance,
             # kept here as a standard deviation and never below the sensor's own noise.
             std[a] = np.sqrt(max(var_a - noise**2, noise**2))
-        if n_actions > 1:  # P(Z | a) (affordance.cpds); every action has min_support tuples
+        if n_actions > 1 and self.precondition == "per_action":  # P(Z | a); each action has min_support tuples
             pre = GaussianCPD(np.array([float(np.mean(z[a_index == a])) for a in range(n_actions)]),
                               np.array([_z_std(z[a_index == a], noise) for a in range(n_actions)]))
         else:

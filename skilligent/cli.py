@@ -43,6 +43,9 @@ def main(argv: list[str] | None = None) -> int:
     learn.add_argument("--relations", nargs="+", metavar="RELATION",
                        help="the entity-pair relations that are variables: distance (always) and horizontal "
                             "(the pair's distance seen from above as well); default: both")
+    learn.add_argument("--precondition", choices=["pooled", "per_action"], default="pooled",
+                       help="an affordance of several primitives: one precondition P(Z) over them all "
+                            "(default, the paper's) or one per primitive, P(Z | a) (affordance.learning)")
     run = sub.add_parser("run", help="one episode of a scenario with learned models")
     run.add_argument("--models", default="models/tea_service", help="a model folder")
     run.add_argument("--scenario", required=True, help="a scenario file (sim/scenarios/*.yaml)")
@@ -219,7 +222,8 @@ def _learn(args) -> int:
         raise UsageError(str(err)) from None
     start = time.perf_counter()
     demos = load_demo_folder(args.demos)
-    models = learn_models(demos, seed=args.seed, progress=_stage(start), relations=relations)
+    models = learn_models(demos, seed=args.seed, progress=_stage(start), relations=relations,
+                          precondition=args.precondition)
     manifest = write_model_folder(args.out, models, demos, args.seed)
     print(models.learner.clustering_.table())
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances from "

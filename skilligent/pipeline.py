@@ -281,9 +281,10 @@ class LearnedModels:
 
 
 def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = None,
-                 relations=DEFAULT_RELATIONS) -> LearnedModels:
+                 relations=DEFAULT_RELATIONS, precondition: str = "pooled") -> LearnedModels:
     """Run stages 2-5 on loaded demos (no files written); ``progress`` is told each stage as it
-    begins; ``relations`` are the entity-pair relations that are variables (:mod:`skilligent.relations`)."""
+    begins; ``relations`` are the entity-pair relations that are variables (:mod:`skilligent.relations`);
+    ``precondition`` is the affordances' (:class:`affordance.learning.AffordanceLearner`)."""
     say = progress or (lambda stage: None)
     say(f"segmenting {len(demos)} demonstrations and fitting the primitives")
     # The gripper command is the last motion channel; a grasp closes the hand in one primitive.
@@ -310,7 +311,7 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
         sets.append(TupleSet.from_segments(variables, values, library.segments_[k], library.segment_names(k)))
     tuples = TupleSet.concatenate(sets)
     # A motion appears at most once per demo: with fewer than three demos, ask for all of them.
-    learner = AffordanceLearner(min_support=min(3, len(demos)), seed=seed).fit(tuples)
+    learner = AffordanceLearner(min_support=min(3, len(demos)), seed=seed, precondition=precondition).fit(tuples)
     demo = np.concatenate([np.full(len(s), k) for k, s in enumerate(sets)])
     calibration = fit_calibration(learner, tuples, np.arange(len(tuples)), demo)
     say(f"{len(learner.affordances_)} affordances; learning the skills and the motivation graph")
@@ -344,7 +345,8 @@ def fit_calibration(learner: AffordanceLearner, tuples: TupleSet, indices, recor
     """The action probability's calibration map (affordance.calibration) from the tuples ``indices``:
     every fold of consecutive recordings (``recording``: each tuple's demo index) is predicted by
     affordances learned, with ``learner``'s settings, from the other folds."""
-    settings = {k: getattr(learner, k) for k in ("smoothing", "coverage", "dead_band_factor", "min_support", "seed")}
+    settings = {k: getattr(learner, k) for k in ("smoothing", "coverage", "dead_band_factor", "min_support", "seed",
+                                                 "precondition")}
 
     def learn(ts: TupleSet) -> list:
         try:

@@ -53,16 +53,10 @@ def test_editing_a_cpd_changes_the_answer(tmp_path, tea):
 
 def broken(data, how):
     cpds = data["cpds"]
-    # A cluster of several actions has one precondition per action (P(Z | a)); break the first.
-    # (holder, key) of the teabag's contact and distance preconditions
-    contact, distance = (cpds["teabag_contact"], "pre"), (cpds["teabag_distance"], "pre")
-    if isinstance(cpds["teabag_contact"]["pre"], dict):
-        first = data["actions"][0]
-        contact, distance = (cpds["teabag_contact"]["pre"], first), (cpds["teabag_distance"]["pre"], first)
     if how == "sum":
-        contact[0][contact[1]] = [0.5, 0.6]
+        cpds["teabag_contact"]["pre"] = [0.5, 0.6]
     elif how == "negative_std":
-        distance[0][distance[1]]["std"] = -0.1
+        cpds["teabag_distance"]["pre"]["std"] = -0.1
     elif how == "missing_node":
         del cpds["cup_weight"]
     elif how == "unknown_action":
@@ -82,7 +76,7 @@ def broken(data, how):
 
 @pytest.mark.parametrize("how, field", [
     ("sum", "cpds.teabag_contact.pre"),
-    ("negative_std", "cpds.teabag_distance.pre"),
+    ("negative_std", "cpds.teabag_distance.pre.std"),
     ("missing_node", "cpds.cup_weight"),
     ("unknown_action", "cpds.teabag_distance.post"),
     ("structure", "structure"),
@@ -110,8 +104,7 @@ def test_xmlbif_round_trip_and_dot(tmp_path, tea):
     n_discrete = sum(v.discrete for v in aff.variables)
     assert len(model.nodes()) == 3 * n_discrete + 1
     cpd = model.get_cpds("Z_teabag_contact")
-    pre = aff.cpds["teabag_contact"].pre.values  # P(Z | a): pgmpy's columns run over the actions
-    assert np.allclose(cpd.values, pre.T if pre.ndim == 2 else pre)
+    assert np.allclose(cpd.values, aff.cpds["teabag_contact"].pre.values)
     dot = to_dot(aff)
     assert '"S_cup_distance" [shape=box, style=dashed]' in dot and '"a" -> "Y_hand_weight"' in dot
 

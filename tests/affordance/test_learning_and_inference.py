@@ -107,14 +107,15 @@ def test_action_probability_of_one_affordance(tea):
 
 
 @pytest.fixture(scope="module")
-def pgmpy_views(tea):
+def pgmpy_views(tea, tea_per_action):
     from pgmpy.inference import VariableElimination
 
-    learner = tea[3]
     views = []
-    # The first six and every affordance of several actions (P(Z | a): an edge a -> Z in pgmpy).
-    chosen = learner.affordances_[:6] + [a for a in learner.affordances_[6:] if len(a.actions) > 1]
-    assert any(len(a.actions) > 1 for a in chosen)
+    # The first six, and every affordance of several actions learned both ways (with P(Z | a), an
+    # edge a -> Z in pgmpy).
+    chosen = (tea[3].affordances_[:6] + [a for a in tea[3].affordances_[6:] if len(a.actions) > 1]
+              + [a for a in tea_per_action[3].affordances_ if len(a.actions) > 1])
+    assert any(c.pre_given_action for a in chosen for c in a.cpds.values())
     for aff in chosen:
         gaussians = {}
         for action in aff.actions:

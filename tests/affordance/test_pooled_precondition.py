@@ -1,4 +1,5 @@
-"""A cluster that pools several actions keeps one precondition per action, P(Z | a) (affordance.cpds).
+"""A cluster that pools several actions can keep one precondition per action, P(Z | a)
+(``AffordanceLearner(precondition="per_action")``, affordance.cpds).
 
 The small lowering of the hand is one effect whether it holds the kettle or nothing; the two
 primitives start from different situations. With the contact reading missing, each action's answer
@@ -34,7 +35,7 @@ def _pooled(n_held: int = 30, n_empty: int = 10, seed: int = 0) -> TupleSet:
 @pytest.fixture(scope="module")
 def pooled():
     tuples = _pooled()
-    return tuples, AffordanceLearner().learn_cluster(tuples, "aff00", {"pattern": "00"})
+    return tuples, AffordanceLearner(precondition="per_action").learn_cluster(tuples, "aff00", {"pattern": "00"})
 
 
 def test_each_action_has_the_precondition_of_its_own_starts(pooled):
@@ -65,13 +66,16 @@ def test_a_missing_reading_is_priced_by_the_actions_own_starts(pooled):
     assert seen[held, 0] > 0.95
 
 
-def test_a_single_action_cluster_keeps_the_papers_root_prior():
+def test_the_default_and_a_single_action_cluster_keep_the_papers_root_prior():
     tuples = _pooled()
     held = TupleSet(VARIABLES, tuples.Z[:30], tuples.Y[:30], tuples.labels[:30])
-    aff = AffordanceLearner().learn_cluster(held, "aff01", {"pattern": "00"})
-    assert not any(c.pre_given_action for c in aff.cpds.values())
-    assert ("a", "Z_kettle_contact") not in aff.structure().edges()
-    assert isinstance(affordance_to_dict(aff)["cpds"]["kettle_contact"]["pre"], list)
+    for aff in (AffordanceLearner(precondition="per_action").learn_cluster(held, "aff01", {"pattern": "00"}),
+                AffordanceLearner().learn_cluster(tuples, "aff00", {"pattern": "00"})):
+        assert not any(c.pre_given_action for c in aff.cpds.values())
+        assert ("a", "Z_kettle_contact") not in aff.structure().edges()
+        assert isinstance(affordance_to_dict(aff)["cpds"]["kettle_contact"]["pre"], list)
+    with pytest.raises(ValueError, match="precondition"):
+        AffordanceLearner(precondition="mixed").fit(tuples)
 
 
 def test_the_file_round_trips_and_names_a_bad_per_action_precondition(pooled, tmp_path):
