@@ -39,11 +39,30 @@ def can_pin() -> bool:
     return platform.machine() in ("x86_64", "AMD64") and {"avx2", "fma"} <= _cpu_flags()
 
 
+PINS = {"OPENBLAS_CORETYPE": BLAS_KERNEL, "NPY_DISABLE_CPU_FEATURES": NUMPY_FEATURES_OFF}
+
+
 def pin_kernels() -> bool:
     """Fix the BLAS kernel and NumPy's SIMD level in this process's environment; True if they now
-    apply (False where the machine cannot run them, or NumPy was imported before this ran)."""
+    apply (False where the machine cannot run them, or NumPy was imported before this ran).
+
+    NumPy imported first (a script's ``import numpy`` or ``from sim import ...`` before
+    ``import skilligent``) reads its kernels without the pins, and the closed loop then runs other
+    episodes than the commands do: a warning says so, unless the variables were already in the
+    environment NumPy saw (a worker process inherits them, a user may set them by hand)."""
     if not can_pin():
         return False
-    os.environ.setdefault("OPENBLAS_CORETYPE", BLAS_KERNEL)
-    os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", NUMPY_FEATURES_OFF)
-    return "numpy" not in sys.modules
+    missing = [name for name in PINS if name not in os.environ]
+    for name, value in PINS.items():
+        os.environ.setdefault(name, value)
+    if "numpy" not in sys.modules:
+        return True
+    if missing:
+        import warnings
+
+        warnings.warn(f"NumPy was imported before skilligent, so its CPU kernels are not pinned ({', '.join(missing)} "
+                      "unset when it loaded): results can differ from the commands' and from other machines. "
+                      "Import skilligent first, or set "
+                      + " ".join(f"{k}={v!r}" for k, v in PINS.items()) + " before starting Python "
+                      "(skilligent/numerics.py).", RuntimeWarning, stacklevel=3)
+    return False
