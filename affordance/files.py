@@ -192,7 +192,7 @@ def _discrete_cpds(f: Fields, v: Variable, actions: tuple[str, ...]) -> Variable
         if target not in v.states:
             raise cond.error(f"must be one of {list(v.states)}, got {target}", a)
         targets.append(target)
-    if _per_action_pre(f, actions):
+    if _per_action_pre(f, discrete=True):
         pre_sub = _per_action(f, "pre", actions)
         pre = np.stack([pre_sub.array(a, (k,)) for a in actions])
     else:
@@ -200,15 +200,17 @@ def _discrete_cpds(f: Fields, v: Variable, actions: tuple[str, ...]) -> Variable
     return VariableCPDs(TableCPD(pre), TableCPD(f.array("sensor", (k, k))), TableCPD(post_values), targets)
 
 
-def _per_action_pre(f: Fields, actions: tuple[str, ...]) -> bool:
-    """Whether ``pre`` is given per action (a mapping whose keys are actions), P(Z | a)."""
+def _per_action_pre(f: Fields, discrete: bool) -> bool:
+    """Whether ``pre`` is given per action, P(Z | a): a mapping for a discrete variable (whose
+    single P(Z) is a list), a mapping without the single Gaussian's ``mean`` for a distance (an
+    action of that name is then read as the single form)."""
     raw = f.raw("pre", None)
-    return isinstance(raw, dict) and bool(raw) and any(key in actions for key in raw)
+    return isinstance(raw, dict) and (discrete or "mean" not in raw)
 
 
 def _continuous_cpds(f: Fields, actions: tuple[str, ...]) -> VariableCPDs:
     sensor = f.sub("sensor")
-    if _per_action_pre(f, actions):
+    if _per_action_pre(f, discrete=False):
         pre_sub = _per_action(f, "pre", actions)
         prior = GaussianCPD(np.array([pre_sub.sub(a).number("mean") for a in actions]),
                             np.array([pre_sub.sub(a).number("std", positive=True) for a in actions]))
