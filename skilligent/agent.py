@@ -128,6 +128,7 @@ from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
 from skilligent.episode import run_episode
 from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
+from skilligent.explain import explain_tick
 from skilligent.loops import stalled_rounds
 from skilligent.recognition import Recognition
 from skilligent.relations import RELATIONS, distance, named_relations, pair_values
@@ -201,12 +202,16 @@ class Agent:
     outliers : {"placement", "successors", "reading"}
         The order rule's view of distances outside an option's learned ranges (see "Order");
         ``DEFAULT_OUTLIERS``, "successors", by default.
+    explain_at : sequence of float
+        Times (s) whose first decision tick at or after is explained in ``trace.explanations``
+        (:mod:`skilligent.explain`; ``skilligent run --explain``).
     """
 
     def __init__(self, models, ik: Callable, decay: float = 0.5, margin: float = 10.0, patience: int = 3,
                  unavailable: Iterable[str] = (), fk: Callable | None = None,
                  rules: Iterable[str] = DEFAULT_RULES, mvp: str = "recursion", plan: Sequence[str] | None = None,
-                 hand: HandGeometry | None = None, outliers: str = DEFAULT_OUTLIERS):
+                 hand: HandGeometry | None = None, outliers: str = DEFAULT_OUTLIERS,
+                 explain_at: Sequence[float] = ()):
         if outliers not in OUTLIER_MODES:
             raise ValueError(f"outliers must be one of {OUTLIER_MODES}, got {outliers!r}")
         self.outliers = outliers
@@ -271,6 +276,7 @@ class Agent:
         self._seen: dict[str, np.ndarray] = {}  # every entity's last seen position
         self._hidden: dict[str, int] = {}  # ticks each entity's marker has been hidden
         self._evidence: dict = {}  # this tick's evidence (readings, None where missing or unavailable)
+        self._explain_at = sorted(float(t) for t in explain_at)  # times still to explain (skilligent.explain)
         self._plan = None if plan is None else [self.names.index(_known(o, self.names)) for o in plan]
         if self._plan == []:
             raise ValueError("plan: no option to execute")
@@ -338,6 +344,13 @@ class Agent:
                 self._x, self._xd, _ = self.running.stepper.step(DT / SUBSTEPS)
             q_command = self._follow_path(self.running)
         tr = self.trace
+        if self._explain_at and t >= self._explain_at[0] - 1e-9:
+            while self._explain_at and t >= self._explain_at[0] - 1e-9:
+                self._explain_at.pop(0)
+            tr.explanations.append(explain_tick(
+                t, self.names, P, mhat, m, [v.name for v in ev.evaluator.variables], evidence,
+                self.running.option_id if self.running else None, self._active,
+                [r for r, _ in self._successors.get(self._active, [])], "; ".join(tags)))
         tr.t.append(t)
         tr.running.append(self.running.option_id if self.running else "")
         tr.primitive.append(self.running.primitive if self.running else "")

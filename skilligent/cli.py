@@ -52,6 +52,10 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("--record", help="render the episode to this GIF")
     run.add_argument("--trace", help="write the trace (mhat, m, skills, events per tick) to this CSV")
     run.add_argument("--plot", help="plot motivation over time to this PNG")
+    run.add_argument("--explain", nargs="+", type=float, default=[], metavar="T",
+                     help="at the first decision tick at or after each time T (s): the running, the "
+                          "demonstrated next and the most motivated options, each with the variables "
+                          "that keep it from being afforded and their readings (skilligent.explain)")
     run.add_argument("--trial", type=int, default=-1, help="use trial N's randomised placement (default: the file's)")
     run.add_argument("--seed", type=int, default=0, help="the placement seed of --trial (as in eval --seed)")
     run.add_argument("--placements", choices=PLACEMENTS, default="random",
@@ -244,7 +248,7 @@ def _run(args) -> int:
     if args.trial >= 0:
         scenario = trial_scenario(scenario, args.trial, args.seed, args.placements)
     recorder = Recorder(every=2) if args.record else None
-    result, trace = run_scenario(models, scenario, trace_path=args.trace, recorder=recorder)
+    result, trace = run_scenario(models, scenario, trace_path=args.trace, recorder=recorder, explain_at=args.explain)
     # Skills, the person's interventions and the robot's yields, in the order they happened.
     for t, e, running in zip(trace.t, trace.events, trace.running):
         for tag in e.split("; ") if e else ():
@@ -252,6 +256,8 @@ def _run(args) -> int:
                 print(f"{t:6.2f} s  {running}")
             elif not tag.startswith("complete "):
                 print(f"{t:6.2f} s  {tag}")
+    for explanation in trace.explanations:
+        print("\n".join(explanation.lines()))
     if recorder is not None:
         print(f"recorded {len(recorder.frames)} frames to {recorder.save(args.record)}")
     outcome = f"{'served' if result.success else 'FAILED: ' + result.cause} in {result.sim_time:.1f} s of simulated time"

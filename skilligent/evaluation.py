@@ -106,13 +106,15 @@ def hand_geometry() -> HandGeometry:
 def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial: int = -1, recorder=None,
                  trace_path: str | Path | None = None, decay: float = 0.5, rules: Sequence[str] = DEFAULT_RULES,
                  mvp: str = "recursion", sensors: str = "models", plan: Sequence[str] = (),
-                 reach: str = "", outliers: str = DEFAULT_OUTLIERS) -> tuple[EpisodeResult, Trace]:
+                 reach: str = "", outliers: str = DEFAULT_OUTLIERS,
+                 explain_at: Sequence[float] = ()) -> tuple[EpisodeResult, Trace]:
     """One episode; returns its result and trace (written to ``trace_path`` as CSV if given).
     ``decay``, ``rules``, ``mvp`` and ``outliers`` are the agent's (:class:`skilligent.agent.Agent`);
     ``sensors`` the base sensors the scenario's conditions apply to (:func:`base_sensors`). With a ``plan``
     (option ids), those skills run alone, in order, with no inference, and the episode succeeds if
     the teacher's grasp begun where the last one ended takes hold of ``reach``
-    (:func:`sim.predicates.teabag_graspable`; the teabag is the one entity judged so)."""
+    (:func:`sim.predicates.teabag_graspable`; the teabag is the one entity judged so). The ticks
+    at or after the times ``explain_at`` are explained in ``trace.explanations`` (:mod:`skilligent.explain`)."""
     start = time.perf_counter()
     world = scenario.world(sensors=base_sensors(models, sensors), **models.physics)
     touched = {"teabag": False}
@@ -124,7 +126,8 @@ def run_scenario(models: ModelFolder, scenario: Scenario, name: str = "", trial:
         world.sample_hooks.append(watch)
     try:
         agent = Agent(models, world.ik, decay=decay, unavailable=scenario.unavailable_sensors, fk=world.fk, rules=rules,
-                      mvp=mvp, plan=list(plan) if plan else None, hand=hand_geometry(), outliers=outliers)
+                      mvp=mvp, plan=list(plan) if plan else None, hand=hand_geometry(), outliers=outliers,
+                      explain_at=explain_at)
         trace = run_episode(agent, world, scenario, recorder)
         pred = predicates(world)
         if plan:

@@ -27,6 +27,8 @@ class Trace:
         What happened at each tick ("" for nothing): ``start``, ``preempt``, ``complete``, ``done``
         and the person's interventions.
     mhat, m : lists of arrays, shape (n_options,)
+    explanations : list of skilligent.explain.Explanation
+        The ticks asked to be explained (``Agent(explain_at=...)``, ``skilligent run --explain``).
     """
 
     names: list[str]
@@ -36,6 +38,7 @@ class Trace:
     events: list[str] = field(default_factory=list)
     mhat: list[np.ndarray] = field(default_factory=list)
     m: list[np.ndarray] = field(default_factory=list)
+    explanations: list = field(default_factory=list)
 
     def skills(self) -> list[tuple[float, str, str]]:
         """(time, option, primitive) of every skill started, in order."""

@@ -65,6 +65,40 @@ def test_a_short_episode_leaves_a_full_trace(models, tmp_path):
     assert header[:4] == ["t", "running", "primitive", "events"] and len(header) == 4 + 2 * len(trace.names)
 
 
+def test_asked_ticks_are_explained_without_changing_the_episode(models):
+    """skilligent.explain: at the first tick at or after each asked time, the running option, the
+    demonstrated successors and the most motivated options, each with its answers below LOW from
+    the same tick's arrays; the episode itself is the one run without asking."""
+    from skilligent.explain import LOW
+
+    traces = []
+    for explain_at in ((), (0.0, 1.3, 1.31, 2.5)):
+        scenario = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml")
+        scenario.time_limit = 3.0
+        world = scenario.world()
+        agent = Agent(models, world.ik, fk=world.fk, explain_at=explain_at)
+        try:
+            traces.append(run_episode(agent, world, scenario))
+        finally:
+            world.close()
+    plain, explained = traces
+    assert plain.events == explained.events and np.array_equal(np.array(plain.m), np.array(explained.m))
+    assert not plain.explanations
+    ticks = [e.t for e in explained.explanations]
+    # 1.3 and 1.31 share their first tick at or after: one explanation for both.
+    first_at = [min(t for t in explained.t if t >= asked - 1e-9) for asked in (0.0, 1.3, 2.5)]
+    assert ticks == first_at and len(set(ticks)) == 3
+    first = explained.explanations[0]
+    assert first.options[0].why == "running" and first.options[0].option == explained.running[0]
+    k = explained.t.index(ticks[1])
+    for o in explained.explanations[1].options:
+        r = explained.names.index(o.option)
+        assert o.mhat == pytest.approx(explained.mhat[k][r]) and o.m == pytest.approx(explained.m[k][r])
+        assert all(p < LOW for _, p, _ in o.low) and [p for _, p, _ in o.low] == sorted(p for _, p, _ in o.low)
+    assert {o.why for e in explained.explanations for o in e.options} >= {"running", "motivated"}
+    assert "last executed" in explained.explanations[1].lines()[0]
+
+
 def test_the_first_skill_moves_the_hand_to_the_teabag_and_follows_it(models):
     world, agent, _ = _episode(models, 10.0)
     try:

@@ -35,7 +35,7 @@ def test_demos_and_render_verbs(tmp_path, capsys):
     assert "task complete: True" in capsys.readouterr().out
 
 
-def test_run_writes_a_trace_and_a_plot(tmp_path):
+def test_run_writes_a_trace_and_a_plot(tmp_path, capsys):
     from pathlib import Path
 
     import yaml
@@ -47,8 +47,10 @@ def test_run_writes_a_trace_and_a_plot(tmp_path):
     data["time_limit"] = 2.0
     (tmp_path / "short.yaml").write_text(yaml.safe_dump(data))
     code = main(["run", "--models", str(root / "models" / "tea_service"), "--scenario", str(tmp_path / "short.yaml"),
-                 "--trace", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.png"), "--record", str(tmp_path / "e.gif")])
+                 "--trace", str(tmp_path / "t.csv"), "--plot", str(tmp_path / "m.png"), "--record", str(tmp_path / "e.gif"),
+                 "--explain", "1.0"])
     assert code == 1  # two seconds cannot serve tea: reported as a failure, not hidden
+    assert "  1.00 s  last executed" in capsys.readouterr().out
     assert len((tmp_path / "t.csv").read_text().splitlines()) == 51
     assert (tmp_path / "m.png").stat().st_size > 1000
     assert (tmp_path / "e.gif").read_bytes()[:6] == b"GIF89a"
