@@ -28,8 +28,9 @@ Layout (``format: skilligent.affordance/1``)::
         post: {release_teabag: [[0.97, 0.03], [0.95, 0.05]]}   # row s: P(Y | S = s, a)
         postcondition: {release_teabag: 0}
 
-In a cluster of several actions the precondition is one per action, P(Z | a) (edge ``[a, Z_j]`` in
-the structure; affordance.cpds)::
+A cluster of several actions learned with one precondition per action, P(Z | a)
+(``AffordanceLearner(precondition="per_action")``), writes it as a mapping from action to
+distribution, with the edge ``[a, Z_j]`` in the structure (affordance.cpds)::
 
         pre: {lower_holding: [0.1, 0.9], lower_empty: [0.9, 0.1]}           # discrete
         pre: {lower_holding: {mean: 0.02, std: 0.01}, lower_empty: {mean: 0.3, std: 0.1}}   # distance

@@ -127,8 +127,8 @@ from affordance.variables import is_missing
 from skilligent.clearance import Watch
 from skilligent.decision import Decider, option_id
 from skilligent.episode import run_episode
-from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
 from skilligent.explain import explain_tick
+from skilligent.grasp_yaw import HandGeometry, clearing_yaw, turned
 from skilligent.loops import stalled_rounds
 from skilligent.recognition import Recognition
 from skilligent.relations import RELATIONS, distance, named_relations, pair_values
@@ -345,11 +345,11 @@ class Agent:
             q_command = self._follow_path(self.running)
         tr = self.trace
         if self._explain_at and t >= self._explain_at[0] - 1e-9:
-            while self._explain_at and t >= self._explain_at[0] - 1e-9:
-                self._explain_at.pop(0)
+            # Every asked time this tick reaches is answered by it.
+            self._explain_at = [at for at in self._explain_at if t < at - 1e-9]
             tr.explanations.append(explain_tick(
                 t, self.names, P, mhat, m, [v.name for v in ev.evaluator.variables], evidence,
-                self.running.option_id if self.running else None, self._active,
+                self.running.option if self.running else None, self._active,
                 [r for r, _ in self._successors.get(self._active, [])], "; ".join(tags)))
         tr.t.append(t)
         tr.running.append(self.running.option_id if self.running else "")

@@ -48,7 +48,7 @@ class Explanation:
 
 
 def explain_tick(t: float, names: Sequence[str], P: np.ndarray, mhat: np.ndarray, m: np.ndarray,
-                 variables: Sequence[str], evidence: Mapping[str, object], running: str | None,
+                 variables: Sequence[str], evidence: Mapping[str, object], running: int | None,
                  active: str | None, successors: Sequence[int], events: str = "") -> Explanation:
     """The answers of one tick's options of interest.
 
@@ -60,13 +60,13 @@ def explain_tick(t: float, names: Sequence[str], P: np.ndarray, mhat: np.ndarray
     mhat, m : arrays, shape (n_options,)
     variables : sequence of str, length n_variables
     evidence : mapping variable -> reading (None: missing)
-    running : option id running or started this tick, or None
+    running : row of the option running or started this tick, or None
     active : the option executed last, or None
     successors : rows of ``active``'s demonstrated successors
     """
     rows: dict[int, str] = {}
     if running is not None:
-        rows[list(names).index(running)] = "running"
+        rows[int(running)] = "running"
     for r in successors:
         rows.setdefault(int(r), "successor")
     for r in np.argsort(-np.asarray(m), kind="stable")[:TOP]:
