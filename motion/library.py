@@ -37,7 +37,7 @@ import numpy as np
 from motion.dmp import DMP
 from motion.dtw import dtw_distance, dtw_path
 from motion.kinds import MIN_KIND, misfits, nearest_reference, same_motion, same_order
-from motion.ramps import keep_ramps_whole
+from motion.ramps import bound_by_ramps, keep_ramps_whole
 from motion.rhythmic import RhythmicDMP
 from motion.segmentation import Segmenter
 
@@ -84,6 +84,11 @@ class MotionLibrary:
     whole_ramps : sequence of int
         Channels whose ramps no boundary may split (a gripper command: closing the hand is one
         act); boundaries inside one move to its nearer end (:func:`motion.ramps.keep_ramps_whole`).
+    ramp_bounds : bool
+        Whether the ramps of ``whole_ramps`` also bound segments: the boundary before a ramp moves
+        to where it starts and the one after it to where it ends (:func:`motion.ramps.bound_by_ramps`),
+        so in every demo the motion before the act ends where the act began, and the act ends
+        where the command comes to rest.
     path_dmp : DMP, optional
         Prototype for the primitives' task-space paths when ``fit`` is given them (default ``DMP()``).
 
@@ -109,13 +114,14 @@ class MotionLibrary:
 
     def __init__(self, segmenter: Segmenter | None = None, dmp: DMP | None = None,
                  names: Sequence[str] | None = None, labelling: str = "kinds", whole_ramps: Sequence[int] = (),
-                 path_dmp: DMP | None = None):
+                 path_dmp: DMP | None = None, ramp_bounds: bool = False):
         self.segmenter = segmenter
         self.dmp = dmp
         self.names = names
         self.labelling = labelling
         self.whole_ramps = whole_ramps
         self.path_dmp = path_dmp
+        self.ramp_bounds = ramp_bounds
 
     def fit(self, demos: Sequence[tuple[np.ndarray, np.ndarray]],
             paths: Sequence[np.ndarray] | None = None, groups: Sequence[int] | None = None) -> "MotionLibrary":
@@ -370,7 +376,8 @@ class MotionLibrary:
         self._drop_unused_primitives()
 
     def _whole(self, segments: np.ndarray, X: np.ndarray) -> np.ndarray:
-        return keep_ramps_whole(segments, X, self.whole_ramps)
+        whole = keep_ramps_whole(segments, X, self.whole_ramps)
+        return bound_by_ramps(whole, X, self.whole_ramps) if self.ramp_bounds else whole
 
     def _aligned_labels(self, t, X, segments) -> tuple[np.ndarray, np.ndarray]:
         labels = np.arange(len(segments))

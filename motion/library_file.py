@@ -6,6 +6,7 @@
     dimensions: [j1, ..., j7]            # optional
     representative: 0                    # demo the primitives were learned from
     whole_ramps: [7]                     # optional: channels whose ramps no boundary splits
+    ramp_bounds: true                    # optional: those ramps also start and end segments
     path_dimensions: [ee_x, ee_y, ee_z]  # optional: names of the paths' coordinates
     primitives:
       - {name: m00, file: primitives/m00.yaml, path: primitives/m00.path.yaml}   # path optional
@@ -54,6 +55,8 @@ def save_library(folder: str | os.PathLike, library: MotionLibrary, dimensions: 
     data["representative"] = int(library.representative_)
     if len(library.whole_ramps):
         data["whole_ramps"] = [int(c) for c in library.whole_ramps]
+        if library.ramp_bounds:
+            data["ramp_bounds"] = True
     data["primitives"] = entries
     if library.labelling == "kinds":
         data["kinds"] = [[library.primitives_[p].name for p in seq] for seq in library.kinds_]
@@ -83,6 +86,7 @@ def load_library(folder: str | os.PathLike) -> MotionLibrary:
         if not isinstance(ramps, list) or any(not isinstance(c, int) or isinstance(c, bool) or c < 0 for c in ramps):
             raise top.error("expected a list of channel indices (non-negative integers)", "whole_ramps")
         lib.whole_ramps = ramps
+    lib.ramp_bounds = top.boolean("ramp_bounds", default=False)
     lib.primitives_ = []
     seen = set()
     for k, entry in enumerate(entries):

@@ -6,6 +6,15 @@ transfer of boundaries to other demos lands at a different phase of it in each. 
 ends half-way through closing then learns a half-closed goal, and the next one closes while it
 lifts. Moving such a boundary to the nearer end of the ramp keeps every opening and closing
 inside one primitive.
+
+The act can also bound its primitive (:func:`bound_by_ramps`). Transferred boundaries land a
+few samples before a ramp in one demo and on it in the next, so the motion before the act ends at
+a different point of its approach in each, and its goal, their mean, lies short of where the act
+happened: the kettle's release, whose boundary fell 0-9 samples before the opening (median 4),
+let the robot's copy open the hand 3 mm higher than the teacher had, before the kettle reached
+the table. After the act, the boundary wandered far into the rise in some demos. Bounding the acts
+mends both and is an option (``skilligent learn --gripper-acts bound``), not the default: on
+development trials it served as many episodes, no more (docs/design.md, "Decisions").
 """
 from __future__ import annotations
 
@@ -73,4 +82,82 @@ def keep_ramps_whole(segments: np.ndarray, X: np.ndarray, channels: Sequence[int
             if feasible:
                 bounds[i] = feasible[0]
                 break
+    return np.array([[a, b] for a, b in zip(bounds[:-1], bounds[1:])], dtype=int)
+
+
+def ramps(signal: np.ndarray) -> list[tuple[int, int]]:
+    """Every ramp of ``signal``: maximal runs of change in one direction, as (first, last) sample.
+
+    Parameters
+    ----------
+    signal : array, shape (n,)
+    """
+    step = np.sign(np.diff(np.asarray(signal, dtype=float)))
+    out, k = [], 0
+    while k < len(step):
+        if step[k] == 0:
+            k += 1
+            continue
+        end = k
+        while end + 1 < len(step) and step[end + 1] == step[k]:
+            end += 1
+        out.append((k, end + 1))
+        k = end + 1
+    return out
+
+
+def bound_by_ramps(segments: np.ndarray, X: np.ndarray, channels: Sequence[int]) -> np.ndarray:
+    """Segments that each ramp of the given channels starts (:func:`start_at_ramps`) and then ends
+    (:func:`end_at_ramps`) where the boundaries allow: one boundary between two acts serves the
+    first act it was given to, the later act's start.
+
+    Takes and returns what :func:`start_at_ramps` does.
+    """
+    return end_at_ramps(start_at_ramps(segments, X, channels), X, channels)
+
+
+def start_at_ramps(segments: np.ndarray, X: np.ndarray, channels: Sequence[int]) -> np.ndarray:
+    """Segments each of whose ramps in the given channels starts a segment.
+
+    Takes what :func:`keep_ramps_whole` takes; the channels are commands that rest between acts (a
+    gripper command), not measurements, whose noise is a ramp at every sample. Returns the same
+    number of segments: where a ramp lies inside a segment but does not start it, that segment's
+    first boundary moves forward to the ramp's start, and the motion before the act joins the
+    segment before. The first segment's start (the demo's first sample) stays, and so does a
+    boundary whose segment ends before its ramp does.
+    """
+    return _move_to_ramps(segments, X, channels, to_end=False)
+
+
+def end_at_ramps(segments: np.ndarray, X: np.ndarray, channels: Sequence[int]) -> np.ndarray:
+    """Segments each of whose ramps in the given channels ends a segment: the mirror of
+    :func:`start_at_ramps`. Where a ramp lies inside a segment but does not end it, that segment's
+    last boundary moves back to the ramp's end (the last ramp's, if it holds several): the motion
+    after the act joins the segment after. The last segment's end (the demo's last sample) stays.
+    Takes and returns what :func:`start_at_ramps` does.
+    """
+    return _move_to_ramps(segments, X, channels, to_end=True)
+
+
+def _move_to_ramps(segments: np.ndarray, X: np.ndarray, channels: Sequence[int], to_end: bool) -> np.ndarray:
+    segs = np.asarray(segments, dtype=int)
+    if not len(channels) or len(segs) < 2:
+        return segs.copy()
+    bounds = [int(a) for a in segs[:, 0]] + [int(segs[-1, 1])]
+    X = np.asarray(X, dtype=float)
+    for ch in channels:
+        runs = ramps(X[:, ch])
+        # A boundary that already starts (ends) another act stays where it is.
+        taken = {first for first, _ in runs} if to_end else {last for _, last in runs}
+        for first, last in runs:
+            if to_end:  # the segment holding the ramp's end: bounds[i] < last <= bounds[i + 1]
+                i = int(np.searchsorted(bounds, last, side="left")) - 1
+                k, target = i + 1, last
+                inside = 0 <= i < len(bounds) - 2 and bounds[i] <= first and last < bounds[k]
+            else:  # the segment holding the ramp's start: bounds[i] <= first < bounds[i + 1]
+                i = int(np.searchsorted(bounds, first, side="right")) - 1
+                k, target = i, first
+                inside = 1 <= i < len(bounds) - 1 and bounds[i] < first and last <= bounds[i + 1]
+            if inside and bounds[k] not in taken:
+                bounds[k] = target
     return np.array([[a, b] for a, b in zip(bounds[:-1], bounds[1:])], dtype=int)

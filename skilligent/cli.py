@@ -46,6 +46,9 @@ def main(argv: list[str] | None = None) -> int:
     learn.add_argument("--precondition", choices=["pooled", "per_action"], default="pooled",
                        help="an affordance of several primitives: one precondition P(Z) over them all "
                             "(default, the paper's) or one per primitive, P(Z | a) (affordance.learning)")
+    learn.add_argument("--gripper-acts", choices=["inside", "bound"], default="inside",
+                       help="inside (default): no boundary splits an opening or closing of the gripper; "
+                            "bound: each also starts and ends its primitive (motion.ramps)")
     run = sub.add_parser("run", help="one episode of a scenario with learned models")
     run.add_argument("--models", default="models/tea_service", help="a model folder")
     run.add_argument("--scenario", required=True, help="a scenario file (sim/scenarios/*.yaml)")
@@ -227,7 +230,7 @@ def _learn(args) -> int:
     start = time.perf_counter()
     demos = load_demo_folder(args.demos)
     models = learn_models(demos, seed=args.seed, progress=_stage(start), relations=relations,
-                          precondition=args.precondition)
+                          precondition=args.precondition, ramp_bounds=args.gripper_acts == "bound")
     manifest = write_model_folder(args.out, models, demos, args.seed)
     print(models.learner.clustering_.table())
     print(f"{len(models.library.primitives_)} primitives, {len(models.learner.affordances_)} affordances from "

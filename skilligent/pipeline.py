@@ -281,10 +281,11 @@ class LearnedModels:
 
 
 def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = None,
-                 relations=DEFAULT_RELATIONS, precondition: str = "pooled") -> LearnedModels:
+                 relations=DEFAULT_RELATIONS, precondition: str = "pooled", ramp_bounds: bool = False) -> LearnedModels:
     """Run stages 2-5 on loaded demos (no files written); ``progress`` is told each stage as it
     begins; ``relations`` are the entity-pair relations that are variables (:mod:`skilligent.relations`);
-    ``precondition`` is the affordances' (:class:`affordance.learning.AffordanceLearner`)."""
+    ``precondition`` is the affordances' (:class:`affordance.learning.AffordanceLearner`);
+    ``ramp_bounds`` whether the gripper's acts bound their primitives (:class:`motion.library.MotionLibrary`)."""
     say = progress or (lambda stage: None)
     say(f"segmenting {len(demos)} demonstrations and fitting the primitives")
     # The gripper command is the last motion channel; a grasp closes the hand in one primitive.
@@ -296,7 +297,10 @@ def learn_models(demos, seed: int = 0, progress: Callable[[str], None] | None = 
     # The grasp point's path keeps the vertical upright: turned about it, scaled along it apart
     # (docs/design.md, "Motion": a carry restarted from above swung into the cup by the similarity).
     # Demos that touch the entities in another order are another kind (skilligent.step_order).
-    library = MotionLibrary(dmp=reach, path_dmp=DMP(goal_scaling="upright"), whole_ramps=[len(JOINTS)]).fit(
+    # With ramp_bounds a gripper act also starts and ends its primitive (motion.ramps.bound_by_ramps):
+    # measured and left out as the default (docs/design.md, "Decisions").
+    library = MotionLibrary(dmp=reach, path_dmp=DMP(goal_scaling="upright"), whole_ramps=[len(JOINTS)],
+                            ramp_bounds=ramp_bounds).fit(
         [(d.t, motion_channels(d)) for d in demos], paths=[d.block(EE) for d in demos], groups=order_groups(demos))
     say(f"{len(library.primitives_)} primitives; clustering the effects and learning the affordances")
     entities = [e for e in tracked_entities(demos[0]) if all(e in tracked_entities(d) for d in demos)]
