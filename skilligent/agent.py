@@ -58,7 +58,10 @@ Choices (docs/design.md, "Skill inference"):
   that beat the first step after a knocked teabag. With rule ``pass_over``, when
   no successor is within ``margin``, their own successors are weighed the same way: a step that
   cannot run (the kettle set down off where its last bit was learned) is passed over for the one
-  after it rather than for whatever is most motivated elsewhere. MVP's forward flow
+  after it rather than for whatever is most motivated elsewhere. With rule ``first_step``, the
+  episode's start is weighed the same way, its successors the steps the demonstrations began with
+  (the graph's ``starts`` counts): demonstrations in two orders begin in two ways, and a grasp
+  learned from near its object alone reads as afforded from the home pose too. MVP's forward flow
   alone lets an option two steps ahead win whenever it is a little more probable, and skipping a
   clearance move (lift after letting go) drags the open hand through the kettle.
 * No immediate repeat: right after a skill completes, options executing the same primitive, or
@@ -186,8 +189,9 @@ class Agent:
         its own best counts as nothing motivated, see "Order"), ``pass_over`` (a demonstrated
         successor that cannot run is passed over for one of its own successors that can, see
         "Order"), ``break_loops`` (a primitive completed three times with nothing new between:
-        the rounds' primitives are ruled out, a second loop ends the episode, see "Break loops")
-        and ``calibrated`` (the action probabilities through the models' calibration map,
+        the rounds' primitives are ruled out, a second loop ends the episode, see "Break loops"),
+        ``first_step`` (the order rule at the episode's start, see "Order") and ``calibrated``
+        (the action probabilities through the models' calibration map,
         :mod:`affordance.calibration`, before MVP). With none, the option of highest m starts
         whenever the robot is idle and every skill runs to completion.
     mvp : {"recursion", "source"}
@@ -253,6 +257,11 @@ class Agent:
         # graph written by hand may leave counts out: every edge then counts once).
         self._successors = {option_of[u]: [(row[option_of[v]], float(G[u][v].get("count", 1)))
                                            for v in G.successors(u) if option_of[v] in row] for u in G.nodes}
+        # The episode's start as the order rule's source (see "Order"): the first steps, by how
+        # many demonstrations began with each.
+        starts = [n for n in G.nodes if G.nodes[n].get("starts", 0) > 0 and option_of[n] in row]
+        self._first_steps = ([(row[option_of[n]], float(G.nodes[n]["starts"])) for n in starts]
+                             if "first_step" in self.rules else [])
         # Which options presuppose a closed hand (see "Hand state"), in the motion layer's units.
         grip = np.array([[p.dmp.start_[-1], p.dmp.goal_[-1]] for p in models.library.primitives_])
         self._half_open = 0.5 * (grip.max() + grip.min())
@@ -572,7 +581,7 @@ class Agent:
         if not allowed[best]:
             # Nothing motivated and the first step ruled out: the least unlikely step allowed.
             best = int(np.argmax(np.where(allowed, robust, -np.inf)))
-        direct = self._successors.get(active, [])
+        direct = self._successors.get(active, []) if active is not None else self._first_steps
         successors = [rc for rc in direct if allowed[rc[0]]]
         if ("start_over" in self.rules and robust[best] * self.margin < np.max(robust)
                 and best not in {r for r, _ in successors} and allowed[self.decider.start]):

@@ -238,8 +238,13 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     robust[succ] = 1e-13  # within the margin of the first step: continue the demonstrated order
     assert agent._next(np.zeros(n), robust, active) in succ
     m = np.zeros(n)
-    m[3] = 0.2
-    assert agent._next(m, np.full(n, 1e-12), None) == 3  # a motivated option wins by motivation
+    other = next(k for k in range(n) if k != agent.decider.start)
+    m[other] = 0.2
+    # At the episode's start a motivated option wins by motivation; with rule first_step (on by
+    # default) the demonstrations' first step does while it is within the margin.
+    no_first = Agent(models, world.ik, rules=[r for r in agent.rules if r != "first_step"])
+    assert no_first._next(m, np.full(n, 1e-12), None) == other
+    assert agent._next(m, np.full(n, 1e-12), None) == agent.decider.start
 
 
 def test_an_excluded_option_is_not_chosen_while_another_may_start(models):
@@ -279,8 +284,10 @@ def test_a_best_the_lenient_view_rules_out_counts_as_nothing_motivated(models):
     world.close()
     n = len(agent.names)
     start = agent.decider.start
-    with_rule = Agent(models, world.ik, rules=[*DEFAULT_RULES, "start_over"])
-    without = Agent(models, world.ik, rules=[r for r in DEFAULT_RULES if r != "start_over"])
+    # At the episode's start (no option executed yet) first_step would choose the first step too.
+    base = [r for r in DEFAULT_RULES if r != "first_step"]
+    with_rule = Agent(models, world.ik, rules=[*base, "start_over"])
+    without = Agent(models, world.ik, rules=[r for r in base if r != "start_over"])
     tiny = next(k for k in range(n) if k != start)
     m = np.zeros(n)
     m[tiny] = 1e-39
@@ -301,6 +308,36 @@ def test_a_best_the_lenient_view_rules_out_counts_as_nothing_motivated(models):
     m, robust = np.zeros(n), np.zeros(n)
     m[succ], robust[succ], robust[start] = 1e-39, 1e-32, 0.1
     assert with_rule._next(m, robust, active) == succ
+
+
+def test_with_first_step_the_episode_starts_as_the_demonstrations_did(mixed):
+    """Rule first_step: at the episode's start the order rule's successors are the steps the
+    demonstrations began with, by how many began so; a best that is none of them but no more than
+    the margin more probable gives way (traced: the mixed-order seed-1 models closed the hand at
+    home, a kettle grasp learned from near the kettle alone reading as afforded from there)."""
+    from skilligent.rules import DEFAULT_RULES
+
+    world = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml").world()
+    world.close()
+    on = Agent(mixed, world.ik, rules=[*DEFAULT_RULES, "first_step"])
+    off = Agent(mixed, world.ik, rules=[r for r in DEFAULT_RULES if r != "first_step"])
+    G = mixed.graph
+    begun = {on.names.index(on.decider.option_of_node[n]): G.nodes[n]["starts"]
+             for n in G.nodes if G.nodes[n].get("starts", 0) > 0}
+    assert len(begun) >= 2 and sorted(begun) == sorted(r for r, _ in on._first_steps)  # both orders begin
+    assert off._first_steps == []
+    n = len(on.names)
+    best = next(k for k in range(n) if k not in begun)
+    m, robust = np.zeros(n), np.full(n, 1e-9)
+    m[best], robust[best] = 0.8, 0.8
+    first, second = sorted(begun, key=begun.get, reverse=True)[:2]
+    robust[first], robust[second] = 0.1, 0.1
+    assert off._next(m, robust, None) == best
+    assert on._next(m, robust, None) == first  # the more common beginning, the evidence alike
+    robust[second] = 0.1 * begun[first] / begun[second] * 1.5
+    assert on._next(m, robust, None) == second  # evidence times count
+    robust[first] = robust[second] = 0.01  # more than the margin below the best: the best starts
+    assert on._next(m, robust, None) == best
 
 
 def test_a_successor_that_cannot_run_is_passed_over_for_the_step_after_it(models):
