@@ -240,11 +240,11 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     m = np.zeros(n)
     other = next(k for k in range(n) if k != agent.decider.start)
     m[other] = 0.2
-    # At the episode's start a motivated option wins by motivation; with rule first_step (on by
-    # default) the demonstrations' first step does while it is within the margin.
-    no_first = Agent(models, world.ik, rules=[r for r in agent.rules if r != "first_step"])
-    assert no_first._next(m, np.full(n, 1e-12), None) == other
-    assert agent._next(m, np.full(n, 1e-12), None) == agent.decider.start
+    # At the episode's start a motivated option wins by motivation; with rule first_step the
+    # demonstrations' first step does while it is within the margin.
+    first = Agent(models, world.ik, rules=[*agent.rules, "first_step"])
+    assert agent._next(m, np.full(n, 1e-12), None) == other
+    assert first._next(m, np.full(n, 1e-12), None) == agent.decider.start
 
 
 def test_an_excluded_option_is_not_chosen_while_another_may_start(models):
