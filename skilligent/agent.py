@@ -430,8 +430,10 @@ class Agent:
             tags.append(f"give up: {' -> '.join(loop)} again and again")
 
     def _yielded(self) -> None:
-        """Someone intervened: what follows is no loop of the robot's own (rule ``break_loops``)."""
+        """Someone intervened: what follows is no loop of the robot's own (rule ``break_loops``), and
+        the situation is no longer the one the demonstrations began in (rule ``first_step``)."""
         self._completed, self._ruled_out = [], set()
+        self._first_steps = []
 
     def _decide(self, P: np.ndarray, mhat: np.ndarray, evidence: Mapping, where: Mapping, ee: np.ndarray,
                 gripper: float | None, tags: list[str]) -> np.ndarray:

@@ -338,6 +338,11 @@ def test_with_first_step_the_episode_starts_as_the_demonstrations_did(mixed):
     assert on._next(m, robust, None) == second  # evidence times count
     robust[first] = robust[second] = 0.01  # more than the margin below the best: the best starts
     assert on._next(m, robust, None) == best
+    # Once a person has intervened the situation is no longer the demonstrated start.
+    robust[first] = 0.1
+    assert on._next(m, robust, None) == first
+    on._yielded()
+    assert on._first_steps == [] and on._next(m, robust, None) == best
 
 
 def test_a_successor_that_cannot_run_is_passed_over_for_the_step_after_it(models):
