@@ -26,26 +26,15 @@ import numpy as np
 def ramp_around(signal: np.ndarray, k: int) -> tuple[int, int] | None:
     """The ramp sample ``k`` lies strictly inside, as (first, last) sample, or None.
 
-    A ramp is a run of samples over which ``signal`` changes at every step in one direction;
-    ``k`` is inside when it changes in that direction both into and out of ``k``.
+    A ramp is a run of samples over which ``signal`` changes at every step in one direction
+    (:func:`ramps`); ``k`` is inside when it changes in that direction both into and out of ``k``.
 
     Parameters
     ----------
     signal : array, shape (n,)
     k : int
     """
-    c = np.asarray(signal, dtype=float)
-    if k <= 0 or k >= len(c) - 1:
-        return None
-    direction = np.sign(c[k] - c[k - 1])
-    if direction == 0 or np.sign(c[k + 1] - c[k]) != direction:
-        return None
-    first, last = k - 1, k + 1
-    while first > 0 and np.sign(c[first] - c[first - 1]) == direction:
-        first -= 1
-    while last < len(c) - 1 and np.sign(c[last + 1] - c[last]) == direction:
-        last += 1
-    return first, last
+    return next(((first, last) for first, last in ramps(signal) if first < k < last), None)
 
 
 def keep_ramps_whole(segments: np.ndarray, X: np.ndarray, channels: Sequence[int]) -> np.ndarray:
@@ -86,24 +75,20 @@ def keep_ramps_whole(segments: np.ndarray, X: np.ndarray, channels: Sequence[int
 
 
 def ramps(signal: np.ndarray) -> list[tuple[int, int]]:
-    """Every ramp of ``signal``: maximal runs of change in one direction, as (first, last) sample.
+    """Every ramp of ``signal``: maximal runs of change in one direction, as (first, last) sample
+    (the last sample at rest before it and the first at rest after it).
 
     Parameters
     ----------
     signal : array, shape (n,)
     """
     step = np.sign(np.diff(np.asarray(signal, dtype=float)))
-    out, k = [], 0
-    while k < len(step):
-        if step[k] == 0:
-            k += 1
-            continue
-        end = k
-        while end + 1 < len(step) and step[end + 1] == step[k]:
-            end += 1
-        out.append((k, end + 1))
-        k = end + 1
-    return out
+    if not len(step):
+        return []
+    # Runs of equal steps: [starts[j], ends[j]) in step indices, sample ends[j] the run's last.
+    change = np.flatnonzero(step[1:] != step[:-1]) + 1
+    starts, ends = np.r_[0, change], np.r_[change, len(step)]
+    return [(int(a), int(b)) for a, b in zip(starts, ends) if step[a] != 0]
 
 
 def bound_by_ramps(segments: np.ndarray, X: np.ndarray, channels: Sequence[int]) -> np.ndarray:
