@@ -111,6 +111,15 @@ Choices (docs/design.md, "Skill inference"):
   another effect cluster) is the same round. A second loop ends the episode: the robot stops and
   says so (``gave_up``) instead of going round until the time limit. A person's intervention (a
   yield) starts the count again, so fetching a teabag snatched again and again is no loop.
+* Let go again (rule ``let_go_again``): a skill that opened the hand on something completes
+  while the contact its effect ends is still read. The step failed: a finger caught on what it
+  let go of (traced: the kettle's handle bar, held off the hand's centre, is pushed by one finger
+  as the fingers even out, then caught on its edge: the opening finger drags the kettle 3 cm and
+  the hand lifts it as it rises). The open hand makes the skill's own demonstrated
+  movement once more from where it is (the kettle's release goes down 9 mm), which slides the
+  finger off the edge; still touched after that, the demonstrated next step of most counts
+  starts, afforded or not, since an open hand that has let go twice holds nothing, and that step
+  takes the hand away. A missing contact reading is no failure.
 * MVP's source: the option running, or executed last, is fully active (w = 1) whatever its
   mhat now, so motivation flows to its successors in the graph (graphs.MotivationOperator).
 * Done: after completing an option, with its affordance's own (most common) primitive, at which
@@ -190,7 +199,9 @@ class Agent:
         successor that cannot run is passed over for one of its own successors that can, see
         "Order"), ``break_loops`` (a primitive completed three times with nothing new between:
         the rounds' primitives are ruled out, a second loop ends the episode, see "Break loops"),
-        ``first_step`` (the order rule at the episode's start, see "Order") and ``calibrated``
+        ``first_step`` (the order rule at the episode's start, see "Order"), ``let_go_again`` (a
+        skill that let go of something still touched runs once more, see "Let go again") and
+        ``calibrated``
         (the action probabilities through the models' calibration map,
         :mod:`affordance.calibration`, before MVP). With none, the option of highest m starts
         whenever the robot is idle and every skill runs to completion.
@@ -247,6 +258,11 @@ class Agent:
         self._invariant = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool)
                                     for p in patterns]) & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
+        # What each option lets go of (see "Let go again"): the contacts its effect pattern ends.
+        self._ends_contact = np.array([pattern_signs(p) < 0 if p else np.zeros(len(discrete), dtype=bool)
+                                       for p in patterns]) & discrete
+        self._variable_names = [v.name for v in ev.variables]
+        self._again: RunningSkill | int | None = None  # a let-go to do again, or the step after it
         self._recognition = Recognition(models.affordances, ev.options, [v.name for v in ev.variables if v.discrete])
         G, option_of = models.graph, self.decider.option_of_node
         # Done after an option at which the demonstrations ended at least as often as they went on.
@@ -403,6 +419,8 @@ class Agent:
                 self.done = True
                 tags.append("done")
             self._note_completed(run.primitive, tags)
+            if "let_go_again" in self.rules and (run.lets_go or run.again) and not self.done:
+                self._let_go_check(run, evidence, where, tags)
             self.running = None
         elif self.running is not None and self.running.watch is not None:
             broken = self.running.watch.broken(positions, ee)
@@ -429,11 +447,31 @@ class Agent:
             self.done, self.gave_up = True, loop
             tags.append(f"give up: {' -> '.join(loop)} again and again")
 
+    def _let_go_check(self, run: RunningSkill, evidence: Mapping, where: Mapping, tags: list[str]) -> None:
+        """After a let-go ``run`` (rule ``let_go_again``): with what it let go of still touched,
+        its own movement once more; after that second time, the demonstrated next step of most
+        counts, afforded or not (the hand, open twice, holds nothing: it takes the hand away)."""
+        held = [e for e in self._still_touched(run.option, evidence) if where.get(e) is not None]
+        if not held:
+            return
+        tags.append(f"{held[0]} still touched")
+        if not run.again:
+            self._again = run
+        elif self._successors.get(run.option_id):
+            self._again = max(self._successors[run.option_id], key=lambda rc: rc[1])[0]
+
+    def _still_touched(self, row: int, evidence: Mapping) -> list[str]:
+        """The entities whose contact option ``row``'s effect ends and ``evidence`` still reads (a
+        missing reading is no contact: nothing says the step failed)."""
+        names = [self._variable_names[i] for i in np.flatnonzero(self._ends_contact[row])]
+        return [n.removesuffix("_contact") for n in names if evidence.get(n) is not None and evidence[n] >= 0.5]
+
     def _yielded(self) -> None:
         """Someone intervened: what follows is no loop of the robot's own (rule ``break_loops``), and
         the situation is no longer the one the demonstrations began in (rule ``first_step``)."""
         self._completed, self._ruled_out = [], set()
         self._first_steps = []
+        self._again = None
 
     def _decide(self, P: np.ndarray, mhat: np.ndarray, evidence: Mapping, where: Mapping, ee: np.ndarray,
                 gripper: float | None, tags: list[str]) -> np.ndarray:
@@ -460,6 +498,17 @@ class Agent:
                 if self._startable(self._plan[0], where, tags):
                     self._start(self._plan.pop(0), ee, where, gripper)
                     tags.append(f"start {self.running.option_id}")
+            elif self.running is None and self._again is not None:
+                # A let-go that left its object touched (see "Let go again"): its own movement
+                # once more, or after that the demonstrated way on.
+                again, self._again = self._again, None
+                if isinstance(again, int):
+                    self._start(again, ee, where, gripper)
+                    self.running.previous = self._last_done
+                    tags.append(f"start {self.running.option_id}")
+                else:
+                    self._let_go_again(again, ee)
+                    tags.append(f"start {self.running.option_id} again")
             elif self.running is None:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
@@ -718,6 +767,22 @@ class Agent:
             run.watch = Watch(skill.keeps, self._pair_of, positions, ee, self.models.agents)
         self._broken_streak = 0
         self.running = run
+
+    def _let_go_again(self, run: RunningSkill, ee: np.ndarray) -> None:
+        """Let go once more (rule ``let_go_again``): ``run`` is the let-go that completed with what
+        it let go of still touched. The open hand makes the let-go's demonstrated movement again
+        from where it is (the kettle's release goes down 9 mm as it opens), at the skill's pace: a
+        finger caught on the edge of what it let go of slides off it."""
+        prim = self.primitives[run.primitive]
+        shown = 0.0 if prim.path is None else prim.path.goal_ - prim.path.start_
+        point = np.asarray(ee, dtype=float) + shown
+        path = spring(prim.path) if prim.path is not None and self.fk is not None else None
+        redo = RunningSkill(run.affordance, run.primitive, run.option, run.skill, spring(prim.dmp), self._x,
+                            self._xd, self._goal(run.skill, point), np.asarray(ee, dtype=float), path,
+                            self._path_v, point, duration=run.duration)
+        redo.origin, redo.fixed, redo.again, redo.previous = point, True, True, run.previous
+        self._broken_streak = 0
+        self.running = redo
 
     def _retreat(self, ee: np.ndarray, positions) -> None:
         """Yield the running skill (see "Yield"): go back to where it started, as fast as the skill

@@ -7,7 +7,8 @@ from typing import Iterable
 
 # Each rule switchable; docs/results.md has the ablation that decides which are on by default.
 RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield", "turn_grasp", "rise_first",
-         "calibrated", "recognise", "held_frame", "fill_gaps", "start_over", "pass_over", "break_loops", "first_step")
+         "calibrated", "recognise", "held_frame", "fill_gaps", "start_over", "pass_over", "break_loops", "first_step",
+         "let_go_again")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise", "held_frame",
                  "fill_gaps", "start_over", "pass_over", "break_loops")

@@ -31,6 +31,7 @@ class RunningSkill:
         self.keep_at_start: float | None = None
         self.preempting = False  # started by a pre-emption: no chain flows from it until it completes
         self.lets_go = False  # commands the fingers wider than they were when it started
+        self.again = False  # a let-go run once more (Agent, "Let go again"): no third time
         self.robot_still = False
         self._last: np.ndarray | None = None
         self.watch: Watch | None = None  # its kept relations (see "Yield")

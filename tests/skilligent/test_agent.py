@@ -804,3 +804,54 @@ def test_a_loop_is_ruled_out_and_a_second_one_gives_up(models):
     for primitive in [a, b] * 6:
         off._note_completed(primitive, [])
     assert not off.done and off.gave_up is None and not off._unavailable_now().any()
+
+
+def test_a_let_go_that_leaves_its_object_touched_is_done_again_then_the_way_on(models):
+    """Rule let_go_again: a skill that opened the hand on the kettle and completed with the kettle
+    still read as touched makes its own demonstrated movement once more from where the hand is,
+    open, at its own pace; still touched after that, the demonstrated next step of most counts
+    starts. A missing contact reading, or none, is no failure; with the rule off nothing follows."""
+    from skilligent.rules import DEFAULT_RULES
+
+    world = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml").world()
+    try:
+        agent = Agent(models, world.ik, fk=world.fk, rules=[*DEFAULT_RULES, "let_go_again"])
+        names = [v.name for v in agent.decider.evaluator.variables]
+        kettle = names.index("kettle_contact")
+        # The options whose effect ends the kettle's contact, and one of them that opens the hand.
+        ends = np.flatnonzero(agent._ends_contact[:, kettle])
+        opens = [r for r in ends if agent.primitives[agent._uses[r]].dmp.goal_[-1] > agent._half_open]
+        assert opens and not agent._ends_contact[:, names.index("teabag_contact")][opens].any()
+        row = opens[0]
+        q = world.joint_positions()
+        ee = np.asarray(world.grasp_pose()[0], dtype=float)
+        agent._x, agent._xd = np.concatenate([q, [0.0]]), np.zeros(8)
+        positions = {e: np.asarray(world.pose(e)[0], dtype=float) for e in ("teabag", "cup", "kettle", "hand")}
+        agent.sense({}, positions)  # learns which entity pairs are variables
+        agent._start(row, ee, positions, gripper=0.0)
+        run = agent.running
+        assert run.lets_go and not run.again
+        touched, free = {"kettle_contact": 1.0}, {"kettle_contact": 0.0}
+        for evidence in (free, {"kettle_contact": None}, {}):
+            tags = []
+            agent._let_go_check(run, evidence, positions, tags)
+            assert agent._again is None and not tags
+        tags = []
+        agent._let_go_check(run, touched, positions, tags)
+        assert agent._again is run and tags == ["kettle still touched"]
+        agent._let_go_again(run, ee)
+        redo = agent.running
+        prim = agent.primitives[run.primitive]
+        assert redo.again and redo.fixed and redo.duration == run.duration
+        np.testing.assert_allclose(redo.origin, ee + prim.path.goal_ - prim.path.start_)
+        assert redo.stepper.goal_target[-1] == pytest.approx(prim.dmp.goal_[-1])  # the hand stays open
+        agent._again = None
+        agent._let_go_check(redo, free, positions, [])
+        assert agent._again is None  # let go at last: the decision goes on as usual
+        agent._let_go_check(redo, touched, positions, [])
+        way_on = max(agent._successors[run.option_id], key=lambda rc: rc[1])[0]
+        assert agent._again == way_on
+        off = Agent(models, world.ik, fk=world.fk)
+        assert "let_go_again" not in off.rules
+    finally:
+        world.close()
