@@ -11,7 +11,7 @@ RULES = ("order", "no_repeat", "hand_state", "preemption", "replanning", "yield"
          "let_go_again")
 # On by default: the rules the ablation showed earning their place (docs/results.md, "Decision rules").
 DEFAULT_RULES = ("order", "no_repeat", "hand_state", "yield", "turn_grasp", "rise_first", "recognise", "held_frame",
-                 "fill_gaps", "start_over", "pass_over", "break_loops")
+                 "fill_gaps", "start_over", "pass_over", "break_loops", "first_step")
 # The order view's distances outside an option's learned ranges: one event per placement; one
 # event judged by the next steps; one per reading (Agent, "Order").
 OUTLIER_MODES = ("placement", "successors", "reading")

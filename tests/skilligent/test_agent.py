@@ -240,11 +240,12 @@ def test_with_no_option_motivated_the_robot_continues_or_starts_over(models):
     m = np.zeros(n)
     other = next(k for k in range(n) if k != agent.decider.start)
     m[other] = 0.2
-    # At the episode's start a motivated option wins by motivation; with rule first_step the
-    # demonstrations' first step does while it is within the margin.
-    first = Agent(models, world.ik, rules=[*agent.rules, "first_step"])
-    assert agent._next(m, np.full(n, 1e-12), None) == other
-    assert first._next(m, np.full(n, 1e-12), None) == agent.decider.start
+    # At the episode's start, without rule first_step, a motivated option wins by motivation;
+    # with it (the default) the demonstrations' first step does while it is within the margin.
+    assert "first_step" in agent.rules
+    plain = Agent(models, world.ik, rules=agent.rules - {"first_step"})
+    assert plain._next(m, np.full(n, 1e-12), None) == other
+    assert agent._next(m, np.full(n, 1e-12), None) == agent.decider.start
 
 
 def test_an_excluded_option_is_not_chosen_while_another_may_start(models):
@@ -319,7 +320,8 @@ def test_with_first_step_the_episode_starts_as_the_demonstrations_did(mixed):
 
     world = load_scenario(ROOT / "sim" / "scenarios" / "nominal.yaml").world()
     world.close()
-    on = Agent(mixed, world.ik, rules=[*DEFAULT_RULES, "first_step"])
+    assert "first_step" in DEFAULT_RULES
+    on = Agent(mixed, world.ik)
     off = Agent(mixed, world.ik, rules=[r for r in DEFAULT_RULES if r != "first_step"])
     G = mixed.graph
     begun = {on.names.index(on.decider.option_of_node[n]): G.nodes[n]["starts"]
