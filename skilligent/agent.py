@@ -255,12 +255,12 @@ class Agent:
         # set down or pressed (a negative load reads "not carried"); contact says it is still held.
         discrete = np.array([v.discrete and v.name not in self.decider.levels for v in ev.variables])
         patterns = [models.affordances[i].cluster.get("pattern") for i, _ in ev.options]
-        self._invariant = np.array([pattern_signs(p) == 0 if p else np.zeros(len(discrete), dtype=bool)
-                                    for p in patterns]) & discrete
+        signs = np.array([pattern_signs(p) if p else np.zeros(len(discrete), dtype=int) for p in patterns])
+        learned = np.array([bool(p) for p in patterns])[:, None]  # options with an effect pattern
+        self._invariant = (signs == 0) & learned & discrete
         self._uses = np.array(self.decider.primitives, dtype=object)
         # What each option lets go of (see "Let go again"): the contacts its effect pattern ends.
-        self._ends_contact = np.array([pattern_signs(p) < 0 if p else np.zeros(len(discrete), dtype=bool)
-                                       for p in patterns]) & discrete
+        self._ends_contact = (signs < 0) & discrete
         self._variable_names = [v.name for v in ev.variables]
         self._again: RunningSkill | int | None = None  # a let-go to do again, or the step after it
         self._recognition = Recognition(models.affordances, ev.options, [v.name for v in ev.variables if v.discrete])
