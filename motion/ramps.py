@@ -34,7 +34,12 @@ def ramp_around(signal: np.ndarray, k: int) -> tuple[int, int] | None:
     signal : array, shape (n,)
     k : int
     """
-    return next(((first, last) for first, last in ramps(signal) if first < k < last), None)
+    return _holding(ramps(signal), k)
+
+
+def _holding(runs: Sequence[tuple[int, int]], k: int) -> tuple[int, int] | None:
+    """The ramp of ``runs`` (:func:`ramps`) that sample ``k`` lies strictly inside, or None."""
+    return next(((first, last) for first, last in runs if first < k < last), None)
 
 
 def keep_ramps_whole(segments: np.ndarray, X: np.ndarray, channels: Sequence[int]) -> np.ndarray:
@@ -60,9 +65,10 @@ def keep_ramps_whole(segments: np.ndarray, X: np.ndarray, channels: Sequence[int
         return segs.copy()
     bounds = [int(a) for a in segs[:, 0]] + [int(segs[-1, 1])]
     X = np.asarray(X, dtype=float)
+    runs = {ch: ramps(X[:, ch]) for ch in channels}  # the signal does not change, the bounds do
     for i in range(1, len(bounds) - 1):
         for ch in channels:
-            ramp = ramp_around(X[:, ch], bounds[i])
+            ramp = _holding(runs[ch], bounds[i])
             if ramp is None:
                 continue
             b = bounds[i]
