@@ -498,17 +498,12 @@ class Agent:
                 if self._startable(self._plan[0], where, tags):
                     self._start(self._plan.pop(0), ee, where, gripper)
                     tags.append(f"start {self.running.option_id}")
-            elif self.running is None and self._again is not None:
+            elif self.running is None and isinstance(self._again, RunningSkill):
                 # A let-go that left its object touched (see "Let go again"): its own movement
-                # once more, or after that the demonstrated way on.
-                again, self._again = self._again, None
-                if isinstance(again, int):
-                    self._start(again, ee, where, gripper)
-                    self.running.previous = self._last_done
-                    tags.append(f"start {self.running.option_id}")
-                else:
-                    self._let_go_again(again, ee)
-                    tags.append(f"start {self.running.option_id} again")
+                # once more.
+                self._let_go_again(self._again, ee)
+                self._again = None
+                tags.append(f"start {self.running.option_id} again")
             elif self.running is None:
                 # The order rule's view: a placement outside the demonstrated range may put a
                 # distance out of every option's range (see "Order").
@@ -519,8 +514,11 @@ class Agent:
                 if excluded.any():
                     m = ev.motivation(np.where(excluded, 0.0, p_sel), active)
                     robust = np.where(excluded, 0.0, robust)
-                row = self._next(m, robust, active, excluded)
+                # Still touched after the let-go's second time: the demonstrated way on (see
+                # "Let go again"), started as any step is.
+                row = self._next(m, robust, active, excluded) if self._again is None else self._again
                 if self._startable(row, where, tags):
+                    self._again = None
                     self._start(row, ee, where, gripper)
                     self.running.previous = self._last_done
                     tags.append(f"start {self.running.option_id}")
